@@ -1,0 +1,52 @@
+// vbeltcore — operating cases and case tables (paper Table IV).
+//
+// A case is one operating point: driving speed, load torque on each driven
+// pulley, and the belt tension, plus optional overrides of any drive value
+// (already applied to `drive`) and, optionally, given loss values that can
+// replace the dynamics stage (e.g. the paper's Tables V/VI).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbelt/core/error.hpp"
+#include "vbelt/layout/drive.hpp"
+
+namespace vbelt::cases {
+
+/// What the case's tension value means (DESIGN §2).
+enum class TensionMeaning {
+  SlackSpan,  ///< tension of the span leaving the driving pulley, held by the tensioner
+  Installed,  ///< uniform static span tension at rest (belt stretched to L0 (1 + T/EA))
+  HubForce,   ///< magnitude of the belt force on the tensioner pulley at rest
+};
+const char* to_string(TensionMeaning m);
+
+/// Loss values given in the case file instead of computed [W].
+struct GivenLosses {
+  std::map<std::string, double> external;  ///< friction loss per pulley name [W]
+  double internal = 0.0;                   ///< internal (hysteresis) loss [W]
+};
+
+struct Case {
+  std::string id;                           ///< e.g. "1", "extreme"
+  double driving_speed = 0.0;               ///< driving pulley speed [rad/s]
+  std::map<std::string, double> load_torque;///< load torque per driven pulley [N m]
+  double tension = 0.0;                     ///< [N], meaning given by tension_meaning
+  TensionMeaning tension_meaning = TensionMeaning::SlackSpan;
+  double duration = 0.0;                    ///< duration in a duty cycle [s] (0 = not given)
+  std::optional<GivenLosses> given_losses;
+  Drive drive;                              ///< the drive with this case's overrides applied
+  SourceLocation where;                     ///< where the case is defined
+};
+
+struct CaseTable {
+  std::string source_file;  ///< the case table file
+  std::string drive_file;   ///< the drive file it references (resolved path)
+  std::string title;
+  std::vector<Case> cases;
+};
+
+}  // namespace vbelt::cases

@@ -1,0 +1,1 @@
+# python bindings come later

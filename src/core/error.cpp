@@ -1,0 +1,41 @@
+#include "vbelt/core/error.hpp"
+
+namespace vbelt {
+
+std::string SourceLocation::str() const {
+  std::string s = file.empty() ? std::string("<input>") : file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+static std::string format_input_error(const SourceLocation& where, const std::string& key,
+                                       const std::string& what) {
+  std::string s = where.str() + ": ";
+  if (!key.empty()) s += "key '" + key + "': ";
+  return s + what;
+}
+
+InvalidInput::InvalidInput(const SourceLocation& where, const std::string& key,
+                           const std::string& what)
+    : Error(format_input_error(where, key, what)), where_(where), key_(key) {}
+
+InvalidInput::InvalidInput(const std::string& what) : Error(what) {}
+
+static std::string format_solver_error(const std::string& what, double time,
+                                       const std::string& hint) {
+  std::string s = what + " (at t = " + std::to_string(time) + " s)";
+  if (!hint.empty()) s += "; try: " + hint;
+  return s;
+}
+
+SolverError::SolverError(const std::string& what, double time, const std::string& hint)
+    : Error(format_solver_error(what, time, hint)), time_(time), hint_(hint) {}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InvalidInput(what);
+}
+
+}  // namespace vbelt
