@@ -112,6 +112,9 @@ struct PulleyMaterial {
 struct Drive {
   std::string name;
   std::vector<Pulley> pulleys;        ///< in the route order (direction of travel)
+  /// Travel sense of the loop: +1 inner-face pulleys turn counter-clockwise,
+  /// −1 clockwise, 0 = determine from the route (error if ambiguous).
+  int travel_sense = 0;
   Belt belt;
   std::optional<Tensioner> tensioner;
   ContactParams contact;

@@ -68,14 +68,18 @@ struct Layout {
   int travel_sense = 1;       ///< D: +1 inner-face pulleys rotate counter-clockwise
   std::vector<Vec2> centres;  ///< pulley centres used [m] (tensioner from its arm angle)
   std::optional<double> tensioner_angle;  ///< arm angle used [rad]
+  /// Clearance problems that do not prevent a layout, e.g. a span passing
+  /// closer to another pulley's centre than its pitch radius.
+  std::vector<std::string> warnings;
   double length() const { return path.length; }
 };
 
 /// Layout with the pulley centres as given (the tensioner pulley at
 /// `tensioner_angle` when given, else at its stated centre). The travel sense
-/// is the one for which the route forms a simple loop with positive wraps;
-/// throws InvalidInput if neither does, or if pulleys overlap or a span runs
-/// through another pulley.
+/// is drive.travel_sense, or (if 0) the one for which the route forms a simple
+/// loop with positive wraps (preferring one without clearance warnings).
+/// Throws InvalidInput if the route is impossible, pulleys overlap, or the
+/// sense is ambiguous.
 Layout compute_layout(const Drive& drive, std::optional<double> tensioner_angle = std::nullopt);
 
 /// Tensioner pulley centre for an arm angle [rad].

@@ -1,0 +1,14 @@
+#include "vbelt/cases/case_table.hpp"
+
+namespace vbelt::cases {
+
+const char* to_string(TensionMeaning m) {
+  switch (m) {
+    case TensionMeaning::SlackSpan: return "slack_span";
+    case TensionMeaning::Installed: return "installed";
+    case TensionMeaning::HubForce: return "hub_force";
+  }
+  return "?";
+}
+
+}  // namespace vbelt::cases

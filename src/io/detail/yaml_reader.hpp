@@ -1,0 +1,80 @@
+// Private helper: read a YAML mapping key by key with units and places.
+//
+// MapReader wraps one YAML mapping. Every accessor records the key as used;
+// finish() rejects keys that were never read ("unknown key"), so typos are
+// errors, not silently ignored. Every error is an InvalidInput naming
+// file:line:column and the full key path ("pulleys[2].radius").
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vbelt/core/error.hpp"
+
+namespace vbelt::io::detail {
+
+SourceLocation location(const YAML::Node& node, const std::string& file);
+
+class MapReader {
+ public:
+  /// `path` is the key path of this map ("" for the document root).
+  MapReader(const YAML::Node& node, std::string file, std::string path);
+
+  bool has(const std::string& key) const;
+  YAML::Node node(const std::string& key);          ///< required child (any type)
+  std::optional<YAML::Node> opt_node(const std::string& key);
+
+  /// Required quantity converted to SI; `si_unit` names the expected dimension.
+  double quantity(const std::string& key, const std::string& si_unit);
+  std::optional<double> opt_quantity(const std::string& key, const std::string& si_unit);
+  double quantity_or(const std::string& key, const std::string& si_unit, double fallback);
+  /// A sequence of quantities, e.g. centre: [0 mm, 0 mm]; `size` 0 = any length.
+  std::vector<double> quantity_list(const std::string& key, const std::string& si_unit,
+                                    std::size_t size = 0);
+
+  std::string str(const std::string& key);
+  std::optional<std::string> opt_str(const std::string& key);
+  /// One of `allowed`; error lists the allowed words.
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed);
+  std::optional<std::string> opt_choice(const std::string& key, const std::vector<std::string>& allowed);
+  int integer(const std::string& key);
+  std::optional<int> opt_integer(const std::string& key);
+  std::optional<bool> opt_bool(const std::string& key);
+
+  /// Reject unread keys.
+  void finish() const;
+
+  /// Error at this map (or at `key` if present) with the full key path.
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  [[noreturn]] void fail_at(const YAML::Node& at, const std::string& key, const std::string& what) const;
+
+  const std::string& file() const { return file_; }
+  std::string key_path(const std::string& key) const;
+  SourceLocation where() const { return location(node_, file_); }
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> used_;
+};
+
+/// Quantity from a scalar node (used for list items); `key` for messages.
+double quantity_of(const YAML::Node& n, const std::string& file, const std::string& key,
+                   const std::string& si_unit);
+
+/// Parse YAML text, converting parser errors to InvalidInput with the place.
+YAML::Node load_yaml_text(const std::string& text, const std::string& file);
+/// Read and parse a YAML file; IoError if it cannot be read.
+YAML::Node load_yaml_file(const std::string& path);
+
+/// Deep-merge `over` into a clone of `base`: maps merge key by key; a map
+/// given for a sequence of maps with `name` keys merges into the item with
+/// that name; anything else replaces.
+YAML::Node merge_overrides(const YAML::Node& base, const YAML::Node& over, const std::string& file,
+                           const std::string& path);
+
+}  // namespace vbelt::io::detail

@@ -1,0 +1,422 @@
+// Drive and case-table readers. File format: docs/input_format.md.
+#include "vbelt/io/yaml_input.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "detail/yaml_reader.hpp"
+#include "vbelt/core/units.hpp"
+
+namespace vbelt::io {
+namespace {
+
+using detail::MapReader;
+
+void require_positive(MapReader& r, const std::string& key, double v, const std::string& unit_text,
+                      double scale_to_unit) {
+  if (!(v > 0.0))
+    r.fail(key, "must be > 0, got " + std::to_string(v * scale_to_unit) + " " + unit_text);
+}
+
+void require_non_negative(MapReader& r, const std::string& key, double v) {
+  if (v < 0.0) r.fail(key, "must be >= 0, got " + std::to_string(v));
+}
+
+Vec2 read_point(MapReader& r, const std::string& key) {
+  auto xy = r.quantity_list(key, "m", 2);
+  return {xy[0], xy[1]};
+}
+
+Pulley read_pulley(const YAML::Node& n, const std::string& file, const std::string& path) {
+  MapReader r(n, file, path);
+  Pulley p;
+  p.where = r.where();
+  p.name = r.str("name");
+  const auto role = r.choice("role", {"driving", "driven", "idler", "tensioner"});
+  p.role = role == "driving"   ? PulleyRole::Driving
+           : role == "driven"  ? PulleyRole::Driven
+           : role == "idler"   ? PulleyRole::Idler
+                               : PulleyRole::Tensioner;
+  const bool has_d = r.has("pitch_diameter"), has_r = r.has("radius");
+  if (has_d == has_r) r.fail("", "give exactly one of 'pitch_diameter' or 'radius' for pulley '" + p.name + "'");
+  if (has_d) {
+    p.radius = 0.5 * r.quantity("pitch_diameter", "m");
+    require_positive(r, "pitch_diameter", p.radius, "mm", 2e3);
+  } else {
+    p.radius = r.quantity("radius", "m");
+    require_positive(r, "radius", p.radius, "mm", 1e3);
+  }
+  if (p.role == PulleyRole::Tensioner && !r.has("centre")) {
+    p.centre = {std::nan(""), std::nan("")};  // set from the tensioner arm
+  } else {
+    p.centre = read_point(r, "centre");
+  }
+  p.inertia = r.quantity("inertia", "kg m^2");
+  require_positive(r, "inertia", p.inertia, "kg m^2", 1.0);
+  YAML::Node g = r.node("groove");
+  if (g.IsScalar() && g.Scalar() == "flat") {
+    p.groove = GrooveType::Flat;
+  } else if (g.IsMap()) {
+    MapReader gr(g, file, r.key_path("groove"));
+    const auto type = gr.choice("type", {"V", "flat"});
+    p.groove = type == "V" ? GrooveType::V : GrooveType::Flat;
+    if (p.groove == GrooveType::V) {
+      p.groove_angle = gr.quantity("angle", "rad");
+      if (!(p.groove_angle > units::deg(10) && p.groove_angle < units::deg(120)))
+        gr.fail("angle", "groove angle must be in (10, 120) deg, got " +
+                             std::to_string(p.groove_angle * 180 / units::pi) + " deg");
+    }
+    gr.finish();
+  } else {
+    r.fail("groove", "expected 'flat' or a mapping {type: V, angle: <angle>}");
+  }
+  p.side = r.choice("wrap", {"inner", "back"}) == "inner" ? WrapSide::Inner : WrapSide::Back;
+  p.mass = r.quantity_or("mass", "kg", 0.0);
+  require_non_negative(r, "mass", p.mass);
+  p.face_width = r.quantity_or("face_width", "m", 0.0);
+  require_non_negative(r, "face_width", p.face_width);
+  r.finish();
+  return p;
+}
+
+BeltSection read_section(MapReader& r) {
+  BeltSection s;
+  s.shape = r.opt_choice("shape", {"V", "hexagonal"}).value_or("V") == "V" ? SectionShape::V
+                                                                           : SectionShape::Hexagonal;
+  s.top_width = r.quantity("top_width", "m");
+  require_positive(r, "top_width", s.top_width, "mm", 1e3);
+  s.height = r.quantity("height", "m");
+  require_positive(r, "height", s.height, "mm", 1e3);
+  s.wedge_angle = r.quantity("wedge_angle", "rad");
+  if (!(s.wedge_angle > 0 && s.wedge_angle < units::deg(120)))
+    r.fail("wedge_angle", "must be in (0, 120) deg");
+  s.pitch_depth = r.quantity_or("pitch_depth", "m", 0.0);
+  if (s.pitch_depth < 0 || s.pitch_depth > s.height)
+    r.fail("pitch_depth", "must be within the section height");
+  if (auto layers = r.opt_node("layers")) {
+    if (!layers->IsSequence()) r.fail("layers", "expected a list of layers");
+    double total = 0;
+    for (std::size_t i = 0; i < layers->size(); ++i) {
+      MapReader lr((*layers)[i], r.file(), r.key_path("layers") + "[" + std::to_string(i) + "]");
+      BeltLayer L;
+      L.name = lr.str("name");
+      L.thickness = lr.quantity("thickness", "m");
+      require_positive(lr, "thickness", L.thickness, "mm", 1e3);
+      L.conductivity = lr.quantity("conductivity", "W/(m K)");
+      require_positive(lr, "conductivity", L.conductivity, "W/(m K)", 1);
+      L.density = lr.quantity("density", "kg/m^3");
+      require_positive(lr, "density", L.density, "kg/m^3", 1);
+      L.specific_heat = lr.quantity("specific_heat", "J/(kg K)");
+      require_positive(lr, "specific_heat", L.specific_heat, "J/(kg K)", 1);
+      lr.finish();
+      total += L.thickness;
+      s.layers.push_back(L);
+    }
+    if (std::abs(total - s.height) > 1e-6)
+      r.fail("layers", "layer thicknesses sum to " + std::to_string(total * 1e3) +
+                           " mm, but the section height is " + std::to_string(s.height * 1e3) + " mm");
+  }
+  r.finish();
+  return s;
+}
+
+Belt read_belt(const YAML::Node& n, const std::string& file) {
+  MapReader r(n, file, "belt");
+  Belt b;
+  {
+    MapReader sr(r.node("section"), file, "belt.section");
+    b.section = read_section(sr);
+  }
+  b.pitch_length = r.quantity("pitch_length", "m");
+  require_positive(r, "pitch_length", b.pitch_length, "mm", 1e3);
+  b.axial_stiffness = r.quantity("EA", "N");
+  require_positive(r, "EA", b.axial_stiffness, "N", 1);
+  b.bending_stiffness = r.quantity("EI", "N m^2");
+  require_non_negative(r, "EI", b.bending_stiffness);
+  b.linear_density = r.quantity("linear_density", "kg/m");
+  require_positive(r, "linear_density", b.linear_density, "kg/m", 1);
+  b.axial_damping = r.quantity_or("axial_damping", "N s", 0.0);
+  require_non_negative(r, "axial_damping", b.axial_damping);
+  b.bending_damping = r.quantity_or("bending_damping", "N m^2 s", 0.0);
+  require_non_negative(r, "bending_damping", b.bending_damping);
+  {
+    MapReader tr(r.node("thermal"), file, "belt.thermal");
+    b.conductivity = tr.quantity("conductivity", "W/(m K)");
+    require_positive(tr, "conductivity", b.conductivity, "W/(m K)", 1);
+    b.density = tr.quantity("density", "kg/m^3");
+    require_positive(tr, "density", b.density, "kg/m^3", 1);
+    b.specific_heat = tr.quantity("specific_heat", "J/(kg K)");
+    require_positive(tr, "specific_heat", b.specific_heat, "J/(kg K)", 1);
+    tr.finish();
+  }
+  r.finish();
+  return b;
+}
+
+Tensioner read_tensioner(const YAML::Node& n, const std::string& file) {
+  MapReader r(n, file, "tensioner");
+  Tensioner t;
+  t.where = r.where();
+  t.pulley = r.str("pulley");
+  t.pivot = read_point(r, "pivot");
+  t.arm_length = r.quantity("arm_length", "m");
+  require_positive(r, "arm_length", t.arm_length, "mm", 1e3);
+  t.mass = r.quantity("mass", "kg");
+  require_non_negative(r, "mass", t.mass);
+  t.torsional_stiffness = r.quantity("torsional_stiffness", "N m/rad");
+  require_non_negative(r, "torsional_stiffness", t.torsional_stiffness);
+  t.friction_torque = r.quantity_or("friction_torque", "N m", 0.0);
+  require_non_negative(r, "friction_torque", t.friction_torque);
+  auto travel = r.quantity_list("travel", "rad", 2);
+  t.angle_min = travel[0];
+  t.angle_max = travel[1];
+  if (!(t.angle_max > t.angle_min))
+    r.fail("travel", "expected [min, max] arm angles with max > min");
+  r.finish();
+  return t;
+}
+
+ContactParams read_contact(const YAML::Node& n, const std::string& file) {
+  MapReader r(n, file, "contact");
+  ContactParams c;
+  c.exponent = r.opt_quantity("exponent", "1").value_or(1.5);
+  if (!(c.exponent >= 1.0 && c.exponent <= 3.0))
+    r.fail("exponent", "must be in [1, 3], got " + std::to_string(c.exponent));
+  // k_c has the unit N/m^e, so the exponent decides the expected dimension.
+  char unit[32];
+  std::snprintf(unit, sizeof unit, "N/m^%g", c.exponent);
+  c.stiffness = r.quantity("stiffness", unit);
+  require_positive(r, "stiffness", c.stiffness, unit, 1);
+  c.damping = r.quantity_or("damping", "N s/m", 0.0);
+  require_non_negative(r, "damping", c.damping);
+  c.damping_depth = r.quantity_or("damping_depth", "m", 1e-4);
+  require_positive(r, "damping_depth", c.damping_depth, "mm", 1e3);
+  c.reference_spacing = r.quantity_or("reference_spacing", "m", 0.0);
+  require_non_negative(r, "reference_spacing", c.reference_spacing);
+  c.friction_coefficient = r.quantity("friction_coefficient", "1");
+  if (!(c.friction_coefficient >= 0.0 && c.friction_coefficient < 3.0))
+    r.fail("friction_coefficient", "must be in [0, 3), got " + std::to_string(c.friction_coefficient));
+  c.stiction_velocity = r.quantity_or("stiction_velocity", "m/s", 1e-3);
+  require_positive(r, "stiction_velocity", c.stiction_velocity, "m/s", 1);
+  r.finish();
+  return c;
+}
+
+Drive read_drive(const YAML::Node& root, const std::string& file) {
+  MapReader r(root, file, "");
+  Drive d;
+  d.source_file = file;
+  d.name = r.opt_str("name").value_or("");
+  if (auto t = r.opt_choice("travel", {"clockwise", "counterclockwise", "auto"}))
+    d.travel_sense = *t == "clockwise" ? -1 : *t == "counterclockwise" ? 1 : 0;
+  YAML::Node pulleys = r.node("pulleys");
+  if (!pulleys.IsSequence() || pulleys.size() < 2)
+    r.fail("pulleys", "expected a list of at least two pulleys");
+  std::vector<Pulley> defined;
+  for (std::size_t i = 0; i < pulleys.size(); ++i)
+    defined.push_back(read_pulley(pulleys[i], file, "pulleys[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < defined.size(); ++i)
+    for (std::size_t j = i + 1; j < defined.size(); ++j)
+      if (defined[i].name == defined[j].name)
+        throw InvalidInput(defined[j].where, "pulleys[" + std::to_string(j) + "].name",
+                           "pulley name '" + defined[j].name + "' is used twice");
+  // The route: pulley names in the belt's direction of travel.
+  YAML::Node route = r.node("route");
+  if (!route.IsSequence()) r.fail("route", "expected a list of pulley names in the direction of travel");
+  std::vector<bool> used(defined.size(), false);
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    const std::string name = route[k].as<std::string>();
+    std::size_t found = defined.size();
+    for (std::size_t i = 0; i < defined.size(); ++i)
+      if (defined[i].name == name) found = i;
+    const std::string key = "route[" + std::to_string(k) + "]";
+    if (found == defined.size()) {
+      std::string known;
+      for (const auto& p : defined) known += (known.empty() ? "" : ", ") + p.name;
+      r.fail_at(route[k], key, "unknown pulley '" + name + "' in route (pulleys: " + known + ")");
+    }
+    if (used[found]) r.fail_at(route[k], key, "pulley '" + name + "' appears twice in the route");
+    used[found] = true;
+    d.pulleys.push_back(defined[found]);
+  }
+  for (std::size_t i = 0; i < defined.size(); ++i)
+    if (!used[i])
+      r.fail("route", "pulley '" + defined[i].name + "' is defined but not in the route");
+  d.belt = read_belt(r.node("belt"), file);
+  if (auto t = r.opt_node("tensioner")) d.tensioner = read_tensioner(*t, file);
+  d.contact = read_contact(r.node("contact"), file);
+  if (d.contact.reference_spacing == 0.0) d.contact.reference_spacing = d.belt.pitch_length / 200.0;
+  if (auto a = r.opt_node("ambient")) {
+    MapReader ar(*a, file, "ambient");
+    d.ambient.temperature = ar.quantity("temperature", "K");
+    if (!(d.ambient.temperature > 173.15 && d.ambient.temperature < 473.15))
+      ar.fail("temperature", "must be between -100 and 200 degC");
+    d.ambient.relative_humidity = ar.quantity_or("relative_humidity", "1", 0.0);
+    ar.finish();
+  }
+  if (auto m = r.opt_node("pulley_material")) {
+    MapReader mr(*m, file, "pulley_material");
+    d.pulley_material.conductivity = mr.quantity("conductivity", "W/(m K)");
+    require_positive(mr, "conductivity", d.pulley_material.conductivity, "W/(m K)", 1);
+    d.pulley_material.density = mr.quantity("density", "kg/m^3");
+    require_positive(mr, "density", d.pulley_material.density, "kg/m^3", 1);
+    d.pulley_material.specific_heat = mr.quantity("specific_heat", "J/(kg K)");
+    require_positive(mr, "specific_heat", d.pulley_material.specific_heat, "J/(kg K)", 1);
+    mr.finish();
+  }
+  r.finish();
+  // Cross-checks that need the whole drive.
+  if (d.tensioner) {
+    bool ok = false;
+    for (const auto& p : d.pulleys) ok = ok || p.name == d.tensioner->pulley;
+    if (!ok)
+      throw InvalidInput(d.tensioner->where, "tensioner.pulley",
+                         "unknown pulley '" + d.tensioner->pulley + "'");
+  }
+  for (const auto& p : d.pulleys)
+    if (std::isnan(p.centre.x) && !(d.tensioner && d.tensioner->pulley == p.name))
+      throw InvalidInput(p.where, "centre", "pulley '" + p.name + "' needs a centre");
+  d.validate();
+  return d;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open '" + path + "' for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+Drive parse_drive(const std::string& yaml_text, const std::string& name) {
+  return read_drive(detail::load_yaml_text(yaml_text, name), name);
+}
+
+Drive load_drive(const std::string& path) { return parse_drive(read_text(path), path); }
+
+namespace {
+
+cases::Case read_case(const YAML::Node& n, const std::string& file, const std::string& path,
+                      const YAML::Node& drive_root, const std::string& drive_file,
+                      const Drive& base_drive, const YAML::Node& defaults) {
+  // Defaults first, then the case's own keys.
+  YAML::Node merged = defaults ? detail::merge_overrides(defaults, n, file, path) : n;
+  MapReader r(merged, file, path);
+  cases::Case c;
+  c.where = detail::location(n, file);
+  c.id = r.str("id");
+  c.driving_speed = r.quantity("speed", "rad/s");
+  if (!(c.driving_speed > 0.0 && c.driving_speed < units::rpm(20000)))
+    r.fail("speed", "driving speed must be in (0, 20000) rpm, got " +
+                        std::to_string(c.driving_speed * 60 / (2 * units::pi)) + " rpm");
+  if (auto t = r.opt_node("torque")) {
+    if (!t->IsMap()) r.fail("torque", "expected a mapping of driven pulley names to torques");
+    for (auto it = t->begin(); it != t->end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      const std::string key = r.key_path("torque." + name);
+      bool known = false;
+      for (const auto& p : base_drive.pulleys)
+        if (p.name == name) {
+          known = true;
+          if (p.role != PulleyRole::Driven)
+            throw InvalidInput(detail::location(it->first, file), key,
+                               "pulley '" + name + "' is a " + to_string(p.role) +
+                                   " pulley; load torques go on driven pulleys");
+        }
+      if (!known) throw InvalidInput(detail::location(it->first, file), key, "unknown pulley '" + name + "'");
+      const double m = detail::quantity_of(it->second, file, key, "N m");
+      if (m < 0.0 || m > 1e5)
+        throw InvalidInput(detail::location(it->second, file), key,
+                           "load torque must be in [0, 1e5] N m, got " + std::to_string(m));
+      c.load_torque[name] = m;
+    }
+  }
+  c.tension = r.quantity("tension", "N");
+  if (!(c.tension > 0.0 && c.tension < 1e5))
+    r.fail("tension", "must be in (0, 1e5) N, got " + std::to_string(c.tension) + " N");
+  const auto meaning = r.opt_choice("tension_meaning", {"slack_span", "installed", "hub_force"});
+  c.tension_meaning = !meaning || *meaning == "slack_span" ? cases::TensionMeaning::SlackSpan
+                      : *meaning == "installed"            ? cases::TensionMeaning::Installed
+                                                           : cases::TensionMeaning::HubForce;
+  c.duration = r.quantity_or("duration", "s", 0.0);
+  if (c.duration < 0.0) r.fail("duration", "must be >= 0");
+  if (auto l = r.opt_node("losses")) {
+    MapReader lr(*l, file, r.key_path("losses"));
+    cases::GivenLosses g;
+    YAML::Node ext = lr.node("external");
+    if (!ext.IsMap()) lr.fail("external", "expected a mapping of pulley names to powers");
+    for (auto it = ext.begin(); it != ext.end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      const std::string key = lr.key_path("external." + name);
+      bool known = false;
+      for (const auto& p : base_drive.pulleys) known = known || p.name == name;
+      if (!known) throw InvalidInput(detail::location(it->first, file), key, "unknown pulley '" + name + "'");
+      const double w = detail::quantity_of(it->second, file, key, "W");
+      if (w < 0) throw InvalidInput(detail::location(it->second, file), key, "loss must be >= 0 W");
+      g.external[name] = w;
+    }
+    g.internal = lr.quantity("internal", "W");
+    if (g.internal < 0) lr.fail("internal", "loss must be >= 0 W");
+    lr.finish();
+    c.given_losses = g;
+  }
+  if (auto o = r.opt_node("overrides")) {
+    YAML::Node root = detail::merge_overrides(drive_root, *o, file, "overrides");
+    c.drive = read_drive(root, drive_file);
+  } else {
+    c.drive = base_drive;
+  }
+  r.finish();
+  return c;
+}
+
+}  // namespace
+
+cases::CaseTable parse_case_table(const std::string& yaml_text, const std::string& name,
+                                  const std::string& base_dir) {
+  YAML::Node root = detail::load_yaml_text(yaml_text, name);
+  MapReader r(root, name, "");
+  cases::CaseTable table;
+  table.source_file = name;
+  table.title = r.opt_str("title").value_or("");
+  const std::string drive_ref = r.str("drive");
+  std::filesystem::path dp(drive_ref);
+  if (dp.is_relative()) dp = std::filesystem::path(base_dir) / dp;
+  table.drive_file = dp.lexically_normal().string();
+  YAML::Node drive_root;
+  try {
+    drive_root = detail::load_yaml_file(table.drive_file);
+  } catch (const IoError& e) {
+    r.fail("drive", std::string("cannot read the drive file: ") + e.what());
+  }
+  const Drive base = read_drive(drive_root, table.drive_file);
+  YAML::Node defaults;
+  if (auto d = r.opt_node("defaults")) {
+    if (!d->IsMap()) r.fail("defaults", "expected a mapping of case keys");
+    defaults = *d;
+  }
+  YAML::Node list = r.node("cases");
+  if (!list.IsSequence() || list.size() == 0) r.fail("cases", "expected a non-empty list of cases");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    table.cases.push_back(read_case(list[i], name, "cases[" + std::to_string(i) + "]", drive_root,
+                                    table.drive_file, base, defaults));
+    for (std::size_t j = 0; j + 1 < table.cases.size(); ++j)
+      if (table.cases[j].id == table.cases.back().id)
+        throw InvalidInput(table.cases.back().where, "cases[" + std::to_string(i) + "].id",
+                           "case id '" + table.cases.back().id + "' is used twice");
+  }
+  r.opt_node("settings");  // stage settings: read by the pipeline (cases/pipeline)
+  r.finish();
+  return table;
+}
+
+cases::CaseTable load_case_table(const std::string& path) {
+  const auto base = std::filesystem::path(path).parent_path().string();
+  return parse_case_table(read_text(path), path, base.empty() ? "." : base);
+}
+
+}  // namespace vbelt::io

@@ -1,0 +1,138 @@
+// YAML input: every error names file:line:column and the key.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "vbelt/io/yaml_input.hpp"
+
+using namespace vbelt;
+
+namespace {
+
+const char* kDrive = R"(name: test
+route: [a, b]
+pulleys:
+  - name: a
+    role: driving
+    pitch_diameter: 100 mm
+    centre: [0 mm, 0 mm]
+    inertia: 0.01 kg m^2
+    groove: {type: V, angle: 38 deg}
+    wrap: inner
+  - name: b
+    role: driven
+    radius: 80 mm
+    centre: [500 mm, 0 mm]
+    inertia: 0.02 kg m^2
+    groove: {type: V, angle: 38 deg}
+    wrap: inner
+belt:
+  section: {top_width: 17 mm, height: 13 mm, wedge_angle: 40 deg}
+  pitch_length: 1600 mm
+  EA: 8.4e5 N
+  EI: 0.08 N m^2
+  linear_density: 0.6 kg/m
+  thermal: {conductivity: 0.26 W/(m K), density: 1300 kg/m^3, specific_heat: 1900 J/(kg K)}
+contact:
+  stiffness: 4000 N/mm^1.5
+  friction_coefficient: 0.3
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+// Parse and return the error message (fails if no error).
+std::string error_of(const std::string& text) {
+  try {
+    io::parse_drive(text, "drive.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+}  // namespace
+
+TEST(YamlInput, ParsesUnitsToSI) {
+  Drive d = io::parse_drive(kDrive, "drive.yaml");
+  ASSERT_EQ(d.pulleys.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.pulleys[0].radius, 0.05);
+  EXPECT_DOUBLE_EQ(d.pulleys[1].radius, 0.08);
+  EXPECT_DOUBLE_EQ(d.pulleys[1].centre.x, 0.5);
+  EXPECT_NEAR(d.contact.stiffness, 4000 * std::pow(1e3, 1.5), 1e-3);
+  EXPECT_NEAR(d.contact.reference_spacing, 1.6 / 200, 1e-15);
+}
+
+TEST(YamlInput, MissingKeyNamesPlace) {
+  const std::string m = error_of(replace(kDrive, "    inertia: 0.02 kg m^2\n", ""));
+  EXPECT_TRUE(std::regex_search(m, std::regex("^drive\\.yaml:11:5: key 'pulleys\\[1\\]': missing required key 'pulleys\\[1\\]\\.inertia'"))) << m;
+}
+
+TEST(YamlInput, MissingUnitNamesPlace) {
+  const std::string m = error_of(replace(kDrive, "pitch_length: 1600 mm", "pitch_length: 1600"));
+  EXPECT_NE(m.find("drive.yaml:20:17: key 'belt.pitch_length': missing unit"), std::string::npos) << m;
+}
+
+TEST(YamlInput, UnknownUnitNamesPlace) {
+  const std::string m = error_of(replace(kDrive, "EA: 8.4e5 N", "EA: 8.4e5 lbf"));
+  EXPECT_NE(m.find("drive.yaml:21:7: key 'belt.EA': unknown unit 'lbf'"), std::string::npos) << m;
+}
+
+TEST(YamlInput, NegativeRadiusNamesPlace) {
+  const std::string m = error_of(replace(kDrive, "radius: 80 mm", "radius: -80 mm"));
+  EXPECT_NE(m.find("drive.yaml:13:13: key 'pulleys[1].radius': must be > 0, got -80"), std::string::npos) << m;
+}
+
+TEST(YamlInput, UnknownPulleyInRouteNamesPlace) {
+  const std::string m = error_of(replace(kDrive, "route: [a, b]", "route: [a, c]"));
+  EXPECT_NE(m.find("drive.yaml:2:12: key 'route[1]': unknown pulley 'c' in route (pulleys: a, b)"), std::string::npos) << m;
+}
+
+TEST(YamlInput, UnknownKeyAndWrongDimension) {
+  std::string m = error_of(replace(kDrive, "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  colour: red\n"));
+  EXPECT_NE(m.find("drive.yaml:23:3: key 'belt.colour': unknown key 'colour'"), std::string::npos) << m;
+  m = error_of(replace(kDrive, "wedge_angle: 40 deg", "wedge_angle: 40 mm"));
+  EXPECT_NE(m.find("key 'belt.section.wedge_angle': unit 'mm' has dimension m"), std::string::npos) << m;
+}
+
+TEST(YamlInput, SyntaxErrorHasLine) {
+  const std::string m = error_of("route: [a, b\npulleys: x\n");
+  EXPECT_NE(m.find("drive.yaml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;
+}
+
+TEST(YamlInput, CaseTableOfThePaper) {
+  auto table = io::load_case_table(std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml");
+  ASSERT_EQ(table.cases.size(), 11u);
+  EXPECT_EQ(table.cases[6].id, "7");
+  EXPECT_NEAR(table.cases[6].driving_speed, 600 * 2 * 3.141592653589793 / 60, 1e-12);
+  EXPECT_DOUBLE_EQ(table.cases[6].load_torque.at("driven2"), 30.0);
+  EXPECT_DOUBLE_EQ(table.cases[6].tension, 120.0);
+  EXPECT_EQ(table.cases[10].id, "extreme");
+  EXPECT_DOUBLE_EQ(table.cases[10].load_torque.at("driven2"), 150.0);
+  ASSERT_TRUE(table.cases[0].given_losses.has_value());
+  EXPECT_DOUBLE_EQ(table.cases[0].given_losses->external.at("driving"), 12.22);
+}
+
+TEST(YamlInput, CaseErrorsAndOverrides) {
+  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
+  const std::string head = "drive: drive_4lz6a.yaml\ncases:\n";
+  try {
+    io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, torque: {driven3: 1 N m}, tension: 120 N}\n",
+                         "t.yaml", dir);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown pulley 'driven3'"), std::string::npos) << e.what();
+  }
+  auto t = io::parse_case_table(
+      head + "  - id: hot\n    speed: 600 rpm\n    tension: 120 N\n    overrides:\n"
+             "      ambient: {temperature: 30 degC}\n      pulleys: {driven2: {pitch_diameter: 170 mm}}\n",
+      "t.yaml", dir);
+  EXPECT_NEAR(t.cases[0].drive.ambient.temperature, 303.15, 1e-9);
+  EXPECT_NEAR(t.cases[0].drive.pulleys[t.cases[0].drive.pulley_index("driven2")].radius, 0.085, 1e-12);
+}
