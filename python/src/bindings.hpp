@@ -1,0 +1,85 @@
+// vbeltcore Python bindings — shared declarations.
+//
+// One init_<area>() per library area, each defined in bind_<area>.cpp and
+// called from module.cpp. Every translation unit that exposes a type using
+// vbelt::Vec2 includes this header so that the Vec2 caster is the same
+// everywhere: Vec2 is a tuple (x, y) [m] in Python, and any sequence of two
+// numbers (tuple, list, numpy array) is accepted back.
+#pragma once
+
+#include <pybind11/native_enum.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "vbelt/cases/case_table.hpp"
+#include "vbelt/core/types.hpp"
+#include "vbelt/layout/drive.hpp"
+
+// Lists bound by reference (edits in Python reach the C++ object). Declared
+// here so that every translation unit sees the same binding.
+PYBIND11_MAKE_OPAQUE(std::vector<vbelt::Pulley>)
+PYBIND11_MAKE_OPAQUE(std::vector<vbelt::BeltLayer>)
+PYBIND11_MAKE_OPAQUE(std::vector<vbelt::cases::Case>)
+
+namespace pybind11::detail {
+
+template <>
+struct type_caster<vbelt::Vec2> {
+ public:
+  PYBIND11_TYPE_CASTER(vbelt::Vec2, io_name("Sequence[float]", "tuple[float, float]"));
+
+  bool load(handle src, bool convert) {
+    if (!src || PyUnicode_Check(src.ptr()) || PyBytes_Check(src.ptr()) || !PySequence_Check(src.ptr()))
+      return false;
+    auto seq = reinterpret_borrow<sequence>(src);
+    if (seq.size() != 2) return false;
+    make_caster<double> x, y;
+    if (!x.load(seq[0], convert) || !y.load(seq[1], convert)) return false;
+    value.x = cast_op<double>(x);
+    value.y = cast_op<double>(y);
+    return true;
+  }
+
+  static handle cast(const vbelt::Vec2& v, return_value_policy, handle) {
+    return make_tuple(v.x, v.y).release();
+  }
+};
+
+}  // namespace pybind11::detail
+
+namespace vbelt::python {
+
+namespace py = pybind11;
+
+void init_core(py::module_& m);
+void init_layout(py::module_& m);
+void init_io(py::module_& m);
+void init_cases(py::module_& m);
+void init_losses(py::module_& m);
+
+/// Constructor taking keyword arguments named like the fields:
+/// `Pulley(name="driving", radius=0.06675)`. Unknown names raise TypeError.
+template <class T, class Class>
+void def_kwargs_init(Class& cls) {
+  cls.def(py::init([](const py::kwargs& kw) {
+            py::object obj = py::cast(T{});
+            for (auto item : kw) {
+              const auto name = py::cast<std::string>(item.first);
+              if (!py::hasattr(obj, name.c_str()) || name.rfind("_", 0) == 0)
+                throw py::type_error(std::string(py::str(py::type::handle_of(obj).attr("__name__"))) +
+                                     "() got an unexpected keyword argument '" + name + "'");
+              obj.attr(name.c_str()) = item.second;
+            }
+            return obj.cast<T>();
+          }),
+          "Create with default values; keyword arguments set fields of the same name.");
+}
+
+/// (n, 2) float64 array of points [m].
+py::array_t<double> points_array(const std::vector<vbelt::Vec2>& pts);
+
+}  // namespace vbelt::python

@@ -1,0 +1,15 @@
+// vbeltcore._core — the compiled part of the vbeltcore Python package.
+// Thin bindings over the vbelt library; one init_<area>() per library area.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() =
+      "vbeltcore._core: compiled bindings of the vbelt C++ library (V-belt temperature "
+      "and life). Use the public package `vbeltcore`; all quantities are SI.";
+  m.attr("__version__") = VBELTCORE_VERSION;
+  vbelt::python::init_core(m);
+  vbelt::python::init_layout(m);
+  vbelt::python::init_io(m);
+  vbelt::python::init_cases(m);
+  vbelt::python::init_losses(m);
+}
