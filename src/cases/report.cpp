@@ -1,0 +1,50 @@
+#include "vbelt/cases/report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "vbelt/core/units.hpp"
+
+namespace vbelt::cases {
+
+std::string layout_report(const Case& c, const StaticState& st) {
+  const Drive& d = c.drive;
+  const auto& lay = st.layout;
+  std::ostringstream out;
+  char buf[256];
+  const double deg = 180.0 / units::pi;
+  std::snprintf(buf, sizeof buf, "Layout of case %s (%s, travel %s, span tension at rest %.1f N)\n",
+                c.id.c_str(), d.name.c_str(), lay.travel_sense > 0 ? "counter-clockwise" : "clockwise",
+                st.span_tension);
+  out << buf;
+  out << "  pulley      role       side   radius_mm   wrap_deg   arc_mm\n";
+  for (std::size_t i = 0; i < d.pulleys.size(); ++i) {
+    const auto& p = d.pulleys[i];
+    const auto& w = lay.path.wraps[i];
+    std::snprintf(buf, sizeof buf, "  %-10s  %-9s  %-5s  %9.2f  %9.2f  %7.1f\n", p.name.c_str(),
+                  to_string(p.role), to_string(p.side), p.radius * 1e3, w.angle * deg,
+                  w.arc_length * 1e3);
+    out << buf;
+  }
+  out << "  span                      length_mm\n";
+  for (const auto& s : lay.path.spans) {
+    const std::string name = d.pulleys[s.from].name + " -> " + d.pulleys[s.to].name;
+    std::snprintf(buf, sizeof buf, "  %-24s  %9.2f\n", name.c_str(), s.length * 1e3);
+    out << buf;
+  }
+  std::snprintf(buf, sizeof buf, "  total pitch length %.2f mm (belt L0 %.2f mm stretched by %.1f N)\n",
+                lay.length() * 1e3, d.belt.pitch_length * 1e3, st.span_tension);
+  out << buf;
+  if (lay.tensioner_angle && d.tensioner) {
+    const auto& t = *d.tensioner;
+    const Vec2 c0 = layout::tensioner_centre(t, *lay.tensioner_angle);
+    std::snprintf(buf, sizeof buf,
+                  "  tensioner arm angle %.2f deg (travel %.1f..%.1f deg), pulley centre (%.1f, %.1f) mm\n",
+                  *lay.tensioner_angle * deg, t.angle_min * deg, t.angle_max * deg, c0.x * 1e3, c0.y * 1e3);
+    out << buf;
+  }
+  for (const auto& w : lay.warnings) out << "  warning: " << w << "\n";
+  return out.str();
+}
+
+}  // namespace vbelt::cases

@@ -1,0 +1,64 @@
+#include "vbelt/life/life.hpp"
+
+#include <cmath>
+
+#include "vbelt/core/error.hpp"
+
+namespace vbelt::life {
+
+namespace {
+constexpr double gas_constant = 8.314462618;  // [J/(mol K)]
+}
+
+void LifeOptions::validate() const {
+  require(reference_temperature > 0.0,
+          "life.reference_temperature must be > 0 K, got " + std::to_string(reference_temperature));
+  require(reference_life > 0.0, "life.reference_life must be > 0 s, got " + std::to_string(reference_life));
+  require(halving_interval > 0.0,
+          "life.halving_interval must be > 0 K, got " + std::to_string(halving_interval));
+  require(activation_energy > 0.0,
+          "life.activation_energy must be > 0 J/mol, got " + std::to_string(activation_energy));
+}
+
+double life_factor(double temperature, const LifeOptions& o) {
+  require(std::isfinite(temperature) && temperature > 0.0,
+          "life: temperature must be a finite value > 0 K, got " + std::to_string(temperature));
+  if (o.model == LifeModel::HalvingRule)
+    return std::exp2(-(temperature - o.reference_temperature) / o.halving_interval);
+  return std::exp(o.activation_energy / gas_constant * (1.0 / temperature - 1.0 / o.reference_temperature));
+}
+
+double life(double temperature, const LifeOptions& o) { return o.reference_life * life_factor(temperature, o); }
+
+double miner_damage(const std::vector<double>& t, const std::vector<double>& T, const LifeOptions& o) {
+  require(t.size() == T.size(), "life: times and temperatures differ in length (" +
+                                    std::to_string(t.size()) + " vs " + std::to_string(T.size()) + ")");
+  double d = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double dt = t[i] - t[i - 1];
+    require(dt >= 0.0, "life: times must increase (at index " + std::to_string(i) + ")");
+    d += 0.5 * dt * (1.0 / life(T[i - 1], o) + 1.0 / life(T[i], o));
+  }
+  return d;
+}
+
+DutyCycleLife duty_cycle_life(const std::vector<DutyPoint>& points, const LifeOptions& o) {
+  require(!points.empty(), "life: a duty cycle needs at least one operating point");
+  DutyCycleLife r;
+  for (const auto& p : points) {
+    require(p.duration > 0.0, "life: duty point '" + p.name + "' needs a duration > 0 s, got " +
+                                  std::to_string(p.duration));
+    r.damage_per_cycle += p.duration / life(p.temperature, o);
+    r.cycle_duration += p.duration;
+  }
+  r.life = r.cycle_duration / r.damage_per_cycle;
+  // Invert L(T_eq) = life.
+  const double f = r.life / o.reference_life;
+  if (o.model == LifeModel::HalvingRule)
+    r.equivalent_temperature = o.reference_temperature - o.halving_interval * std::log2(f);
+  else
+    r.equivalent_temperature = 1.0 / (1.0 / o.reference_temperature + gas_constant / o.activation_energy * std::log(f));
+  return r;
+}
+
+}  // namespace vbelt::life
