@@ -3,6 +3,8 @@
 
 #include "bindings.hpp"
 #include "vbelt/cases/case_table.hpp"
+#include "vbelt/cases/report.hpp"
+#include "vbelt/cases/static_state.hpp"
 
 namespace vbelt::python {
 
@@ -59,6 +61,16 @@ void init_cases(py::module_& m) {
       .def("copy", [](const CaseTable& self) { return CaseTable(self); }, "A deep copy.")
       .def("__copy__", [](const CaseTable& self) { return CaseTable(self); })
       .def("__deepcopy__", [](const CaseTable& self, py::dict) { return CaseTable(self); }, "memo"_a);
+
+  py::class_<StaticState>(m, "StaticState", "The drive at rest under a case's installed tension.")
+      .def_readonly("span_tension", &StaticState::span_tension, "Uniform span tension at rest [N].")
+      .def_readonly("layout", &StaticState::layout, "Layout at rest (tensioner solved, if any).")
+      .def_readonly("target_length", &StaticState::target_length, "Stretched belt length solved for [m].");
+  m.def("static_state", &static_state, "case"_a, py::call_guard<py::gil_scoped_release>(),
+        "Layout at rest of a case (tensioner solved for the stretched length); raises "
+        "InvalidInputError naming the case if the belt cannot close within the travel.");
+  m.def("layout_report", &layout_report, "case"_a, "state"_a,
+        "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.");
 }
 
 }  // namespace vbelt::python

@@ -60,6 +60,7 @@ void init_layout(py::module_& m);
 void init_io(py::module_& m);
 void init_cases(py::module_& m);
 void init_losses(py::module_& m);
+void init_life(py::module_& m);
 
 /// Constructor taking keyword arguments named like the fields:
 /// `Pulley(name="driving", radius=0.06675)`. Unknown names raise TypeError.

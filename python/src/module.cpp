@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   vbelt::python::init_io(m);
   vbelt::python::init_cases(m);
   vbelt::python::init_losses(m);
+  vbelt::python::init_life(m);
 }

@@ -1,2 +1,48 @@
-"""vbeltcore — temperature field and service life of V-belts in multi-pulley drives."""
-from ._core import __version__  # noqa: F401
+"""vbeltcore — temperature field and service life of V-belts in multi-pulley drives.
+
+A thin Python layer over the vbelt C++ library: every model runs in the
+compiled module ``vbeltcore._core``; this package re-exports it, adds
+dict/YAML conversion and plots (:mod:`vbeltcore.plots`). All quantities are
+SI (m, kg, s, N, W, K; angles in rad) unless a name says otherwise
+(``speed_rpm``, ``T_steady_C``).
+
+Errors: :class:`InvalidInputError` (a ``ValueError``; message names
+file:line:column and the key), :class:`SolverError` and
+:class:`FactorizationError` (``RuntimeError``), :class:`IoError`
+(``OSError``); all derive from :class:`VbeltError`.
+"""
+from __future__ import annotations
+
+from . import _core, _dicts
+from ._core import (  # noqa: F401
+    __version__,
+    units,
+    # errors
+    VbeltError, InvalidInputError, SolverError, FactorizationError, IoError,
+    # drive description
+    PulleyRole, WrapSide, GrooveType, SectionShape, SourceLocation,
+    Pulley, PulleyList, BeltLayer, BeltLayerList, BeltSection, Belt, Tensioner, ContactParams,
+    Ambient, PulleyMaterial, Drive,
+    # layout
+    Circle, Span, Wrap, Path, Layout, TensionerSolution, PathPoint,
+    trace_path, compute_layout, tensioner_centre, stretched_length, solve_tensioner, hub_force,
+    tensioner_belt_moment, point_at,
+    # input
+    load_drive, drive_from_yaml_text, load_case_table, case_table_from_yaml_text,
+    # cases
+    TensionMeaning, GivenLosses, Case, CaseList, CaseTable, StaticState, static_state, layout_report,
+    # losses
+    PowerLosses,
+    # life
+    LifeModel, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
+)
+from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
+
+_dicts.install()
+
+
+def drive_from_dict(data: dict) -> Drive:
+    """Build a :class:`Drive` from a dict as given by ``Drive.to_dict()`` and validate it."""
+    drive = Drive.from_dict(data)
+    drive.validate()
+    return drive

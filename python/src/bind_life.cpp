@@ -1,0 +1,60 @@
+// Bindings of vbelt/life: belt life from temperature (DESIGN §9).
+#include "bindings.hpp"
+#include "vbelt/life/life.hpp"
+
+namespace vbelt::python {
+
+void init_life(py::module_& m) {
+  using namespace vbelt::life;
+  using namespace pybind11::literals;
+
+  py::native_enum<LifeModel>(m, "LifeModel", "enum.Enum", "Life-temperature law.")
+      .value("HALVING_RULE", LifeModel::HalvingRule, "L = L_ref 2^(-(T - T_ref)/dT_h) (rule of 10 K).")
+      .value("ARRHENIUS", LifeModel::Arrhenius, "L = L_ref exp((E_a/R)(1/T - 1/T_ref)).")
+      .finalize();
+
+  py::class_<LifeOptions> o(m, "LifeOptions", "Options of the life model.");
+  def_kwargs_init<LifeOptions>(o);
+  o.def_readwrite("model", &LifeOptions::model, "LifeModel.")
+      .def_readwrite("reference_temperature", &LifeOptions::reference_temperature, "T_ref [K].")
+      .def_readwrite("reference_life", &LifeOptions::reference_life, "L_ref at T_ref [s].")
+      .def_readwrite("halving_interval", &LifeOptions::halving_interval, "dT_h [K] (halving rule).")
+      .def_readwrite("activation_energy", &LifeOptions::activation_energy, "E_a [J/mol] (Arrhenius).")
+      .def("validate", &LifeOptions::validate, "Raise InvalidInputError naming a bad field.");
+
+  auto vectorize = [](double (*f)(double, const LifeOptions&)) {
+    return [f](const py::array_t<double, py::array::forcecast>& T, const LifeOptions& opt) -> py::object {
+      auto out = py::array_t<double>(std::vector<py::ssize_t>(T.shape(), T.shape() + T.ndim()));
+      const double* in = T.data();
+      double* dst = out.mutable_data();
+      for (py::ssize_t i = 0; i < T.size(); ++i) dst[i] = f(in[i], opt);
+      if (T.ndim() == 0) return py::float_(dst[0]);
+      return std::move(out);
+    };
+  };
+  m.def("life_factor", vectorize(&vbelt::life::life_factor), "temperature"_a, "options"_a = LifeOptions{},
+        "L(T)/L_ref [-] for temperature(s) T [K] (scalar or array).");
+  m.def("life", vectorize(&vbelt::life::life), "temperature"_a, "options"_a = LifeOptions{},
+        "Life L(T) [s] for temperature(s) T [K] (scalar or array).");
+  m.def("miner_damage", &miner_damage, "times"_a, "temperatures"_a, "options"_a = LifeOptions{},
+        "Consumed fraction of life D = integral dt / L(T(t)) over a sampled history; times [s] "
+        "increasing, temperatures [K].");
+
+  py::class_<DutyPoint> dp(m, "DutyPoint", "One operating point of a duty cycle.");
+  def_kwargs_init<DutyPoint>(dp);
+  dp.def_readwrite("name", &DutyPoint::name, "Name.")
+      .def_readwrite("temperature", &DutyPoint::temperature, "Steady belt temperature [K].")
+      .def_readwrite("duration", &DutyPoint::duration, "Time spent per cycle [s].");
+
+  py::class_<DutyCycleLife>(m, "DutyCycleLife", "Life over a duty cycle (Miner's rule).")
+      .def_readonly("damage_per_cycle", &DutyCycleLife::damage_per_cycle, "D per cycle [-].")
+      .def_readonly("cycle_duration", &DutyCycleLife::cycle_duration, "[s].")
+      .def_readonly("life", &DutyCycleLife::life, "cycle_duration / damage_per_cycle [s].")
+      .def_readonly("equivalent_temperature", &DutyCycleLife::equivalent_temperature,
+                    "Constant temperature with the same life [K].");
+  m.def("duty_cycle_life", &duty_cycle_life, "points"_a, "options"_a = LifeOptions{},
+        "Miner accumulation over a duty cycle of DutyPoint; raises InvalidInputError on empty or "
+        "non-positive durations.");
+}
+
+}  // namespace vbelt::python

@@ -1,0 +1,178 @@
+"""Plain-dict conversion, readable ``repr`` and value equality for the bound classes.
+
+``obj.to_dict()`` gives nested dicts of plain Python values (floats in SI,
+enums as their YAML spelling such as ``"driving"`` or ``"V"``, points as
+``[x, y]``); ``Cls.from_dict(d)`` builds the object back. Unknown keys raise
+:class:`vbeltcore.InvalidInputError` naming the key path.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from typing import Any
+
+from . import _core
+
+# Field names per class, in a stable order (the order of the C++ structs).
+FIELDS: dict[type, tuple[str, ...]] = {
+    _core.Pulley: ("name", "role", "radius", "centre", "inertia", "groove", "groove_angle", "side",
+                   "mass", "face_width"),
+    _core.BeltLayer: ("name", "thickness", "conductivity", "density", "specific_heat"),
+    _core.BeltSection: ("shape", "top_width", "height", "wedge_angle", "pitch_depth", "layers"),
+    _core.Belt: ("section", "pitch_length", "axial_stiffness", "bending_stiffness", "linear_density",
+                 "axial_damping", "bending_damping", "conductivity", "density", "specific_heat"),
+    _core.Tensioner: ("pulley", "pivot", "arm_length", "mass", "torsional_stiffness", "friction_torque",
+                      "angle_min", "angle_max"),
+    _core.ContactParams: ("stiffness", "exponent", "damping", "damping_depth", "reference_spacing",
+                          "friction_coefficient", "stiction_velocity"),
+    _core.Ambient: ("temperature", "relative_humidity"),
+    _core.PulleyMaterial: ("conductivity", "density", "specific_heat"),
+    _core.Drive: ("name", "travel_sense", "pulleys", "belt", "tensioner", "contact", "ambient",
+                  "pulley_material", "source_file"),
+    _core.GivenLosses: ("external", "internal"),
+    _core.Case: ("id", "driving_speed", "load_torque", "tension", "tension_meaning", "duration",
+                 "given_losses", "drive"),
+    _core.CaseTable: ("source_file", "drive_file", "title", "cases"),
+    _core.PowerLosses: ("pulley_names", "external", "internal", "source"),
+    _core.LifeOptions: ("model", "reference_temperature", "reference_life", "halving_interval",
+                        "activation_energy"),
+    _core.DutyPoint: ("name", "temperature", "duration"),
+    _core.Circle: ("centre", "signed_radius", "name"),
+}
+
+# Type of nested fields that hold bound objects (or lists of them).
+NESTED: dict[tuple[type, str], type] = {
+    (_core.BeltSection, "layers"): _core.BeltLayer,
+    (_core.Belt, "section"): _core.BeltSection,
+    (_core.Drive, "pulleys"): _core.Pulley,
+    (_core.Drive, "belt"): _core.Belt,
+    (_core.Drive, "tensioner"): _core.Tensioner,
+    (_core.Drive, "contact"): _core.ContactParams,
+    (_core.Drive, "ambient"): _core.Ambient,
+    (_core.Drive, "pulley_material"): _core.PulleyMaterial,
+    (_core.Case, "given_losses"): _core.GivenLosses,
+    (_core.Case, "drive"): _core.Drive,
+    (_core.CaseTable, "cases"): _core.Case,
+}
+
+ENUMS: dict[tuple[type, str], type] = {
+    (_core.Pulley, "role"): _core.PulleyRole,
+    (_core.Pulley, "groove"): _core.GrooveType,
+    (_core.Pulley, "side"): _core.WrapSide,
+    (_core.BeltSection, "shape"): _core.SectionShape,
+    (_core.Case, "tension_meaning"): _core.TensionMeaning,
+    (_core.LifeOptions, "model"): _core.LifeModel,
+}
+
+POINTS = {(_core.Pulley, "centre"), (_core.Tensioner, "pivot"), (_core.Circle, "centre")}
+
+
+def enum_text(value: enum.Enum) -> str:
+    """YAML spelling of an enum value: ``PulleyRole.DRIVING`` -> ``"driving"``, ``GrooveType.V`` -> ``"V"``."""
+    return "V" if value.name == "V" else value.name.lower()
+
+
+def enum_value(cls: type, value: Any, key: str) -> enum.Enum:
+    if isinstance(value, cls):
+        return value
+    if isinstance(value, str):
+        name = value.strip().upper().replace("-", "_")
+        if name in cls.__members__:
+            return cls.__members__[name]
+    allowed = ", ".join(enum_text(v) for v in cls)
+    raise _invalid(key, f"expected one of {allowed}, got {value!r}")
+
+
+def _invalid(key: str, what: str) -> Exception:
+    err = _core.InvalidInputError(f"key '{key}': {what}")
+    err.file, err.line, err.column, err.key = "", 0, 0, key
+    return err
+
+
+def _plain(value: Any) -> Any:
+    if type(value) in FIELDS:
+        return to_dict(value)
+    if isinstance(value, enum.Enum):
+        return enum_text(value)
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)) or type(value).__name__.endswith("List"):
+        return [_plain(v) for v in value]
+    return value
+
+
+def to_dict(obj: Any) -> dict[str, Any]:
+    """Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points)."""
+    return {name: _plain(getattr(obj, name)) for name in FIELDS[type(obj)]}
+
+
+def from_dict(cls: type, data: dict[str, Any], _path: str = "") -> Any:
+    """Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults."""
+    if isinstance(data, cls):
+        return data
+    if not isinstance(data, dict):
+        raise _invalid(_path or cls.__name__, f"expected a mapping for {cls.__name__}, got {type(data).__name__}")
+    fields = FIELDS[cls]
+    obj = cls()
+    for key, value in data.items():
+        path = f"{_path}.{key}" if _path else key
+        if key not in fields:
+            raise _invalid(path, f"unknown field of {cls.__name__} (fields: {', '.join(fields)})")
+        nested = NESTED.get((cls, key))
+        if (cls, key) in ENUMS:
+            value = enum_value(ENUMS[(cls, key)], value, path)
+        elif nested is not None and value is not None:
+            if isinstance(value, (list, tuple)) or type(value).__name__.endswith("List"):
+                value = [from_dict(nested, v, f"{path}[{i}]") for i, v in enumerate(value)]
+            else:
+                value = from_dict(nested, value, path)
+        elif (cls, key) in POINTS:
+            value = tuple(float(v) for v in value)
+            if len(value) != 2:
+                raise _invalid(path, f"expected [x, y], got {len(value)} values")
+        try:
+            setattr(obj, key, value)
+        except TypeError as exc:
+            raise _invalid(path, f"wrong type {type(value).__name__}: {exc}") from None
+    return obj
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (math.isnan(a) and math.isnan(b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    return a == b
+
+
+def equal(a: Any, b: Any) -> bool:
+    """Field-by-field equality (NaN equals NaN, e.g. an unset tensioner centre)."""
+    return type(a) is type(b) and _same(to_dict(a), to_dict(b))
+
+
+def _repr(obj: Any) -> str:
+    parts = []
+    for name in FIELDS[type(obj)]:
+        value = getattr(obj, name)
+        if type(value) in FIELDS:
+            text = f"{type(value).__name__}(...)"
+        elif type(value).__name__.endswith("List"):
+            text = f"[{len(value)} {type(value).__name__[:-4]}]"
+        elif isinstance(value, enum.Enum):
+            text = f"{type(value).__name__}.{value.name}"
+        else:
+            text = repr(value)
+        parts.append(f"{name}={text}")
+    return f"{type(obj).__name__}({', '.join(parts)})"
+
+
+def install() -> None:
+    """Attach to_dict/from_dict/__eq__/__repr__ to the bound classes."""
+    for cls in FIELDS:
+        cls.to_dict = to_dict
+        cls.from_dict = classmethod(from_dict)
+        cls.__eq__ = lambda self, other: equal(self, other) if type(other) is type(self) else NotImplemented
+        cls.__hash__ = None
+        cls.__repr__ = _repr

@@ -1,0 +1,195 @@
+"""Figures of vbeltcore results (matplotlib, imported only when a plot is made).
+
+Every function draws into ``ax`` when given (else a new figure) and returns
+the matplotlib ``Axes``. Without a display the non-interactive Agg backend is
+used, so the functions work on servers and in tests; save with
+``ax.figure.savefig("file.png")``.
+
+- :func:`plot_layout` — pulleys, spans and wrap arcs of a drive layout.
+- :func:`plot_temperature_rise` — belt temperature rise vs time per case
+  (like the paper's Fig. 11 and 15).
+- :func:`plot_losses` — external loss per pulley and internal loss per case
+  (like the paper's Fig. 7 and 8).
+- :func:`plot_section_field` — a temperature field on the belt cross-section.
+"""
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    if not os.environ.get("DISPLAY") and not os.environ.get("MPLBACKEND") and not os.environ.get("WAYLAND_DISPLAY"):
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _axes(ax, **subplot_kw):
+    if ax is not None:
+        return ax
+    plt = _pyplot()
+    _, ax = plt.subplots(**subplot_kw)
+    return ax
+
+
+def plot_layout(layout: Any, drive: Any = None, ax: Any = None, *, units: str = "mm",
+                annotate: bool = True):
+    """Draw a drive layout: pulley pitch circles, wrap arcs (thick) and free spans.
+
+    ``layout`` is a :class:`vbeltcore.Layout` (or a ``TensionerSolution`` /
+    ``StaticState``, whose ``layout`` is used); ``drive`` (optional) gives
+    pulley names, and the tensioner arm is drawn when it has one. Lengths
+    are drawn in ``units`` ("mm" or "m").
+    """
+    layout = getattr(layout, "layout", layout)
+    scale = {"mm": 1e3, "m": 1.0}[units]
+    ax = _axes(ax, figsize=(9, 5))
+    centres = layout.centres * scale
+    wraps = layout.wraps
+    for i, w in enumerate(wraps):
+        c = centres[w.pulley]
+        r = math.hypot(w.entry[0] * scale - c[0], w.entry[1] * scale - c[1])
+        t = np.linspace(0.0, 2.0 * math.pi, 181)
+        ax.plot(c[0] + r * np.cos(t), c[1] + r * np.sin(t), color="0.6", lw=0.8)
+        ax.plot(*c, marker="+", color="0.4")
+        a = w.entry_polar_angle + w.sense * w.angle * np.linspace(0.0, 1.0, 91)
+        ax.plot(c[0] + r * np.cos(a), c[1] + r * np.sin(a), color="C0", lw=2.5,
+                label="wrap" if i == 0 else None)
+        if annotate:
+            name = drive.pulleys[w.pulley].name if drive is not None else f"pulley {w.pulley}"
+            ax.annotate(f"{name}\n{math.degrees(w.angle):.1f}°", c, ha="center", va="center", fontsize=8)
+    for i, (p, q) in enumerate(layout.span_points * scale):
+        ax.plot([p[0], q[0]], [p[1], q[1]], color="C1", lw=1.5, label="span" if i == 0 else None)
+        if annotate:
+            mid = 0.5 * (p + q)
+            ax.annotate(f"{layout.span_lengths[i] * scale:.0f}", mid, fontsize=7, color="C1",
+                        textcoords="offset points", xytext=(0, 4), ha="center")
+    if drive is not None and drive.tensioner is not None:
+        t = drive.tensioner
+        k = drive.pulley_index(t.pulley)
+        piv = np.asarray(t.pivot) * scale
+        ax.plot([piv[0], centres[k][0]], [piv[1], centres[k][1]], color="C2", lw=2, label="tensioner arm")
+        ax.plot(*piv, marker="o", color="C2")
+    ax.set_aspect("equal")
+    ax.set_xlabel(f"x [{units}]")
+    ax.set_ylabel(f"y [{units}]")
+    ax.set_title(f"Belt path, length {layout.length * scale:.1f} {units}")
+    ax.legend(loc="best", fontsize=8)
+    return ax
+
+
+def _series(result: Any, quantity: str):
+    t = np.asarray(result.time_s, dtype=float)
+    y = np.asarray({"max": result.T_max_C, "mean": result.T_mean_C, "sensor": result.T_sensor_C}[quantity],
+                   dtype=float)
+    return t, y
+
+
+def plot_temperature_rise(results: Iterable[Any], ax: Any = None, *, quantity: str = "max",
+                          ambient_C: float | Sequence[float] | None = None, labels: Sequence[str] | None = None):
+    """Belt temperature rise [K] over time [s] per case (paper Fig. 11/15).
+
+    ``results`` are pipeline results (``CaseResult``: ``time_s`` and
+    ``T_max_C`` / ``T_mean_C`` / ``T_sensor_C`` per ``quantity``). The rise
+    is taken from ``ambient_C`` [°C] (one value or one per case), else from
+    each history's first value (the transient starts at ambient). Failed
+    cases are skipped.
+    """
+    results = [r for r in results if getattr(r, "ok", True)]
+    ax = _axes(ax, figsize=(7, 4.5))
+    for i, r in enumerate(results):
+        t, y = _series(r, quantity)
+        if len(t) == 0:
+            continue
+        if ambient_C is None:
+            base = y[0]
+        elif np.ndim(ambient_C) == 0:
+            base = float(ambient_C)
+        else:
+            base = float(ambient_C[i])
+        label = labels[i] if labels is not None else _case_label(r)
+        ax.plot(t, y - base, label=label)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel(f"temperature rise ({quantity}) [K]")
+    ax.grid(True, alpha=0.3)
+    if results:
+        ax.legend(fontsize=8)
+    return ax
+
+
+def _case_label(r: Any) -> str:
+    label = f"case {r.id}"
+    if hasattr(r, "speed_rpm"):
+        label += f": {r.speed_rpm:.0f} rpm"
+        torque = sum(getattr(r, "torque_Nm", {}).values())
+        if torque:
+            label += f", {torque:.0f} N m"
+    return label
+
+
+def plot_losses(items: Iterable[Any], ax: Any = None, *, labels: Sequence[str] | None = None,
+                internal: bool = True):
+    """Grouped bars: external (friction) loss per pulley [W] and the internal loss per case
+    (paper Fig. 7/8).
+
+    ``items`` are ``PowerLosses`` or objects with a ``losses`` attribute
+    (pipeline results). ``labels`` name the groups (default: case ids).
+    """
+    items = [x for x in items if getattr(x, "ok", True)]
+    losses = [getattr(x, "losses", x) for x in items]
+    if labels is None:
+        labels = [str(getattr(x, "id", i + 1)) for i, x in enumerate(items)]
+    ax = _axes(ax, figsize=(9, 4.5))
+    if not losses:
+        return ax
+    names = list(losses[0].pulley_names) + (["internal"] if internal else [])
+    values = np.array([list(p.external) + ([p.internal] if internal else []) for p in losses], dtype=float)
+    n_groups, n_bars = values.shape
+    width = 0.8 / n_bars
+    x = np.arange(n_groups)
+    for j, name in enumerate(names):
+        ax.bar(x + (j - 0.5 * (n_bars - 1)) * width, values[:, j], width, label=name)
+    ax.set_xticks(x)
+    ax.set_xticklabels(labels)
+    ax.set_xlabel("case")
+    ax.set_ylabel("power loss [W]")
+    ax.legend(fontsize=8, ncol=min(n_bars, 3))
+    ax.grid(True, axis="y", alpha=0.3)
+    return ax
+
+
+def plot_section_field(nodes: Any, triangles: Any = None, values: Any = None, ax: Any = None, *,
+                       celsius: bool = True, cmap: str = "inferno", colorbar: bool = True,
+                       title: str | None = None):
+    """Temperature field on the belt cross-section (tripcolor, Gouraud shading).
+
+    ``nodes`` (n, 2) [m] and ``triangles`` (m, 3) or (m, 6) (only the three
+    corner nodes are used), ``values`` (n,) [K] (shown in °C when
+    ``celsius``). ``nodes`` may also be a mesh object with ``nodes`` and
+    ``triangles`` attributes.
+    """
+    if triangles is None and hasattr(nodes, "nodes"):
+        nodes, triangles = nodes.nodes, nodes.triangles
+    xy = np.asarray(nodes, dtype=float) * 1e3
+    tri = np.asarray(triangles, dtype=np.int64)[:, :3]
+    v = np.asarray(values, dtype=float)
+    if celsius:
+        v = v - 273.15
+    ax = _axes(ax, figsize=(5, 4))
+    plt = _pyplot()
+    pc = ax.tripcolor(xy[:, 0], xy[:, 1], tri, v, shading="gouraud", cmap=cmap)
+    if colorbar:
+        plt.colorbar(pc, ax=ax, label="temperature [°C]" if celsius else "temperature [K]")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    if title:
+        ax.set_title(title)
+    return ax

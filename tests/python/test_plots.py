@@ -1,0 +1,71 @@
+"""Plots render to PNG without a display (Agg)."""
+from __future__ import annotations
+
+import types
+
+import numpy as np
+import pytest
+
+import vbeltcore as vb
+from vbeltcore import plots
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def save(ax, path):
+    ax.figure.savefig(path, dpi=60)
+    import matplotlib.pyplot as plt
+
+    plt.close(ax.figure)
+    data = path.read_bytes()
+    assert data.startswith(PNG_MAGIC)
+    assert len(data) > 2000
+
+
+def test_layout_plot(drive, tmp_path):
+    sol = vb.solve_tensioner(drive, vb.stretched_length(drive.belt, 120.0))
+    ax = plots.plot_layout(sol, drive)
+    import matplotlib
+
+    assert matplotlib.get_backend().lower() == "agg"
+    # One circle + one wrap arc per pulley, one line per span, the arm.
+    assert len(ax.lines) >= 3 * len(drive.pulleys) + len(drive.pulleys) + 1
+    save(ax, tmp_path / "layout.png")
+
+
+def test_loss_bars_from_given_losses(table, tmp_path):
+    items = []
+    for c in table.cases[:5]:
+        names = [p.name for p in c.drive.pulleys]
+        items.append(vb.PowerLosses(pulley_names=names, external=[c.given_losses.external[n] for n in names],
+                                    internal=c.given_losses.internal, source="given"))
+    ax = plots.plot_losses(items, labels=[c.id for c in table.cases[:5]])
+    assert len(ax.patches) == 5 * 6
+    heights = sorted(p.get_height() for p in ax.patches)
+    assert heights[-1] == pytest.approx(374.85)
+    save(ax, tmp_path / "losses.png")
+
+
+def test_temperature_rise_plot(tmp_path):
+    t = np.linspace(0, 900, 91)
+    results = [types.SimpleNamespace(id=str(i), ok=True, speed_rpm=300.0 * i, torque_Nm={},
+                                     time_s=list(t), T_max_C=list(16.2 + 10 * i * (1 - np.exp(-t / 200))),
+                                     T_mean_C=list(16.2 + 9 * i * (1 - np.exp(-t / 200))), T_sensor_C=[])
+               for i in (1, 2, 3)]
+    ax = plots.plot_temperature_rise(results)
+    assert len(ax.lines) == 3
+    assert ax.lines[2].get_ydata()[-1] == pytest.approx(30 * (1 - np.exp(-4.5)))
+    save(ax, tmp_path / "rise.png")
+
+
+def test_section_field_plot(tmp_path):
+    x, y = np.meshgrid(np.linspace(0, 0.017, 6), np.linspace(0, 0.013, 5))
+    nodes = np.column_stack([x.ravel(), y.ravel()])
+    tris = []
+    for j in range(4):
+        for i in range(5):
+            a = j * 6 + i
+            tris += [[a, a + 1, a + 7], [a, a + 7, a + 6]]
+    field = 300.0 + 1e3 * nodes[:, 1]
+    ax = plots.plot_section_field(nodes, np.array(tris), field, title="synthetic")
+    save(ax, tmp_path / "field.png")
