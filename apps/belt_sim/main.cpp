@@ -1,47 +1,152 @@
-// belt_sim — run a case table through the vbeltcore pipeline.
+// belt_sim — run a case table through the vbeltcore pipeline:
+// layout → losses → thermal loads → cross-section temperature → life.
 // Thin client: parse arguments (CLI11), call the library, report.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
+#include "vbelt/cases/compare.hpp"
+#include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
+namespace {
+
+void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseResult>& results) {
+  std::printf("%-8s %6s %9s %9s %9s %9s %8s %9s %9s %10s %8s\n", "case", "rpm", "M_Nm", "P_ext_W", "P_int_W",
+              "Pf_W/m2", "h_b", "T_st_C", "t_st_s", "T_lump_C", "life");
+  for (const auto& r : results) {
+    double torque = 0;
+    for (const auto& [n, m] : r.torque_Nm) torque += m;
+    if (!r.ok) {
+      std::printf("%-8s %6.0f %9.1f  FAILED: %s\n", r.id.c_str(), r.speed_rpm, torque, r.error.c_str());
+      continue;
+    }
+    std::printf("%-8s %6.0f %9.1f %9.2f %9.2f %9.1f %8.2f %9.2f %9.0f %10.2f %8.3f\n", r.id.c_str(), r.speed_rpm,
+                torque, r.losses.external_total(), r.losses.internal, r.Pf_bar, r.h_b, r.T_steady_C, r.t_steady_s,
+                r.T_steady_lumped_C, r.life_factor);
+  }
+  (void)table;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"belt_sim: V-belt drive layout, losses, temperature and life for a case table"};
-  std::string case_file;
-  bool layout_only = false;
-  app.add_option("--case", case_file, "case table YAML file (references its drive file)")
+  CLI::App app{"belt_sim: V-belt drive layout, power losses, temperature field and life for a case table"};
+  std::string case_file, out_dir = "results", losses, profile, compare_file;
+  int jobs = 1;
+  bool quiet = false, layout_only = false, no_coupling = false;
+  std::optional<double> duration, time_step, mesh_size_mm, max_sim_time;
+  std::optional<int> order, nodes;
+  app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);
+  app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, case_<id>/...)", true);
+  app.add_option("--jobs,-j", jobs, "cases run in parallel (results identical to a serial run)", true)
+      ->check(CLI::Range(1, 256));
+  app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   app.add_flag("--layout-only", layout_only, "print the layout table of each case and stop");
-  app.footer("Units: every value in the input files carries its unit (e.g. '133.5 mm').\n"
-             "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
+  app.add_option("--losses", losses, "loss source: dynamics (belt-chain model) or given (values in the case file)")
+      ->check(CLI::IsMember({"dynamics", "given"}));
+  app.add_option("--profile", profile, "thermal load profile: physical (default) or paper (Table VIII quirks)")
+      ->check(CLI::IsMember({"physical", "paper"}));
+  app.add_option("--duration", duration, "transient duration [s] (default 900)")->check(CLI::PositiveNumber);
+  app.add_option("--time-step", time_step, "transient time step [s] (default 1)")->check(CLI::PositiveNumber);
+  app.add_option("--mesh-size", mesh_size_mm, "section mesh element size [mm] (default 0.5)")
+      ->check(CLI::Range(0.01, 5.0));
+  app.add_option("--order", order, "finite element order 1 or 2 (default 1)")->check(CLI::IsMember({1, 2}));
+  app.add_option("--nodes", nodes, "belt nodes of the dynamics model (default 200)")->check(CLI::Range(20, 5000));
+  app.add_option("--max-sim-time", max_sim_time, "dynamics: give up settling after this simulated time [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-pulley-coupling", no_coupling, "uncoupled paper model: no heat exchange with the pulleys");
+  app.add_option("--compare", compare_file, "reference YAML (e.g. data/paper_reference.yaml): print our Tables "
+                                            "V/VI/VIII analogues next to the paper's")
+      ->check(CLI::ExistingFile);
+  app.footer(
+      "Settings: a case table may hold `settings:` (losses, load_profile, duration, time_step, element_size,\n"
+      "element_order, num_nodes, max_simulated_time, pulley_coupling, contact_conductance, life: {...});\n"
+      "command-line options override them. Every value in input files carries its unit (e.g. '133.5 mm').\n"
+      "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  vbelt::cases::CaseTable table;
+  using namespace vbelt;
+  cases::CaseTable table;
+  cases::PipelineOptions opts;
   try {
-    table = vbelt::io::load_case_table(case_file);
-  } catch (const vbelt::Error& e) {
+    table = io::load_case_table(case_file);
+    opts = cases::read_settings(case_file);
+    if (!losses.empty()) opts.loss_source = losses == "given" ? cases::LossSource::Given : cases::LossSource::Dynamics;
+    if (!profile.empty()) opts.load_profile = profile;
+    if (duration) opts.duration = *duration;
+    if (time_step) opts.time_step = *time_step;
+    if (mesh_size_mm) opts.element_size = *mesh_size_mm * 1e-3;
+    if (order) opts.element_order = *order;
+    if (nodes) opts.num_nodes = *nodes;
+    if (max_sim_time) opts.max_simulated_time = *max_sim_time;
+    if (no_coupling) opts.pulley_coupling = false;
+    opts.validate();
+  } catch (const Error& e) {
     std::cerr << "belt_sim: " << e.what() << "\n";
     return 2;
   }
+  if (layout_only) {
+    int failed = 0;
+    for (const auto& c : table.cases) {
+      try {
+        std::cout << cases::layout_report(c, cases::static_state(c)) << "\n";
+      } catch (const Error& e) {
+        std::cerr << "belt_sim: " << e.what() << "\n";
+        ++failed;
+      }
+    }
+    return failed ? 1 : 0;
+  }
+  // Layout of the first case, then the pipeline.
+  try {
+    std::cout << cases::layout_report(table.cases.front(), cases::static_state(table.cases.front())) << "\n";
+  } catch (const Error& e) {
+    std::cerr << "belt_sim: case " << table.cases.front().id << ": " << e.what() << "\n";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  cases::Progress progress;
+  if (!quiet)
+    progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
+                   case_elapsed);
+    };
+  std::vector<cases::CaseResult> results;
+  try {
+    results = cases::run_table(table, opts, jobs, progress);
+    cases::write_results(out_dir, table, results);
+  } catch (const Error& e) {
+    std::cerr << "belt_sim: " << e.what() << "\n";
+    return 2;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_summary(table, results);
   int failed = 0;
-  for (const auto& c : table.cases) {
-    try {
-      const auto st = vbelt::cases::static_state(c);
-      std::cout << vbelt::cases::layout_report(c, st) << "\n";
-    } catch (const vbelt::Error& e) {
-      std::cerr << "belt_sim: case " << c.id << ": " << e.what() << "\n";
+  for (const auto& r : results)
+    if (!r.ok) {
       ++failed;
+      std::cerr << "belt_sim: " << r.error << "\n";
+    }
+  if (!compare_file.empty()) {
+    try {
+      std::cout << "\n" << cases::compare_report(compare_file, table, results);
+    } catch (const Error& e) {
+      std::cerr << "belt_sim: --compare: " << e.what() << "\n";
+      return 2;
     }
   }
-  (void)layout_only;
+  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, case_<id>/)\n",
+              results.size(), failed, wall, out_dir.c_str());
   return failed ? 1 : 0;
 }

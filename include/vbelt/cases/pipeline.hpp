@@ -1,0 +1,122 @@
+// vbeltcore — the whole study for a case table (issue: belt_sim end to end).
+//
+// Per case: layout at rest → power losses (dynamics to steady state, or the
+// loss values given in the case file) → equivalent thermal loads (profile
+// physical or paper, DESIGN §6) → transient cross-section FEM from ambient
+// (optionally coupled to lumped pulley temperatures, DESIGN §8) plus a
+// direct steady solve → life (DESIGN §9).
+//
+// Pulley thermal coupling (DESIGN §8), per pulley j (lumped, uniform T_j):
+//   C_j dT_j/dt = (1 − α) P_f,j − h_p A_p,j (T_j − T_a) − Q_j,
+//   Q_j = h_c φ_j L_b ∮_flanks (T_j − T) ds     (heat from pulley j into the belt),
+// with C_j = m_j c_steel, φ_j = r_j θ_j / L_b the fraction of the belt in
+// contact with pulley j, h_c the belt–groove contact conductance. On the
+// belt section the flanks see convection to air and, smeared over the
+// revolution, the contact conductance: h_flank = h_b + h_c Σφ_j,
+// T_ref = (h_b T_a + h_c Σ φ_j T_j)/h_flank. The pulleys are advanced with
+// the same step as the FEM (implicit Euler, after the belt step).
+// Assumptions: pulley convection uses the belt's h_b(V) on the pulley's
+// faces and rim; masses from the drive file or a solid steel disc of the
+// pulley's pitch radius and face width (25 mm if not given).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbelt/cases/case_table.hpp"
+#include "vbelt/life/life.hpp"
+#include "vbelt/losses/power_losses.hpp"
+
+namespace vbelt::thermal {
+struct Mesh;
+}
+
+namespace vbelt::cases {
+
+enum class LossSource { Dynamics, Given };
+
+struct PipelineOptions {
+  LossSource loss_source = LossSource::Dynamics;
+  std::string load_profile = "physical";   ///< "physical" or "paper" (DESIGN §6)
+  // dynamics
+  int num_nodes = 200;                     ///< belt nodes [-]
+  double max_simulated_time = 60.0;        ///< give up settling after this [s]
+  // thermal
+  double duration = 900.0;                 ///< transient from ambient [s]
+  double time_step = 1.0;                  ///< [s]
+  double element_size = 0.5e-3;            ///< section mesh size [m]
+  int element_order = 1;                   ///< 1 or 2
+  bool pulley_coupling = true;             ///< DESIGN §8
+  double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
+  double default_face_width = 0.025;       ///< pulley width when not given [m]
+  double early_window = 475.0;             ///< unsteady phase for the coupling report [s]
+  // life
+  life::LifeOptions life;
+  /// Throws InvalidInput naming the field, value and allowed range.
+  void validate() const;
+};
+
+/// Read `settings:` of a case-table file (keys = field names, with units);
+/// unknown keys are errors. Fields not given keep `base`'s values.
+PipelineOptions read_settings(const std::string& case_file, PipelineOptions base = {});
+
+struct StageTiming {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+struct CaseResult {
+  std::string id;
+  bool ok = false;
+  std::string error;                         ///< message when !ok (stage named)
+  std::string failed_stage;
+  // inputs
+  double speed_rpm = 0.0;
+  std::map<std::string, double> torque_Nm;   ///< per driven pulley
+  double tension_N = 0.0;
+  double tensioner_angle_deg = 0.0;
+  // losses
+  losses::PowerLosses losses;
+  // loads
+  double alpha = 0.0, Pf_bar = 0.0, Ph_bar = 0.0, h_b = 0.0, belt_speed = 0.0;
+  // thermal (°C for temperatures)
+  double T_steady_C = 0.0, t_steady_s = 0.0, T_max_transient_C = 0.0;
+  double T_steady_lumped_C = 0.0;            ///< steady lumped balance (eq. 2)
+  double coupling_dT_early_C = 0.0;          ///< max |T_coupled − T_uncoupled| over 0..early_window
+  std::vector<double> time_s, T_max_C, T_mean_C, T_sensor_C;
+  std::vector<std::string> pulley_names;
+  std::vector<std::vector<double>> pulley_T_C;  ///< per pulley, when coupled
+  std::vector<double> final_field_K;         ///< nodal field at the end of the transient [K]
+  std::vector<double> steady_field_K;        ///< direct steady field [K]
+  std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
+  // life
+  double life_factor = 0.0;                  ///< L(T_steady)/L_ref
+  double consumed_life_900s = 0.0;           ///< Miner damage of the transient history [-]
+  std::vector<StageTiming> timings;
+};
+
+/// Progress callback: (case id, stage, elapsed seconds since the case started).
+using Progress = std::function<void(const std::string&, const std::string&, double)>;
+
+/// Run one case; never throws for case failures (they are reported in the
+/// result), only for invalid options.
+CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {});
+
+/// Run all cases with `jobs` threads; results in table order, identical to a
+/// serial run.
+std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
+                                  const Progress& progress = {});
+
+/// Columns of summary.csv (one row per case).
+std::vector<std::string> summary_header(const CaseTable& table);
+std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r);
+
+/// Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv,
+/// field.vtu} into `dir` (each file atomically). Failed cases get no case files.
+void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseResult>& results);
+
+}  // namespace vbelt::cases

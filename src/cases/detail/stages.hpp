@@ -1,0 +1,21 @@
+// Private: the pipeline's stages, each in its own file so that each stage's
+// library (dynamics, losses, thermal) stays out of the others' translation units.
+#pragma once
+
+#include <string>
+
+#include "vbelt/cases/pipeline.hpp"
+#include "vbelt/cases/static_state.hpp"
+
+namespace vbelt::cases::detail {
+
+/// Power losses from the dynamics or from the case's given values.
+losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o);
+/// Equivalent thermal loads (fills r.alpha, Pf_bar, Ph_bar, h_b, belt_speed, T_steady_lumped_C).
+void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
+/// Transient + steady FEM, with or without pulley coupling (fills the thermal fields of r).
+void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
+/// Final and steady fields of the case as .vtu (atomically).
+void write_field(const std::string& path, const CaseResult& r);
+
+}  // namespace vbelt::cases::detail

@@ -1,0 +1,272 @@
+// The per-case pipeline; model and assumptions in include/vbelt/cases/pipeline.hpp.
+#include "vbelt/cases/pipeline.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "../io/detail/yaml_reader.hpp"
+#include "detail/stages.hpp"
+#include "vbelt/cases/static_state.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/io/output.hpp"
+
+namespace vbelt::cases {
+
+void PipelineOptions::validate() const {
+  require(load_profile == "physical" || load_profile == "paper",
+          "settings.load_profile must be 'physical' or 'paper', got '" + load_profile + "'");
+  require(num_nodes >= 20 && num_nodes <= 5000,
+          "settings.num_nodes must be in [20, 5000], got " + std::to_string(num_nodes));
+  require(max_simulated_time > 0 && max_simulated_time <= 3600,
+          "settings.max_simulated_time must be in (0, 3600] s, got " + std::to_string(max_simulated_time));
+  require(duration > 0 && duration <= 1e6, "settings.duration must be in (0, 1e6] s, got " + std::to_string(duration));
+  require(time_step > 0 && time_step <= duration,
+          "settings.time_step must be in (0, duration] s, got " + std::to_string(time_step));
+  require(element_size >= 1e-5 && element_size <= 5e-3,
+          "settings.element_size must be in [0.01, 5] mm, got " + std::to_string(element_size * 1e3) + " mm");
+  require(element_order == 1 || element_order == 2,
+          "settings.element_order must be 1 or 2, got " + std::to_string(element_order));
+  require(contact_conductance >= 0 && contact_conductance < 1e6,
+          "settings.contact_conductance must be in [0, 1e6) W/(m^2 K)");
+  require(default_face_width > 0, "settings.default_face_width must be > 0");
+  require(early_window > 0, "settings.early_window must be > 0 s");
+  life.validate();
+}
+
+PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
+  YAML::Node root = io::detail::load_yaml_file(case_file);
+  if (!root.IsMap() || !root["settings"]) return o;
+  io::detail::MapReader r(root["settings"], case_file, "settings");
+  if (auto v = r.opt_choice("losses", {"dynamics", "given"}))
+    o.loss_source = *v == "given" ? LossSource::Given : LossSource::Dynamics;
+  if (auto v = r.opt_choice("load_profile", {"physical", "paper"})) o.load_profile = *v;
+  if (auto v = r.opt_integer("num_nodes")) o.num_nodes = *v;
+  o.max_simulated_time = r.quantity_or("max_simulated_time", "s", o.max_simulated_time);
+  o.duration = r.quantity_or("duration", "s", o.duration);
+  o.time_step = r.quantity_or("time_step", "s", o.time_step);
+  o.element_size = r.quantity_or("element_size", "m", o.element_size);
+  if (auto v = r.opt_integer("element_order")) o.element_order = *v;
+  if (auto v = r.opt_bool("pulley_coupling")) o.pulley_coupling = *v;
+  o.contact_conductance = r.quantity_or("contact_conductance", "W/(m^2 K)", o.contact_conductance);
+  o.default_face_width = r.quantity_or("default_face_width", "m", o.default_face_width);
+  o.early_window = r.quantity_or("early_window", "s", o.early_window);
+  if (auto l = r.opt_node("life")) {
+    io::detail::MapReader lr(*l, case_file, "settings.life");
+    if (auto m = lr.opt_choice("model", {"halving_rule", "arrhenius"}))
+      o.life.model = *m == "arrhenius" ? life::LifeModel::Arrhenius : life::LifeModel::HalvingRule;
+    o.life.reference_temperature = lr.quantity_or("reference_temperature", "K", o.life.reference_temperature);
+    o.life.reference_life = lr.quantity_or("reference_life", "s", o.life.reference_life);
+    o.life.halving_interval = lr.quantity_or("halving_interval", "K", o.life.halving_interval);
+    o.life.activation_energy = lr.quantity_or("activation_energy", "J/mol", o.life.activation_energy);
+    lr.finish();
+  }
+  r.finish();
+  try {
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(r.where(), "settings", e.what());
+  }
+  return o;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress) {
+  options.validate();
+  CaseResult r;
+  r.id = c.id;
+  r.speed_rpm = c.driving_speed * 60.0 / (2.0 * units::pi);
+  r.tension_N = c.tension;
+  for (const auto& p : c.drive.pulleys)
+    if (p.role == PulleyRole::Driven) r.torque_Nm[p.name] = c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0;
+  const auto t_case = Clock::now();
+  std::string stage = "layout";
+  auto mark = [&](const std::string& s, Clock::time_point t0) {
+    r.timings.push_back({s, seconds_since(t0)});
+    if (progress) progress(c.id, s, seconds_since(t_case));
+  };
+  try {
+    auto t0 = Clock::now();
+    const StaticState st = static_state(c);
+    r.tensioner_angle_deg = st.layout.tensioner_angle ? *st.layout.tensioner_angle * 180.0 / units::pi : 0.0;
+    mark(stage, t0);
+
+    stage = "losses";
+    t0 = Clock::now();
+    r.losses = detail::compute_losses(c, st, options);
+    mark(stage, t0);
+
+    stage = "loads";
+    t0 = Clock::now();
+    detail::compute_loads(c, st, options, r);
+    mark(stage, t0);
+
+    stage = "thermal";
+    t0 = Clock::now();
+    detail::compute_temperature(c, st, options, r);
+    mark(stage, t0);
+
+    stage = "life";
+    t0 = Clock::now();
+    r.life_factor = life::life_factor(units::celsius(r.T_steady_C), options.life);
+    std::vector<double> TK(r.T_mean_C.size());
+    std::transform(r.T_max_C.begin(), r.T_max_C.end(), TK.begin(), [](double v) { return units::celsius(v); });
+    r.consumed_life_900s = life::miner_damage(r.time_s, TK, options.life);
+    mark(stage, t0);
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.failed_stage = stage;
+    r.error = "case '" + c.id + "' failed in stage " + stage + ": " + e.what();
+    if (progress) progress(c.id, stage + " FAILED", seconds_since(t_case));
+  }
+  return r;
+}
+
+std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
+                                  const Progress& progress) {
+  options.validate();
+  require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
+  std::vector<CaseResult> results(table.cases.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progress_mutex;
+  Progress guarded = progress ? Progress([&](const std::string& id, const std::string& s, double t) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(id, s, t);
+  })
+                              : Progress();
+  auto worker = [&] {
+    for (std::size_t i = next++; i < table.cases.size(); i = next++)
+      results[i] = run_case(table.cases[i], options, guarded);
+  };
+  const int n = std::min<int>(jobs, static_cast<int>(table.cases.size()));
+  std::vector<std::thread> threads;
+  for (int k = 1; k < n; ++k) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  return results;
+}
+
+namespace {
+
+std::vector<std::string> driven_names(const CaseTable& table) {
+  std::vector<std::string> names;
+  for (const auto& p : table.cases.front().drive.pulleys)
+    if (p.role == PulleyRole::Driven) names.push_back(p.name);
+  return names;
+}
+
+std::vector<std::string> pulley_names(const CaseTable& table) {
+  std::vector<std::string> names;
+  for (const auto& p : table.cases.front().drive.pulleys) names.push_back(p.name);
+  return names;
+}
+
+}  // namespace
+
+std::vector<std::string> summary_header(const CaseTable& table) {
+  std::vector<std::string> h = {"case", "status", "speed_rpm"};
+  for (const auto& n : driven_names(table)) h.push_back("torque_" + n + "_Nm");
+  h.push_back("tension_N");
+  h.push_back("tensioner_angle_deg");
+  for (const auto& n : pulley_names(table)) h.push_back("P_ext_" + n + "_W");
+  for (const char* k : {"P_ext_total_W", "P_int_W", "alpha", "belt_speed_m_s", "Pf_bar_W_m2", "Ph_bar_W_m3",
+                        "h_b_W_m2K", "T_steady_C", "T_steady_lumped_C", "t_steady_s", "T_max_transient_C",
+                        "coupling_dT_early_C", "life_factor", "consumed_life_transient"})
+    h.push_back(k);
+  h.push_back("error");
+  return h;
+}
+
+std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r) {
+  using io::number;
+  std::vector<std::string> row = {r.id, r.ok ? "ok" : "failed", number(r.speed_rpm)};
+  for (const auto& n : driven_names(table)) row.push_back(number(r.torque_Nm.count(n) ? r.torque_Nm.at(n) : 0.0));
+  row.push_back(number(r.tension_N));
+  if (!r.ok) {
+    const std::size_t rest = summary_header(table).size() - row.size() - 1;
+    for (std::size_t i = 0; i < rest; ++i) row.push_back("");
+    row.push_back(r.error);
+    return row;
+  }
+  row.push_back(number(r.tensioner_angle_deg));
+  for (const auto& n : pulley_names(table)) {
+    double v = std::nan("");
+    for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
+      if (r.losses.pulley_names[i] == n) v = r.losses.external[i];
+    row.push_back(number(v));
+  }
+  for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
+                   r.T_steady_C, r.T_steady_lumped_C, r.t_steady_s, r.T_max_transient_C, r.coupling_dT_early_C,
+                   r.life_factor, r.consumed_life_900s})
+    row.push_back(number(v));
+  row.push_back("");
+  return row;
+}
+
+void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseResult>& results) {
+  namespace fs = std::filesystem;
+  io::CsvTable summary;
+  summary.header = summary_header(table);
+  nlohmann::json j;
+  j["case_file"] = table.source_file;
+  j["drive_file"] = table.drive_file;
+  j["title"] = table.title;
+  j["cases"] = nlohmann::json::array();
+  for (const auto& r : results) {
+    auto row = summary_row(table, r);
+    nlohmann::json jr;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      const auto& key = summary.header[i];
+      char* end = nullptr;
+      const double v = std::strtod(row[i].c_str(), &end);
+      const bool numeric = !row[i].empty() && end == row[i].c_str() + row[i].size() && key != "case";
+      if (numeric && std::isfinite(v))
+        jr[key] = v;
+      else if (row[i].empty() || row[i] == "nan")
+        jr[key] = nullptr;
+      else
+        jr[key] = row[i];
+    }
+    nlohmann::json timings;
+    for (const auto& t : r.timings) timings[t.stage] = t.seconds;
+    jr["stage_seconds"] = timings;
+    j["cases"].push_back(jr);
+    summary.add_row(std::move(row));
+    if (!r.ok) continue;
+    const std::string cdir = (fs::path(dir) / ("case_" + r.id)).string();
+    std::vector<std::string> header = {"time_s", "T_max_C", "T_mean_C", "T_sensor_C"};
+    std::vector<std::vector<double>> cols = {r.time_s, r.T_max_C, r.T_mean_C, r.T_sensor_C};
+    for (std::size_t k = 0; k < r.pulley_T_C.size(); ++k) {
+      header.push_back("T_pulley_" + r.pulley_names[k] + "_C");
+      cols.push_back(r.pulley_T_C[k]);
+    }
+    io::write_columns_csv(cdir + "/temperature.csv", header, cols);
+    io::CsvTable lt;
+    lt.header = {"source", "kind", "pulley", "power_W"};
+    for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
+      lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
+    lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
+    io::write_file_atomic(cdir + "/losses.csv", lt.str());
+    detail::write_field(cdir + "/field.vtu", r);
+  }
+  io::write_file_atomic((fs::path(dir) / "summary.csv").string(), summary.str());
+  io::write_file_atomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");
+}
+
+}  // namespace vbelt::cases
