@@ -1,0 +1,188 @@
+// vbeltcore — transient and steady heat conduction in a belt cross-section.
+//
+// Model (DESIGN §7, paper section III): in the section Ω (per metre of belt)
+//   ρ c ∂T/∂t = ∇·(λ ∇T) + q_v                       in Ω,
+//   −λ ∂T/∂n = −q_tag − h_tag (T_ref,tag − T)         on each tagged boundary,
+// i.e. a boundary tag may carry an imposed heat flux into the body q [W/m^2]
+// (the flanks' friction heat P̄_f) and a Robin exchange h (T_ref − T)
+// [W/m^2] (convection to air at T_a, or a contact conductance to a pulley at
+// T_p(t)); untreated boundaries are adiabatic. λ, ρ, c per material region;
+// q_v [W/m^3] uniform (P̄_h), plus an optional nodal load vector.
+//
+// Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ h_tag R_tag) T = f, with
+// consistent or lumped mass M (row-sum for P1, diagonal scaling "HRZ" for P2,
+// which keeps every node's mass positive). Fixed-step backward Euler,
+// Crank–Nicolson (loads held constant over a step) or BDF2 (first step by
+// backward Euler); direct steady solve (K + Σ h R) T = f.
+// Linear systems: CHOLMOD Cholesky; the symbolic analysis is done once, the
+// numeric factor is reused for every step and redone only when the step or
+// an h changes (and once when BDF2 leaves its start-up step). Flux, source,
+// reference temperatures and the extra load only change the right-hand side.
+//
+// Energy: with E = Σ_i (M 1)_i T_i [J/m] the discrete balance holds exactly
+// per step: BE  (E¹−E⁰)/dt = Q(T¹) + S; CN (E¹−E⁰)/dt = ½(Q(T⁰)+Q(T¹)) + S;
+// BDF2 (3E¹−4E⁰+E⁻¹)/(2dt) = Q(T¹) + S, where Q is the heat entering through
+// the tags [W/m] and S the source power [W/m]; `last_step_boundary_heat()`
+// reports the scheme's Q for the last step.
+//
+// Units: SI (m, s, K, W); powers per metre of belt length [W/m].
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbelt/thermal/mesh.hpp"
+
+namespace vbelt::thermal {
+
+enum class TimeScheme { BackwardEuler, CrankNicolson, BDF2 };
+enum class MassType { Consistent, Lumped };
+/// CHOLMOD factorization kind (measured: simplicial is faster for 2D
+/// sections up to ~1e5 unknowns with Debian's reference BLAS; see bench_thermal).
+enum class CholmodMode { Simplicial, Supernodal, Auto };
+
+const char* to_string(TimeScheme s);
+const char* to_string(MassType m);
+const char* to_string(CholmodMode m);
+
+/// Conditions on one boundary tag.
+struct BoundaryLoad {
+  std::string tag;                       ///< boundary tag name ("flanks", "top", "bottom", ...)
+  double heat_flux = 0.0;                ///< imposed heat flux into the section [W/m^2]
+  double heat_transfer_coeff = 0.0;      ///< Robin coefficient h ≥ 0 [W/(m^2 K)]
+  double reference_temperature = 293.15; ///< Robin reference (air or pulley) temperature [K]
+};
+
+/// Loads of the section (all constant unless changed on a HeatSolver).
+struct HeatLoads {
+  double volumetric_source = 0.0;         ///< q_v in every region [W/m^3]
+  std::vector<BoundaryLoad> boundaries;   ///< one entry per loaded tag (each tag at most once)
+  double initial_temperature = 293.15;    ///< uniform initial temperature [K]
+  /// Throws InvalidInput for unknown/duplicate tags, negative h, non-finite values.
+  void validate(const Mesh& mesh) const;
+};
+
+struct SolverOptions {
+  TimeScheme scheme = TimeScheme::BDF2;      ///< time integration
+  MassType mass = MassType::Consistent;      ///< mass matrix
+  CholmodMode cholmod = CholmodMode::Simplicial;  ///< factorization kind
+  double time_step = 1.0;                    ///< fixed step dt > 0 [s]
+  void validate() const;
+};
+
+/// Counters and timings [s] of a solver's life.
+struct SolverStats {
+  int num_steps = 0;
+  int num_factorizations = 0;     ///< numeric factorizations (symbolic analysis: once per matrix kind)
+  int num_solves = 0;
+  double assembly_seconds = 0.0;  ///< matrices and load vectors
+  double analysis_seconds = 0.0;  ///< CHOLMOD symbolic analysis (ordering)
+  double factorization_seconds = 0.0;
+  double step_seconds = 0.0;      ///< total time in step() (rhs, solve, bookkeeping)
+  double solve_seconds = 0.0;     ///< of which CHOLMOD triangular solves
+  long factor_nonzeros = 0;       ///< nnz(L)
+  bool supernodal = false;        ///< kind of the last factor
+};
+
+/// Step-by-step solver. Owns a copy of the mesh. Not copyable; movable.
+class HeatSolver {
+ public:
+  HeatSolver(const Mesh& mesh, const HeatLoads& loads, const SolverOptions& options = {});
+  ~HeatSolver();
+  HeatSolver(HeatSolver&&) noexcept;
+  HeatSolver& operator=(HeatSolver&&) noexcept;
+  HeatSolver(const HeatSolver&) = delete;
+  HeatSolver& operator=(const HeatSolver&) = delete;
+
+  // ---- right-hand-side changes (no refactorization)
+  void set_heat_flux(const std::string& tag, double heat_flux);                 ///< [W/m^2]
+  void set_reference_temperature(const std::string& tag, double temperature);   ///< [K]
+  void set_volumetric_source(double source);                                    ///< [W/m^3]
+  /// Extra nodal load b [W/m] added to f (e.g. from assemble_boundary_load); empty = none.
+  void set_extra_load(std::vector<double> load);
+
+  // ---- matrix changes (the next step refactors)
+  void set_heat_transfer_coeff(const std::string& tag, double h);  ///< [W/(m^2 K)]
+  void set_time_step(double dt);                                   ///< [s]
+
+  /// Replace the state (size num_nodes, [K]) and restart the multistep history.
+  void set_temperature(const std::vector<double>& temperature);
+  void set_time(double t) { time_ = t; }  ///< [s]
+
+  /// Advance one step of the current dt; throws FactorizationError/SolverError.
+  void step();
+  /// Advance n steps.
+  void advance(int num_steps);
+  /// Steady field for the current loads (state unchanged); FactorizationError
+  /// if the problem is singular (no boundary with h > 0).
+  std::vector<double> solve_steady();
+
+  // ---- state and diagnostics
+  const std::vector<double>& temperature() const;   ///< nodal temperatures [K]
+  double time() const { return time_; }             ///< [s]
+  double max_temperature() const;                   ///< nodal maximum [K]
+  double mean_temperature() const;                  ///< area-weighted mean ∫T dA / A [K]
+  double mean_temperature(const std::vector<double>& field) const;
+  double stored_energy() const;                     ///< E = 1ᵀ M T [J/m] (from 0 K)
+  /// Heat entering through tag `tag` at the current state [W/m].
+  double boundary_heat(const std::string& tag) const;
+  /// Per tag (Mesh::tag_names order), scheme-consistent heat of the last step [W/m].
+  const std::vector<double>& last_step_boundary_heat() const;
+  /// Heat generated inside: q_v A + Σ extra load [W/m].
+  double source_power() const;
+  double time_step() const;
+  const Mesh& mesh() const;
+  const SolverOptions& options() const;
+  const SolverStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double time_ = 0.0;
+};
+
+/// What run_transient monitors for the time to steady state.
+enum class Monitor { Max, Mean, Sensor };
+
+struct TransientOptions {
+  SolverOptions solver;              ///< scheme, mass, dt, CHOLMOD mode
+  double duration = 900.0;           ///< simulated time [s] (> 0; rounded up to whole steps)
+  std::optional<Vec2> sensor;        ///< sensor point [m]; default: the top-surface midpoint
+  std::string sensor_name = "top_midpoint";
+  Monitor steady_monitor = Monitor::Sensor;  ///< quantity for t_steady
+  double steady_band_abs = 0.5;      ///< steady when within max(abs, rel·|rise|) of the steady value [K]
+  double steady_band_rel = 0.01;     ///< ... relative to the final rise [-]
+  void validate() const;
+};
+
+struct TransientResult {
+  std::vector<double> times;         ///< [s], including t = 0
+  std::vector<double> max_temperature;    ///< [K]
+  std::vector<double> mean_temperature;   ///< [K]
+  std::vector<double> sensor_temperature; ///< [K]
+  std::string sensor_name;
+  Vec2 sensor_point;                 ///< [m]
+  std::vector<double> final_field;   ///< nodal field at the end [K]
+  std::vector<double> steady_field;  ///< direct steady solution [K]
+  double steady_max = 0.0, steady_mean = 0.0, steady_sensor = 0.0;  ///< [K]
+  /// First time after which the monitored quantity stays within the band of
+  /// its steady value [s]; NaN if not reached within the duration.
+  double time_to_steady = std::numeric_limits<double>::quiet_NaN();
+  SolverStats stats;
+};
+
+/// Default sensor: the midpoint of the top of the bounding box, (x_mid, y_max).
+Vec2 default_sensor_point(const Mesh& mesh);
+
+/// Run a transient from loads.initial_temperature for options.duration with
+/// constant loads; also solves the steady state (for time_to_steady).
+TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const TransientOptions& options = {});
+
+/// Direct steady solve (K + Σ h R) T = f.
+std::vector<double> solve_steady(const Mesh& mesh, const HeatLoads& loads,
+                                 CholmodMode cholmod = CholmodMode::Simplicial);
+
+}  // namespace vbelt::thermal

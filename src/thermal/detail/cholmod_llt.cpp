@@ -1,0 +1,112 @@
+#include "thermal/detail/cholmod_llt.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "vbelt/core/error.hpp"
+
+namespace vbelt::thermal::detail {
+
+namespace {
+cholmod_sparse view(const Eigen::SparseMatrix<double>& A) {
+  cholmod_sparse s{};
+  s.nrow = static_cast<size_t>(A.rows());
+  s.ncol = static_cast<size_t>(A.cols());
+  s.nzmax = static_cast<size_t>(A.nonZeros());
+  s.p = const_cast<int*>(A.outerIndexPtr());
+  s.i = const_cast<int*>(A.innerIndexPtr());
+  s.nz = nullptr;
+  s.x = const_cast<double*>(A.valuePtr());
+  s.z = nullptr;
+  s.stype = 1;  // symmetric, upper triangle used
+  s.itype = CHOLMOD_INT;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  return s;
+}
+
+const char* status_name(int s) {
+  switch (s) {
+    case CHOLMOD_OK: return "CHOLMOD_OK";
+    case CHOLMOD_NOT_INSTALLED: return "CHOLMOD_NOT_INSTALLED";
+    case CHOLMOD_OUT_OF_MEMORY: return "CHOLMOD_OUT_OF_MEMORY";
+    case CHOLMOD_TOO_LARGE: return "CHOLMOD_TOO_LARGE";
+    case CHOLMOD_INVALID: return "CHOLMOD_INVALID";
+    case CHOLMOD_GPU_PROBLEM: return "CHOLMOD_GPU_PROBLEM";
+    case CHOLMOD_NOT_POSDEF: return "CHOLMOD_NOT_POSDEF";
+    case CHOLMOD_DSMALL: return "CHOLMOD_DSMALL";
+    default: return "unknown CHOLMOD status";
+  }
+}
+}  // namespace
+
+CholmodLLT::CholmodLLT(CholmodMode mode) {
+  cholmod_start(&c_);
+  c_.print = 0;  // the library never prints; statuses are turned into exceptions
+  c_.error_handler = nullptr;
+  c_.supernodal = mode == CholmodMode::Simplicial   ? CHOLMOD_SIMPLICIAL
+                  : mode == CholmodMode::Supernodal ? CHOLMOD_SUPERNODAL
+                                                    : CHOLMOD_AUTO;
+}
+
+CholmodLLT::~CholmodLLT() {
+  if (L_) cholmod_free_factor(&L_, &c_);
+  if (X_) cholmod_free_dense(&X_, &c_);
+  if (Y_) cholmod_free_dense(&Y_, &c_);
+  if (E_) cholmod_free_dense(&E_, &c_);
+  cholmod_finish(&c_);
+}
+
+void CholmodLLT::analyze(const Eigen::SparseMatrix<double>& A, const char* what) {
+  if (L_) cholmod_free_factor(&L_, &c_);
+  cholmod_sparse s = view(A);
+  L_ = cholmod_analyze(&s, &c_);
+  if (!L_ || c_.status < 0)
+    throw FactorizationError(std::string("CHOLMOD analysis of the ") + what + " matrix failed: " +
+                             status_name(c_.status) + "; try a coarser mesh (memory) or another CholmodMode");
+  n_ = static_cast<int>(A.rows());
+}
+
+void CholmodLLT::factorize(const Eigen::SparseMatrix<double>& A, const char* what) {
+  if (!L_ || n_ != A.rows()) analyze(A, what);
+  cholmod_sparse s = view(A);
+  const int ok = cholmod_factorize(&s, L_, &c_);
+  if (!ok || c_.status < 0 || c_.status == CHOLMOD_NOT_POSDEF) {
+    std::string msg = std::string("CHOLMOD factorization of the ") + what + " matrix failed: " +
+                      status_name(c_.status);
+    if (c_.status == CHOLMOD_NOT_POSDEF)
+      msg += " (leading minor " + std::to_string(L_->minor) +
+             " not positive); the matrix is singular or indefinite — a steady problem needs h > 0 on "
+             "some boundary, and all materials need λ, ρ, c > 0";
+    throw FactorizationError(msg);
+  }
+}
+
+void CholmodLLT::solve(const double* b, double* x) {
+  cholmod_dense B{};
+  B.nrow = static_cast<size_t>(n_);
+  B.ncol = 1;
+  B.nzmax = static_cast<size_t>(n_);
+  B.d = static_cast<size_t>(n_);
+  B.x = const_cast<double*>(b);
+  B.z = nullptr;
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  const int ok = cholmod_solve2(CHOLMOD_A, L_, &B, nullptr, &X_, nullptr, &Y_, &E_, &c_);
+  if (!ok || c_.status < 0)
+    throw SolverError(std::string("CHOLMOD solve failed: ") + status_name(c_.status), 0.0,
+                      "check the factor (a previous factorization may have failed)");
+  std::memcpy(x, X_->x, sizeof(double) * static_cast<size_t>(n_));
+}
+
+long CholmodLLT::factor_nonzeros() const {
+  if (!L_) return 0;
+  if (L_->is_super) return static_cast<long>(L_->xsize);
+  return static_cast<long>(L_->nzmax);
+}
+
+bool CholmodLLT::supernodal() const { return L_ && L_->is_super; }
+
+}  // namespace vbelt::thermal::detail

@@ -1,0 +1,295 @@
+// Verification of the section heat-conduction FEM against independent references:
+//  - steady 1D limit: a strip of thickness H with source q and Robin h on both
+//    faces (sides adiabatic) has T(y) = T_a + q H/(2h) + q y (H − y)/(2λ);
+//  - manufactured solution u = 300 + cos(πx) e^y + x^2 on the unit square with
+//    Robin on every side: observed L2 orders ≈ 2 (P1) and ≈ 3 (P2);
+//  - transient at small Biot number (Bi = hL/λ ≈ 1e-4) against the lumped
+//    solution T = T_a + (qA/(hP)) (1 − exp(−t/τ)), τ = ρcA/(hP);
+//  - observed temporal orders: backward Euler 1, Crank–Nicolson 2, BDF2 2;
+//  - discrete energy balance of every step (heat in = stored + convected),
+//    and factor reuse when only right-hand sides change.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "vbelt/core/units.hpp"
+#include "vbelt/thermal/fem.hpp"
+#include "vbelt/thermal/heat_solver.hpp"
+#include "vbelt/thermal/section.hpp"
+
+using namespace vbelt;
+using namespace vbelt::thermal;
+
+namespace {
+const Material rubber{"rubber", 0.26, 1300.0, 1900.0};
+const Material steel{"steel", 50.0, 7800.0, 460.0};
+
+HeatLoads robin_all(const Mesh& m, double h, double Ta, double q) {
+  HeatLoads l;
+  l.volumetric_source = q;
+  l.initial_temperature = Ta;
+  for (const auto& t : m.tag_names) l.boundaries.push_back({t, 0.0, h, Ta});
+  return l;
+}
+
+Mesh b_section_mesh(double size, int order) {
+  BeltSection s;
+  s.top_width = 17e-3;
+  s.height = 13e-3;
+  s.wedge_angle = units::deg(40);
+  Belt b;
+  b.section = s;
+  b.conductivity = 0.26;
+  b.density = 1300;
+  b.specific_heat = 1900;
+  MeshOptions o;
+  o.element_size = size;
+  o.order = order;
+  return make_section_mesh(s, b, o);
+}
+}  // namespace
+
+class Steady1D : public ::testing::TestWithParam<int> {};
+
+namespace {
+double strip_error(int order, double size, double* rise_out) {
+  const double W = 1e-3, H = 10e-3, q = 2e5, h = 25.0, Ta = 290.0;
+  MeshOptions o;
+  o.element_size = size;
+  o.order = order;
+  const Mesh m = make_rectangle_mesh(W, H, rubber, o);
+  HeatLoads l;
+  l.volumetric_source = q;
+  l.initial_temperature = Ta;
+  l.boundaries = {{"top", 0.0, h, Ta}, {"bottom", 0.0, h, Ta}};  // flanks adiabatic
+  const auto T = solve_steady(m, l);
+  double err = 0.0;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    const double y = m.nodes[i].y;
+    const double exact = Ta + q * H / (2 * h) + q * y * (H - y) / (2 * rubber.conductivity);
+    err = std::max(err, std::abs(T[i] - exact));
+  }
+  *rise_out = q * H / (2 * h) + q * H * H / (8 * rubber.conductivity);
+  return err;
+}
+}  // namespace
+
+TEST_P(Steady1D, StripWithSourceAndRobinMatchesClosedForm) {
+  const int order = GetParam();
+  double rise = 0.0;
+  const double err = strip_error(order, 0.5e-3, &rise);
+  if (order == 2) {
+    // P2 contains the exact quadratic profile.
+    EXPECT_LT(err, 1e-8 * rise) << "rise " << rise << " K";
+  } else {
+    // P1 on a 2D triangulation: nodal error O(h^2), quartered by halving h.
+    EXPECT_LT(err, 5e-4 * rise) << "rise " << rise << " K";
+    const double err_fine = strip_error(order, 0.25e-3, &rise);
+    EXPECT_NEAR(err / err_fine, 4.0, 0.5);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Orders, Steady1D, ::testing::Values(1, 2));
+
+namespace {
+// Manufactured solution on [−0.5, 0.5] × [0, 1], λ = 1.5, Robin h = 2 (T_ref = 300 K).
+constexpr double kLam = 1.5, kH = 2.0, kRef = 300.0;
+const double kPi = units::pi;
+double u_exact(Vec2 p) { return kRef + std::cos(kPi * p.x) * std::exp(p.y) + p.x * p.x; }
+double ux(Vec2 p) { return -kPi * std::sin(kPi * p.x) * std::exp(p.y) + 2 * p.x; }
+double uy(Vec2 p) { return std::cos(kPi * p.x) * std::exp(p.y); }
+
+double mms_error(int order, double size) {
+  const Material mat{"m", kLam, 1.0, 1.0};
+  MeshOptions o;
+  o.element_size = size;
+  o.order = order;
+  const Mesh m = make_rectangle_mesh(1.0, 1.0, mat, o);
+  HeatLoads l;
+  l.initial_temperature = kRef;
+  for (const auto& t : m.tag_names) l.boundaries.push_back({t, 0.0, kH, kRef});
+  HeatSolver s(m, l);
+  // f = −λ Δu ; boundary flux q = λ ∂u/∂n + h (u − T_ref)
+  auto b = assemble_source_load(m, [](Vec2 p) {
+    return kLam * ((kPi * kPi - 1.0) * std::cos(kPi * p.x) * std::exp(p.y) - 2.0);
+  });
+  auto add = [&](const std::vector<double>& v) {
+    for (std::size_t i = 0; i < b.size(); ++i) b[i] += v[i];
+  };
+  add(assemble_boundary_load(m, m.tag_id("top"), [](Vec2 p) { return kLam * uy(p) + kH * (u_exact(p) - kRef); }));
+  add(assemble_boundary_load(m, m.tag_id("bottom"), [](Vec2 p) { return -kLam * uy(p) + kH * (u_exact(p) - kRef); }));
+  add(assemble_boundary_load(m, m.tag_id("flanks"), [](Vec2 p) {
+    const double nx = p.x > 0 ? 1.0 : -1.0;
+    return kLam * nx * ux(p) + kH * (u_exact(p) - kRef);
+  }));
+  s.set_extra_load(b);
+  return l2_error(m, s.solve_steady(), u_exact);
+}
+}  // namespace
+
+TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
+  const double e1 = mms_error(1, 1.0 / 8), e2 = mms_error(1, 1.0 / 16), e3 = mms_error(1, 1.0 / 32);
+  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  EXPECT_NEAR(r1, 2.0, 0.15) << e1 << " " << e2;
+  EXPECT_NEAR(r2, 2.0, 0.1) << e2 << " " << e3;
+}
+
+TEST(ManufacturedSolution, P2ConvergesAtThirdOrder) {
+  const double e1 = mms_error(2, 1.0 / 4), e2 = mms_error(2, 1.0 / 8), e3 = mms_error(2, 1.0 / 16);
+  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  EXPECT_NEAR(r1, 3.0, 0.2) << e1 << " " << e2;
+  EXPECT_NEAR(r2, 3.0, 0.15) << e2 << " " << e3;
+  EXPECT_LT(e3, mms_error(1, 1.0 / 32));
+}
+
+namespace {
+// 2 mm steel square, h = 5 W/(m^2 K): Bi = h (A/P) / λ = 5e-5.
+struct Lumped {
+  double L = 2e-3, h = 5.0, q = 1e6, Ta = 293.15;
+  double rise() const { return q * L * L / (h * 4 * L); }
+  double tau() const { return steel.density * steel.specific_heat * L * L / (h * 4 * L); }
+  double T(double t) const { return Ta + rise() * (1 - std::exp(-t / tau())); }
+};
+}  // namespace
+
+class LumpedTransient : public ::testing::TestWithParam<TimeScheme> {};
+
+TEST_P(LumpedTransient, MeanFollowsLumpedSolutionAtSmallBiot) {
+  const Lumped c;
+  MeshOptions o;
+  o.element_size = 0.5e-3;
+  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  TransientOptions t;
+  t.solver.scheme = GetParam();
+  t.solver.time_step = 2.0;
+  t.duration = 800.0;  // ≈ 2.2 τ
+  const auto r = run_transient(m, robin_all(m, c.h, c.Ta, c.q), t);
+  double err = 0.0;
+  for (std::size_t k = 0; k < r.times.size(); ++k) err = std::max(err, std::abs(r.mean_temperature[k] - c.T(r.times[k])));
+  // Bi ≈ 5e-5 and dt/τ ≈ 5.6e-3: first-order BE error ≈ ½(dt/τ)·rise/e ≈ 0.1 K.
+  const double tol = GetParam() == TimeScheme::BackwardEuler ? 0.15 : 0.01;
+  EXPECT_LT(err, tol) << "rise " << c.rise() << " K, tau " << c.tau() << " s";
+  EXPECT_NEAR(r.steady_mean, c.Ta + c.rise(), 1e-3 * c.rise());
+  // after 2.2 τ the mean is still 11 K below steady: not steady yet
+  EXPECT_TRUE(std::isnan(r.time_to_steady)) << r.time_to_steady;
+}
+INSTANTIATE_TEST_SUITE_P(Schemes, LumpedTransient,
+                         ::testing::Values(TimeScheme::BackwardEuler, TimeScheme::CrankNicolson, TimeScheme::BDF2));
+
+TEST(LumpedTransient, TimeToSteadyStateMatchesLumpedDecay) {
+  const Lumped c;
+  MeshOptions o;
+  o.element_size = 1e-3;
+  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  TransientOptions t;
+  t.solver.time_step = 1.0;
+  t.duration = 3000.0;
+  t.steady_monitor = Monitor::Mean;
+  t.steady_band_abs = 0.5;
+  t.steady_band_rel = 0.0;
+  const auto r = run_transient(m, robin_all(m, c.h, c.Ta, c.q), t);
+  const double expected = c.tau() * std::log(c.rise() / 0.5);
+  EXPECT_NEAR(r.time_to_steady, expected, 2.0) << "tau " << c.tau();
+}
+
+namespace {
+double final_mean(TimeScheme s, double dt) {
+  const Lumped c;
+  MeshOptions o;
+  o.element_size = 1e-3;
+  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  SolverOptions so;
+  so.scheme = s;
+  so.time_step = dt;
+  HeatSolver solver(m, robin_all(m, c.h, c.Ta, c.q), so);
+  solver.advance(static_cast<int>(std::lround(320.0 / dt)));
+  return solver.mean_temperature();
+}
+}  // namespace
+
+TEST(TemporalOrder, BackwardEulerCrankNicolsonBdf2) {
+  const double ref = final_mean(TimeScheme::CrankNicolson, 0.25);
+  struct Case {
+    TimeScheme s;
+    double order;
+  };
+  for (const Case& k : {Case{TimeScheme::BackwardEuler, 1.0}, Case{TimeScheme::CrankNicolson, 2.0},
+                        Case{TimeScheme::BDF2, 2.0}}) {
+    const double e1 = std::abs(final_mean(k.s, 40.0) - ref);
+    const double e2 = std::abs(final_mean(k.s, 20.0) - ref);
+    const double e3 = std::abs(final_mean(k.s, 10.0) - ref);
+    EXPECT_NEAR(std::log2(e2 / e3), k.order, 0.15) << to_string(k.s) << ": " << e1 << " " << e2 << " " << e3;
+    EXPECT_NEAR(std::log2(e1 / e2), k.order, 0.3) << to_string(k.s);
+  }
+}
+
+struct EnergyCase {
+  TimeScheme scheme;
+  MassType mass;
+  int order;
+};
+class EnergyBalance : public ::testing::TestWithParam<EnergyCase> {};
+
+TEST_P(EnergyBalance, EveryStepClosesAndRhsChangesKeepTheFactor) {
+  const auto p = GetParam();
+  const Mesh m = b_section_mesh(1.0e-3, p.order);
+  HeatLoads l;
+  l.volumetric_source = 1.4e5;
+  l.initial_temperature = 289.35;
+  l.boundaries = {{"flanks", 430.0, 22.7, 289.35}, {"top", 0.0, 22.7, 289.35}, {"bottom", 0.0, 22.7, 289.35}};
+  SolverOptions o;
+  o.scheme = p.scheme;
+  o.mass = p.mass;
+  o.time_step = 2.0;
+  HeatSolver s(m, l, o);
+  double E_prev = s.stored_energy(), E_prev2 = E_prev;
+  const double dt = o.time_step;
+  int factorizations_after_start = -1;
+  for (int k = 0; k < 60; ++k) {
+    if (k == 20) s.set_reference_temperature("flanks", 310.0);  // pulley at 310 K: rhs only
+    if (k == 30) s.set_heat_flux("flanks", 200.0);
+    if (k == 35) s.set_volumetric_source(0.5e5);
+    s.step();
+    if (k == 2) factorizations_after_start = s.stats().num_factorizations;
+    const double E = s.stored_energy();
+    double Q = s.source_power();
+    for (double v : s.last_step_boundary_heat()) Q += v;
+    const bool bdf2 = p.scheme == TimeScheme::BDF2 && k >= 1;
+    const double dEdt = bdf2 ? (3 * E - 4 * E_prev + E_prev2) / (2 * dt) : (E - E_prev) / dt;
+    EXPECT_NEAR(dEdt, Q, 1e-9 * s.source_power()) << "step " << k;
+    E_prev2 = E_prev;
+    E_prev = E;
+  }
+  EXPECT_EQ(s.stats().num_factorizations, factorizations_after_start) << "rhs-only changes refactored";
+  EXPECT_EQ(s.stats().num_factorizations, p.scheme == TimeScheme::BDF2 ? 2 : 1);
+  s.set_heat_transfer_coeff("top", 30.0);
+  s.step();
+  EXPECT_EQ(s.stats().num_factorizations, factorizations_after_start + 1);
+  // boundary heat through a tag: h (T_ref L − ∫T ds) + q L, here for "bottom" (no flux)
+  EXPECT_LT(s.boundary_heat("bottom"), 0.0);  // the hot belt loses heat to air
+}
+INSTANTIATE_TEST_SUITE_P(
+    Schemes, EnergyBalance,
+    ::testing::Values(EnergyCase{TimeScheme::BackwardEuler, MassType::Consistent, 1},
+                      EnergyCase{TimeScheme::CrankNicolson, MassType::Consistent, 1},
+                      EnergyCase{TimeScheme::BDF2, MassType::Consistent, 1},
+                      EnergyCase{TimeScheme::BDF2, MassType::Lumped, 1},
+                      EnergyCase{TimeScheme::BDF2, MassType::Consistent, 2},
+                      EnergyCase{TimeScheme::CrankNicolson, MassType::Lumped, 2}));
+
+TEST(SteadySolve, SingularWithoutRobinIsReported) {
+  const Mesh m = b_section_mesh(2e-3, 1);
+  HeatLoads l;
+  l.volumetric_source = 1e5;
+  EXPECT_THROW(solve_steady(m, l), FactorizationError);
+}
+
+TEST(SteadySolve, SimplicialAndSupernodalAgree) {
+  const Mesh m = b_section_mesh(0.5e-3, 2);
+  const auto l = robin_all(m, 20.0, 290.0, 1e5);
+  const auto a = solve_steady(m, l, CholmodMode::Simplicial);
+  const auto b = solve_steady(m, l, CholmodMode::Supernodal);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  EXPECT_LT(d, 1e-9);
+}
