@@ -67,3 +67,7 @@ table_VIII:
   - {case: 8,  Pf_bar_W_m2: 210.4, Ph_bar_W_m3: 57616.1,  h_b_W_m2K: 12.1}
   - {case: 9,  Pf_bar_W_m2: 256.0, Ph_bar_W_m3: 58121.1,  h_b_W_m2K: 12.1}
   - {case: 10, Pf_bar_W_m2: 309.1, Ph_bar_W_m3: 58729.5,  h_b_W_m2K: 12.1}
+
+# Fig. 17 (text only): steady temperature computed by the paper's model for
+# the extreme case, 1480 rpm and 150 N m on driven2.
+extreme_case: {speed_rpm: 1480, torque_Nm: 150, steady_temperature_C: 65.4}

@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, case_<id>/...)", true);
-  app.add_option("--jobs,-j", jobs, "cases run in parallel (results identical to a serial run)", true)
+  app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, case_<id>/...)")->capture_default_str();
+  app.add_option("--jobs,-j", jobs, "cases run in parallel (results identical to a serial run)")->capture_default_str()
       ->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   app.add_flag("--layout-only", layout_only, "print the layout table of each case and stop");

@@ -37,6 +37,8 @@ void PipelineOptions::validate() const {
           "settings.contact_conductance must be in [0, 1e6) W/(m^2 K)");
   require(default_face_width > 0, "settings.default_face_width must be > 0");
   require(early_window > 0, "settings.early_window must be > 0 s");
+  require(max_duration >= duration && max_duration <= 1e7,
+          "settings.max_duration must be in [duration, 1e7] s, got " + std::to_string(max_duration));
   life.validate();
 }
 
@@ -51,6 +53,8 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   o.max_simulated_time = r.quantity_or("max_simulated_time", "s", o.max_simulated_time);
   o.duration = r.quantity_or("duration", "s", o.duration);
   o.time_step = r.quantity_or("time_step", "s", o.time_step);
+  if (auto v = r.opt_bool("settle")) o.settle = *v;
+  o.max_duration = r.quantity_or("max_duration", "s", o.max_duration);
   o.element_size = r.quantity_or("element_size", "m", o.element_size);
   if (auto v = r.opt_integer("element_order")) o.element_order = *v;
   if (auto v = r.opt_bool("pulley_coupling")) o.pulley_coupling = *v;
@@ -126,7 +130,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
     r.life_factor = life::life_factor(units::celsius(r.T_steady_C), options.life);
     std::vector<double> TK(r.T_mean_C.size());
     std::transform(r.T_max_C.begin(), r.T_max_C.end(), TK.begin(), [](double v) { return units::celsius(v); });
-    r.consumed_life_900s = life::miner_damage(r.time_s, TK, options.life);
+    r.consumed_life_transient = life::miner_damage(r.time_s, TK, options.life);
     mark(stage, t0);
     r.ok = true;
   } catch (const std::exception& e) {
@@ -213,7 +217,7 @@ std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r
   }
   for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
                    r.T_steady_C, r.T_steady_lumped_C, r.t_steady_s, r.T_max_transient_C, r.coupling_dT_early_C,
-                   r.life_factor, r.consumed_life_900s})
+                   r.life_factor, r.consumed_life_transient})
     row.push_back(number(v));
   row.push_back("");
   return row;

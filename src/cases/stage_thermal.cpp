@@ -2,6 +2,7 @@
 // lumped pulley coupling of include/vbelt/cases/pipeline.hpp.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "detail/stages.hpp"
 #include "vbelt/core/units.hpp"
@@ -40,18 +41,6 @@ thermal::HeatLoads section_loads(const thermal::Mesh& mesh, const CaseResult& r,
 
 double to_C(double kelvin) { return units::to_celsius(kelvin); }
 
-// First time after which `series` stays within the band of `final_value`.
-double time_to_steady(const std::vector<double>& t, const std::vector<double>& series, double initial,
-                      double final_value) {
-  const double band = std::max(0.5, 0.01 * std::abs(final_value - initial));
-  double ts = std::nan("");
-  for (std::size_t i = t.size(); i-- > 0;) {
-    if (std::abs(series[i] - final_value) > band) break;
-    ts = t[i];
-  }
-  return ts;
-}
-
 struct PulleyLump {
   std::string name;
   double capacity = 0.0;   // C_j [J/K]
@@ -70,12 +59,10 @@ void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& 
   mo.order = o.element_order;
   r.mesh = std::make_shared<const thermal::Mesh>(thermal::make_section_mesh(belt.section, belt, mo));
   const auto geometry = load_geometry(*r.mesh, st.layout.length());
-  const auto& driving = c.drive.pulleys[[&] {
-    for (std::size_t i = 0; i < c.drive.pulleys.size(); ++i)
-      if (c.drive.pulleys[i].role == PulleyRole::Driving) return i;
-    return std::size_t{0};
-  }()];
-  r.belt_speed = c.driving_speed * driving.radius;  // pitch-line speed [m/s]
+  double driving_radius = 0.0;
+  for (const auto& p : c.drive.pulleys)
+    if (p.role == PulleyRole::Driving) driving_radius = p.radius;
+  r.belt_speed = c.driving_speed * driving_radius;  // pitch-line speed [m/s]
   const double alpha = losses::heat_partition(belt, c.drive.pulley_material);
   const auto profile = o.load_profile == "paper" ? losses::LoadProfile::paper() : losses::LoadProfile::physical();
   const auto eq = losses::equivalent_loads(r.losses, r.belt_speed, profile, geometry, alpha);
@@ -86,41 +73,156 @@ void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& 
   r.T_steady_lumped_C = to_C(c.drive.ambient.temperature) + losses::steady_lumped_rise(eq, geometry);
 }
 
+namespace {
+
+// One thermal run of the section, optionally coupled to lumped pulleys.
+struct ThermalRun {
+  std::vector<double> t, tmax, tmean, tsens;
+  std::vector<std::vector<double>> pulley_T;  // [K]
+  std::vector<double> final_field, steady_field;
+  double steady_sensor = 0.0;
+  double time_to_steady = std::nan("");
+};
+
+class CoupledSection {
+ public:
+  CoupledSection(const thermal::Mesh& mesh, thermal::HeatLoads loads, std::vector<PulleyLump> pulleys, double h_b,
+                 double hc, double belt_length, double ambient, double dt)
+      : mesh_(mesh), pulleys_(std::move(pulleys)), h_b_(h_b), hc_(hc), L_(belt_length), Ta_(ambient),
+        flanks_(mesh.tag_id("flanks")), P_(mesh.boundary_length(flanks_)) {
+    phi_sum_ = 0.0;
+    for (const auto& q : pulleys_) phi_sum_ += q.fraction;
+    h_flank_ = h_b_ + hc_ * phi_sum_;
+    for (auto& b : loads.boundaries)
+      if (b.tag == "flanks") {
+        b.heat_transfer_coeff = h_flank_;
+        b.reference_temperature = flank_reference();
+      }
+    thermal::SolverOptions so;
+    so.time_step = dt;
+    solver_ = std::make_unique<thermal::HeatSolver>(mesh_, loads, so);
+    loc_ = thermal::locate(mesh_, thermal::default_sensor_point(mesh_));
+  }
+
+  // T_ref of the flanks: (h_b T_a + h_c Σ φ_j T_j) / h_flank.
+  double flank_reference() const {
+    double s = h_b_ * Ta_;
+    for (const auto& q : pulleys_) s += hc_ * q.fraction * q.T;
+    return s / h_flank_;
+  }
+
+  // ∮_flanks T ds of a nodal field (exact for P1/P2 edge interpolation) [K m].
+  double flank_integral(const std::vector<double>& field) const {
+    double integral = 0.0;
+    for (const auto& e : mesh_.boundary_edges) {
+      if (e.tag != flanks_) continue;
+      const double len = norm(mesh_.nodes[e.nodes[1]] - mesh_.nodes[e.nodes[0]]);
+      if (e.nodes[2] < 0)
+        integral += 0.5 * len * (field[e.nodes[0]] + field[e.nodes[1]]);
+      else
+        integral += len * (field[e.nodes[0]] + field[e.nodes[1]] + 4.0 * field[e.nodes[2]]) / 6.0;
+    }
+    return integral;
+  }
+
+  // Coupled steady state. The belt's steady field is affine in x = T_ref − T_a:
+  // T = A + x G (two solves). Each pulley's steady balance gives T_j = c_j + d_j x,
+  // and T_ref's definition closes a scalar linear equation for x.
+  std::vector<double> steady() {
+    solver_->set_reference_temperature("flanks", Ta_);
+    const std::vector<double> fA = solver_->solve_steady();
+    if (pulleys_.empty() || hc_ == 0.0) return fA;
+    solver_->set_reference_temperature("flanks", Ta_ + 1.0);
+    std::vector<double> fG = solver_->solve_steady();
+    for (std::size_t i = 0; i < fG.size(); ++i) fG[i] -= fA[i];
+    const double IA = flank_integral(fA), IG = flank_integral(fG);
+    double num = 0.0, den = h_flank_;
+    for (const auto& q : pulleys_) {
+      const double k = hc_ * q.fraction * L_;
+      const double denom = q.h_area + k * P_;
+      const double cj = (q.heat_in + q.h_area * Ta_ + k * IA) / denom;
+      const double dj = k * IG / denom;
+      num += hc_ * q.fraction * (cj - Ta_);
+      den -= hc_ * q.fraction * dj;
+    }
+    const double x = num / den;
+    std::vector<double> f(fA.size());
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] = fA[i] + x * fG[i];
+    return f;
+  }
+
+  // One step of the belt (pulley temperatures lagged), then the pulleys
+  // (implicit Euler): C (T⁺ − T)/dt = Q_in − hA (T⁺ − T_a) − h_c φ L (P T⁺ − ∮T).
+  void step(double dt) {
+    solver_->set_reference_temperature("flanks", flank_reference());
+    solver_->step();
+    const double integral = flank_integral(solver_->temperature());
+    for (auto& q : pulleys_) {
+      const double k = hc_ * q.fraction * L_;
+      q.T = (q.capacity / dt * q.T + q.heat_in + q.h_area * Ta_ + k * integral) / (q.capacity / dt + q.h_area + k * P_);
+    }
+  }
+
+  void record(ThermalRun& run) const {
+    run.t.push_back(solver_->time());
+    run.tmax.push_back(solver_->max_temperature());
+    run.tmean.push_back(solver_->mean_temperature());
+    run.tsens.push_back(sensor(solver_->temperature()));
+    run.pulley_T.resize(pulleys_.size());
+    for (std::size_t j = 0; j < pulleys_.size(); ++j) run.pulley_T[j].push_back(pulleys_[j].T);
+  }
+
+  double sensor(const std::vector<double>& field) const { return thermal::evaluate(mesh_, field, loc_); }
+  const std::vector<double>& field() const { return solver_->temperature(); }
+
+ private:
+  const thermal::Mesh& mesh_;
+  std::vector<PulleyLump> pulleys_;
+  double h_b_, hc_, L_, Ta_;
+  int flanks_;
+  double P_, phi_sum_ = 0.0, h_flank_ = 0.0;
+  std::unique_ptr<thermal::HeatSolver> solver_;
+  thermal::PointLocation loc_;
+};
+
+// Steady band of DESIGN §7: within max(0.5 K, 1 % of the rise) of the steady value.
+double steady_band(double initial, double final_value) { return std::max(0.5, 0.01 * std::abs(final_value - initial)); }
+
+// Run from ambient: at least `min_duration`; if `settle`, go on until the
+// sensor is within the steady band (at most `max_duration`).
+ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_duration, bool settle,
+                       double max_duration) {
+  ThermalRun run;
+  run.steady_field = sec.steady();
+  run.steady_sensor = sec.sensor(run.steady_field);
+  const double band = steady_band(Ta, run.steady_sensor);
+  sec.record(run);
+  const int min_steps = static_cast<int>(std::ceil(min_duration / dt - 1e-9));
+  const int max_steps = static_cast<int>(std::ceil(std::max(min_duration, max_duration) / dt - 1e-9));
+  for (int n = 1; n <= max_steps; ++n) {
+    sec.step(dt);
+    sec.record(run);
+    if (n >= min_steps && (!settle || std::abs(run.tsens.back() - run.steady_sensor) <= band)) break;
+  }
+  for (std::size_t i = run.t.size(); i-- > 0;) {
+    if (std::abs(run.tsens[i] - run.steady_sensor) > band) break;
+    run.time_to_steady = run.t[i];
+  }
+  run.final_field = sec.field();
+  return run;
+}
+
+}  // namespace
+
 void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r) {
   const thermal::Mesh& mesh = *r.mesh;
   const double Ta = c.drive.ambient.temperature;
   const auto loads = section_loads(mesh, r, Ta);
-  thermal::TransientOptions to;
-  to.duration = o.duration;
-  to.solver.time_step = o.time_step;
-  const auto uncoupled = thermal::run_transient(mesh, loads, to);
+  const double L = st.layout.length();
 
-  auto store = [&](const std::vector<double>& t, const std::vector<double>& tmax, const std::vector<double>& tmean,
-                   const std::vector<double>& tsens) {
-    r.time_s = t;
-    r.T_max_C.clear();
-    r.T_mean_C.clear();
-    r.T_sensor_C.clear();
-    for (double v : tmax) r.T_max_C.push_back(to_C(v));
-    for (double v : tmean) r.T_mean_C.push_back(to_C(v));
-    for (double v : tsens) r.T_sensor_C.push_back(to_C(v));
-    r.T_max_transient_C = *std::max_element(r.T_max_C.begin(), r.T_max_C.end());
-  };
-
-  if (!o.pulley_coupling) {
-    store(uncoupled.times, uncoupled.max_temperature, uncoupled.mean_temperature, uncoupled.sensor_temperature);
-    r.final_field_K = uncoupled.final_field;
-    r.steady_field_K = uncoupled.steady_field;
-    r.T_steady_C = to_C(uncoupled.steady_sensor);
-    r.t_steady_s = uncoupled.time_to_steady;
-    r.coupling_dT_early_C = 0.0;
-    return;
-  }
-
-  // ---- coupled: belt section + lumped pulleys, stepped together.
+  // Lumped pulleys (DESIGN §8).
   const PulleyMaterial& steel = c.drive.pulley_material;
   std::vector<PulleyLump> pulleys;
-  const double L = st.layout.length();
   for (std::size_t j = 0; j < c.drive.pulleys.size(); ++j) {
     const Pulley& p = c.drive.pulleys[j];
     const double w = p.face_width > 0 ? p.face_width : o.default_face_width;
@@ -134,101 +236,45 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
     q.T = Ta;
     pulleys.push_back(q);
   }
-  const double hc = o.contact_conductance;
-  double phi_sum = 0.0;
-  for (const auto& q : pulleys) phi_sum += q.fraction;
-  const double h_flank = r.h_b + hc * phi_sum;
-  auto flank_reference = [&] {
-    double s = r.h_b * Ta;
-    for (const auto& q : pulleys) s += hc * q.fraction * q.T;
-    return s / h_flank;
-  };
-  auto coupled_loads = loads;
-  for (auto& b : coupled_loads.boundaries)
-    if (b.tag == "flanks") {
-      b.heat_transfer_coeff = h_flank;
-      b.reference_temperature = flank_reference();
-    }
-  thermal::SolverOptions so;
-  so.time_step = o.time_step;
-  thermal::HeatSolver solver(mesh, coupled_loads, so);
-  const int flanks = mesh.tag_id("flanks");
-  const double P = mesh.boundary_length(flanks);
-  // ∮_flanks T ds of a nodal field (exact for P1/P2 edge interpolation).
-  auto flank_integral = [&](const std::vector<double>& field) {
-    double integral = 0.0;
-    for (const auto& e : mesh.boundary_edges) {
-      if (e.tag != flanks) continue;
-      const double len = norm(mesh.nodes[e.nodes[1]] - mesh.nodes[e.nodes[0]]);
-      if (e.nodes[2] < 0)
-        integral += 0.5 * len * (field[e.nodes[0]] + field[e.nodes[1]]);
-      else
-        integral += len * (field[e.nodes[0]] + field[e.nodes[1]] + 4.0 * field[e.nodes[2]]) / 6.0;
-    }
-    return integral;
-  };
-  const Vec2 sensor = thermal::default_sensor_point(mesh);
-  const auto loc = thermal::locate(mesh, sensor);
-  std::vector<double> t{0.0}, tmax{solver.max_temperature()}, tmean{solver.mean_temperature()},
-      tsens{thermal::evaluate(mesh, solver.temperature(), loc)};
-  r.pulley_names.clear();
-  r.pulley_T_C.assign(pulleys.size(), {to_C(Ta)});
-  for (const auto& q : pulleys) r.pulley_names.push_back(q.name);
-  const int num_steps = static_cast<int>(std::ceil(o.duration / o.time_step - 1e-9));
-  const double dt = o.time_step;
-  for (int n = 0; n < num_steps; ++n) {
-    const double Tref = flank_reference();
-    solver.set_reference_temperature("flanks", Tref);
-    solver.step();
-    const double belt_flank_T = flank_integral(solver.temperature());  // ∮ T ds at the new state [K m]
-    for (std::size_t j = 0; j < pulleys.size(); ++j) {
-      auto& q = pulleys[j];
-      // Implicit Euler: C (T⁺ − T)/dt = Q_in − hA (T⁺ − Ta) − h_c φ L (P T⁺ − ∮T).
-      const double a = q.capacity / dt + q.h_area + hc * q.fraction * L * P;
-      const double b = q.capacity / dt * q.T + q.heat_in + q.h_area * Ta + hc * q.fraction * L * belt_flank_T;
-      q.T = b / a;
-      r.pulley_T_C[j].push_back(to_C(q.T));
-    }
-    t.push_back(solver.time());
-    tmax.push_back(solver.max_temperature());
-    tmean.push_back(solver.mean_temperature());
-    tsens.push_back(thermal::evaluate(mesh, solver.temperature(), loc));
-  }
-  store(t, tmax, tmean, tsens);
-  r.final_field_K = solver.temperature();
 
-  // Coupled steady state. The belt's steady field is affine in the flank
-  // reference temperature: T = A + x G with x = T_ref − T_a (two solves). Each
-  // pulley's steady balance then gives T_j = c_j + d_j x, and T_ref's own
-  // definition closes a scalar linear equation for x.
-  solver.set_reference_temperature("flanks", Ta);
-  const std::vector<double> fA = solver.solve_steady();
-  solver.set_reference_temperature("flanks", Ta + 1.0);
-  std::vector<double> fG = solver.solve_steady();
-  for (std::size_t i = 0; i < fG.size(); ++i) fG[i] -= fA[i];
-  const double IA = flank_integral(fA), IG = flank_integral(fG);
-  double num = 0.0, den = h_flank;
-  std::vector<double> cj(pulleys.size()), dj(pulleys.size());
-  for (std::size_t j = 0; j < pulleys.size(); ++j) {
-    const auto& q = pulleys[j];
-    const double k = hc * q.fraction * L;
-    const double denom = q.h_area + k * P;
-    cj[j] = (q.heat_in + q.h_area * Ta + k * IA) / denom;
-    dj[j] = k * IG / denom;
-    num += hc * q.fraction * (cj[j] - Ta);
-    den -= hc * q.fraction * dj[j];
+  CoupledSection uncoupled(mesh, loads, {}, r.h_b, 0.0, L, Ta, o.time_step);
+  ThermalRun run;
+  if (o.pulley_coupling) {
+    CoupledSection coupled(mesh, loads, pulleys, r.h_b, o.contact_conductance, L, Ta, o.time_step);
+    run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    // The uncoupled paper model over the unsteady phase, for the report.
+    const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0);
+    double d = 0.0;
+    for (std::size_t i = 0; i < early.t.size() && i < run.t.size(); ++i)
+      d = std::max(d, std::abs(run.tsens[i] - early.tsens[i]));
+    r.coupling_dT_early_C = d;
+    r.pulley_names.clear();
+    for (const auto& q : pulleys) r.pulley_names.push_back(q.name);
+    r.pulley_T_C.clear();
+    for (const auto& series : run.pulley_T) {
+      r.pulley_T_C.emplace_back();
+      for (double v : series) r.pulley_T_C.back().push_back(to_C(v));
+    }
+  } else {
+    run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    r.coupling_dT_early_C = 0.0;
   }
-  const double x = num / den;
-  std::vector<double> steady(fA.size());
-  for (std::size_t i = 0; i < steady.size(); ++i) steady[i] = fA[i] + x * fG[i];
-  r.steady_field_K = steady;
-  r.T_steady_C = to_C(thermal::evaluate(mesh, steady, loc));
-  r.t_steady_s = time_to_steady(r.time_s, r.T_sensor_C, to_C(Ta), r.T_steady_C);
-  double d = 0.0;
-  for (std::size_t i = 0; i < t.size() && i < uncoupled.times.size(); ++i)
-    if (t[i] <= o.early_window + 1e-9)
-      d = std::max(d, std::abs(tsens[i] - uncoupled.sensor_temperature[i]));
-  r.coupling_dT_early_C = d;
+  r.time_s = run.t;
+  r.T_max_C.clear();
+  r.T_mean_C.clear();
+  r.T_sensor_C.clear();
+  for (double v : run.tmax) r.T_max_C.push_back(to_C(v));
+  for (double v : run.tmean) r.T_mean_C.push_back(to_C(v));
+  for (double v : run.tsens) r.T_sensor_C.push_back(to_C(v));
+  r.T_max_transient_C = *std::max_element(r.T_max_C.begin(), r.T_max_C.end());
+  r.final_field_K = run.final_field;
+  r.steady_field_K = run.steady_field;
+  r.T_steady_C = to_C(run.steady_sensor);
+  r.t_steady_s = run.time_to_steady;
+  if (!std::isfinite(r.t_steady_s))
+    throw SolverError("the section did not reach its steady temperature within " +
+                          std::to_string(r.time_s.back()) + " s",
+                      r.time_s.back(), "a longer settings.max_duration");
 }
 
 void write_field(const std::string& path, const CaseResult& r) {

@@ -46,7 +46,9 @@ struct PipelineOptions {
   int num_nodes = 200;                     ///< belt nodes [-]
   double max_simulated_time = 60.0;        ///< give up settling after this [s]
   // thermal
-  double duration = 900.0;                 ///< transient from ambient [s]
+  double duration = 900.0;                 ///< transient from ambient, at least [s]
+  bool settle = true;                      ///< go on after `duration` until the steady band is reached
+  double max_duration = 6.0 * 3600.0;      ///< limit of the settling run [s]
   double time_step = 1.0;                  ///< [s]
   double element_size = 0.5e-3;            ///< section mesh size [m]
   int element_order = 1;                   ///< 1 or 2
@@ -95,7 +97,7 @@ struct CaseResult {
   std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
   // life
   double life_factor = 0.0;                  ///< L(T_steady)/L_ref
-  double consumed_life_900s = 0.0;           ///< Miner damage of the transient history [-]
+  double consumed_life_transient = 0.0;      ///< Miner damage of the transient history [-]
   std::vector<StageTiming> timings;
 };
 
