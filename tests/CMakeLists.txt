@@ -7,3 +7,20 @@ foreach(label unit verification regression)
     endif()
   endforeach()
 endforeach()
+
+# belt_sim as users run it: exit status and messages.
+if(VBELT_BUILD_APPS)
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+  add_test(NAME cli/help COMMAND ${expect} 0 "--losses TEXT:.dynamics,given." $<TARGET_FILE:belt_sim> --help)
+  add_test(NAME cli/bad_input_names_place COMMAND ${expect} 2
+    "bad_radius.yaml.*:[0-9]+:[0-9]+: key 'pulleys\\[[0-9]\\]\\.pitch_diameter': must be > 0"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.yaml)
+  add_test(NAME cli/missing_file COMMAND ${expect} 2 "does not exist|File does not exist"
+    $<TARGET_FILE:belt_sim> --case /nonexistent.yaml)
+  add_test(NAME cli/bad_case_fails_alone COMMAND ${expect} 1 "case 'too_tight' failed in stage layout"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad -q)
+  add_test(NAME cli/layout_table COMMAND ${expect} 0 "total pitch length 3532\\.50 mm"
+    $<TARGET_FILE:belt_sim> --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --layout-only)
+  set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
+    PROPERTIES LABELS regression)
+endif()

@@ -271,7 +271,7 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   r.steady_field_K = run.steady_field;
   r.T_steady_C = to_C(run.steady_sensor);
   r.t_steady_s = run.time_to_steady;
-  if (!std::isfinite(r.t_steady_s))
+  if (o.settle && !std::isfinite(r.t_steady_s))
     throw SolverError("the section did not reach its steady temperature within " +
                           std::to_string(r.time_s.back()) + " s",
                       r.time_s.back(), "a longer settings.max_duration");

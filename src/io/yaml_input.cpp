@@ -366,6 +366,7 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
   }
   if (auto o = r.opt_node("overrides")) {
     YAML::Node root = detail::merge_overrides(drive_root, *o, file, "overrides");
+    detail::ForeignNodes from_case_file(*o, file);
     c.drive = read_drive(root, drive_file);
   } else {
     c.drive = base_drive;

@@ -8,9 +8,40 @@
 
 namespace vbelt::io::detail {
 
+namespace {
+struct ForeignScope {
+  std::vector<YAML::Node> nodes;
+  std::string file;
+};
+thread_local std::vector<ForeignScope> foreign_scopes;
+
+void collect(const YAML::Node& n, std::vector<YAML::Node>& out) {
+  out.push_back(n);
+  if (n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      out.push_back(it->first);
+      collect(it->second, out);
+    }
+  else if (n.IsSequence())
+    for (std::size_t i = 0; i < n.size(); ++i) collect(n[i], out);
+}
+}  // namespace
+
+ForeignNodes::ForeignNodes(const YAML::Node& tree, std::string file) {
+  ForeignScope scope;
+  scope.file = std::move(file);
+  collect(tree, scope.nodes);
+  foreign_scopes.push_back(std::move(scope));
+}
+
+ForeignNodes::~ForeignNodes() { foreign_scopes.pop_back(); }
+
 SourceLocation location(const YAML::Node& node, const std::string& file) {
   SourceLocation loc;
   loc.file = file;
+  for (const auto& scope : foreign_scopes)
+    for (const auto& n : scope.nodes)
+      if (n.is(node)) loc.file = scope.file;
   if (node.IsDefined()) {
     const YAML::Mark m = node.Mark();
     if (!m.is_null()) {

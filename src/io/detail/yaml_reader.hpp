@@ -19,6 +19,17 @@ namespace vbelt::io::detail {
 
 SourceLocation location(const YAML::Node& node, const std::string& file);
 
+/// While alive, nodes of `tree` (and their descendants) are located in
+/// `file` instead of the file a reader was given: used when a case's
+/// overrides (case file) are merged into a drive (drive file).
+class ForeignNodes {
+ public:
+  ForeignNodes(const YAML::Node& tree, std::string file);
+  ~ForeignNodes();
+  ForeignNodes(const ForeignNodes&) = delete;
+  ForeignNodes& operator=(const ForeignNodes&) = delete;
+};
+
 class MapReader {
  public:
   /// `path` is the key path of this map ("" for the document root).

@@ -1,0 +1,148 @@
+// belt_sim's pipeline end to end on small case tables (given losses, reduced
+// thermal settings): every summary column present and finite, parallel runs
+// identical to serial ones, a bad case failing alone with a clear message,
+// outputs complete, and the pulley coupling reducing to the paper's
+// uncoupled model when the contact conductance is zero.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "vbelt/cases/pipeline.hpp"
+#include "vbelt/io/yaml_input.hpp"
+
+using namespace vbelt;
+
+namespace {
+
+std::string data(const std::string& name) { return std::string(VBELT_SOURCE_DIR) + "/tests/data/" + name; }
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Pipeline, TwoCaseTableEndToEnd) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  const auto opts = cases::read_settings(data("two_cases.yaml"));
+  EXPECT_EQ(opts.loss_source, cases::LossSource::Given);
+  EXPECT_DOUBLE_EQ(opts.duration, 300.0);
+  const auto results = cases::run_table(table, opts, 1);
+  ASSERT_EQ(results.size(), 2u);
+  const auto header = cases::summary_header(table);
+  for (const char* col : {"case", "speed_rpm", "torque_driven2_Nm", "torque_driven1_Nm", "tension_N",
+                          "P_ext_driving_W", "P_ext_tensioner_W", "P_ext_driven1_W", "P_ext_idler_W",
+                          "P_ext_driven2_W", "P_ext_total_W", "P_int_W", "Pf_bar_W_m2", "Ph_bar_W_m3", "h_b_W_m2K",
+                          "T_steady_C", "t_steady_s", "T_max_transient_C", "life_factor"})
+    EXPECT_NE(std::find(header.begin(), header.end(), col), header.end()) << col;
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.ok) << r.error;
+    const auto row = cases::summary_row(table, r);
+    ASSERT_EQ(row.size(), header.size());
+    for (std::size_t i = 2; i + 1 < row.size(); ++i) {
+      const double v = std::strtod(row[i].c_str(), nullptr);
+      EXPECT_TRUE(std::isfinite(v) && row[i] != "nan") << header[i] << " = " << row[i] << " (case " << r.id << ")";
+    }
+    // The belt warms up from ambient and settles above it; higher load, hotter belt.
+    EXPECT_GT(r.T_steady_C, 16.2 + 5.0);
+    EXPECT_NEAR(r.T_sensor_C.front(), 16.2, 1e-9);
+    EXPECT_NEAR(r.T_sensor_C.back(), r.T_steady_C, std::max(0.5, 0.01 * (r.T_steady_C - 16.2)) + 1e-9);
+    EXPECT_GE(r.time_s.back(), 300.0);
+    EXPECT_GT(r.life_factor, 0.0);
+  }
+  EXPECT_GT(results[1].T_steady_C, results[0].T_steady_C);
+  // P_ext_total is the sum of the per-pulley values.
+  EXPECT_NEAR(results[1].losses.external_total(), 39.26 + 0.16 + 0.92 + 7.63 + 17.53, 1e-12);
+
+  // Files: complete summary and per-case outputs.
+  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_test";
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  const std::string csv = read((dir / "summary.csv").string());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(read((dir / "summary.json").string()).find("\"T_steady_C\""), std::string::npos);
+  for (const char* f : {"temperature.csv", "losses.csv", "field.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "case_10" / f)) << f;
+  EXPECT_NE(read((dir / "case_10" / "field.vtu").string()).find("</VTKFile>"), std::string::npos);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Pipeline, ParallelEqualsSerial) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  opts.duration = 100.0;
+  opts.settle = false;
+  const auto serial = cases::run_table(table, opts, 1);
+  const auto parallel = cases::run_table(table, opts, 2);
+  ASSERT_EQ(serial.size(), parallel.size());
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(cases::summary_row(table, serial[i]), cases::summary_row(table, parallel[i]));
+    EXPECT_EQ(serial[i].T_sensor_C, parallel[i].T_sensor_C);
+  }
+}
+
+TEST(Pipeline, BadCaseFailsAlone) {
+  const auto table = io::load_case_table(data("bad_tension.yaml"));
+  const auto opts = cases::read_settings(data("bad_tension.yaml"));
+  const auto results = cases::run_table(table, opts, 2);
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_TRUE(results[0].ok) << results[0].error;
+  EXPECT_FALSE(results[1].ok);
+  EXPECT_TRUE(results[2].ok) << results[2].error;
+  EXPECT_EQ(results[1].failed_stage, "layout");
+  EXPECT_NE(results[1].error.find("too_tight"), std::string::npos) << results[1].error;
+  EXPECT_NE(results[1].error.find("cannot close"), std::string::npos) << results[1].error;
+  EXPECT_NE(results[1].error.find("bad_tension.yaml:"), std::string::npos) << results[1].error;
+  // The failed case gets a summary row with its message and no case files.
+  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_bad";
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  EXPECT_FALSE(std::filesystem::exists(dir / "case_too_tight"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "case_good2" / "temperature.csv"));
+  EXPECT_NE(read((dir / "summary.csv").string()).find("failed"), std::string::npos);
+}
+
+TEST(Pipeline, ZeroContactConductanceIsTheUncoupledModel) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  opts.settle = false;
+  opts.contact_conductance = 0.0;
+  const auto coupled = cases::run_case(table.cases[1], opts);
+  opts.pulley_coupling = false;
+  const auto uncoupled = cases::run_case(table.cases[1], opts);
+  ASSERT_TRUE(coupled.ok && uncoupled.ok);
+  EXPECT_NEAR(coupled.T_steady_C, uncoupled.T_steady_C, 1e-9);
+  ASSERT_EQ(coupled.T_sensor_C.size(), uncoupled.T_sensor_C.size());
+  for (std::size_t i = 0; i < coupled.T_sensor_C.size(); ++i)
+    EXPECT_NEAR(coupled.T_sensor_C[i], uncoupled.T_sensor_C[i], 1e-9);
+  // With contact the pulleys, which take (1 − α) of the friction heat, warm
+  // the belt: the coupled steady state is hotter for this loaded case.
+  opts.pulley_coupling = true;
+  opts.contact_conductance = 500.0;
+  const auto with_contact = cases::run_case(table.cases[1], opts);
+  ASSERT_TRUE(with_contact.ok);
+  EXPECT_GT(with_contact.coupling_dT_early_C, 0.0);
+}
+
+TEST(Pipeline, SettingsErrorsNameTheKey) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = (dir / "vbelt_bad_settings.yaml").string();
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  duration: 10\ncases: []\n";
+  try {
+    cases::read_settings(path);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("vbelt_bad_settings.yaml:3:13: key 'settings.duration': missing unit"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  time_stepp: 1 s\ncases: []\n";
+  EXPECT_THROW(cases::read_settings(path), InvalidInput);
+}
