@@ -1,12 +1,147 @@
 // Bindings of vbelt/cases: operating cases and case tables (paper Table IV).
+#include <pybind11/functional.h>
+#include <pybind11/stl/filesystem.h>
 #include <pybind11/stl_bind.h>
+
+#include <filesystem>
+#include <memory>
 
 #include "bindings.hpp"
 #include "vbelt/cases/case_table.hpp"
+#include "vbelt/cases/compare.hpp"
+#include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
+#include "vbelt/thermal/mesh.hpp"
 
 namespace vbelt::python {
+namespace {
+
+void bind_pipeline(py::module_& m) {
+  using namespace vbelt::cases;
+  using namespace pybind11::literals;
+  using release = py::call_guard<py::gil_scoped_release>;
+
+  py::native_enum<LossSource>(m, "LossSource", "enum.Enum", "Where the pipeline takes the power losses from.")
+      .value("DYNAMICS", LossSource::Dynamics, "Belt-chain dynamics to steady state.")
+      .value("GIVEN", LossSource::Given, "The loss values given in the case file.")
+      .finalize();
+
+  py::class_<PipelineOptions> options_cls(m, "PipelineOptions",
+                                "Options of the whole study (the `settings:` of a case table; belt_sim's options).");
+  def_kwargs_init<PipelineOptions>(options_cls);
+  options_cls.def_readwrite("loss_source", &PipelineOptions::loss_source, "LossSource.")
+      .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (DESIGN §6).")
+      .def_readwrite("num_nodes", &PipelineOptions::num_nodes, "Belt nodes of the dynamics [-].")
+      .def_readwrite("max_simulated_time", &PipelineOptions::max_simulated_time, "Dynamics settling limit [s].")
+      .def_readwrite("duration", &PipelineOptions::duration, "Transient from ambient, at least [s].")
+      .def_readwrite("settle", &PipelineOptions::settle, "Go on after `duration` until the steady band is reached.")
+      .def_readwrite("max_duration", &PipelineOptions::max_duration, "Limit of the settling run [s].")
+      .def_readwrite("time_step", &PipelineOptions::time_step, "Transient time step [s].")
+      .def_readwrite("element_size", &PipelineOptions::element_size, "Section mesh size [m].")
+      .def_readwrite("element_order", &PipelineOptions::element_order, "1 or 2.")
+      .def_readwrite("pulley_coupling", &PipelineOptions::pulley_coupling, "Lumped pulley thermal coupling (DESIGN §8).")
+      .def_readwrite("contact_conductance", &PipelineOptions::contact_conductance, "h_c belt-groove [W/(m^2 K)].")
+      .def_readwrite("default_face_width", &PipelineOptions::default_face_width, "Pulley width when not given [m].")
+      .def_readwrite("early_window", &PipelineOptions::early_window, "Unsteady phase for the coupling report [s].")
+      .def_readwrite("life", &PipelineOptions::life, "LifeOptions.")
+      .def("validate", &PipelineOptions::validate, "InvalidInputError naming the field, value and range.")
+      .def("copy", [](const PipelineOptions& x) { return PipelineOptions(x); });
+
+  m.def("read_settings",
+        [](const std::filesystem::path& p, const PipelineOptions& base) { return read_settings(p.string(), base); },
+        "case_file"_a, "base"_a = PipelineOptions{}, release(),
+        "PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.");
+
+  py::class_<StageTiming>(m, "StageTiming", "Wall time of one pipeline stage.")
+      .def_readonly("stage", &StageTiming::stage)
+      .def_readonly("seconds", &StageTiming::seconds, "[s].")
+      .def("__repr__", [](const StageTiming& t) { return "StageTiming('" + t.stage + "', " + std::to_string(t.seconds) + " s)"; });
+
+  auto arr = [](std::vector<double> CaseResult::*f) {
+    return [f](const CaseResult& r) { return to_array(r.*f); };
+  };
+  py::class_<CaseResult>(m, "CaseResult",
+                         "Result of one case (the numbers of summary.csv; temperatures in degC where named _C).")
+      .def_readonly("id", &CaseResult::id)
+      .def_readonly("ok", &CaseResult::ok, "False if a stage failed (see error, failed_stage).")
+      .def_readonly("error", &CaseResult::error, "Message when not ok (stage named).")
+      .def_readonly("failed_stage", &CaseResult::failed_stage)
+      .def_readonly("speed_rpm", &CaseResult::speed_rpm, "Driving speed [rpm].")
+      .def_readonly("torque_Nm", &CaseResult::torque_Nm, "Load torque per driven pulley [N m].")
+      .def_readonly("tension_N", &CaseResult::tension_N, "[N].")
+      .def_readonly("tensioner_angle_deg", &CaseResult::tensioner_angle_deg, "[deg].")
+      .def_readonly("losses", &CaseResult::losses, "PowerLosses [W].")
+      .def_readonly("alpha", &CaseResult::alpha, "Heat partition [-].")
+      .def_readonly("Pf_bar", &CaseResult::Pf_bar, "Flank heat flux [W/m^2].")
+      .def_readonly("Ph_bar", &CaseResult::Ph_bar, "Volumetric source [W/m^3].")
+      .def_readonly("h_b", &CaseResult::h_b, "Convection coefficient [W/(m^2 K)].")
+      .def_readonly("belt_speed", &CaseResult::belt_speed, "Pitch-line speed [m/s].")
+      .def_readonly("T_steady_C", &CaseResult::T_steady_C, "Steady belt temperature [degC].")
+      .def_readonly("t_steady_s", &CaseResult::t_steady_s, "Time to steady state [s].")
+      .def_readonly("T_max_transient_C", &CaseResult::T_max_transient_C, "[degC].")
+      .def_readonly("T_steady_lumped_C", &CaseResult::T_steady_lumped_C, "Steady lumped balance, eq. 2 [degC].")
+      .def_readonly("coupling_dT_early_C", &CaseResult::coupling_dT_early_C,
+                    "max |T_coupled - T_uncoupled| over the early window [K].")
+      .def_property_readonly("time_s", arr(&CaseResult::time_s), "float64 (k,) [s].")
+      .def_property_readonly("T_max_C", arr(&CaseResult::T_max_C), "float64 (k,) [degC].")
+      .def_property_readonly("T_mean_C", arr(&CaseResult::T_mean_C), "float64 (k,) [degC].")
+      .def_property_readonly("T_sensor_C", arr(&CaseResult::T_sensor_C), "float64 (k,) [degC].")
+      .def_readonly("pulley_names", &CaseResult::pulley_names)
+      .def_property_readonly(
+          "pulley_T_C",
+          [](const CaseResult& r) {
+            const auto n = static_cast<py::ssize_t>(r.pulley_T_C.size());
+            const py::ssize_t k = n ? static_cast<py::ssize_t>(r.pulley_T_C[0].size()) : 0;
+            py::array_t<double> a({n, k});
+            for (py::ssize_t i = 0; i < n; ++i) std::copy(r.pulley_T_C[i].begin(), r.pulley_T_C[i].end(), a.mutable_data(i, 0));
+            return a;
+          },
+          "Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).")
+      .def_property_readonly("final_field_K", arr(&CaseResult::final_field_K), "Field at the end, float64 (n,) [K].")
+      .def_property_readonly("steady_field_K", arr(&CaseResult::steady_field_K), "Steady field, float64 (n,) [K].")
+      .def_property_readonly(
+          "mesh", [](const CaseResult& r) { return std::const_pointer_cast<thermal::Mesh>(r.mesh); },
+          "The section Mesh the fields live on (None if the thermal stage did not run).")
+      .def_readonly("life_factor", &CaseResult::life_factor, "L(T_steady)/L_ref [-].")
+      .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient, "Miner damage of the transient [-].")
+      .def_readonly("timings", &CaseResult::timings, "List of StageTiming.")
+      .def("__repr__", [](const CaseResult& r) {
+        return "CaseResult(id='" + r.id + "', ok=" + (r.ok ? "True" : "False") +
+               ", T_steady_C=" + std::to_string(r.T_steady_C) + ")";
+      });
+
+  m.def("run_case", &run_case, "case"_a, "options"_a = PipelineOptions{}, "progress"_a = py::none(), release(),
+        "Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the "
+        "result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).");
+  m.def("run_table",
+        [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, const Progress& progress) {
+          py::gil_scoped_release r;
+          const PipelineOptions opts = o ? *o : (t.source_file.empty() || !std::filesystem::exists(t.source_file)
+                                                     ? PipelineOptions{}
+                                                     : read_settings(t.source_file));
+          return run_table(t, opts, jobs, progress);
+        },
+        "table"_a, "options"_a = py::none(), "jobs"_a = 1, "progress"_a = py::none(),
+        "Run all cases with `jobs` threads (results in table order, identical to a serial run). Without "
+        "`options` the table file's `settings:` are used, as belt_sim does.");
+  m.def("summary_header", &summary_header, "table"_a, "Column names of summary.csv.");
+  m.def("summary_row", &summary_row, "table"_a, "result"_a, "One summary.csv row as strings (as belt_sim writes it).");
+  m.def("write_results",
+        [](const std::filesystem::path& dir, const CaseTable& t, const std::vector<CaseResult>& r) {
+          write_results(dir.string(), t, r);
+        },
+        "dir"_a, "table"_a, "results"_a, release(),
+        "Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, field.vtu} (atomically).");
+  m.def("compare_report",
+        [](const std::filesystem::path& ref, const CaseTable& t, const std::vector<CaseResult>& r) {
+          return compare_report(ref.string(), t, r);
+        },
+        "reference_file"_a, "table"_a, "results"_a, release(),
+        "Text report of our losses, loads and temperatures next to the paper's (data/paper_reference.yaml).");
+}
+
+}  // namespace
 
 void init_cases(py::module_& m) {
   using namespace vbelt::cases;
@@ -71,6 +206,8 @@ void init_cases(py::module_& m) {
         "InvalidInputError naming the case if the belt cannot close within the travel.");
   m.def("layout_report", &layout_report, "case"_a, "state"_a,
         "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.");
+
+  bind_pipeline(m);
 }
 
 }  // namespace vbelt::python

@@ -1,14 +1,22 @@
-// Bindings of vbelt/losses: the cycle-averaged power losses hand-over type.
+// Bindings of vbelt/losses: the cycle-averaged power losses hand-over type,
+// the equivalent thermal loads of the section (paper eq. 2-8, both profiles)
+// and the paper's reference data.
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+
 #include "bindings.hpp"
+#include "vbelt/losses/loads.hpp"
+#include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/losses/power_losses.hpp"
 
 namespace vbelt::python {
 
 void init_losses(py::module_& m) {
   using namespace vbelt::losses;
-  py::class_<PowerLosses> p(m, "PowerLosses", "Cycle-averaged heat sources of a drive [W].");
-  def_kwargs_init<PowerLosses>(p);
-  p.def_readwrite("pulley_names", &PowerLosses::pulley_names, "Pulley names in route order.")
+  py::class_<PowerLosses> pl(m, "PowerLosses", "Cycle-averaged heat sources of a drive [W].");
+  def_kwargs_init<PowerLosses>(pl);
+  pl.def_readwrite("pulley_names", &PowerLosses::pulley_names, "Pulley names in route order.")
       .def_readwrite("external", &PowerLosses::external, "External (friction) loss per pulley [W] (list, copied).")
       .def_readwrite("internal", &PowerLosses::internal, "Internal (hysteresis + damping) loss of the belt [W].")
       .def_readwrite("source", &PowerLosses::source, "Provenance: 'dynamics', 'given', ...")
@@ -21,6 +29,110 @@ void init_losses(py::module_& m) {
              return d;
            },
            "External loss per pulley name [W] as a dict.");
+
+  using namespace pybind11::literals;
+  py::class_<ConvectionPolynomial> cp(m, "ConvectionPolynomial",
+                                      "Eq. 4: h = k1 V^4 + k2 V^3 + k3 V^2 + k4 V + k5, h [W/(m^2 K)], V [m/s].");
+  def_kwargs_init<ConvectionPolynomial>(cp);
+  cp.def_readwrite("k1", &ConvectionPolynomial::k1, "[W s^4/(m^6 K)].")
+      .def_readwrite("k2", &ConvectionPolynomial::k2, "[W s^3/(m^5 K)].")
+      .def_readwrite("k3", &ConvectionPolynomial::k3, "[W s^2/(m^4 K)].")
+      .def_readwrite("k4", &ConvectionPolynomial::k4, "[W s/(m^3 K)].")
+      .def_readwrite("k5", &ConvectionPolynomial::k5, "[W/(m^2 K)].");
+
+  m.def("effusivity", &effusivity, "conductivity"_a, "density"_a, "specific_heat"_a,
+        "Thermal effusivity sqrt(lambda rho c) [W s^0.5/(m^2 K)].");
+  m.def("heat_partition", py::overload_cast<const Belt&, const PulleyMaterial&>(&heat_partition), "belt"_a,
+        "pulley_material"_a, "Heat partition alpha = e_belt / (e_belt + e_pulley) [-] (paper eq. 3).");
+  m.def("convection_coefficient",
+        [](const py::array_t<double, py::array::forcecast>& V, const ConvectionPolynomial& poly) -> py::object {
+          py::array_t<double> out(std::vector<py::ssize_t>(V.shape(), V.shape() + V.ndim()));
+          for (py::ssize_t i = 0; i < V.size(); ++i) out.mutable_data()[i] = convection_coefficient(V.data()[i], poly);
+          if (V.ndim() == 0) return py::float_(out.data()[0]);
+          return std::move(out);
+        },
+        "speed"_a, "poly"_a = ConvectionPolynomial{},
+        "h_b(V) of eq. 4 [W/(m^2 K)] for belt speed(s) V >= 0 [m/s] (scalar or array).");
+
+  py::class_<LoadGeometry> g(m, "LoadGeometry", "Section dimensions the loads need (per metre of belt).");
+  def_kwargs_init<LoadGeometry>(g);
+  g.def_readwrite("belt_length", &LoadGeometry::belt_length, "L_b [m].")
+      .def_readwrite("section_area", &LoadGeometry::section_area, "A [m^2].")
+      .def_readwrite("flank_length", &LoadGeometry::flank_length, "Total flank length in the section [m].")
+      .def_readwrite("convective_perimeter", &LoadGeometry::convective_perimeter, "Perimeter exposed to air [m].")
+      .def("validate", &LoadGeometry::validate);
+
+  py::class_<LoadProfile> lp(m, "LoadProfile",
+                             "How the equivalent loads are formed; 'physical' (default) or 'paper' (Table VIII quirks).");
+  def_kwargs_init<LoadProfile>(lp);
+  lp.def_readwrite("name", &LoadProfile::name)
+      .def_readwrite("apply_alpha", &LoadProfile::apply_alpha, "Eq. 6 with alpha (paper's Table VIII: False).")
+      .def_readwrite("speed_factor", &LoadProfile::speed_factor, "h_b at speed_factor x the given speed [-].")
+      .def_readwrite("belt_length", &LoadProfile::belt_length, "L_b override [m] (0 = geometry).")
+      .def_readwrite("friction_width", &LoadProfile::friction_width, "L_f override [m] (0 = section flanks).")
+      .def_readwrite("section_area", &LoadProfile::section_area, "A_b override [m^2] (0 = section area).")
+      .def_readwrite("alpha", &LoadProfile::alpha, "alpha override [-] (0 = from the effusivities).")
+      .def_readwrite("convection", &LoadProfile::convection, "ConvectionPolynomial.")
+      .def("validate", &LoadProfile::validate)
+      .def_static("physical", &LoadProfile::physical, "The physically consistent profile.")
+      .def_static("paper", &LoadProfile::paper, "The profile that regenerates the paper's Table VIII.");
+
+  py::class_<EquivalentLoads>(m, "EquivalentLoads", "The 2D loads and every number that went into them.")
+      .def_readonly("profile", &EquivalentLoads::profile)
+      .def_readonly("alpha", &EquivalentLoads::alpha, "Heat partition [-].")
+      .def_readonly("alpha_applied", &EquivalentLoads::alpha_applied, "Factor applied in eq. 6 [-].")
+      .def_readonly("external_total", &EquivalentLoads::external_total, "P_fn [W].")
+      .def_readonly("internal", &EquivalentLoads::internal, "P_h [W].")
+      .def_readonly("belt_speed", &EquivalentLoads::belt_speed, "[m/s].")
+      .def_readonly("convection_speed", &EquivalentLoads::convection_speed, "Speed h_b was evaluated at [m/s].")
+      .def_readonly("belt_length", &EquivalentLoads::belt_length, "L_b [m].")
+      .def_readonly("friction_width", &EquivalentLoads::friction_width, "L_f [m].")
+      .def_readonly("section_area", &EquivalentLoads::section_area, "A_b [m^2].")
+      .def_readonly("flank_flux", &EquivalentLoads::flank_flux, "Pf_bar [W/m^2].")
+      .def_readonly("volumetric_source", &EquivalentLoads::volumetric_source, "Ph_bar [W/m^3].")
+      .def_readonly("heat_transfer_coeff", &EquivalentLoads::heat_transfer_coeff, "h_b [W/(m^2 K)].")
+      .def_property_readonly("Pf_bar", [](const EquivalentLoads& e) { return e.flank_flux; }, "Alias of flank_flux [W/m^2].")
+      .def_property_readonly("Ph_bar", [](const EquivalentLoads& e) { return e.volumetric_source; },
+                             "Alias of volumetric_source [W/m^3].")
+      .def_property_readonly("h_b", [](const EquivalentLoads& e) { return e.heat_transfer_coeff; },
+                             "Alias of heat_transfer_coeff [W/(m^2 K)].");
+
+  m.def("equivalent_loads", &equivalent_loads, "losses"_a, "speed"_a, "profile"_a, "geometry"_a, "alpha"_a,
+        "Loads for PowerLosses at belt speed [m/s] with heat partition alpha (ignored if profile.alpha > 0).");
+  m.def("steady_lumped_rise", &steady_lumped_rise, "loads"_a, "geometry"_a,
+        "Steady lumped temperature rise of the 2D model [K].");
+  m.def("steady_balance_rise", &steady_balance_rise, "alpha"_a, "external_total"_a, "internal"_a,
+        "air_contact_area"_a, "heat_transfer_coeff"_a, "Eq. 2 solved for T_b - T_a [K].");
+  m.def("format_side_by_side", &format_side_by_side, "a"_a, "b"_a, "Two load sets as a text table.");
+
+  py::class_<PaperCase>(m, "PaperCase", "A case of the paper's Tables IV-VI.")
+      .def_readonly("id", &PaperCase::id)
+      .def_readonly("driving_speed", &PaperCase::driving_speed, "[rad/s].")
+      .def_readonly("losses", &PaperCase::losses, "PowerLosses of Tables V/VI [W].");
+  py::class_<PaperTableVIIIRow>(m, "PaperTableVIIIRow", "A row of the paper's Table VIII.")
+      .def_readonly("id", &PaperTableVIIIRow::id)
+      .def_readonly("flank_flux", &PaperTableVIIIRow::flank_flux, "Pf_bar [W/m^2].")
+      .def_readonly("volumetric_source", &PaperTableVIIIRow::volumetric_source, "Ph_bar [W/m^3].")
+      .def_readonly("heat_transfer_coeff", &PaperTableVIIIRow::heat_transfer_coeff, "h_b [W/(m^2 K)].");
+  py::class_<PaperReference>(m, "PaperReference", "The seed paper's reference data (data/paper_reference.yaml).")
+      .def_readonly("source_file", &PaperReference::source_file)
+      .def_readonly("driving_pitch_radius", &PaperReference::driving_pitch_radius, "[m].")
+      .def_readonly("pulley_material", &PaperReference::pulley_material)
+      .def_readonly("belt", &PaperReference::belt)
+      .def_readonly("ambient_temperature", &PaperReference::ambient_temperature, "[K].")
+      .def_readonly("printed_alpha", &PaperReference::printed_alpha, "[-].")
+      .def_readonly("belt_length", &PaperReference::belt_length, "L_b [m].")
+      .def_readonly("friction_width", &PaperReference::friction_width, "L_f [m].")
+      .def_readonly("section_area", &PaperReference::section_area, "A_b [m^2].")
+      .def_readonly("convection", &PaperReference::convection)
+      .def_readonly("cases", &PaperReference::cases, "List of PaperCase.")
+      .def_readonly("table_viii", &PaperReference::table_viii, "List of PaperTableVIIIRow.")
+      .def("find_case", &PaperReference::find_case, "id"_a, py::return_value_policy::copy)
+      .def("find_table_viii", &PaperReference::find_table_viii, "id"_a, py::return_value_policy::copy)
+      .def("pitch_line_speed", &PaperReference::pitch_line_speed, "id"_a, "Driving pitch-line speed [m/s].");
+  m.def("load_paper_reference",
+        [](const std::filesystem::path& p) { return load_paper_reference(p.string()); }, "path"_a,
+        py::call_guard<py::gil_scoped_release>(), "Read data/paper_reference.yaml (InvalidInputError with file:line).");
 }
 
 }  // namespace vbelt::python

@@ -12,6 +12,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,7 @@ void init_io(py::module_& m);
 void init_cases(py::module_& m);
 void init_losses(py::module_& m);
 void init_life(py::module_& m);
+void init_thermal(py::module_& m);
 
 /// Constructor taking keyword arguments named like the fields:
 /// `Pulley(name="driving", radius=0.06675)`. Unknown names raise TypeError.
@@ -78,6 +80,19 @@ void def_kwargs_init(Class& cls) {
             return obj.cast<T>();
           }),
           "Create with default values; keyword arguments set fields of the same name.");
+}
+
+/// 1-D float64 array copied from a vector.
+inline py::array_t<double> to_array(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+/// Vector copied from any 1-D array-like of numbers.
+inline std::vector<double> to_vector(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 1) throw py::value_error("expected a 1-D array, got " + std::to_string(a.ndim()) + " dimensions");
+  return std::vector<double>(a.data(), a.data() + a.size());
 }
 
 /// (n, 2) float64 array of points [m].

@@ -7,10 +7,12 @@ PYBIND11_MODULE(_core, m) {
       "vbeltcore._core: compiled bindings of the vbelt C++ library (V-belt temperature "
       "and life). Use the public package `vbeltcore`; all quantities are SI.";
   m.attr("__version__") = VBELTCORE_VERSION;
+  // Order matters where a binding uses another area's types as default arguments.
   vbelt::python::init_core(m);
   vbelt::python::init_layout(m);
-  vbelt::python::init_io(m);
-  vbelt::python::init_cases(m);
   vbelt::python::init_losses(m);
   vbelt::python::init_life(m);
+  vbelt::python::init_thermal(m);
+  vbelt::python::init_cases(m);
+  vbelt::python::init_io(m);
 }

@@ -31,14 +31,41 @@ from ._core import (  # noqa: F401
     load_drive, drive_from_yaml_text, load_case_table, case_table_from_yaml_text,
     # cases
     TensionMeaning, GivenLosses, Case, CaseList, CaseTable, StaticState, static_state, layout_report,
-    # losses
-    PowerLosses,
+    # losses and thermal loads
+    PowerLosses, ConvectionPolynomial, LoadGeometry, LoadProfile, EquivalentLoads, effusivity, heat_partition,
+    convection_coefficient, equivalent_loads, steady_lumped_rise, steady_balance_rise, format_side_by_side,
+    PaperCase, PaperTableVIIIRow, PaperReference, load_paper_reference,
     # life
     LifeModel, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
+    # thermal
+    Material, Mesh, MeshOptions, SectionGeometry, GmshReadOptions, make_section_mesh, make_rectangle_mesh,
+    make_quadratic, fig1_layers, section_geometry, top_midpoint, read_gmsh, evaluate,
+    TimeScheme, MassType, CholmodMode, Monitor, BoundaryLoad, HeatLoads, SolverOptions, SolverStats, HeatSolver,
+    TransientOptions, TransientResult, default_sensor_point, run_transient, solve_steady, write_vtu,
+    write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
+    PaperCaseOptions, PaperCaseResult, run_paper_case,
+    # pipeline
+    LossSource, PipelineOptions, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
+    summary_row, write_results, compare_report,
 )
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
 _dicts.install()
+
+
+def summary_records(table: CaseTable, results: list) -> list[dict]:
+    """The rows of belt_sim's summary.csv as dicts (numbers as float, text as str, empty as None)."""
+    header = summary_header(table)
+    records = []
+    for r in results:
+        rec = {}
+        for key, text in zip(header, summary_row(table, r)):
+            if key in ("case", "status", "error") or text == "":
+                rec[key] = text if text != "" else None
+            else:
+                rec[key] = float(text)
+        records.append(rec)
+    return records
 
 
 def drive_from_dict(data: dict) -> Drive:

@@ -38,6 +38,18 @@ FIELDS: dict[type, tuple[str, ...]] = {
                         "activation_energy"),
     _core.DutyPoint: ("name", "temperature", "duration"),
     _core.Circle: ("centre", "signed_radius", "name"),
+    _core.PipelineOptions: ("loss_source", "load_profile", "num_nodes", "max_simulated_time", "duration", "settle",
+                            "max_duration", "time_step", "element_size", "element_order", "pulley_coupling",
+                            "contact_conductance", "default_face_width", "early_window", "life"),
+    _core.Material: ("name", "conductivity", "density", "specific_heat"),
+    _core.MeshOptions: ("element_size", "order"),
+    _core.BoundaryLoad: ("tag", "heat_flux", "heat_transfer_coeff", "reference_temperature"),
+    _core.HeatLoads: ("volumetric_source", "boundaries", "initial_temperature"),
+    _core.SolverOptions: ("scheme", "mass", "cholmod", "time_step"),
+    _core.ConvectionPolynomial: ("k1", "k2", "k3", "k4", "k5"),
+    _core.LoadGeometry: ("belt_length", "section_area", "flank_length", "convective_perimeter"),
+    _core.LoadProfile: ("name", "apply_alpha", "speed_factor", "belt_length", "friction_width", "section_area",
+                        "alpha", "convection"),
 }
 
 # Type of nested fields that hold bound objects (or lists of them).
@@ -53,6 +65,9 @@ NESTED: dict[tuple[type, str], type] = {
     (_core.Case, "given_losses"): _core.GivenLosses,
     (_core.Case, "drive"): _core.Drive,
     (_core.CaseTable, "cases"): _core.Case,
+    (_core.PipelineOptions, "life"): _core.LifeOptions,
+    (_core.HeatLoads, "boundaries"): _core.BoundaryLoad,
+    (_core.LoadProfile, "convection"): _core.ConvectionPolynomial,
 }
 
 ENUMS: dict[tuple[type, str], type] = {
@@ -62,6 +77,10 @@ ENUMS: dict[tuple[type, str], type] = {
     (_core.BeltSection, "shape"): _core.SectionShape,
     (_core.Case, "tension_meaning"): _core.TensionMeaning,
     (_core.LifeOptions, "model"): _core.LifeModel,
+    (_core.PipelineOptions, "loss_source"): _core.LossSource,
+    (_core.SolverOptions, "scheme"): _core.TimeScheme,
+    (_core.SolverOptions, "mass"): _core.MassType,
+    (_core.SolverOptions, "cholmod"): _core.CholmodMode,
 }
 
 POINTS = {(_core.Pulley, "centre"), (_core.Tensioner, "pivot"), (_core.Circle, "centre")}

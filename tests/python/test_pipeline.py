@@ -1,0 +1,112 @@
+"""The pipeline from Python gives the numbers belt_sim writes to summary.csv."""
+from __future__ import annotations
+
+import csv
+import os
+import pathlib
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import vbeltcore as vb
+from conftest import SOURCE_DIR
+
+SMALL_TABLE = SOURCE_DIR / "tests" / "data" / "two_cases.yaml"
+
+
+def belt_sim_path() -> pathlib.Path | None:
+    env = os.environ.get("VBELT_BELT_SIM")
+    candidates = [pathlib.Path(env)] if env else []
+    candidates.append(SOURCE_DIR / "build" / "belt_sim")
+    for c in candidates:
+        if c.is_file() and os.access(c, os.X_OK):
+            return c
+    found = shutil.which("belt_sim")
+    return pathlib.Path(found) if found else None
+
+
+@pytest.fixture(scope="module")
+def small():
+    table = vb.load_case_table(SMALL_TABLE)
+    results = vb.run_table(table)
+    return table, results
+
+
+def test_results_are_arrays(small):
+    table, results = small
+    assert [r.id for r in results] == ["1", "10"]
+    for r in results:
+        assert r.ok, r.error
+        k = r.time_s.shape[0]
+        for arr in (r.time_s, r.T_max_C, r.T_mean_C, r.T_sensor_C):
+            assert arr.dtype == np.float64 and arr.shape == (k,)
+        assert np.all(np.diff(r.time_s) > 0)
+        assert np.all(r.T_max_C >= r.T_mean_C - 1e-9)
+        assert r.pulley_T_C.shape == (len(r.pulley_names), k)
+        assert r.final_field_K.shape == r.steady_field_K.shape == (r.mesh.num_nodes,)
+        assert r.mesh.triangles.shape == (r.mesh.num_triangles, 3)
+        # The steady field's maximum is the reported steady temperature or close to it.
+        assert r.T_steady_C <= r.steady_field_K.max() - 273.15 + 1e-9
+        assert r.losses.source == "given"
+        assert r.losses.external_total() == pytest.approx(sum(table.case(r.id).given_losses.external.values()))
+    assert results[1].T_steady_C > results[0].T_steady_C  # 600 rpm and 90 N m run hotter than 300 rpm idle
+
+
+def test_run_case_equals_run_table(small):
+    table, results = small
+    opts = vb.read_settings(table.source_file)
+    assert opts.loss_source == vb.LossSource.GIVEN
+    r = vb.run_case(table.case("10"), opts)
+    assert vb.summary_row(table, r) == vb.summary_row(table, results[1])
+    seen = []
+    vb.run_table(table, opts, jobs=2, progress=lambda cid, stage, t: seen.append((cid, stage)))
+    assert ("1", "thermal") in seen or any(s[0] == "1" for s in seen)
+
+
+def test_python_equals_belt_sim_summary(small, tmp_path):
+    exe = belt_sim_path()
+    if exe is None:
+        pytest.skip("belt_sim not built (set VBELT_BELT_SIM)")
+    table, results = small
+    out = tmp_path / "out"
+    proc = subprocess.run([str(exe), "--case", str(SMALL_TABLE), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    with open(out / "summary.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == vb.summary_header(table)
+    assert rows[1:] == [vb.summary_row(table, r) for r in results]
+    # And the same through the record helper, as numbers.
+    records = vb.summary_records(table, results)
+    assert records[0]["T_steady_C"] == pytest.approx(results[0].T_steady_C, rel=1e-9)
+    assert records[1]["P_int_W"] == pytest.approx(153.5)
+    # The history file holds the arrays Python sees.
+    hist = np.genfromtxt(out / "case_10" / "temperature.csv", delimiter=",", names=True)
+    assert hist["T_max_C"] == pytest.approx(results[1].T_max_C, rel=1e-9)
+
+
+def test_write_results_and_plots(small, tmp_path):
+    table, results = small
+    vb.write_results(tmp_path, table, results)
+    assert (tmp_path / "summary.csv").is_file() and (tmp_path / "case_1" / "field.vtu").is_file()
+    from vbeltcore import plots
+
+    ax = plots.plot_temperature_rise(results)
+    assert len(ax.lines) == 2
+    ax.figure.savefig(tmp_path / "rise.png")
+    ax = plots.plot_losses(results)
+    assert len(ax.patches) == 2 * 6
+    ax.figure.savefig(tmp_path / "losses.png")
+    r = results[1]
+    ax = plots.plot_section_field(r.mesh, values=r.steady_field_K, title="steady")
+    ax.figure.savefig(tmp_path / "field.png")
+    for name in ("rise.png", "losses.png", "field.png"):
+        assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_bad_options_raise():
+    table = vb.load_case_table(SMALL_TABLE)
+    with pytest.raises(vb.InvalidInputError, match="element_order"):
+        vb.run_case(table.cases[0], vb.PipelineOptions(loss_source=vb.LossSource.GIVEN, element_order=3))
