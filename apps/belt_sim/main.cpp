@@ -12,6 +12,7 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 namespace {
@@ -115,13 +116,21 @@ int main(int argc, char** argv) {
     std::cerr << "belt_sim: case " << table.cases.front().id << ": " << e.what() << "\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
-  cases::Progress progress;
-  if (!quiet)
-    progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
-      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
-                   case_elapsed);
-    };
+  // The run log records the command, the progress and every case's outcome.
+  std::string log = "belt_sim";
+  for (int i = 1; i < argc; ++i) log += std::string(" ") + argv[i];
+  log += "\ncase table: " + table.source_file + "\ndrive: " + table.drive_file + "\n";
+  log += std::string("losses: ") + (opts.loss_source == cases::LossSource::Given ? "given" : "dynamics") +
+         ", load profile: " + opts.load_profile + ", pulley coupling: " + (opts.pulley_coupling ? "on" : "off") +
+         ", jobs: " + std::to_string(jobs) + "\n";
+  cases::Progress progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
+                  case_elapsed);
+    log += buf;  // run_table serialises progress calls
+    if (!quiet) std::fputs(buf, stderr);
+  };
   std::vector<cases::CaseResult> results;
   try {
     results = cases::run_table(table, opts, jobs, progress);
@@ -137,7 +146,16 @@ int main(int argc, char** argv) {
     if (!r.ok) {
       ++failed;
       std::cerr << "belt_sim: " << r.error << "\n";
+      log += "FAILED: " + r.error + "\n";
     }
+  log += std::to_string(results.size()) + " cases, " + std::to_string(failed) + " failed, " +
+         std::to_string(wall) + " s wall\n";
+  try {
+    io::write_file_atomic(out_dir + "/run.log", log);
+  } catch (const Error& e) {
+    std::cerr << "belt_sim: " << e.what() << "\n";
+    return 2;
+  }
   if (!compare_file.empty()) {
     try {
       std::cout << "\n" << cases::compare_report(compare_file, table, results);
@@ -146,7 +164,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, case_<id>/)\n",
+  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, run.log, case_<id>/)\n",
               results.size(), failed, wall, out_dir.c_str());
   return failed ? 1 : 0;
 }

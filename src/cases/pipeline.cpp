@@ -102,7 +102,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
   std::string stage = "layout";
   auto mark = [&](const std::string& s, Clock::time_point t0) {
     r.timings.push_back({s, seconds_since(t0)});
-    if (progress) progress(c.id, s, seconds_since(t_case));
+    if (progress) progress(c.id, s + " done", seconds_since(t_case));
   };
   try {
     auto t0 = Clock::now();
