@@ -23,6 +23,15 @@ const char* to_string(TimeScheme s) {
   return "?";
 }
 const char* to_string(MassType m) { return m == MassType::Consistent ? "consistent" : "lumped"; }
+const char* to_string(CholmodOrdering o) {
+  switch (o) {
+    case CholmodOrdering::Default: return "default";
+    case CholmodOrdering::AMD: return "amd";
+    case CholmodOrdering::METIS: return "metis";
+    case CholmodOrdering::NESDIS: return "nesdis";
+  }
+  return "?";
+}
 const char* to_string(CholmodMode m) {
   return m == CholmodMode::Simplicial ? "simplicial" : m == CholmodMode::Supernodal ? "supernodal" : "auto";
 }
@@ -226,12 +235,16 @@ struct HeatSolver::Impl {
   enum class Kind { None, Theta, Bdf2 };
   Kind factored = Kind::None;      // what the factor currently holds
   bool matrices_dirty = true;      // h or dt changed
-  SpMat S, B;                      // system matrix and rhs matrix (B T^n)
+  SpMat S;                         // system matrix
+  // Row-major copies for the right-hand-side products: a row-major sparse
+  // matrix-vector product is a gather (dot per row), faster than the
+  // column-major scatter, and the per-step cost is budgeted against the solve.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> M_rows, B_rows;
   detail::CholmodLLT llt;
   std::vector<double> step_heat;   // per tag
   SolverStats stats;
 
-  Impl(const Mesh& m, const HeatLoads& loads, const SolverOptions& o) : mesh(m), opt(o), llt(o.cholmod) {
+  Impl(const Mesh& m, const HeatLoads& loads, const SolverOptions& o) : mesh(m), opt(o), llt(o) {
     mesh.validate();
     opt.validate();
     loads.validate(mesh);
@@ -253,6 +266,7 @@ struct HeatSolver::Impl {
     for (int k = 0; k < a.M.outerSize(); ++k)
       for (SpMat::InnerIterator it(a.M, k); it; ++it) mass_w[it.row()] += it.value();
     for (double w : a.area_w) area += w;
+    M_rows = a.M;
     T.assign(n, loads.initial_temperature);
     T_prev = T;
     f.assign(n, 0.0);
@@ -290,7 +304,7 @@ struct HeatSolver::Impl {
       return X;
     };
     S = combo(cm, ck);
-    B = combo(bm, bk);
+    if (opt.scheme == TimeScheme::CrankNicolson) B_rows = combo(bm, bk);
     stats.assembly_seconds += seconds_since(t0);
   }
 
@@ -299,10 +313,10 @@ struct HeatSolver::Impl {
     switch (kind) {
       case Kind::Theta: {
         const double th = opt.scheme == TimeScheme::CrankNicolson ? 0.5 : 1.0;
-        build(1.0 / dt, th, 1.0 / dt, -(1.0 - th));
+        build(1.0 / dt, th, 1.0 / dt, -(1.0 - th));  // B used by Crank–Nicolson only
         break;
       }
-      case Kind::Bdf2: build(1.5 / dt, 1.0, 2.0 / dt, 0.0); break;  // B T^n = (2/dt) M T^n
+      case Kind::Bdf2: build(1.5 / dt, 1.0, 0.0, 0.0); break;
       case Kind::None: return;
     }
     if (!llt.analyzed()) {
@@ -335,10 +349,16 @@ struct HeatSolver::Impl {
     const int n = static_cast<int>(T.size());
     Eigen::Map<const Eigen::VectorXd> Tn(T.data(), n);
     Eigen::Map<Eigen::VectorXd> r(rhs.data(), n);
-    r.noalias() = B * Tn;
-    if (bdf2) {
-      Eigen::Map<const Eigen::VectorXd> Tp(T_prev.data(), n);
-      r.noalias() -= (0.5 / opt.time_step) * (a.M * Tp);
+    Eigen::Map<Eigen::VectorXd> w(work.data(), n);
+    const double idt = 1.0 / opt.time_step;
+    if (bdf2) {  // rhs = M (2 T^n − ½ T^{n−1}) / dt + f
+      w = (2.0 * idt) * Tn - (0.5 * idt) * Eigen::Map<const Eigen::VectorXd>(T_prev.data(), n);
+      r.noalias() = M_rows * w;
+    } else if (opt.scheme == TimeScheme::CrankNicolson) {
+      r.noalias() = B_rows * Tn;
+    } else {  // backward Euler: rhs = M T^n / dt + f
+      w = idt * Tn;
+      r.noalias() = M_rows * w;
     }
     r += Eigen::Map<const Eigen::VectorXd>(f.data(), n);
     const bool cn = opt.scheme == TimeScheme::CrankNicolson;
@@ -439,7 +459,7 @@ std::vector<double> HeatSolver::solve_steady() {
   axpy_into(A, 1.0, I.a.K);
   for (std::size_t t = 0; t < I.ntags; ++t)
     if (I.h[t] != 0.0) axpy_into(A, I.h[t], I.a.R[t]);
-  detail::CholmodLLT llt(I.opt.cholmod);
+  detail::CholmodLLT llt(I.opt);
   const auto t0 = Clock::now();
   llt.factorize(A, "steady conduction");
   I.stats.factorization_seconds += seconds_since(t0);
@@ -476,6 +496,17 @@ double HeatSolver::time_step() const { return impl_->opt.time_step; }
 const Mesh& HeatSolver::mesh() const { return impl_->mesh; }
 const SolverOptions& HeatSolver::options() const { return impl_->opt; }
 const SolverStats& HeatSolver::stats() const { return impl_->stats; }
+
+double HeatSolver::measure_bare_solve_seconds(int repetitions) {
+  auto& I = *impl_;
+  if (I.factored == Impl::Kind::None)
+    throw SolverError("measure_bare_solve_seconds: no factor yet", time_, "take a step first");
+  if (repetitions < 1) throw InvalidInput("measure_bare_solve_seconds: repetitions must be >= 1");
+  std::vector<double> x(I.rhs.size());
+  const auto t0 = Clock::now();
+  for (int k = 0; k < repetitions; ++k) I.llt.solve(I.rhs.data(), x.data());
+  return seconds_since(t0) / repetitions;
+}
 
 // ---------------------------------------------------------------------------
 Vec2 default_sensor_point(const Mesh& mesh) {
@@ -534,10 +565,8 @@ TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const Tr
   return r;
 }
 
-std::vector<double> solve_steady(const Mesh& mesh, const HeatLoads& loads, CholmodMode cholmod) {
-  SolverOptions o;
-  o.cholmod = cholmod;
-  HeatSolver s(mesh, loads, o);
+std::vector<double> solve_steady(const Mesh& mesh, const HeatLoads& loads, const SolverOptions& options) {
+  HeatSolver s(mesh, loads, options);
   return s.solve_steady();
 }
 

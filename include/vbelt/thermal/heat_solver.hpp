@@ -43,10 +43,14 @@ enum class MassType { Consistent, Lumped };
 /// CHOLMOD factorization kind (measured: simplicial is faster for 2D
 /// sections up to ~1e5 unknowns with Debian's reference BLAS; see bench_thermal).
 enum class CholmodMode { Simplicial, Supernodal, Auto };
+/// Fill-reducing ordering: CHOLMOD's default strategy (AMD, METIS if AMD
+/// fills badly), or one method forced.
+enum class CholmodOrdering { Default, AMD, METIS, NESDIS };
 
 const char* to_string(TimeScheme s);
 const char* to_string(MassType m);
 const char* to_string(CholmodMode m);
+const char* to_string(CholmodOrdering o);
 
 /// Conditions on one boundary tag.
 struct BoundaryLoad {
@@ -69,6 +73,8 @@ struct SolverOptions {
   TimeScheme scheme = TimeScheme::BDF2;      ///< time integration
   MassType mass = MassType::Consistent;      ///< mass matrix
   CholmodMode cholmod = CholmodMode::Simplicial;  ///< factorization kind
+  CholmodOrdering ordering = CholmodOrdering::Default;  ///< fill-reducing ordering
+  bool ll_factor = false;                    ///< simplicial: keep L L' instead of L D L' (CHOLMOD final_ll)
   double time_step = 1.0;                    ///< fixed step dt > 0 [s]
   void validate() const;
 };
@@ -137,6 +143,10 @@ class HeatSolver {
   const Mesh& mesh() const;
   const SolverOptions& options() const;
   const SolverStats& stats() const;
+  /// Diagnostic for benchmarks: time `repetitions` bare CHOLMOD solves with
+  /// the current factor on the last right-hand side [s per solve]. Requires a
+  /// step to have been taken; does not change the state.
+  double measure_bare_solve_seconds(int repetitions);
 
  private:
   struct Impl;
@@ -182,7 +192,6 @@ Vec2 default_sensor_point(const Mesh& mesh);
 TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const TransientOptions& options = {});
 
 /// Direct steady solve (K + Σ h R) T = f.
-std::vector<double> solve_steady(const Mesh& mesh, const HeatLoads& loads,
-                                 CholmodMode cholmod = CholmodMode::Simplicial);
+std::vector<double> solve_steady(const Mesh& mesh, const HeatLoads& loads, const SolverOptions& options = {});
 
 }  // namespace vbelt::thermal

@@ -42,13 +42,21 @@ const char* status_name(int s) {
 }
 }  // namespace
 
-CholmodLLT::CholmodLLT(CholmodMode mode) {
+CholmodLLT::CholmodLLT(const SolverOptions& o) {
   cholmod_start(&c_);
   c_.print = 0;  // the library never prints; statuses are turned into exceptions
   c_.error_handler = nullptr;
-  c_.supernodal = mode == CholmodMode::Simplicial   ? CHOLMOD_SIMPLICIAL
-                  : mode == CholmodMode::Supernodal ? CHOLMOD_SUPERNODAL
-                                                    : CHOLMOD_AUTO;
+  c_.supernodal = o.cholmod == CholmodMode::Simplicial   ? CHOLMOD_SIMPLICIAL
+                  : o.cholmod == CholmodMode::Supernodal ? CHOLMOD_SUPERNODAL
+                                                         : CHOLMOD_AUTO;
+  c_.final_ll = o.ll_factor ? 1 : 0;
+  if (o.ordering != CholmodOrdering::Default) {
+    c_.nmethods = 1;
+    c_.method[0].ordering = o.ordering == CholmodOrdering::AMD     ? CHOLMOD_AMD
+                            : o.ordering == CholmodOrdering::METIS ? CHOLMOD_METIS
+                                                                   : CHOLMOD_NESDIS;
+    c_.postorder = 1;
+  }
 }
 
 CholmodLLT::~CholmodLLT() {

@@ -14,7 +14,7 @@ namespace vbelt::thermal::detail {
 
 class CholmodLLT {
  public:
-  explicit CholmodLLT(CholmodMode mode);
+  explicit CholmodLLT(const SolverOptions& options);
   ~CholmodLLT();
   CholmodLLT(const CholmodLLT&) = delete;
   CholmodLLT& operator=(const CholmodLLT&) = delete;

@@ -284,12 +284,20 @@ TEST(SteadySolve, SingularWithoutRobinIsReported) {
   EXPECT_THROW(solve_steady(m, l), FactorizationError);
 }
 
-TEST(SteadySolve, SimplicialAndSupernodalAgree) {
+TEST(SteadySolve, AllCholmodModesAndOrderingsAgree) {
   const Mesh m = b_section_mesh(0.5e-3, 2);
   const auto l = robin_all(m, 20.0, 290.0, 1e5);
-  const auto a = solve_steady(m, l, CholmodMode::Simplicial);
-  const auto b = solve_steady(m, l, CholmodMode::Supernodal);
-  double d = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  EXPECT_LT(d, 1e-9);
+  const auto a = solve_steady(m, l);
+  for (CholmodMode mode : {CholmodMode::Simplicial, CholmodMode::Supernodal, CholmodMode::Auto})
+    for (CholmodOrdering ord : {CholmodOrdering::AMD, CholmodOrdering::METIS, CholmodOrdering::NESDIS})
+      for (bool ll : {false, true}) {
+        SolverOptions o;
+        o.cholmod = mode;
+        o.ordering = ord;
+        o.ll_factor = ll;
+        const auto b = solve_steady(m, l, o);
+        double d = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+        EXPECT_LT(d, 1e-9) << to_string(mode) << " " << to_string(ord) << " ll " << ll;
+      }
 }

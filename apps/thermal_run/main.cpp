@@ -1,0 +1,114 @@
+// thermal_run — the belt's cross-section thermal model alone, on one of the
+// paper's cases (heat sources of Tables V/VI turned into 2D loads by the
+// "paper" or "physical" profile). Writes into the output directory:
+//   history.csv  T(t) of the maximum, the mean and the top-midpoint sensor
+//   field.vtu    final temperature field (ParaView)
+//   field.csv    final temperature field, one row per node
+//   loads.txt    both load profiles side by side and a summary
+// Example: thermal_run --case 5 --profile paper --out results/thermal_case5
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/losses/paper_reference.hpp"
+#include "vbelt/thermal/belt_thermal.hpp"
+#include "vbelt/thermal/vtk.hpp"
+
+#ifndef VBELT_SOURCE_DIR
+#define VBELT_SOURCE_DIR "."
+#endif
+
+using namespace vbelt;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Cross-section thermal model of the V-belt on one of the paper's cases (Tables V/VI)."};
+  int case_id = 5;
+  std::string profile = "paper";
+  std::string out = "results/thermal_case5";
+  std::string reference = std::string(VBELT_SOURCE_DIR) + "/data/paper_reference.yaml";
+  double duration = 900.0, dt = 1.0, mesh_size_mm = 0.15;
+  int order = 1;
+  std::string scheme = "bdf2", mass = "consistent";
+  bool no_flank_convection = false;
+  app.add_option("--case", case_id, "case of the paper's Tables IV-VI (1..10)")->capture_default_str();
+  app.add_option("--profile", profile, "loads profile given to the FEM: paper (Table VIII) or physical")
+      ->check(CLI::IsMember({"paper", "physical"}))
+      ->capture_default_str();
+  app.add_option("--out", out, "output directory")->capture_default_str();
+  app.add_option("--reference", reference, "paper reference data (YAML)")->capture_default_str();
+  app.add_option("--duration", duration, "simulated time [s]")->capture_default_str();
+  app.add_option("--dt", dt, "time step [s]")->capture_default_str();
+  app.add_option("--scheme", scheme, "time scheme")
+      ->check(CLI::IsMember({"bdf2", "be", "cn"}))
+      ->capture_default_str();
+  app.add_option("--mass", mass, "mass matrix")->check(CLI::IsMember({"consistent", "lumped"}))->capture_default_str();
+  app.add_option("--mesh-size", mesh_size_mm, "element size [mm]")->capture_default_str();
+  app.add_option("--order", order, "element order (1 = P1, 2 = P2)")->check(CLI::IsMember({1, 2}))->capture_default_str();
+  app.add_flag("--no-flank-convection", no_flank_convection, "no convection on the flanks (flux only)");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const auto ref = losses::load_paper_reference(reference);
+    thermal::PaperCaseOptions o;
+    o.case_id = case_id;
+    o.profile = profile;
+    o.mesh.element_size = units::mm(mesh_size_mm);
+    o.mesh.order = order;
+    o.transient.duration = duration;
+    o.transient.solver.time_step = dt;
+    o.transient.solver.scheme = scheme == "be"   ? thermal::TimeScheme::BackwardEuler
+                                : scheme == "cn" ? thermal::TimeScheme::CrankNicolson
+                                                 : thermal::TimeScheme::BDF2;
+    o.transient.solver.mass = mass == "lumped" ? thermal::MassType::Lumped : thermal::MassType::Consistent;
+    o.boundary.convect_flanks = !no_flank_convection;
+    const auto r = thermal::run_paper_case(ref, o);
+    const auto& t = r.transient;
+
+    std::filesystem::create_directories(out);
+    thermal::write_history_csv(out + "/history.csv", t);
+    thermal::write_vtu(out + "/field.vtu", r.mesh, t.final_field);
+    thermal::write_field_csv(out + "/field.csv", r.mesh, t.final_field);
+
+    char buf[512];
+    std::string text = "case " + std::to_string(case_id) + ", FEM loads: " + profile + " profile\n\n";
+    text += losses::format_side_by_side(r.paper_loads, r.physical_loads);
+    const double Ta = r.ambient_temperature;
+    std::snprintf(buf, sizeof buf,
+                  "\nambient %.2f degC; mesh %zu nodes, %zu P%d triangles; %zu steps of %.3g s (%s, %s mass)\n"
+                  "at t = %.0f s: max %.2f degC, mean %.2f degC, sensor (top midpoint) %.2f degC\n"
+                  "steady:       max %.2f degC, mean %.2f degC, sensor %.2f degC; lumped estimate %.2f degC\n",
+                  units::to_celsius(Ta), r.mesh.num_nodes(), r.mesh.num_triangles(), r.mesh.order,
+                  t.times.size() - 1, dt, scheme.c_str(), mass.c_str(), t.times.back(),
+                  units::to_celsius(t.max_temperature.back()), units::to_celsius(t.mean_temperature.back()),
+                  units::to_celsius(t.sensor_temperature.back()), units::to_celsius(t.steady_max),
+                  units::to_celsius(t.steady_mean), units::to_celsius(t.steady_sensor),
+                  units::to_celsius(Ta + r.lumped_rise));
+    text += buf;
+    if (std::isnan(t.time_to_steady))
+      text += "time to steady state (sensor within max(0.5 K, 1 % of rise)): not reached\n";
+    else {
+      std::snprintf(buf, sizeof buf, "time to steady state (sensor within max(0.5 K, 1 %% of rise)): %.0f s\n",
+                    t.time_to_steady);
+      text += buf;
+    }
+    std::snprintf(buf, sizeof buf, "solver: %d factorizations, %.1f ms factorizing, %.1f ms stepping\n",
+                  t.stats.num_factorizations, 1e3 * t.stats.factorization_seconds, 1e3 * t.stats.step_seconds);
+    text += buf;
+    text += "outputs: " + out + "/history.csv, " + out + "/field.vtu, " + out + "/field.csv, " + out + "/loads.txt\n";
+    thermal::write_file_atomically(out + "/loads.txt", text);
+    std::fputs(text.c_str(), stdout);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "thermal_run: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermal_run: unexpected error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
