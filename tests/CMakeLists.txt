@@ -11,7 +11,7 @@ endforeach()
 # belt_sim as users run it: exit status and messages.
 if(VBELT_BUILD_APPS)
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
-  add_test(NAME cli/help COMMAND ${expect} 0 "--losses TEXT:.dynamics,given." $<TARGET_FILE:belt_sim> --help)
+  add_test(NAME cli/help COMMAND ${expect} 0 "--losses TEXT:.dynamics,given,quasi_static." $<TARGET_FILE:belt_sim> --help)
   add_test(NAME cli/bad_input_names_place COMMAND ${expect} 2
     "bad_radius.yaml.*:[0-9]+:[0-9]+: key 'pulleys\\[[0-9]\\]\\.pitch_diameter': must be > 0"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.yaml)

@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   app.add_flag("--layout-only", layout_only, "print the layout table of each case and stop");
-  app.add_option("--losses", losses, "loss source: dynamics (belt-chain model) or given (values in the case file)")
-      ->check(CLI::IsMember({"dynamics", "given"}));
+  app.add_option("--losses", losses,
+                 "loss source: dynamics (belt-chain model), given (values in the case file) or quasi_static "
+                 "(creep theory + hysteresis model, milliseconds per case)")
+      ->check(CLI::IsMember({"dynamics", "given", "quasi_static"}));
   app.add_option("--profile", profile, "thermal load profile: physical (default) or paper (Table VIII quirks)")
       ->check(CLI::IsMember({"physical", "paper"}));
   app.add_option("--duration", duration, "transient duration [s] (default 900)")->check(CLI::PositiveNumber);
@@ -83,7 +85,10 @@ int main(int argc, char** argv) {
   try {
     table = io::load_case_table(case_file);
     opts = cases::read_settings(case_file);
-    if (!losses.empty()) opts.loss_source = losses == "given" ? cases::LossSource::Given : cases::LossSource::Dynamics;
+    if (!losses.empty())
+      opts.loss_source = losses == "given"          ? cases::LossSource::Given
+                         : losses == "quasi_static" ? cases::LossSource::QuasiStatic
+                                                    : cases::LossSource::Dynamics;
     if (!profile.empty()) opts.load_profile = profile;
     if (duration) opts.duration = *duration;
     if (time_step) opts.time_step = *time_step;
@@ -120,7 +125,7 @@ int main(int argc, char** argv) {
   std::string log = "belt_sim";
   for (int i = 1; i < argc; ++i) log += std::string(" ") + argv[i];
   log += "\ncase table: " + table.source_file + "\ndrive: " + table.drive_file + "\n";
-  log += std::string("losses: ") + (opts.loss_source == cases::LossSource::Given ? "given" : "dynamics") +
+  log += std::string("losses: ") + cases::to_string(opts.loss_source) +
          ", load profile: " + opts.load_profile + ", pulley coupling: " + (opts.pulley_coupling ? "on" : "off") +
          ", jobs: " + std::to_string(jobs) + "\n";
   cases::Progress progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {

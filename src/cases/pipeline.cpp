@@ -19,6 +19,15 @@
 
 namespace vbelt::cases {
 
+const char* to_string(LossSource s) {
+  switch (s) {
+    case LossSource::Dynamics: return "dynamics";
+    case LossSource::Given: return "given";
+    case LossSource::QuasiStatic: return "quasi_static";
+  }
+  return "?";
+}
+
 void PipelineOptions::validate() const {
   require(load_profile == "physical" || load_profile == "paper",
           "settings.load_profile must be 'physical' or 'paper', got '" + load_profile + "'");
@@ -46,8 +55,8 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   YAML::Node root = io::detail::load_yaml_file(case_file);
   if (!root.IsMap() || !root["settings"]) return o;
   io::detail::MapReader r(root["settings"], case_file, "settings");
-  if (auto v = r.opt_choice("losses", {"dynamics", "given"}))
-    o.loss_source = *v == "given" ? LossSource::Given : LossSource::Dynamics;
+  if (auto v = r.opt_choice("losses", {"dynamics", "given", "quasi_static"}))
+    o.loss_source = *v == "given" ? LossSource::Given : *v == "quasi_static" ? LossSource::QuasiStatic : LossSource::Dynamics;
   if (auto v = r.opt_choice("load_profile", {"physical", "paper"})) o.load_profile = *v;
   if (auto v = r.opt_integer("num_nodes")) o.num_nodes = *v;
   o.max_simulated_time = r.quantity_or("max_simulated_time", "s", o.max_simulated_time);

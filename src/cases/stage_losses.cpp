@@ -1,10 +1,10 @@
 // Pipeline stage: power losses (dynamics to steady state, or given values).
 #include "detail/stages.hpp"
+#include "vbelt/losses/quasi_static.hpp"
 
 namespace vbelt::cases::detail {
 
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o) {
-  (void)st;
   if (o.loss_source == LossSource::Given) {
     if (!c.given_losses)
       throw InvalidInput(c.where, "losses",
@@ -19,6 +19,13 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
     }
     l.internal = c.given_losses->internal;
     return l;
+  }
+  if (o.loss_source == LossSource::QuasiStatic) {
+    std::vector<double> torque;
+    for (const auto& p : c.drive.pulleys) torque.push_back(c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0);
+    const auto q = losses::quasi_static(c.drive, st.layout, c.driving_speed, st.span_tension, torque);
+    if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
+    return q.losses;
   }
   throw SolverError("the dynamics stage is not built into this version", 0.0, "--losses given");
 }

@@ -37,7 +37,10 @@ struct Mesh;
 
 namespace vbelt::cases {
 
-enum class LossSource { Dynamics, Given };
+/// Where the heat sources come from: the belt-chain dynamics, the values given
+/// in the case file, or the quasi-static belt theory (milliseconds per case).
+enum class LossSource { Dynamics, Given, QuasiStatic };
+const char* to_string(LossSource s);
 
 struct PipelineOptions {
   LossSource loss_source = LossSource::Dynamics;
