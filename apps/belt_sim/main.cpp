@@ -12,6 +12,7 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 namespace {
@@ -50,8 +51,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   app.add_flag("--layout-only", layout_only, "print the layout table of each case and stop");
-  app.add_option("--losses", losses, "loss source: dynamics (belt-chain model) or given (values in the case file)")
-      ->check(CLI::IsMember({"dynamics", "given"}));
+  app.add_option("--losses", losses,
+                 "loss source: dynamics (belt-chain model), given (values in the case file) or quasi_static "
+                 "(creep theory + hysteresis model, milliseconds per case)")
+      ->check(CLI::IsMember({"dynamics", "given", "quasi_static"}));
   app.add_option("--profile", profile, "thermal load profile: physical (default) or paper (Table VIII quirks)")
       ->check(CLI::IsMember({"physical", "paper"}));
   app.add_option("--duration", duration, "transient duration [s] (default 900)")->check(CLI::PositiveNumber);
@@ -82,7 +85,10 @@ int main(int argc, char** argv) {
   try {
     table = io::load_case_table(case_file);
     opts = cases::read_settings(case_file);
-    if (!losses.empty()) opts.loss_source = losses == "given" ? cases::LossSource::Given : cases::LossSource::Dynamics;
+    if (!losses.empty())
+      opts.loss_source = losses == "given"          ? cases::LossSource::Given
+                         : losses == "quasi_static" ? cases::LossSource::QuasiStatic
+                                                    : cases::LossSource::Dynamics;
     if (!profile.empty()) opts.load_profile = profile;
     if (duration) opts.duration = *duration;
     if (time_step) opts.time_step = *time_step;
@@ -115,13 +121,21 @@ int main(int argc, char** argv) {
     std::cerr << "belt_sim: case " << table.cases.front().id << ": " << e.what() << "\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
-  cases::Progress progress;
-  if (!quiet)
-    progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
-      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
-                   case_elapsed);
-    };
+  // The run log records the command, the progress and every case's outcome.
+  std::string log = "belt_sim";
+  for (int i = 1; i < argc; ++i) log += std::string(" ") + argv[i];
+  log += "\ncase table: " + table.source_file + "\ndrive: " + table.drive_file + "\n";
+  log += std::string("losses: ") + cases::to_string(opts.loss_source) +
+         ", load profile: " + opts.load_profile + ", pulley coupling: " + (opts.pulley_coupling ? "on" : "off") +
+         ", jobs: " + std::to_string(jobs) + "\n";
+  cases::Progress progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
+                  case_elapsed);
+    log += buf;  // run_table serialises progress calls
+    if (!quiet) std::fputs(buf, stderr);
+  };
   std::vector<cases::CaseResult> results;
   try {
     results = cases::run_table(table, opts, jobs, progress);
@@ -137,7 +151,16 @@ int main(int argc, char** argv) {
     if (!r.ok) {
       ++failed;
       std::cerr << "belt_sim: " << r.error << "\n";
+      log += "FAILED: " + r.error + "\n";
     }
+  log += std::to_string(results.size()) + " cases, " + std::to_string(failed) + " failed, " +
+         std::to_string(wall) + " s wall\n";
+  try {
+    io::write_file_atomic(out_dir + "/run.log", log);
+  } catch (const Error& e) {
+    std::cerr << "belt_sim: " << e.what() << "\n";
+    return 2;
+  }
   if (!compare_file.empty()) {
     try {
       std::cout << "\n" << cases::compare_report(compare_file, table, results);
@@ -146,7 +169,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, case_<id>/)\n",
+  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, run.log, case_<id>/)\n",
               results.size(), failed, wall, out_dir.c_str());
   return failed ? 1 : 0;
 }
