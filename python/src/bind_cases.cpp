@@ -25,6 +25,7 @@ void bind_pipeline(py::module_& m) {
   py::native_enum<LossSource>(m, "LossSource", "enum.Enum", "Where the pipeline takes the power losses from.")
       .value("DYNAMICS", LossSource::Dynamics, "Belt-chain dynamics to steady state.")
       .value("GIVEN", LossSource::Given, "The loss values given in the case file.")
+      .value("QUASI_STATIC", LossSource::QuasiStatic, "The quasi-static belt theory (milliseconds per case).")
       .finalize();
 
   py::class_<PipelineOptions> options_cls(m, "PipelineOptions",

@@ -9,6 +9,7 @@
 #include "vbelt/losses/loads.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/losses/power_losses.hpp"
+#include "vbelt/losses/quasi_static.hpp"
 
 namespace vbelt::python {
 
@@ -130,6 +131,37 @@ void init_losses(py::module_& m) {
       .def("find_case", &PaperReference::find_case, "id"_a, py::return_value_policy::copy)
       .def("find_table_viii", &PaperReference::find_table_viii, "id"_a, py::return_value_policy::copy)
       .def("pitch_line_speed", &PaperReference::pitch_line_speed, "id"_a, "Driving pitch-line speed [m/s].");
+  py::class_<QuasiStaticOptions> qo(m, "QuasiStaticOptions", "Options of the quasi-static belt theory (DESIGN §4-5).");
+  def_kwargs_init<QuasiStaticOptions>(qo);
+  qo.def_readwrite("eta0", &QuasiStaticOptions::eta0, "Loss factor at f0 [-].")
+      .def_readwrite("f0", &QuasiStaticOptions::f0, "Reference frequency [Hz].")
+      .def_readwrite("n", &QuasiStaticOptions::n, "Frequency exponent [-].")
+      .def_readwrite("centrifugal", &QuasiStaticOptions::centrifugal, "Include rho_l V^2 in the span tensions.")
+      .def("validate", &QuasiStaticOptions::validate);
+  py::class_<QuasiStaticResult>(m, "QuasiStaticResult", "Quasi-static state of a drive (arrays per span/pulley).")
+      .def_readonly("belt_speed", &QuasiStaticResult::belt_speed, "V [m/s].")
+      .def_readonly("loss_factor", &QuasiStaticResult::loss_factor, "eta [-].")
+      .def_property_readonly("span_tension", [](const QuasiStaticResult& r) { return to_array(r.span_tension); },
+                             "Total tension per span, float64 (n,) [N].")
+      .def_property_readonly("tension_change", [](const QuasiStaticResult& r) { return to_array(r.tension_change); },
+                             "T_out - T_in per pulley, float64 (n,) [N].")
+      .def_property_readonly("creep", [](const QuasiStaticResult& r) { return to_array(r.creep); },
+                             "|dT|/EA per pulley, float64 (n,) [-].")
+      .def_property_readonly("creep_loss", [](const QuasiStaticResult& r) { return to_array(r.creep_loss); },
+                             "Creep loss per pulley, float64 (n,) [W].")
+      .def_property_readonly("utilisation", [](const QuasiStaticResult& r) { return to_array(r.utilisation); },
+                             "ln(ratio)/(mu' theta) per pulley, float64 (n,) [-] (> 1: gross slip).")
+      .def_readonly("bending_hysteresis_loss", &QuasiStaticResult::bending_hysteresis_loss, "[W].")
+      .def_readonly("tension_hysteresis_loss", &QuasiStaticResult::tension_hysteresis_loss, "[W].")
+      .def_readonly("driving_torque", &QuasiStaticResult::driving_torque, "[N m].")
+      .def_readonly("gross_slip", &QuasiStaticResult::gross_slip)
+      .def_readonly("message", &QuasiStaticResult::message, "Which pulley slips, if any.")
+      .def_readonly("losses", &QuasiStaticResult::losses, "PowerLosses: external = creep, internal = hysteresis.");
+  m.def("quasi_static", &quasi_static, "drive"_a, "layout"_a, "driving_speed"_a, "slack_tension"_a, "load_torque"_a,
+        "options"_a = QuasiStaticOptions{}, py::call_guard<py::gil_scoped_release>(),
+        "Quasi-static state at driving speed [rad/s], slack-span tension [N] and load torques per pulley [N m] "
+        "(indexed like drive.pulleys, 0 for non-driven pulleys).");
+
   m.def("load_paper_reference",
         [](const std::filesystem::path& p) { return load_paper_reference(p.string()); }, "path"_a,
         py::call_guard<py::gil_scoped_release>(), "Read data/paper_reference.yaml (InvalidInputError with file:line).");

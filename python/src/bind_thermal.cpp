@@ -208,6 +208,12 @@ void bind_solver(py::module_& m) {
       .value("SUPERNODAL", CholmodMode::Supernodal)
       .value("AUTO", CholmodMode::Auto)
       .finalize();
+  py::native_enum<CholmodOrdering>(m, "CholmodOrdering", "enum.Enum", "CHOLMOD fill-reducing ordering.")
+      .value("DEFAULT", CholmodOrdering::Default)
+      .value("AMD", CholmodOrdering::AMD)
+      .value("METIS", CholmodOrdering::METIS)
+      .value("NESDIS", CholmodOrdering::NESDIS)
+      .finalize();
   py::native_enum<Monitor>(m, "Monitor", "enum.Enum", "Quantity monitored for the time to steady state.")
       .value("MAX", Monitor::Max)
       .value("MEAN", Monitor::Mean)
@@ -233,6 +239,8 @@ void bind_solver(py::module_& m) {
   so.def_readwrite("scheme", &SolverOptions::scheme, "TimeScheme.")
       .def_readwrite("mass", &SolverOptions::mass, "MassType.")
       .def_readwrite("cholmod", &SolverOptions::cholmod, "CholmodMode.")
+      .def_readwrite("ordering", &SolverOptions::ordering, "CholmodOrdering.")
+      .def_readwrite("ll_factor", &SolverOptions::ll_factor, "Simplicial: keep L L' instead of L D L'.")
       .def_readwrite("time_step", &SolverOptions::time_step, "Fixed step dt [s].")
       .def("validate", &SolverOptions::validate);
 
@@ -318,15 +326,15 @@ void bind_solver(py::module_& m) {
   m.def("run_transient", &run_transient, "mesh"_a, "loads"_a, "options"_a = TransientOptions{}, release(),
         "Transient from loads.initial_temperature with constant loads, plus the steady solve.");
   m.def("solve_steady",
-        [](const Mesh& x, const HeatLoads& l, CholmodMode c) {
+        [](const Mesh& x, const HeatLoads& l, const SolverOptions& o) {
           std::vector<double> T;
           {
             py::gil_scoped_release r;
-            T = solve_steady(x, l, c);
+            T = solve_steady(x, l, o);
           }
           return to_array(T);
         },
-        "mesh"_a, "loads"_a, "cholmod"_a = CholmodMode::Simplicial,
+        "mesh"_a, "loads"_a, "options"_a = SolverOptions{},
         "Direct steady field, float64 (n,) [K]; FactorizationError if singular (no h > 0).");
 
   m.def("write_vtu", [](const path& p, const Mesh& x, const py::array_t<double, py::array::forcecast>& T) {

@@ -35,12 +35,13 @@ from ._core import (  # noqa: F401
     PowerLosses, ConvectionPolynomial, LoadGeometry, LoadProfile, EquivalentLoads, effusivity, heat_partition,
     convection_coefficient, equivalent_loads, steady_lumped_rise, steady_balance_rise, format_side_by_side,
     PaperCase, PaperTableVIIIRow, PaperReference, load_paper_reference,
+    QuasiStaticOptions, QuasiStaticResult, quasi_static,
     # life
     LifeModel, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
     # thermal
     Material, Mesh, MeshOptions, SectionGeometry, GmshReadOptions, make_section_mesh, make_rectangle_mesh,
     make_quadratic, fig1_layers, section_geometry, top_midpoint, read_gmsh, evaluate,
-    TimeScheme, MassType, CholmodMode, Monitor, BoundaryLoad, HeatLoads, SolverOptions, SolverStats, HeatSolver,
+    TimeScheme, MassType, CholmodMode, CholmodOrdering, Monitor, BoundaryLoad, HeatLoads, SolverOptions, SolverStats, HeatSolver,
     TransientOptions, TransientResult, default_sensor_point, run_transient, solve_steady, write_vtu,
     write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
     PaperCaseOptions, PaperCaseResult, run_paper_case,

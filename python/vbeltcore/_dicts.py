@@ -45,7 +45,8 @@ FIELDS: dict[type, tuple[str, ...]] = {
     _core.MeshOptions: ("element_size", "order"),
     _core.BoundaryLoad: ("tag", "heat_flux", "heat_transfer_coeff", "reference_temperature"),
     _core.HeatLoads: ("volumetric_source", "boundaries", "initial_temperature"),
-    _core.SolverOptions: ("scheme", "mass", "cholmod", "time_step"),
+    _core.SolverOptions: ("scheme", "mass", "cholmod", "ordering", "ll_factor", "time_step"),
+    _core.QuasiStaticOptions: ("eta0", "f0", "n", "centrifugal"),
     _core.ConvectionPolynomial: ("k1", "k2", "k3", "k4", "k5"),
     _core.LoadGeometry: ("belt_length", "section_area", "flank_length", "convective_perimeter"),
     _core.LoadProfile: ("name", "apply_alpha", "speed_factor", "belt_length", "friction_width", "section_area",
@@ -81,6 +82,7 @@ ENUMS: dict[tuple[type, str], type] = {
     (_core.SolverOptions, "scheme"): _core.TimeScheme,
     (_core.SolverOptions, "mass"): _core.MassType,
     (_core.SolverOptions, "cholmod"): _core.CholmodMode,
+    (_core.SolverOptions, "ordering"): _core.CholmodOrdering,
 }
 
 POINTS = {(_core.Pulley, "centre"), (_core.Tensioner, "pivot"), (_core.Circle, "centre")}

@@ -159,3 +159,19 @@ def test_loads_reproduce_table_viii(data_dir):
     assert vb.convection_coefficient(0.0) == pytest.approx(1.7)
     h = vb.convection_coefficient(np.array([0.0, 1.0, 2.0]))
     assert h.shape == (3,) and np.all(np.diff(h) > 0)
+
+
+def test_quasi_static_torque_balance(table):
+    c = table.case("10")
+    st = vb.static_state(c)
+    torque = [c.load_torque.get(p.name, 0.0) for p in c.drive.pulleys]
+    q = vb.quasi_static(c.drive, st.layout, c.driving_speed, c.tension, torque)
+    n = len(c.drive.pulleys)
+    for arr in (q.span_tension, q.tension_change, q.creep, q.creep_loss, q.utilisation):
+        assert arr.dtype == np.float64 and arr.shape == (n,)
+    k = c.drive.pulley_index("driven2")
+    r2 = c.drive.pulleys[k].radius
+    # The driven pulley carrying 90 N m changes the span tension by M / r.
+    assert abs(q.tension_change[k]) == pytest.approx(90.0 / r2, rel=1e-9)
+    assert not q.gross_slip
+    assert q.losses.internal == pytest.approx(q.bending_hysteresis_loss + q.tension_hysteresis_loss, rel=1e-9)
