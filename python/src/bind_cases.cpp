@@ -51,7 +51,7 @@ void bind_pipeline(py::module_& m) {
 
   m.def("read_settings",
         [](const std::filesystem::path& p, const PipelineOptions& base) { return read_settings(p.string(), base); },
-        "case_file"_a, "base"_a = PipelineOptions{}, release(),
+        "case_file"_a, py::arg_v("base", PipelineOptions{}, "PipelineOptions()"), release(),
         "PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.");
 
   py::class_<StageTiming>(m, "StageTiming", "Wall time of one pipeline stage.")
@@ -112,7 +112,7 @@ void bind_pipeline(py::module_& m) {
                ", T_steady_C=" + std::to_string(r.T_steady_C) + ")";
       });
 
-  m.def("run_case", &run_case, "case"_a, "options"_a = PipelineOptions{}, "progress"_a = py::none(), release(),
+  m.def("run_case", &run_case, "case"_a, py::arg_v("options", PipelineOptions{}, "PipelineOptions()"), "progress"_a = py::none(), release(),
         "Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the "
         "result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).");
   m.def("run_table",

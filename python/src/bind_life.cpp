@@ -32,11 +32,11 @@ void init_life(py::module_& m) {
       return std::move(out);
     };
   };
-  m.def("life_factor", vectorize(&vbelt::life::life_factor), "temperature"_a, "options"_a = LifeOptions{},
+  m.def("life_factor", vectorize(&vbelt::life::life_factor), "temperature"_a, py::arg_v("options", LifeOptions{}, "LifeOptions()"),
         "L(T)/L_ref [-] for temperature(s) T [K] (scalar or array).");
-  m.def("life", vectorize(&vbelt::life::life), "temperature"_a, "options"_a = LifeOptions{},
+  m.def("life", vectorize(&vbelt::life::life), "temperature"_a, py::arg_v("options", LifeOptions{}, "LifeOptions()"),
         "Life L(T) [s] for temperature(s) T [K] (scalar or array).");
-  m.def("miner_damage", &miner_damage, "times"_a, "temperatures"_a, "options"_a = LifeOptions{},
+  m.def("miner_damage", &miner_damage, "times"_a, "temperatures"_a, py::arg_v("options", LifeOptions{}, "LifeOptions()"),
         "Consumed fraction of life D = integral dt / L(T(t)) over a sampled history; times [s] "
         "increasing, temperatures [K].");
 
@@ -52,7 +52,7 @@ void init_life(py::module_& m) {
       .def_readonly("life", &DutyCycleLife::life, "cycle_duration / damage_per_cycle [s].")
       .def_readonly("equivalent_temperature", &DutyCycleLife::equivalent_temperature,
                     "Constant temperature with the same life [K].");
-  m.def("duty_cycle_life", &duty_cycle_life, "points"_a, "options"_a = LifeOptions{},
+  m.def("duty_cycle_life", &duty_cycle_life, "points"_a, py::arg_v("options", LifeOptions{}, "LifeOptions()"),
         "Miner accumulation over a duty cycle of DutyPoint; raises InvalidInputError on empty or "
         "non-positive durations.");
 }

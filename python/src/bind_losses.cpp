@@ -52,7 +52,7 @@ void init_losses(py::module_& m) {
           if (V.ndim() == 0) return py::float_(out.data()[0]);
           return std::move(out);
         },
-        "speed"_a, "poly"_a = ConvectionPolynomial{},
+        "speed"_a, py::arg_v("poly", ConvectionPolynomial{}, "ConvectionPolynomial()"),
         "h_b(V) of eq. 4 [W/(m^2 K)] for belt speed(s) V >= 0 [m/s] (scalar or array).");
 
   py::class_<LoadGeometry> g(m, "LoadGeometry", "Section dimensions the loads need (per metre of belt).");
@@ -158,7 +158,7 @@ void init_losses(py::module_& m) {
       .def_readonly("message", &QuasiStaticResult::message, "Which pulley slips, if any.")
       .def_readonly("losses", &QuasiStaticResult::losses, "PowerLosses: external = creep, internal = hysteresis.");
   m.def("quasi_static", &quasi_static, "drive"_a, "layout"_a, "driving_speed"_a, "slack_tension"_a, "load_torque"_a,
-        "options"_a = QuasiStaticOptions{}, py::call_guard<py::gil_scoped_release>(),
+        py::arg_v("options", QuasiStaticOptions{}, "QuasiStaticOptions()"), py::call_guard<py::gil_scoped_release>(),
         "Quasi-static state at driving speed [rad/s], slack-span tension [N] and load torques per pulley [N m] "
         "(indexed like drive.pulleys, 0 for non-driven pulleys).");
 

@@ -161,13 +161,13 @@ void bind_mesh(py::module_& m) {
         [](const BeltSection& s, const Belt& b, const MeshOptions& o) {
           return std::make_shared<Mesh>(make_section_mesh(s, b, o));
         },
-        "section"_a, "belt"_a, "options"_a = MeshOptions{}, release(),
+        "section"_a, "belt"_a, py::arg_v("options", MeshOptions{}, "MeshOptions()"), release(),
         "Mesh of a V or hexagonal belt section with its layers as regions; tags 'flanks', 'top', 'bottom'.");
   m.def("make_rectangle_mesh",
         [](double w, double h, const Material& material, const MeshOptions& o) {
           return std::make_shared<Mesh>(make_rectangle_mesh(w, h, material, o));
         },
-        "width"_a, "height"_a, "material"_a, "options"_a = MeshOptions{}, release(),
+        "width"_a, "height"_a, "material"_a, py::arg_v("options", MeshOptions{}, "MeshOptions()"), release(),
         "Rectangle [-w/2, w/2] x [0, h] [m] of one material; vertical sides tagged 'flanks'.");
   m.def("fig1_layers", &fig1_layers, "belt"_a,
         "The four layers of the paper's Fig. 1 for the belt's section height, with its uniform material.");
@@ -188,7 +188,7 @@ void bind_mesh(py::module_& m) {
       .def_readwrite("region_materials", &GmshReadOptions::region_materials,
                      "Material per 2D physical-group name (dict, copied).");
   m.def("read_gmsh", [](const path& p, const GmshReadOptions& o) { return std::make_shared<Mesh>(read_gmsh(p.string(), o)); },
-        "path"_a, "options"_a = GmshReadOptions{}, release(),
+        "path"_a, py::arg_v("options", GmshReadOptions{}, "GmshReadOptions()"), release(),
         "Read a 2D section mesh from a Gmsh .msh file (ASCII 2.2 or 4.1); 1D physical groups become boundary "
         "tags, 2D groups material regions. InvalidInputError with file:line on malformed input.");
 }
@@ -258,7 +258,7 @@ void bind_solver(py::module_& m) {
 
   py::class_<HeatSolver>(m, "HeatSolver", "Step-by-step cross-section heat solver (owns a copy of the mesh).")
       .def(py::init<const Mesh&, const HeatLoads&, const SolverOptions&>(), "mesh"_a, "loads"_a,
-           "options"_a = SolverOptions{}, release())
+           py::arg_v("options", SolverOptions{}, "SolverOptions()"), release())
       .def("set_heat_flux", &HeatSolver::set_heat_flux, "tag"_a, "heat_flux"_a, "[W/m^2].")
       .def("set_reference_temperature", &HeatSolver::set_reference_temperature, "tag"_a, "temperature"_a, "[K].")
       .def("set_volumetric_source", &HeatSolver::set_volumetric_source, "source"_a, "[W/m^3].")
@@ -323,7 +323,7 @@ void bind_solver(py::module_& m) {
       .def_readonly("stats", &TransientResult::stats, "SolverStats.");
 
   m.def("default_sensor_point", &default_sensor_point, "mesh"_a, "Midpoint of the top of the bounding box [m].");
-  m.def("run_transient", &run_transient, "mesh"_a, "loads"_a, "options"_a = TransientOptions{}, release(),
+  m.def("run_transient", &run_transient, "mesh"_a, "loads"_a, py::arg_v("options", TransientOptions{}, "TransientOptions()"), release(),
         "Transient from loads.initial_temperature with constant loads, plus the steady solve.");
   m.def("solve_steady",
         [](const Mesh& x, const HeatLoads& l, const SolverOptions& o) {
@@ -334,7 +334,7 @@ void bind_solver(py::module_& m) {
           }
           return to_array(T);
         },
-        "mesh"_a, "loads"_a, "options"_a = SolverOptions{},
+        "mesh"_a, "loads"_a, py::arg_v("options", SolverOptions{}, "SolverOptions()"),
         "Direct steady field, float64 (n,) [K]; FactorizationError if singular (no h > 0).");
 
   m.def("write_vtu", [](const path& p, const Mesh& x, const py::array_t<double, py::array::forcecast>& T) {
@@ -355,7 +355,7 @@ void bind_belt_thermal(py::module_& m) {
   def_kwargs_init<BeltLoadOptions>(bo);
   bo.def_readwrite("convect_flanks", &BeltLoadOptions::convect_flanks, "Robin h_b also on the flanks.")
       .def_readwrite("initial_temperature", &BeltLoadOptions::initial_temperature, "[K]; 0 = ambient.");
-  m.def("make_heat_loads", &make_heat_loads, "loads"_a, "ambient_temperature"_a, "options"_a = BeltLoadOptions{},
+  m.def("make_heat_loads", &make_heat_loads, "loads"_a, "ambient_temperature"_a, py::arg_v("options", BeltLoadOptions{}, "BeltLoadOptions()"),
         "HeatLoads of the section for EquivalentLoads with air at ambient_temperature [K].");
 
   py::class_<PaperCaseOptions> po(m, "PaperCaseOptions", "One of the paper's cases through the thermal model alone.");
@@ -376,7 +376,7 @@ void bind_belt_thermal(py::module_& m) {
       .def_readonly("ambient_temperature", &PaperCaseResult::ambient_temperature, "[K].")
       .def_property_readonly("mesh", [](const PaperCaseResult& r) { return std::make_shared<Mesh>(r.mesh); }, "Mesh (a copy).")
       .def_readonly("transient", &PaperCaseResult::transient, "TransientResult.");
-  m.def("run_paper_case", &run_paper_case, "reference"_a, "options"_a = PaperCaseOptions{}, release(),
+  m.def("run_paper_case", &run_paper_case, "reference"_a, py::arg_v("options", PaperCaseOptions{}, "PaperCaseOptions()"), release(),
         "Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.");
 }
 
