@@ -24,6 +24,16 @@ void require_non_negative(MapReader& r, const std::string& key, double v) {
   if (v < 0.0) r.fail(key, "must be >= 0, got " + std::to_string(v));
 }
 
+// conductivity, density, specific_heat of a material (all > 0).
+void read_thermal_properties(MapReader& r, double& conductivity, double& density, double& specific_heat) {
+  conductivity = r.quantity("conductivity", "W/(m K)");
+  require_positive(r, "conductivity", conductivity, "W/(m K)", 1);
+  density = r.quantity("density", "kg/m^3");
+  require_positive(r, "density", density, "kg/m^3", 1);
+  specific_heat = r.quantity("specific_heat", "J/(kg K)");
+  require_positive(r, "specific_heat", specific_heat, "J/(kg K)", 1);
+}
+
 Vec2 read_point(MapReader& r, const std::string& key) {
   auto xy = r.quantity_list(key, "m", 2);
   return {xy[0], xy[1]};
@@ -104,12 +114,7 @@ BeltSection read_section(MapReader& r) {
       L.name = lr.str("name");
       L.thickness = lr.quantity("thickness", "m");
       require_positive(lr, "thickness", L.thickness, "mm", 1e3);
-      L.conductivity = lr.quantity("conductivity", "W/(m K)");
-      require_positive(lr, "conductivity", L.conductivity, "W/(m K)", 1);
-      L.density = lr.quantity("density", "kg/m^3");
-      require_positive(lr, "density", L.density, "kg/m^3", 1);
-      L.specific_heat = lr.quantity("specific_heat", "J/(kg K)");
-      require_positive(lr, "specific_heat", L.specific_heat, "J/(kg K)", 1);
+      read_thermal_properties(lr, L.conductivity, L.density, L.specific_heat);
       lr.finish();
       total += L.thickness;
       s.layers.push_back(L);
@@ -143,12 +148,7 @@ Belt read_belt(const YAML::Node& n, const std::string& file) {
   require_non_negative(r, "bending_damping", b.bending_damping);
   {
     MapReader tr(r.node("thermal"), file, "belt.thermal");
-    b.conductivity = tr.quantity("conductivity", "W/(m K)");
-    require_positive(tr, "conductivity", b.conductivity, "W/(m K)", 1);
-    b.density = tr.quantity("density", "kg/m^3");
-    require_positive(tr, "density", b.density, "kg/m^3", 1);
-    b.specific_heat = tr.quantity("specific_heat", "J/(kg K)");
-    require_positive(tr, "specific_heat", b.specific_heat, "J/(kg K)", 1);
+    read_thermal_properties(tr, b.conductivity, b.density, b.specific_heat);
     tr.finish();
   }
   r.finish();
@@ -258,12 +258,8 @@ Drive read_drive(const YAML::Node& root, const std::string& file) {
   }
   if (auto m = r.opt_node("pulley_material")) {
     MapReader mr(*m, file, "pulley_material");
-    d.pulley_material.conductivity = mr.quantity("conductivity", "W/(m K)");
-    require_positive(mr, "conductivity", d.pulley_material.conductivity, "W/(m K)", 1);
-    d.pulley_material.density = mr.quantity("density", "kg/m^3");
-    require_positive(mr, "density", d.pulley_material.density, "kg/m^3", 1);
-    d.pulley_material.specific_heat = mr.quantity("specific_heat", "J/(kg K)");
-    require_positive(mr, "specific_heat", d.pulley_material.specific_heat, "J/(kg K)", 1);
+    read_thermal_properties(mr, d.pulley_material.conductivity, d.pulley_material.density,
+                            d.pulley_material.specific_heat);
     mr.finish();
   }
   r.finish();
