@@ -17,6 +17,39 @@
 namespace vbelt::python {
 namespace {
 
+/// A progress callback from Python that never lets an exception cross the
+/// library's worker threads: the first exception is kept and re-raised after
+/// the run, and later calls are skipped.
+class SafeProgress {
+ public:
+  explicit SafeProgress(std::optional<py::function> f) : f_(std::move(f)) {}
+  cases::Progress get() {
+    if (!f_) return {};
+    return [this](const std::string& id, const std::string& stage, double t) {
+      py::gil_scoped_acquire gil;
+      if (error_) return;
+      try {
+        (*f_)(id, stage, t);
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+    };
+  }
+  void rethrow() {
+    if (error_) std::rethrow_exception(error_);
+  }
+  ~SafeProgress() {
+    if (f_) {
+      py::gil_scoped_acquire gil;
+      f_.reset();
+    }
+  }
+
+ private:
+  std::optional<py::function> f_;
+  std::exception_ptr error_;
+};
+
 void bind_pipeline(py::module_& m) {
   using namespace vbelt::cases;
   using namespace pybind11::literals;
@@ -112,16 +145,33 @@ void bind_pipeline(py::module_& m) {
                ", T_steady_C=" + std::to_string(r.T_steady_C) + ")";
       });
 
-  m.def("run_case", &run_case, "case"_a, py::arg_v("options", PipelineOptions{}, "PipelineOptions()"), "progress"_a = py::none(), release(),
+  m.def("run_case",
+        [](const Case& c, const PipelineOptions& o, std::optional<py::function> progress) {
+          SafeProgress p(std::move(progress));
+          CaseResult r;
+          {
+            py::gil_scoped_release unlock;
+            r = run_case(c, o, p.get());
+          }
+          p.rethrow();
+          return r;
+        },
+        "case"_a, py::arg_v("options", PipelineOptions{}, "PipelineOptions()"), "progress"_a = py::none(),
         "Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the "
         "result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).");
   m.def("run_table",
-        [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, const Progress& progress) {
-          py::gil_scoped_release r;
-          const PipelineOptions opts = o ? *o : (t.source_file.empty() || !std::filesystem::exists(t.source_file)
-                                                     ? PipelineOptions{}
-                                                     : read_settings(t.source_file));
-          return run_table(t, opts, jobs, progress);
+        [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, std::optional<py::function> progress) {
+          SafeProgress p(std::move(progress));
+          std::vector<CaseResult> results;
+          {
+            py::gil_scoped_release unlock;
+            const PipelineOptions opts = o ? *o : (t.source_file.empty() || !std::filesystem::exists(t.source_file)
+                                                       ? PipelineOptions{}
+                                                       : read_settings(t.source_file));
+            results = run_table(t, opts, jobs, p.get());
+          }
+          p.rethrow();
+          return results;
         },
         "table"_a, "options"_a = py::none(), "jobs"_a = 1, "progress"_a = py::none(),
         "Run all cases with `jobs` threads (results in table order, identical to a serial run). Without "

@@ -3634,7 +3634,7 @@ def read_settings(case_file: os.PathLike | str | bytes, base: PipelineOptions = 
     """
     PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.
     """
-def run_case(case: Case, options: PipelineOptions = ..., progress: collections.abc.Callable[[str, str, float], None] = None) -> CaseResult:
+def run_case(case: Case, options: PipelineOptions = ..., progress: collections.abc.Callable | None = None) -> CaseResult:
     """
     Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).
     """
@@ -3642,7 +3642,7 @@ def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
     """
-def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable[[str, str, float], None] = None) -> list[CaseResult]:
+def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None) -> list[CaseResult]:
     """
     Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table file's `settings:` are used, as belt_sim does.
     """

@@ -110,3 +110,16 @@ def test_bad_options_raise():
     table = vb.load_case_table(SMALL_TABLE)
     with pytest.raises(vb.InvalidInputError, match="element_order"):
         vb.run_case(table.cases[0], vb.PipelineOptions(loss_source=vb.LossSource.GIVEN, element_order=3))
+
+
+def test_progress_exception_is_raised_after_the_run():
+    table = vb.load_case_table(SMALL_TABLE)
+    calls = []
+
+    def progress(cid, stage, seconds):
+        calls.append(stage)
+        raise ValueError("progress failed")
+
+    with pytest.raises(ValueError, match="progress failed"):
+        vb.run_table(table, jobs=2, progress=progress)
+    assert len(calls) == 1  # later calls are skipped
