@@ -22,10 +22,11 @@ if(NOT pybind11_DIR)
     set(pybind11_DIR "${_vbelt_pybind11_dir}" CACHE PATH "pybind11 CMake config directory (pip's pybind11)")
   endif()
 endif()
+set(_vbelt_pybind11_dir_given "${pybind11_DIR}")
 find_package(pybind11 2.12 CONFIG QUIET)
 if(NOT pybind11_FOUND)
   message(FATAL_ERROR
-    "pybind11 >= 2.12 not found (pybind11_DIR='${pybind11_DIR}'). Install it for "
+    "pybind11 >= 2.12 not found (looked in pybind11_DIR='${_vbelt_pybind11_dir_given}'). Install it for "
     "${Python_EXECUTABLE} with `python3 -m pip install pybind11` and configure with "
     "-Dpybind11_DIR=$(python3 -m pybind11 --cmakedir), or set VBELT_BUILD_PYTHON=OFF. "
     "Do not use Debian's pybind11-dev.")
