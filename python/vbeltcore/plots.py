@@ -11,6 +11,7 @@ used, so the functions work on servers and in tests; save with
 - :func:`plot_losses` — external loss per pulley and internal loss per case
   (like the paper's Fig. 7 and 8).
 - :func:`plot_section_field` — a temperature field on the belt cross-section.
+- :func:`plot_span_tensions` — span tension histories of a dynamics run.
 """
 from __future__ import annotations
 
@@ -192,4 +193,24 @@ def plot_section_field(nodes: Any, triangles: Any = None, values: Any = None, ax
     ax.set_ylabel("y [mm]")
     if title:
         ax.set_title(title)
+    return ax
+
+
+def plot_span_tensions(result: Any, ax: Any = None, *, spans: Sequence[int] | None = None):
+    """Mid-span tension [N] over time [s] of a dynamics run (``DynamicsResult``:
+    ``history.time``, ``history.span_tension`` (num_spans, k), ``span_names``),
+    with the cycle averages as dashed lines when ``average.span_tension`` is there."""
+    ax = _axes(ax, figsize=(8, 4.5))
+    t = np.asarray(result.history.time, dtype=float)
+    tension = np.asarray(result.history.span_tension, dtype=float)
+    names = list(getattr(result, "span_names", [])) or [f"span {k}" for k in range(tension.shape[0])]
+    mean = getattr(getattr(result, "average", None), "span_tension", None)
+    for k in (range(tension.shape[0]) if spans is None else spans):
+        (line,) = ax.plot(t, tension[k], lw=0.8, label=names[k])
+        if mean is not None and len(mean) > k:
+            ax.axhline(float(mean[k]), color=line.get_color(), ls="--", lw=0.8)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("span tension [N]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
     return ax

@@ -69,3 +69,14 @@ def test_section_field_plot(tmp_path):
     field = 300.0 + 1e3 * nodes[:, 1]
     ax = plots.plot_section_field(nodes, np.array(tris), field, title="synthetic")
     save(ax, tmp_path / "field.png")
+
+
+def test_span_tension_plot(tmp_path):
+    t = np.linspace(0.0, 1.0, 201)
+    result = types.SimpleNamespace(
+        history=types.SimpleNamespace(time=t, span_tension=np.vstack([120 + 0 * t, 1200 + 10 * np.sin(20 * t)])),
+        span_names=["driving->tensioner", "tensioner->driven2"],
+        average=types.SimpleNamespace(span_tension=np.array([120.0, 1200.0])))
+    ax = plots.plot_span_tensions(result)
+    assert len(ax.lines) == 4  # two histories, two averages
+    save(ax, tmp_path / "spans.png")
