@@ -382,6 +382,33 @@ double HeatSolver::measure_bare_solve_seconds(int repetitions) {
 }
 
 // ---------------------------------------------------------------------------
+double time_to_steady(const std::vector<double>& times, const std::vector<double>& series, double steady_value,
+                      double band_abs, double band_rel) {
+  if (times.size() != series.size() || times.empty())
+    throw InvalidInput("time_to_steady: times and series must be non-empty and of equal size");
+  const double rise = std::abs(steady_value - series.front());
+  const double band = std::max(band_abs, band_rel * rise);
+  int first = -1;
+  for (int k = static_cast<int>(series.size()) - 1; k >= 0; --k) {
+    if (std::abs(series[k] - steady_value) <= band) first = k;
+    else break;
+  }
+  return first >= 0 ? times[first] : std::numeric_limits<double>::quiet_NaN();
+}
+
+void finish_steady_metrics(TransientResult& r, const TransientOptions& options) {
+  const std::vector<double>* series = &r.sensor_temperature;
+  double target = r.steady_sensor;
+  if (options.steady_monitor == Monitor::Max) {
+    series = &r.max_temperature;
+    target = r.steady_max;
+  } else if (options.steady_monitor == Monitor::Mean) {
+    series = &r.mean_temperature;
+    target = r.steady_mean;
+  }
+  r.time_to_steady = time_to_steady(r.times, *series, target, options.steady_band_abs, options.steady_band_rel);
+}
+
 Vec2 default_sensor_point(const Mesh& mesh) {
   const auto b = mesh.bounding_box();
   return {0.5 * (b[0] + b[2]), b[3]};
@@ -417,23 +444,7 @@ TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const Tr
   r.steady_max = *std::max_element(r.steady_field.begin(), r.steady_field.end());
   r.steady_mean = solver.mean_temperature(r.steady_field);
   r.steady_sensor = evaluate(solver.mesh(), r.steady_field, loc);
-  const std::vector<double>* series = &r.sensor_temperature;
-  double target = r.steady_sensor;
-  if (options.steady_monitor == Monitor::Max) {
-    series = &r.max_temperature;
-    target = r.steady_max;
-  } else if (options.steady_monitor == Monitor::Mean) {
-    series = &r.mean_temperature;
-    target = r.steady_mean;
-  }
-  const double rise = std::abs(target - series->front());
-  const double band = std::max(options.steady_band_abs, options.steady_band_rel * rise);
-  int first = -1;
-  for (int k = static_cast<int>(series->size()) - 1; k >= 0; --k) {
-    if (std::abs((*series)[k] - target) <= band) first = k;
-    else break;
-  }
-  if (first >= 0) r.time_to_steady = r.times[first];
+  finish_steady_metrics(r, options);
   r.stats = solver.stats();
   return r;
 }

@@ -184,6 +184,14 @@ struct TransientResult {
   SolverStats stats;
 };
 
+/// First time after which `series` stays within max(band_abs [K],
+/// band_rel·|steady_value − series[0]|) of `steady_value` [s]; NaN if never.
+double time_to_steady(const std::vector<double>& times, const std::vector<double>& series, double steady_value,
+                      double band_abs = 0.5, double band_rel = 0.01);
+
+/// Fill result.time_to_steady from the monitored series and steady values.
+void finish_steady_metrics(TransientResult& result, const TransientOptions& options);
+
 /// Default sensor: the midpoint of the top of the bounding box, (x_mid, y_max).
 Vec2 default_sensor_point(const Mesh& mesh);
 

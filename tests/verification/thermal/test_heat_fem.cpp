@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "vbelt/core/units.hpp"
+#include "vbelt/thermal/adaptive.hpp"
 #include "vbelt/thermal/fem.hpp"
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
@@ -301,3 +302,48 @@ TEST(SteadySolve, AllCholmodModesAndOrderingsAgree) {
         EXPECT_LT(d, 1e-9) << to_string(mode) << " " << to_string(ord) << " ll " << ll;
       }
 }
+
+TEST(AdaptiveCvode, FollowsLumpedSolutionAndMatchesFixedStepBdf2) {
+  const Lumped c;
+  MeshOptions mo;
+  mo.element_size = 0.5e-3;
+  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, mo);
+  TransientOptions t;
+  t.duration = 800.0;
+  AdaptiveOptions ad;
+  ad.output_interval = 10.0;
+  ad.relative_tolerance = 1e-7;
+  ad.absolute_tolerance = 1e-6;
+  const auto r = run_transient_adaptive(m, robin_all(m, c.h, c.Ta, c.q), t, ad);
+  ASSERT_EQ(r.times.size(), 81u);
+  double err = 0.0;
+  for (std::size_t k = 0; k < r.times.size(); ++k) err = std::max(err, std::abs(r.mean_temperature[k] - c.T(r.times[k])));
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(r.stats.num_steps, 400);  // far fewer steps than the 800 one-second steps
+}
+
+class AdaptiveSection : public ::testing::TestWithParam<MassType> {};
+TEST_P(AdaptiveSection, MatchesFineFixedStepOnTheBeltSection) {
+  const Mesh m = b_section_mesh(1.0e-3, 1);
+  HeatLoads l;
+  l.volumetric_source = 1.4e5;
+  l.initial_temperature = 289.35;
+  l.boundaries = {{"flanks", 430.0, 22.7, 289.35}, {"top", 0.0, 22.7, 289.35}, {"bottom", 0.0, 22.7, 289.35}};
+  TransientOptions t;
+  t.duration = 300.0;
+  t.solver.mass = GetParam();
+  t.solver.time_step = 0.25;
+  const auto fixed = run_transient(m, l, t);
+  AdaptiveOptions ad;
+  ad.output_interval = 0.25;
+  ad.relative_tolerance = 1e-7;
+  ad.absolute_tolerance = 1e-6;
+  const auto adapt = run_transient_adaptive(m, l, t, ad);
+  ASSERT_EQ(fixed.times.size(), adapt.times.size());
+  double d = 0.0;
+  for (std::size_t k = 0; k < fixed.times.size(); ++k)
+    d = std::max(d, std::abs(fixed.sensor_temperature[k] - adapt.sensor_temperature[k]));
+  EXPECT_LT(d, 0.01) << "K";
+  EXPECT_NEAR(fixed.steady_max, adapt.steady_max, 1e-9);
+}
+INSTANTIATE_TEST_SUITE_P(Mass, AdaptiveSection, ::testing::Values(MassType::Consistent, MassType::Lumped));
