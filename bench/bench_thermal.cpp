@@ -5,12 +5,15 @@
 // of a bare CHOLMOD solve with the same factor, for each CHOLMOD mode.
 // Target: per-step cost within 1.3× of the bare solve; 900 steps on the
 // default mesh well under a second.
-// Usage: bench_thermal [default|refined|P2]   (all meshes without argument)
+// Usage: bench_thermal [default|refined|P2|adaptive]   (everything without argument)
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "vbelt/core/units.hpp"
+#include "vbelt/thermal/adaptive.hpp"
 #include "vbelt/thermal/belt_thermal.hpp"
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
@@ -108,6 +111,30 @@ int main(int argc, char** argv) {
       std::printf("%-26s %-17s %8zu %9ld %9.2f %9.2f %9.2f %10.1f %10.1f %7.2f %10.3f\n", mc.name, v.label,
                   r.nodes, r.nnz_l, 1e3 * r.assembly, 1e3 * r.analysis, 1e3 * r.factor, 1e6 * r.step, 1e6 * r.bare,
                   r.step / r.bare, r.total);
+    }
+  }
+  // Adaptive steps (CVODE BDF + CHOLMOD), same 900 s, on the default mesh.
+  if (only.empty() || only == "adaptive") {
+    const Mesh mesh = make_section_mesh(sec, belt);
+    TransientOptions t;
+    t.duration = 900.0;
+    for (double rtol : {1e-4, 1e-6}) {
+      AdaptiveOptions ad;
+      ad.relative_tolerance = rtol;
+      ad.absolute_tolerance = 1e-2 * rtol / 1e-4 * 1e-2;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = run_transient_adaptive(mesh, loads, t, ad);
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      TransientOptions tf = t;
+      tf.solver.time_step = 0.25;
+      const auto ref = run_transient(mesh, loads, tf);
+      double d = 0.0;
+      for (std::size_t k = 0; k < r.times.size(); ++k)
+        d = std::max(d, std::abs(r.sensor_temperature[k] - ref.sensor_temperature[4 * k]));
+      std::printf("adaptive CVODE rtol %.0e atol %.0e K: %d steps, %d factorizations, %d solves, %.3f s; "
+                  "max |dT_sensor| vs BDF2 dt = 0.25 s: %.2e K\n",
+                  rtol, ad.absolute_tolerance, r.stats.num_steps, r.stats.num_factorizations, r.stats.num_solves,
+                  total, d);
     }
   }
   return 0;

@@ -101,10 +101,10 @@ struct Problem {
   // (I − γJ) x = b  ⇔  (M + γA) x = M b
   void solve(const double* b, double* x) {
     // CVODE may not call setup for a matrix-embedded solver; refactor here when
-    // γ has drifted by more than 20 % from the factored one (in between:
+    // γ has drifted by more than 30 % (CVODE's own threshold) from the factored one (in between:
     // modified Newton, as CVODE itself does with its own matrices).
     const double gamma = current_gamma();
-    if (gamma_factored <= 0.0 || std::abs(gamma / gamma_factored - 1.0) > 0.2) setup();
+    if (gamma_factored <= 0.0 || std::abs(gamma / gamma_factored - 1.0) > 0.3) setup();
     Eigen::Map<const Eigen::VectorXd> bv(b, n);
     Eigen::Map<Eigen::VectorXd> r(tmp2.data(), n);
     r.noalias() = M_rows * bv;
@@ -196,8 +196,10 @@ TransientResult run_transient_adaptive(const Mesh& mesh, const HeatLoads& loads,
   for (int i = 0; i < p.n; ++i) p.f[i] = loads.volumetric_source * p.a.area_w[i];
   for (const auto& b : loads.boundaries) {
     const int t = m.tag_id(b.tag);
-    if (b.heat_transfer_coeff != 0.0) detail::axpy_into(p.A, b.heat_transfer_coeff, p.a.R[t]);
-    const double g = b.heat_flux + b.heat_transfer_coeff * b.reference_temperature;
+    const double hsum = b.heat_transfer_coeff + b.contact_conductance;
+    if (hsum != 0.0) detail::axpy_into(p.A, hsum, p.a.R[t]);
+    const double g = b.heat_flux + b.heat_transfer_coeff * b.reference_temperature +
+                     b.contact_conductance * b.contact_temperature;
     const auto& tw = p.a.tag[t];
     for (std::size_t k = 0; k < tw.node.size(); ++k) p.f[tw.node[k]] += g * tw.weight[k];
   }

@@ -69,6 +69,12 @@ void HeatLoads::validate(const Mesh& mesh) const {
     if (!(b.heat_transfer_coeff >= 0 && finite(b.heat_transfer_coeff)))
       throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].heat_transfer_coeff: got " +
                          std::to_string(b.heat_transfer_coeff) + " W/(m^2 K), allowed >= 0");
+    if (!(b.contact_conductance >= 0 && finite(b.contact_conductance)))
+      throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].contact_conductance: got " +
+                         std::to_string(b.contact_conductance) + " W/(m^2 K), allowed >= 0");
+    if (!(b.contact_temperature > 0 && finite(b.contact_temperature)))
+      throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].contact_temperature: got " +
+                         std::to_string(b.contact_temperature) + " K, allowed > 0");
     if (!(b.reference_temperature > 0 && finite(b.reference_temperature)))
       throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].reference_temperature: got " +
                          std::to_string(b.reference_temperature) + " K, allowed > 0");
@@ -95,7 +101,8 @@ struct HeatSolver::Impl {
   SolverOptions opt;
   Assembled a;
   std::size_t ntags = 0;
-  std::vector<double> q, h, Tref;  // per tag
+  std::vector<double> q, h, Tref;  // per tag: flux, Robin coefficient and reference
+  std::vector<double> hc, Tc;      // per tag: contact conductance and temperature
   double qv = 0.0;
   std::vector<double> extra;
   std::vector<double> mass_w;      // M 1 [J/(m K)] per node
@@ -115,6 +122,7 @@ struct HeatSolver::Impl {
   Eigen::SparseMatrix<double, Eigen::RowMajor> M_rows, B_rows;
   detail::CholmodLLT llt;
   std::vector<double> step_heat;   // per tag
+  std::vector<double> step_contact_heat;  // per tag
   SolverStats stats;
 
   Impl(const Mesh& m, const HeatLoads& loads, const SolverOptions& o) : mesh(m), opt(o), llt(o) {
@@ -127,11 +135,16 @@ struct HeatSolver::Impl {
     q.assign(ntags, 0.0);
     h.assign(ntags, 0.0);
     Tref.assign(ntags, loads.initial_temperature);
+    hc.assign(ntags, 0.0);
+    Tc.assign(ntags, loads.initial_temperature);
+    step_contact_heat.assign(ntags, 0.0);
     for (const auto& b : loads.boundaries) {
       const int t = mesh.tag_id(b.tag);
       q[t] = b.heat_flux;
       h[t] = b.heat_transfer_coeff;
       Tref[t] = b.reference_temperature;
+      hc[t] = b.contact_conductance;
+      Tc[t] = b.contact_temperature;
     }
     qv = loads.volumetric_source;
     const int n = static_cast<int>(mesh.num_nodes());
@@ -155,7 +168,7 @@ struct HeatSolver::Impl {
     if (!extra.empty())
       for (std::size_t i = 0; i < f.size(); ++i) f[i] += extra[i];
     for (std::size_t t = 0; t < ntags; ++t) {
-      const double g = q[t] + h[t] * Tref[t];
+      const double g = q[t] + h[t] * Tref[t] + hc[t] * Tc[t];
       if (g == 0.0) continue;
       const auto& tw = a.tag[t];
       for (std::size_t k = 0; k < tw.node.size(); ++k) f[tw.node[k]] += g * tw.weight[k];
@@ -172,7 +185,7 @@ struct HeatSolver::Impl {
       if (k_coef != 0.0) {
         axpy_into(X, k_coef, a.K);
         for (std::size_t t = 0; t < ntags; ++t)
-          if (h[t] != 0.0) axpy_into(X, k_coef * h[t], a.R[t]);
+          if (h[t] + hc[t] != 0.0) axpy_into(X, k_coef * (h[t] + hc[t]), a.R[t]);
       }
       return X;
     };
@@ -209,7 +222,12 @@ struct HeatSolver::Impl {
 
   double tag_heat(std::size_t t, const std::vector<double>& field) const {
     const auto& tw = a.tag[t];
-    return q[t] * tw.length + h[t] * (Tref[t] * tw.length - tw.dot(field));
+    const double integral = tw.dot(field);
+    return q[t] * tw.length + h[t] * (Tref[t] * tw.length - integral) + hc[t] * (Tc[t] * tw.length - integral);
+  }
+  double tag_contact_heat(std::size_t t, const std::vector<double>& field) const {
+    const auto& tw = a.tag[t];
+    return hc[t] * (Tc[t] * tw.length - tw.dot(field));
   }
 
   void step(double time) {
@@ -217,7 +235,11 @@ struct HeatSolver::Impl {
     update_f();
     const bool bdf2 = opt.scheme == TimeScheme::BDF2 && history >= 1;
     const Kind want = bdf2 ? Kind::Bdf2 : Kind::Theta;
-    if (matrices_dirty || factored != want) factor(want);
+    if (matrices_dirty || factored != want) {
+      const auto tf = Clock::now();
+      factor(want);
+      step_time_excluded += seconds_since(tf);  // reported as assembly/factorization
+    }
     // rhs = B T^n (+ BDF2 history) + f
     const int n = static_cast<int>(T.size());
     Eigen::Map<const Eigen::VectorXd> Tn(T.data(), n);
@@ -236,7 +258,10 @@ struct HeatSolver::Impl {
     r += Eigen::Map<const Eigen::VectorXd>(f.data(), n);
     const bool cn = opt.scheme == TimeScheme::CrankNicolson;
     if (cn)
-      for (std::size_t t = 0; t < ntags; ++t) step_heat[t] = 0.5 * tag_heat(t, T);
+      for (std::size_t t = 0; t < ntags; ++t) {
+        step_heat[t] = 0.5 * tag_heat(t, T);
+        step_contact_heat[t] = 0.5 * tag_contact_heat(t, T);
+      }
     const auto ts = Clock::now();
     llt.solve(rhs.data(), work.data());
     stats.solve_seconds += seconds_since(ts);
@@ -247,12 +272,16 @@ struct HeatSolver::Impl {
                           "check the loads and materials; reduce the time step");
     T_prev.swap(T);
     T.swap(work);
-    for (std::size_t t = 0; t < ntags; ++t)
+    for (std::size_t t = 0; t < ntags; ++t) {
       step_heat[t] = cn ? step_heat[t] + 0.5 * tag_heat(t, T) : tag_heat(t, T);
+      step_contact_heat[t] = cn ? step_contact_heat[t] + 0.5 * tag_contact_heat(t, T) : tag_contact_heat(t, T);
+    }
     ++history;
     ++stats.num_steps;
-    stats.step_seconds += seconds_since(t0);
+    stats.step_seconds += seconds_since(t0) - step_time_excluded;
+    step_time_excluded = 0.0;
   }
+  double step_time_excluded = 0.0;
 };
 
 HeatSolver::HeatSolver(const Mesh& mesh, const HeatLoads& loads, const SolverOptions& options)
@@ -294,6 +323,22 @@ void HeatSolver::set_heat_transfer_coeff(const std::string& tag, double v) {
     impl_->f_dirty = true;
   }
 }
+void HeatSolver::set_contact_temperature(const std::string& tag, double v) {
+  if (!(v > 0 && finite(v)))
+    throw InvalidInput("set_contact_temperature(" + tag + "): got " + std::to_string(v) + " K, allowed > 0");
+  impl_->Tc[impl_->mesh.tag_id(tag)] = v;
+  impl_->f_dirty = true;
+}
+void HeatSolver::set_contact_conductance(const std::string& tag, double v) {
+  if (!(v >= 0 && finite(v)))
+    throw InvalidInput("set_contact_conductance(" + tag + "): got " + std::to_string(v) + " W/(m^2 K), allowed >= 0");
+  auto& hc = impl_->hc[impl_->mesh.tag_id(tag)];
+  if (hc != v) {
+    hc = v;
+    impl_->matrices_dirty = true;
+    impl_->f_dirty = true;
+  }
+}
 void HeatSolver::set_time_step(double dt) {
   if (!(dt > 0 && finite(dt))) throw InvalidInput("set_time_step: got " + std::to_string(dt) + " s, allowed > 0");
   if (dt != impl_->opt.time_step) {
@@ -322,7 +367,7 @@ void HeatSolver::advance(int n) {
 std::vector<double> HeatSolver::solve_steady() {
   auto& I = *impl_;
   bool any = false;
-  for (double hv : I.h) any |= hv > 0;
+  for (std::size_t t = 0; t < I.ntags; ++t) any |= I.h[t] + I.hc[t] > 0;
   if (!any)
     throw FactorizationError(
         "steady heat problem is singular: no boundary tag has a heat transfer coefficient > 0; "
@@ -331,7 +376,7 @@ std::vector<double> HeatSolver::solve_steady() {
   SpMat A = I.a.pattern;
   axpy_into(A, 1.0, I.a.K);
   for (std::size_t t = 0; t < I.ntags; ++t)
-    if (I.h[t] != 0.0) axpy_into(A, I.h[t], I.a.R[t]);
+    if (I.h[t] + I.hc[t] != 0.0) axpy_into(A, I.h[t] + I.hc[t], I.a.R[t]);
   detail::CholmodLLT llt(I.opt);
   const auto t0 = Clock::now();
   llt.factorize(A, "steady conduction");
@@ -360,6 +405,10 @@ double HeatSolver::boundary_heat(const std::string& tag) const {
   return impl_->tag_heat(static_cast<std::size_t>(impl_->mesh.tag_id(tag)), impl_->T);
 }
 const std::vector<double>& HeatSolver::last_step_boundary_heat() const { return impl_->step_heat; }
+const std::vector<double>& HeatSolver::last_step_contact_heat() const { return impl_->step_contact_heat; }
+double HeatSolver::contact_heat(const std::string& tag) const {
+  return impl_->tag_contact_heat(static_cast<std::size_t>(impl_->mesh.tag_id(tag)), impl_->T);
+}
 double HeatSolver::source_power() const {
   double s = impl_->qv * impl_->area;
   for (double v : impl_->extra) s += v;

@@ -8,7 +8,7 @@
 // (I − γ J) x = b with J = −M⁻¹A are solved exactly as (M + γ A) x = M b by a
 // matrix-embedded SUNLinearSolver that refactors M + γA (numeric only, the
 // symbolic analysis is kept) when CVODE calls its setup or when γ has drifted
-// by more than 20 % from the factored one; in between the Newton iteration is
+// by more than 30 % from the factored one; in between the Newton iteration is
 // a modified Newton with the factored γ. Exceptions thrown inside
 // callbacks are stored and rethrown after CVODE returns; every CVODE flag is
 // checked and reported by name.

@@ -2,11 +2,11 @@
 //
 // Model (DESIGN §7, paper section III): in the section Ω (per metre of belt)
 //   ρ c ∂T/∂t = ∇·(λ ∇T) + q_v                       in Ω,
-//   −λ ∂T/∂n = −q_tag − h_tag (T_ref,tag − T)         on each tagged boundary,
+//   λ ∂T/∂n = q_tag + h_tag (T_ref,tag − T) + h_c,tag (T_c,tag − T)  on each tag,
 // i.e. a boundary tag may carry an imposed heat flux into the body q [W/m^2]
-// (the flanks' friction heat P̄_f) and a Robin exchange h (T_ref − T)
-// [W/m^2] (convection to air at T_a, or a contact conductance to a pulley at
-// T_p(t)); untreated boundaries are adiabatic. λ, ρ, c per material region;
+// (the flanks' friction heat P̄_f), a Robin exchange h (T_ref − T) [W/m^2]
+// (convection to air at T_a) and a second one h_c (T_c − T) (contact
+// conductance to a pulley at T_p(t)); untreated boundaries are adiabatic. λ, ρ, c per material region;
 // q_v [W/m^3] uniform (P̄_h), plus an optional nodal load vector.
 //
 // Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ h_tag R_tag) T = f, with
@@ -57,7 +57,9 @@ struct BoundaryLoad {
   std::string tag;                       ///< boundary tag name ("flanks", "top", "bottom", ...)
   double heat_flux = 0.0;                ///< imposed heat flux into the section [W/m^2]
   double heat_transfer_coeff = 0.0;      ///< Robin coefficient h ≥ 0 [W/(m^2 K)]
-  double reference_temperature = 293.15; ///< Robin reference (air or pulley) temperature [K]
+  double reference_temperature = 293.15; ///< Robin reference (air) temperature [K]
+  double contact_conductance = 0.0;      ///< second Robin term h_c ≥ 0, e.g. to a pulley [W/(m^2 K)]
+  double contact_temperature = 293.15;   ///< its reference temperature T_p [K]
 };
 
 /// Loads of the section (all constant unless changed on a HeatSolver).
@@ -87,7 +89,7 @@ struct SolverStats {
   double assembly_seconds = 0.0;  ///< matrices and load vectors
   double analysis_seconds = 0.0;  ///< CHOLMOD symbolic analysis (ordering)
   double factorization_seconds = 0.0;
-  double step_seconds = 0.0;      ///< total time in step() (rhs, solve, bookkeeping)
+  double step_seconds = 0.0;      ///< time in step() for rhs, solve and bookkeeping (refactorizations excluded)
   double solve_seconds = 0.0;     ///< of which CHOLMOD triangular solves
   long factor_nonzeros = 0;       ///< nnz(L)
   bool supernodal = false;        ///< kind of the last factor
@@ -106,12 +108,14 @@ class HeatSolver {
   // ---- right-hand-side changes (no refactorization)
   void set_heat_flux(const std::string& tag, double heat_flux);                 ///< [W/m^2]
   void set_reference_temperature(const std::string& tag, double temperature);   ///< [K]
+  void set_contact_temperature(const std::string& tag, double temperature);     ///< pulley T_p [K]
   void set_volumetric_source(double source);                                    ///< [W/m^3]
   /// Extra nodal load b [W/m] added to f (e.g. from assemble_boundary_load); empty = none.
   void set_extra_load(std::vector<double> load);
 
   // ---- matrix changes (the next step refactors)
   void set_heat_transfer_coeff(const std::string& tag, double h);  ///< [W/(m^2 K)]
+  void set_contact_conductance(const std::string& tag, double h_c);  ///< [W/(m^2 K)]
   void set_time_step(double dt);                                   ///< [s]
 
   /// Replace the state (size num_nodes, [K]) and restart the multistep history.
@@ -135,8 +139,13 @@ class HeatSolver {
   double stored_energy() const;                     ///< E = 1ᵀ M T [J/m] (from 0 K)
   /// Heat entering through tag `tag` at the current state [W/m].
   double boundary_heat(const std::string& tag) const;
-  /// Per tag (Mesh::tag_names order), scheme-consistent heat of the last step [W/m].
+  /// Of which through the contact term h_c (T_c − T) [W/m] (negative = into the pulley).
+  double contact_heat(const std::string& tag) const;
+  /// Per tag (Mesh::tag_names order), scheme-consistent heat of the last step [W/m]
+  /// (all terms: flux, Robin, contact).
   const std::vector<double>& last_step_boundary_heat() const;
+  /// Per tag, scheme-consistent contact-term heat of the last step [W/m].
+  const std::vector<double>& last_step_contact_heat() const;
   /// Heat generated inside: q_v A + Σ extra load [W/m].
   double source_power() const;
   double time_step() const;

@@ -347,3 +347,41 @@ TEST_P(AdaptiveSection, MatchesFineFixedStepOnTheBeltSection) {
   EXPECT_NEAR(fixed.steady_max, adapt.steady_max, 1e-9);
 }
 INSTANTIATE_TEST_SUITE_P(Mass, AdaptiveSection, ::testing::Values(MassType::Consistent, MassType::Lumped));
+
+TEST(PulleyCoupling, ContactTermClosesTheBeltPlusPulleyEnergyBalance) {
+  // Belt section coupled to a lumped pulley (heat capacity per metre of belt
+  // C_p) through a flank contact conductance; the pulley temperature is
+  // updated after every step from the contact heat the solver reports and
+  // given back as an RHS-only change. Belt + pulley energy must change by
+  // exactly (source + convection to air) × dt.
+  const Mesh m = b_section_mesh(1.0e-3, 1);
+  const double Ta = 289.35, Cp = 2000.0;  // [K], [J/(m K)]
+  double Tp = Ta;
+  HeatLoads l;
+  l.volumetric_source = 1.4e5;
+  l.initial_temperature = Ta;
+  BoundaryLoad flanks{"flanks", 430.0, 22.7, Ta};
+  flanks.contact_conductance = 500.0;
+  flanks.contact_temperature = Tp;
+  l.boundaries = {flanks, {"top", 0.0, 22.7, Ta}, {"bottom", 0.0, 22.7, Ta}};
+  SolverOptions o;
+  o.scheme = TimeScheme::BackwardEuler;
+  o.time_step = 1.0;
+  HeatSolver s(m, l, o);
+  const int tag = m.tag_id("flanks");
+  double E = s.stored_energy() + Cp * Tp;
+  for (int k = 0; k < 100; ++k) {
+    s.step();
+    const double contact = s.last_step_contact_heat()[tag];  // into the belt
+    Tp -= o.time_step * contact / Cp;
+    s.set_contact_temperature("flanks", Tp);
+    double air = 0.0;
+    for (std::size_t t = 0; t < m.tag_names.size(); ++t) air += s.last_step_boundary_heat()[t] - s.last_step_contact_heat()[t];
+    const double E_new = s.stored_energy() + Cp * Tp;
+    EXPECT_NEAR((E_new - E) / o.time_step, s.source_power() + air, 1e-9 * s.source_power()) << "step " << k;
+    E = E_new;
+  }
+  EXPECT_GT(Tp, Ta + 0.5);                    // the pulley warms up
+  EXPECT_EQ(s.stats().num_factorizations, 1);  // T_p changes are RHS-only
+  EXPECT_LT(s.contact_heat("flanks"), 0.0);    // the belt is hotter than the pulley: heat flows out
+}
