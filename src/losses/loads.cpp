@@ -117,6 +117,11 @@ double steady_lumped_rise(const EquivalentLoads& l, const LoadGeometry& g) {
          (l.heat_transfer_coeff * g.convective_perimeter);
 }
 
+double steady_lumped_temperature(const EquivalentLoads& l, const LoadGeometry& g, double Ta) {
+  positive(Ta, "steady_lumped_temperature: ambient_temperature", "K");
+  return Ta + steady_lumped_rise(l, g);
+}
+
 double steady_balance_rise(double alpha, double external_total, double internal, double A_br, double h) {
   positive(A_br, "steady_balance_rise: air_contact_area", "m^2");
   positive(h, "steady_balance_rise: heat_transfer_coeff", "W/(m^2 K)");

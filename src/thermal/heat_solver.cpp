@@ -242,20 +242,28 @@ struct HeatSolver::Impl {
     }
     // rhs = B T^n (+ BDF2 history) + f
     const int n = static_cast<int>(T.size());
-    Eigen::Map<const Eigen::VectorXd> Tn(T.data(), n);
-    Eigen::Map<Eigen::VectorXd> r(rhs.data(), n);
-    Eigen::Map<Eigen::VectorXd> w(work.data(), n);
+    // rhs = f + P x with P = M (BE, BDF2) or B (CN), in one fused pass over
+    // the rows: BE x = T^n/dt, BDF2 x = (2 T^n − ½ T^{n−1})/dt, CN x = T^n.
     const double idt = 1.0 / opt.time_step;
-    if (bdf2) {  // rhs = M (2 T^n − ½ T^{n−1}) / dt + f
-      w = (2.0 * idt) * Tn - (0.5 * idt) * Eigen::Map<const Eigen::VectorXd>(T_prev.data(), n);
-      r.noalias() = M_rows * w;
-    } else if (opt.scheme == TimeScheme::CrankNicolson) {
-      r.noalias() = B_rows * Tn;
-    } else {  // backward Euler: rhs = M T^n / dt + f
-      w = idt * Tn;
-      r.noalias() = M_rows * w;
+    const bool bdf2_rhs = bdf2;
+    const double ca = bdf2 ? 2.0 * idt : (opt.scheme == TimeScheme::CrankNicolson ? 1.0 : idt);
+    const double cb = bdf2 ? -0.5 * idt : 0.0;
+    const auto& P = opt.scheme == TimeScheme::CrankNicolson ? B_rows : M_rows;
+    const int* outer = P.outerIndexPtr();
+    const int* inner = P.innerIndexPtr();
+    const double* val = P.valuePtr();
+    const double* Tn = T.data();
+    const double* Tp = T_prev.data();
+    for (int i = 0; i < n; ++i) {
+      double acc = 0.0;
+      if (bdf2_rhs) {
+        for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * (ca * Tn[inner[k]] + cb * Tp[inner[k]]);
+      } else {
+        for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * Tn[inner[k]];
+        acc *= ca;
+      }
+      rhs[i] = f[i] + acc;
     }
-    r += Eigen::Map<const Eigen::VectorXd>(f.data(), n);
     const bool cn = opt.scheme == TimeScheme::CrankNicolson;
     if (cn)
       for (std::size_t t = 0; t < ntags; ++t) {
@@ -266,10 +274,10 @@ struct HeatSolver::Impl {
     llt.solve(rhs.data(), work.data());
     stats.solve_seconds += seconds_since(ts);
     ++stats.num_solves;
-    for (double v : work)
-      if (!std::isfinite(v))
-        throw SolverError("heat solver: non-finite temperature after a step", time,
-                          "check the loads and materials; reduce the time step");
+    // a NaN or Inf anywhere propagates into the sum (one vectorised pass)
+    if (!std::isfinite(Eigen::Map<const Eigen::VectorXd>(work.data(), n).sum()))
+      throw SolverError("heat solver: non-finite temperature after a step", time,
+                        "check the loads and materials; reduce the time step");
     T_prev.swap(T);
     T.swap(work);
     for (std::size_t t = 0; t < ntags; ++t) {

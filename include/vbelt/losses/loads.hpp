@@ -104,6 +104,10 @@ EquivalentLoads equivalent_loads(const PowerLosses& losses, double speed, const 
 /// (h_b · convective_perimeter) [K]. For the physical profile this is eq. 2.
 double steady_lumped_rise(const EquivalentLoads& loads, const LoadGeometry& geometry);
 
+/// T_a + steady_lumped_rise(loads, geometry) [K], with T_a the air temperature [K].
+double steady_lumped_temperature(const EquivalentLoads& loads, const LoadGeometry& geometry,
+                                 double ambient_temperature);
+
 /// Eq. 2 solved for T_b − T_a [K]: (α P_fn + P_h) / (A_br h̄_b), A_br [m^2].
 double steady_balance_rise(double alpha, double external_total, double internal,
                            double air_contact_area, double heat_transfer_coeff);

@@ -64,6 +64,7 @@ TEST(EquivalentLoads, PhysicalProfileAppliesAlphaAndSectionGeometry) {
   const double rise = steady_lumped_rise(l, g);
   EXPECT_NEAR(rise, steady_balance_rise(alpha, 91.66, 374.85, g.belt_length * g.convective_perimeter,
                                         l.heat_transfer_coeff), 1e-9);
+  EXPECT_DOUBLE_EQ(steady_lumped_temperature(l, g, 290.0), 290.0 + rise);
   EXPECT_GT(rise, 30.0);
   EXPECT_LT(rise, 50.0);
 }
