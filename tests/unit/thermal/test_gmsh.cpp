@@ -59,6 +59,27 @@ std::string v41_p1() {
          "$EndElements\n";
 }
 
+// P2 version (4.1): all nodes in one block of the surface entity.
+std::string v41_p2() {
+  return std::string("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n") + kNames +
+         "$Entities\n0 4 1 0\n"
+         "1 0 0 0 1 0 0 1 3 2 1 2\n"
+         "2 1 0 0 1 1 0 1 1 2 2 3\n"
+         "3 0 1 0 1 1 0 1 2 2 3 4\n"
+         "4 0 0 0 0 1 0 1 1 2 4 1\n"
+         "1 0 0 0 1 1 0 1 10 4 1 2 3 4\n"
+         "$EndEntities\n"
+         "$Nodes\n1 9 1 9\n2 1 0 9\n1\n2\n3\n4\n5\n6\n7\n8\n9\n"
+         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0 0\n1 0.5 0\n0.5 1 0\n0 0.5 0\n0.5 0.5 0\n$EndNodes\n"
+         "$Elements\n5 6 1 6\n"
+         "1 1 8 1\n1 1 2 5\n"
+         "1 2 8 1\n2 2 3 6\n"
+         "1 3 8 1\n3 3 4 7\n"
+         "1 4 8 1\n4 4 1 8\n"
+         "2 1 9 2\n5 1 2 3 5 6 9\n6 1 3 4 9 7 8\n"
+         "$EndElements\n";
+}
+
 // P2 version (2.2): mid-edge nodes 5..9, the diagonal's mid node is 9.
 std::string v22_p2() {
   return std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n") + kNames +
@@ -94,6 +115,8 @@ GmshReadOptions mm_options() {
 TEST(GmshImport, Version22LinearTriangles) { check_square(read_gmsh(write("sq22.msh", v22_p1()), mm_options()), 1); }
 TEST(GmshImport, Version41LinearTriangles) { check_square(read_gmsh(write("sq41.msh", v41_p1()), mm_options()), 1); }
 TEST(GmshImport, Version22QuadraticTriangles) { check_square(read_gmsh(write("sq22p2.msh", v22_p2()), mm_options()), 2); }
+
+TEST(GmshImport, Version41QuadraticTriangles) { check_square(read_gmsh(write("sq41p2.msh", v41_p2()), mm_options()), 2); }
 
 TEST(GmshImport, ImportedP2SquareSolvesTheStripExactly) {
   const Mesh m = read_gmsh(write("sq22p2b.msh", v22_p2()), mm_options());
