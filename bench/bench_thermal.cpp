@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       {"supernodal", opts(CholmodMode::Supernodal, CholmodOrdering::Default, false)},
       {"supernodal metis", opts(CholmodMode::Supernodal, CholmodOrdering::METIS, false)},
   };
-  std::printf("bench_thermal: 900 steps of 1 s, BDF2, consistent mass, case-5 loads\n");
+  std::printf("bench_thermal: 900 steps of 1 s, BDF2, consistent mass, case-5 loads (best of 3 runs; 1 for 1e5 nodes)\n");
   std::printf("%-26s %-17s %8s %9s %9s %9s %9s %10s %10s %7s %10s\n", "mesh", "cholmod", "nodes", "nnz(L)",
               "assembly", "analysis", "factor", "step", "bare", "ratio", "900 steps");
   std::printf("%-26s %-17s %8s %9s %9s %9s %9s %10s %10s %7s %10s\n", "", "", "", "", "[ms]", "[ms]", "[ms]",
@@ -106,8 +106,19 @@ int main(int argc, char** argv) {
     mo.element_size = mc.size;
     mo.order = mc.order;
     const Mesh mesh = make_section_mesh(sec, belt, mo);
+    // The machine may be shared: repeat and keep the fastest run of each figure.
+    const int repeats = mesh.num_nodes() > 50000 ? 1 : 3;
     for (const auto& v : variants) {
-      const Row r = run(mesh, loads, v.options, 900);
+      Row r = run(mesh, loads, v.options, 900);
+      for (int rep = 1; rep < repeats; ++rep) {
+        const Row q = run(mesh, loads, v.options, 900);
+        r.total = std::min(r.total, q.total);
+        r.assembly = std::min(r.assembly, q.assembly);
+        r.analysis = std::min(r.analysis, q.analysis);
+        r.factor = std::min(r.factor, q.factor);
+        r.step = std::min(r.step, q.step);
+        r.bare = std::min(r.bare, q.bare);
+      }
       std::printf("%-26s %-17s %8zu %9ld %9.2f %9.2f %9.2f %10.1f %10.1f %7.2f %10.3f\n", mc.name, v.label,
                   r.nodes, r.nnz_l, 1e3 * r.assembly, 1e3 * r.analysis, 1e3 * r.factor, 1e6 * r.step, 1e6 * r.bare,
                   r.step / r.bare, r.total);
@@ -121,7 +132,7 @@ int main(int argc, char** argv) {
     for (double rtol : {1e-4, 1e-6}) {
       AdaptiveOptions ad;
       ad.relative_tolerance = rtol;
-      ad.absolute_tolerance = 1e-2 * rtol / 1e-4 * 1e-2;
+      ad.absolute_tolerance = rtol;  // [K]
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = run_transient_adaptive(mesh, loads, t, ad);
       const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "vbelt/core/units.hpp"
@@ -131,6 +132,7 @@ double mms_error(int order, double size) {
 TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
   const double e1 = mms_error(1, 1.0 / 8), e2 = mms_error(1, 1.0 / 16), e3 = mms_error(1, 1.0 / 32);
   const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("P1 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
   EXPECT_NEAR(r1, 2.0, 0.15) << e1 << " " << e2;
   EXPECT_NEAR(r2, 2.0, 0.1) << e2 << " " << e3;
 }
@@ -138,6 +140,7 @@ TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
 TEST(ManufacturedSolution, P2ConvergesAtThirdOrder) {
   const double e1 = mms_error(2, 1.0 / 4), e2 = mms_error(2, 1.0 / 8), e3 = mms_error(2, 1.0 / 16);
   const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("P2 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
   EXPECT_NEAR(r1, 3.0, 0.2) << e1 << " " << e2;
   EXPECT_NEAR(r2, 3.0, 0.15) << e2 << " " << e3;
   EXPECT_LT(e3, mms_error(1, 1.0 / 32));
@@ -219,6 +222,8 @@ TEST(TemporalOrder, BackwardEulerCrankNicolsonBdf2) {
     const double e1 = std::abs(final_mean(k.s, 40.0) - ref);
     const double e2 = std::abs(final_mean(k.s, 20.0) - ref);
     const double e3 = std::abs(final_mean(k.s, 10.0) - ref);
+    std::printf("%s: errors %.3e %.3e %.3e K, observed orders %.3f %.3f\n", to_string(k.s), e1, e2, e3,
+                std::log2(e1 / e2), std::log2(e2 / e3));
     EXPECT_NEAR(std::log2(e2 / e3), k.order, 0.15) << to_string(k.s) << ": " << e1 << " " << e2 << " " << e3;
     EXPECT_NEAR(std::log2(e1 / e2), k.order, 0.3) << to_string(k.s);
   }
