@@ -94,6 +94,11 @@ int main(int argc, char** argv) {
       {"simpl. LL' metis", opts(CholmodMode::Simplicial, CholmodOrdering::METIS, true)},
       {"supernodal", opts(CholmodMode::Supernodal, CholmodOrdering::Default, false)},
       {"supernodal metis", opts(CholmodMode::Supernodal, CholmodOrdering::METIS, false)},
+      {"simpl. LDL' lumped", [&] {
+         auto o = opts(CholmodMode::Simplicial, CholmodOrdering::Default, false);
+         o.mass = MassType::Lumped;
+         return o;
+       }()},
   };
   std::printf("bench_thermal: 900 steps of 1 s, BDF2, consistent mass, case-5 loads (best of 3 runs; 1 for 1e5 nodes)\n");
   std::printf("%-26s %-17s %8s %9s %9s %9s %9s %10s %10s %7s %10s\n", "mesh", "cholmod", "nodes", "nnz(L)",
