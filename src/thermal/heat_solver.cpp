@@ -254,15 +254,16 @@ struct HeatSolver::Impl {
     const double* val = P.valuePtr();
     const double* Tn = T.data();
     const double* Tp = T_prev.data();
+    const double* x = Tn;
+    if (bdf2_rhs) {  // combine the two levels first: one gather per non-zero below
+      double* w = work.data();
+      for (int i = 0; i < n; ++i) w[i] = Tn[i] + (cb / ca) * Tp[i];
+      x = w;
+    }
     for (int i = 0; i < n; ++i) {
       double acc = 0.0;
-      if (bdf2_rhs) {
-        for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * (ca * Tn[inner[k]] + cb * Tp[inner[k]]);
-      } else {
-        for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * Tn[inner[k]];
-        acc *= ca;
-      }
-      rhs[i] = f[i] + acc;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * x[inner[k]];
+      rhs[i] = f[i] + ca * acc;
     }
     const bool cn = opt.scheme == TimeScheme::CrankNicolson;
     if (cn)
