@@ -43,8 +43,9 @@ enum class MassType { Consistent, Lumped };
 /// CHOLMOD factorization kind (measured: simplicial is faster for 2D
 /// sections up to ~1e5 unknowns with Debian's reference BLAS; see bench_thermal).
 enum class CholmodMode { Simplicial, Supernodal, Auto };
-/// Fill-reducing ordering: CHOLMOD's default strategy (AMD, METIS if AMD
-/// fills badly), or one method forced.
+/// Fill-reducing ordering. Default: CHOLMOD's own strategy (AMD, METIS if
+/// AMD fills badly) below 5e4 unknowns, METIS from 5e4 (measured faster for
+/// the refined section in bench_thermal); or one method forced.
 enum class CholmodOrdering { Default, AMD, METIS, NESDIS };
 
 const char* to_string(TimeScheme s);

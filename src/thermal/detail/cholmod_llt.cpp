@@ -50,13 +50,24 @@ CholmodLLT::CholmodLLT(const SolverOptions& o) {
                   : o.cholmod == CholmodMode::Supernodal ? CHOLMOD_SUPERNODAL
                                                          : CHOLMOD_AUTO;
   c_.final_ll = o.ll_factor ? 1 : 0;
-  if (o.ordering != CholmodOrdering::Default) {
-    c_.nmethods = 1;
-    c_.method[0].ordering = o.ordering == CholmodOrdering::AMD     ? CHOLMOD_AMD
-                            : o.ordering == CholmodOrdering::METIS ? CHOLMOD_METIS
-                                                                   : CHOLMOD_NESDIS;
-    c_.postorder = 1;
+  ordering_ = o.ordering;
+}
+
+void CholmodLLT::choose_ordering(int n) {
+  CholmodOrdering ord = ordering_;
+  // Default: CHOLMOD's own strategy for small systems; METIS from 5e4
+  // unknowns, where bench_thermal measured ~20 % less fill and ~25 % faster
+  // solves on belt sections, paying back its slower analysis in ~150 steps.
+  if (ord == CholmodOrdering::Default && n >= 50000) ord = CholmodOrdering::METIS;
+  if (ord == CholmodOrdering::Default) {
+    c_.nmethods = 0;
+    return;
   }
+  c_.nmethods = 1;
+  c_.method[0].ordering = ord == CholmodOrdering::AMD     ? CHOLMOD_AMD
+                          : ord == CholmodOrdering::METIS ? CHOLMOD_METIS
+                                                          : CHOLMOD_NESDIS;
+  c_.postorder = 1;
 }
 
 CholmodLLT::~CholmodLLT() {
@@ -69,6 +80,7 @@ CholmodLLT::~CholmodLLT() {
 
 void CholmodLLT::analyze(const Eigen::SparseMatrix<double>& A, const char* what) {
   if (L_) cholmod_free_factor(&L_, &c_);
+  choose_ordering(static_cast<int>(A.rows()));
   cholmod_sparse s = view(A);
   L_ = cholmod_analyze(&s, &c_);
   if (!L_ || c_.status < 0)

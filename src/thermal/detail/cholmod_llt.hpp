@@ -30,7 +30,9 @@ class CholmodLLT {
   bool supernodal() const;
 
  private:
+  void choose_ordering(int n);
   cholmod_common c_;
+  CholmodOrdering ordering_ = CholmodOrdering::Default;
   cholmod_factor* L_ = nullptr;
   cholmod_dense* X_ = nullptr;
   cholmod_dense* Y_ = nullptr;
