@@ -19,7 +19,10 @@ HeatLoads make_heat_loads(const losses::EquivalentLoads& l, double Ta, const Bel
   HeatLoads h;
   h.volumetric_source = l.volumetric_source;
   h.initial_temperature = o.initial_temperature > 0 ? o.initial_temperature : Ta;
-  h.boundaries.push_back({"flanks", l.flank_flux, o.convect_flanks ? l.heat_transfer_coeff : 0.0, Ta});
+  BoundaryLoad flanks{"flanks", l.flank_flux, o.convect_flanks ? l.heat_transfer_coeff : 0.0, Ta};
+  flanks.contact_conductance = o.flank_contact_conductance;
+  flanks.contact_temperature = o.pulley_temperature > 0 ? o.pulley_temperature : Ta;
+  h.boundaries.push_back(flanks);
   h.boundaries.push_back({"top", 0.0, l.heat_transfer_coeff, Ta});
   h.boundaries.push_back({"bottom", 0.0, l.heat_transfer_coeff, Ta});
   return h;

@@ -24,6 +24,8 @@ losses::LoadGeometry load_geometry(const BeltSection& section, double belt_lengt
 struct BeltLoadOptions {
   bool convect_flanks = true;        ///< Robin h_b also on the flanks
   double initial_temperature = 0.0;  ///< [K]; 0 = the ambient temperature
+  double flank_contact_conductance = 0.0;  ///< contact term on the flanks h_c ≥ 0 [W/(m^2 K)] (0 = none)
+  double pulley_temperature = 0.0;         ///< its reference T_p [K]; 0 = the ambient temperature
 };
 
 /// HeatLoads of the section for `loads` with air at `ambient_temperature` [K].
