@@ -6,18 +6,20 @@
 // i.e. a boundary tag may carry an imposed heat flux into the body q [W/m^2]
 // (the flanks' friction heat P̄_f), a Robin exchange h (T_ref − T) [W/m^2]
 // (convection to air at T_a) and a second one h_c (T_c − T) (contact
-// conductance to a pulley at T_p(t)); untreated boundaries are adiabatic. λ, ρ, c per material region;
-// q_v [W/m^3] uniform (P̄_h), plus an optional nodal load vector.
+// conductance to a pulley at T_p(t)); untreated boundaries are adiabatic.
+// λ, ρ, c per material region; q_v [W/m^3] uniform (P̄_h), plus an optional
+// nodal load vector.
 //
-// Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ h_tag R_tag) T = f, with
+// Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ (h + h_c)_tag R_tag) T = f, with
 // consistent or lumped mass M (row-sum for P1, diagonal scaling "HRZ" for P2,
 // which keeps every node's mass positive). Fixed-step backward Euler,
 // Crank–Nicolson (loads held constant over a step) or BDF2 (first step by
 // backward Euler); direct steady solve (K + Σ h R) T = f.
 // Linear systems: CHOLMOD Cholesky; the symbolic analysis is done once, the
 // numeric factor is reused for every step and redone only when the step or
-// an h changes (and once when BDF2 leaves its start-up step). Flux, source,
-// reference temperatures and the extra load only change the right-hand side.
+// an h or h_c changes (and once when BDF2 leaves its start-up step). Flux,
+// source, reference/contact temperatures and the extra load only change the
+// right-hand side.
 //
 // Energy: with E = Σ_i (M 1)_i T_i [J/m] the discrete balance holds exactly
 // per step: BE  (E¹−E⁰)/dt = Q(T¹) + S; CN (E¹−E⁰)/dt = ½(Q(T⁰)+Q(T¹)) + S;
@@ -191,7 +193,7 @@ struct TransientResult {
   /// First time after which the monitored quantity stays within the band of
   /// its steady value [s]; NaN if not reached within the duration.
   double time_to_steady = std::numeric_limits<double>::quiet_NaN();
-  SolverStats stats;
+  SolverStats stats;  ///< includes the steady solve's factorization
 };
 
 /// First time after which `series` stays within max(band_abs [K],
