@@ -91,7 +91,8 @@ TEST_P(Steady1D, StripWithSourceAndRobinMatchesClosedForm) {
     EXPECT_NEAR(err / err_fine, 4.0, 0.5);
   }
 }
-INSTANTIATE_TEST_SUITE_P(Orders, Steady1D, ::testing::Values(1, 2));
+INSTANTIATE_TEST_SUITE_P(Orders, Steady1D, ::testing::Values(1, 2),
+                         [](const auto& i) { return "P" + std::to_string(i.param); });
 
 namespace {
 // Manufactured solution on [−0.5, 0.5] × [0, 1], λ = 1.5, Robin h = 2 (T_ref = 300 K).
@@ -178,7 +179,8 @@ TEST_P(LumpedTransient, MeanFollowsLumpedSolutionAtSmallBiot) {
   EXPECT_TRUE(std::isnan(r.time_to_steady)) << r.time_to_steady;
 }
 INSTANTIATE_TEST_SUITE_P(Schemes, LumpedTransient,
-                         ::testing::Values(TimeScheme::BackwardEuler, TimeScheme::CrankNicolson, TimeScheme::BDF2));
+                         ::testing::Values(TimeScheme::BackwardEuler, TimeScheme::CrankNicolson, TimeScheme::BDF2),
+                         [](const auto& i) { return std::string(to_string(i.param)); });
 
 TEST(LumpedTransient, TimeToSteadyStateMatchesLumpedDecay) {
   const Lumped c;
@@ -281,7 +283,11 @@ INSTANTIATE_TEST_SUITE_P(
                       EnergyCase{TimeScheme::BDF2, MassType::Consistent, 1},
                       EnergyCase{TimeScheme::BDF2, MassType::Lumped, 1},
                       EnergyCase{TimeScheme::BDF2, MassType::Consistent, 2},
-                      EnergyCase{TimeScheme::CrankNicolson, MassType::Lumped, 2}));
+                      EnergyCase{TimeScheme::CrankNicolson, MassType::Lumped, 2}),
+    [](const auto& i) {
+      return std::string(to_string(i.param.scheme)) + "_" + to_string(i.param.mass) + "_P" +
+             std::to_string(i.param.order);
+    });
 
 TEST(SteadySolve, SingularWithoutRobinIsReported) {
   const Mesh m = b_section_mesh(2e-3, 1);
@@ -351,7 +357,8 @@ TEST_P(AdaptiveSection, MatchesFineFixedStepOnTheBeltSection) {
   EXPECT_LT(d, 0.01) << "K";
   EXPECT_NEAR(fixed.steady_max, adapt.steady_max, 1e-9);
 }
-INSTANTIATE_TEST_SUITE_P(Mass, AdaptiveSection, ::testing::Values(MassType::Consistent, MassType::Lumped));
+INSTANTIATE_TEST_SUITE_P(Mass, AdaptiveSection, ::testing::Values(MassType::Consistent, MassType::Lumped),
+                         [](const auto& i) { return std::string(to_string(i.param)); });
 
 TEST(PulleyCoupling, ContactTermClosesTheBeltPlusPulleyEnergyBalance) {
   // Belt section coupled to a lumped pulley (heat capacity per metre of belt
