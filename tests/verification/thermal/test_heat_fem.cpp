@@ -11,9 +11,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "vbelt/core/units.hpp"
+#include "vbelt/thermal/adaptive.hpp"
 #include "vbelt/thermal/fem.hpp"
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
@@ -89,7 +91,8 @@ TEST_P(Steady1D, StripWithSourceAndRobinMatchesClosedForm) {
     EXPECT_NEAR(err / err_fine, 4.0, 0.5);
   }
 }
-INSTANTIATE_TEST_SUITE_P(Orders, Steady1D, ::testing::Values(1, 2));
+INSTANTIATE_TEST_SUITE_P(Orders, Steady1D, ::testing::Values(1, 2),
+                         [](const auto& i) { return "P" + std::to_string(i.param); });
 
 namespace {
 // Manufactured solution on [−0.5, 0.5] × [0, 1], λ = 1.5, Robin h = 2 (T_ref = 300 K).
@@ -130,6 +133,7 @@ double mms_error(int order, double size) {
 TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
   const double e1 = mms_error(1, 1.0 / 8), e2 = mms_error(1, 1.0 / 16), e3 = mms_error(1, 1.0 / 32);
   const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("P1 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
   EXPECT_NEAR(r1, 2.0, 0.15) << e1 << " " << e2;
   EXPECT_NEAR(r2, 2.0, 0.1) << e2 << " " << e3;
 }
@@ -137,6 +141,7 @@ TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
 TEST(ManufacturedSolution, P2ConvergesAtThirdOrder) {
   const double e1 = mms_error(2, 1.0 / 4), e2 = mms_error(2, 1.0 / 8), e3 = mms_error(2, 1.0 / 16);
   const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("P2 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
   EXPECT_NEAR(r1, 3.0, 0.2) << e1 << " " << e2;
   EXPECT_NEAR(r2, 3.0, 0.15) << e2 << " " << e3;
   EXPECT_LT(e3, mms_error(1, 1.0 / 32));
@@ -174,7 +179,8 @@ TEST_P(LumpedTransient, MeanFollowsLumpedSolutionAtSmallBiot) {
   EXPECT_TRUE(std::isnan(r.time_to_steady)) << r.time_to_steady;
 }
 INSTANTIATE_TEST_SUITE_P(Schemes, LumpedTransient,
-                         ::testing::Values(TimeScheme::BackwardEuler, TimeScheme::CrankNicolson, TimeScheme::BDF2));
+                         ::testing::Values(TimeScheme::BackwardEuler, TimeScheme::CrankNicolson, TimeScheme::BDF2),
+                         [](const auto& i) { return std::string(to_string(i.param)); });
 
 TEST(LumpedTransient, TimeToSteadyStateMatchesLumpedDecay) {
   const Lumped c;
@@ -218,6 +224,8 @@ TEST(TemporalOrder, BackwardEulerCrankNicolsonBdf2) {
     const double e1 = std::abs(final_mean(k.s, 40.0) - ref);
     const double e2 = std::abs(final_mean(k.s, 20.0) - ref);
     const double e3 = std::abs(final_mean(k.s, 10.0) - ref);
+    std::printf("%s: errors %.3e %.3e %.3e K, observed orders %.3f %.3f\n", to_string(k.s), e1, e2, e3,
+                std::log2(e1 / e2), std::log2(e2 / e3));
     EXPECT_NEAR(std::log2(e2 / e3), k.order, 0.15) << to_string(k.s) << ": " << e1 << " " << e2 << " " << e3;
     EXPECT_NEAR(std::log2(e1 / e2), k.order, 0.3) << to_string(k.s);
   }
@@ -275,7 +283,11 @@ INSTANTIATE_TEST_SUITE_P(
                       EnergyCase{TimeScheme::BDF2, MassType::Consistent, 1},
                       EnergyCase{TimeScheme::BDF2, MassType::Lumped, 1},
                       EnergyCase{TimeScheme::BDF2, MassType::Consistent, 2},
-                      EnergyCase{TimeScheme::CrankNicolson, MassType::Lumped, 2}));
+                      EnergyCase{TimeScheme::CrankNicolson, MassType::Lumped, 2}),
+    [](const auto& i) {
+      return std::string(to_string(i.param.scheme)) + "_" + to_string(i.param.mass) + "_P" +
+             std::to_string(i.param.order);
+    });
 
 TEST(SteadySolve, SingularWithoutRobinIsReported) {
   const Mesh m = b_section_mesh(2e-3, 1);
@@ -300,4 +312,88 @@ TEST(SteadySolve, AllCholmodModesAndOrderingsAgree) {
         for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
         EXPECT_LT(d, 1e-9) << to_string(mode) << " " << to_string(ord) << " ll " << ll;
       }
+}
+
+TEST(AdaptiveCvode, FollowsLumpedSolutionAndMatchesFixedStepBdf2) {
+  const Lumped c;
+  MeshOptions mo;
+  mo.element_size = 0.5e-3;
+  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, mo);
+  TransientOptions t;
+  t.duration = 800.0;
+  AdaptiveOptions ad;
+  ad.output_interval = 10.0;
+  ad.relative_tolerance = 1e-7;
+  ad.absolute_tolerance = 1e-6;
+  const auto r = run_transient_adaptive(m, robin_all(m, c.h, c.Ta, c.q), t, ad);
+  ASSERT_EQ(r.times.size(), 81u);
+  double err = 0.0;
+  for (std::size_t k = 0; k < r.times.size(); ++k) err = std::max(err, std::abs(r.mean_temperature[k] - c.T(r.times[k])));
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(r.stats.num_steps, 400);  // far fewer steps than the 800 one-second steps
+}
+
+class AdaptiveSection : public ::testing::TestWithParam<MassType> {};
+TEST_P(AdaptiveSection, MatchesFineFixedStepOnTheBeltSection) {
+  const Mesh m = b_section_mesh(1.0e-3, 1);
+  HeatLoads l;
+  l.volumetric_source = 1.4e5;
+  l.initial_temperature = 289.35;
+  l.boundaries = {{"flanks", 430.0, 22.7, 289.35}, {"top", 0.0, 22.7, 289.35}, {"bottom", 0.0, 22.7, 289.35}};
+  TransientOptions t;
+  t.duration = 300.0;
+  t.solver.mass = GetParam();
+  t.solver.time_step = 0.25;
+  const auto fixed = run_transient(m, l, t);
+  AdaptiveOptions ad;
+  ad.output_interval = 0.25;
+  ad.relative_tolerance = 1e-7;
+  ad.absolute_tolerance = 1e-6;
+  const auto adapt = run_transient_adaptive(m, l, t, ad);
+  ASSERT_EQ(fixed.times.size(), adapt.times.size());
+  double d = 0.0;
+  for (std::size_t k = 0; k < fixed.times.size(); ++k)
+    d = std::max(d, std::abs(fixed.sensor_temperature[k] - adapt.sensor_temperature[k]));
+  EXPECT_LT(d, 0.01) << "K";
+  EXPECT_NEAR(fixed.steady_max, adapt.steady_max, 1e-9);
+}
+INSTANTIATE_TEST_SUITE_P(Mass, AdaptiveSection, ::testing::Values(MassType::Consistent, MassType::Lumped),
+                         [](const auto& i) { return std::string(to_string(i.param)); });
+
+TEST(PulleyCoupling, ContactTermClosesTheBeltPlusPulleyEnergyBalance) {
+  // Belt section coupled to a lumped pulley (heat capacity per metre of belt
+  // C_p) through a flank contact conductance; the pulley temperature is
+  // updated after every step from the contact heat the solver reports and
+  // given back as an RHS-only change. Belt + pulley energy must change by
+  // exactly (source + convection to air) × dt.
+  const Mesh m = b_section_mesh(1.0e-3, 1);
+  const double Ta = 289.35, Cp = 2000.0;  // [K], [J/(m K)]
+  double Tp = Ta;
+  HeatLoads l;
+  l.volumetric_source = 1.4e5;
+  l.initial_temperature = Ta;
+  BoundaryLoad flanks{"flanks", 430.0, 22.7, Ta};
+  flanks.contact_conductance = 500.0;
+  flanks.contact_temperature = Tp;
+  l.boundaries = {flanks, {"top", 0.0, 22.7, Ta}, {"bottom", 0.0, 22.7, Ta}};
+  SolverOptions o;
+  o.scheme = TimeScheme::BackwardEuler;
+  o.time_step = 1.0;
+  HeatSolver s(m, l, o);
+  const int tag = m.tag_id("flanks");
+  double E = s.stored_energy() + Cp * Tp;
+  for (int k = 0; k < 100; ++k) {
+    s.step();
+    const double contact = s.last_step_contact_heat()[tag];  // into the belt
+    Tp -= o.time_step * contact / Cp;
+    s.set_contact_temperature("flanks", Tp);
+    double air = 0.0;
+    for (std::size_t t = 0; t < m.tag_names.size(); ++t) air += s.last_step_boundary_heat()[t] - s.last_step_contact_heat()[t];
+    const double E_new = s.stored_energy() + Cp * Tp;
+    EXPECT_NEAR((E_new - E) / o.time_step, s.source_power() + air, 1e-9 * s.source_power()) << "step " << k;
+    E = E_new;
+  }
+  EXPECT_GT(Tp, Ta + 0.5);                    // the pulley warms up
+  EXPECT_EQ(s.stats().num_factorizations, 1);  // T_p changes are RHS-only
+  EXPECT_LT(s.contact_heat("flanks"), 0.0);    // the belt is hotter than the pulley: heat flows out
 }
