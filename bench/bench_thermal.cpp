@@ -5,12 +5,15 @@
 // of a bare CHOLMOD solve with the same factor, for each CHOLMOD mode.
 // Target: per-step cost within 1.3× of the bare solve; 900 steps on the
 // default mesh well under a second.
-// Usage: bench_thermal [default|refined|P2]   (all meshes without argument)
+// Usage: bench_thermal [default|refined|P2|adaptive]   (everything without argument)
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "vbelt/core/units.hpp"
+#include "vbelt/thermal/adaptive.hpp"
 #include "vbelt/thermal/belt_thermal.hpp"
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
@@ -91,8 +94,13 @@ int main(int argc, char** argv) {
       {"simpl. LL' metis", opts(CholmodMode::Simplicial, CholmodOrdering::METIS, true)},
       {"supernodal", opts(CholmodMode::Supernodal, CholmodOrdering::Default, false)},
       {"supernodal metis", opts(CholmodMode::Supernodal, CholmodOrdering::METIS, false)},
+      {"simpl. LDL' lumped", [&] {
+         auto o = opts(CholmodMode::Simplicial, CholmodOrdering::Default, false);
+         o.mass = MassType::Lumped;
+         return o;
+       }()},
   };
-  std::printf("bench_thermal: 900 steps of 1 s, BDF2, consistent mass, case-5 loads\n");
+  std::printf("bench_thermal: 900 steps of 1 s, BDF2, consistent mass, case-5 loads (best of 3 runs; 1 for 1e5 nodes)\n");
   std::printf("%-26s %-17s %8s %9s %9s %9s %9s %10s %10s %7s %10s\n", "mesh", "cholmod", "nodes", "nnz(L)",
               "assembly", "analysis", "factor", "step", "bare", "ratio", "900 steps");
   std::printf("%-26s %-17s %8s %9s %9s %9s %9s %10s %10s %7s %10s\n", "", "", "", "", "[ms]", "[ms]", "[ms]",
@@ -103,11 +111,46 @@ int main(int argc, char** argv) {
     mo.element_size = mc.size;
     mo.order = mc.order;
     const Mesh mesh = make_section_mesh(sec, belt, mo);
+    // The machine may be shared: repeat and keep the fastest run of each figure.
+    const int repeats = mesh.num_nodes() > 50000 ? 1 : 3;
     for (const auto& v : variants) {
-      const Row r = run(mesh, loads, v.options, 900);
+      Row r = run(mesh, loads, v.options, 900);
+      for (int rep = 1; rep < repeats; ++rep) {
+        const Row q = run(mesh, loads, v.options, 900);
+        r.total = std::min(r.total, q.total);
+        r.assembly = std::min(r.assembly, q.assembly);
+        r.analysis = std::min(r.analysis, q.analysis);
+        r.factor = std::min(r.factor, q.factor);
+        r.step = std::min(r.step, q.step);
+        r.bare = std::min(r.bare, q.bare);
+      }
       std::printf("%-26s %-17s %8zu %9ld %9.2f %9.2f %9.2f %10.1f %10.1f %7.2f %10.3f\n", mc.name, v.label,
                   r.nodes, r.nnz_l, 1e3 * r.assembly, 1e3 * r.analysis, 1e3 * r.factor, 1e6 * r.step, 1e6 * r.bare,
                   r.step / r.bare, r.total);
+    }
+  }
+  // Adaptive steps (CVODE BDF + CHOLMOD), same 900 s, on the default mesh.
+  if (only.empty() || only == "adaptive") {
+    const Mesh mesh = make_section_mesh(sec, belt);
+    TransientOptions t;
+    t.duration = 900.0;
+    for (double rtol : {1e-4, 1e-6}) {
+      AdaptiveOptions ad;
+      ad.relative_tolerance = rtol;
+      ad.absolute_tolerance = rtol;  // [K]
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = run_transient_adaptive(mesh, loads, t, ad);
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      TransientOptions tf = t;
+      tf.solver.time_step = 0.25;
+      const auto ref = run_transient(mesh, loads, tf);
+      double d = 0.0;
+      for (std::size_t k = 0; k < r.times.size(); ++k)
+        d = std::max(d, std::abs(r.sensor_temperature[k] - ref.sensor_temperature[4 * k]));
+      std::printf("adaptive CVODE rtol %.0e atol %.0e K: %d steps, %d factorizations, %d solves, %.3f s; "
+                  "max |dT_sensor| vs BDF2 dt = 0.25 s: %.2e K\n",
+                  rtol, ad.absolute_tolerance, r.stats.num_steps, r.stats.num_factorizations, r.stats.num_solves,
+                  total, d);
     }
   }
   return 0;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "thermal/detail/assembly.hpp"
 #include "thermal/detail/cholmod_llt.hpp"
 #include "thermal/detail/element.hpp"
 #include "vbelt/core/error.hpp"
@@ -38,144 +39,16 @@ const char* to_string(CholmodMode m) {
 
 namespace {
 
-using SpMat = Eigen::SparseMatrix<double>;  // column-major, int indices (CHOLMOD_INT)
+using detail::Assembled;
+using detail::assemble;
+using detail::axpy_into;
+using detail::SpMat;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 bool finite(double v) { return std::isfinite(v); }
-
-/// Sparse list of a tag's boundary weights w_i = ∫_tag φ_i ds [m].
-struct TagWeights {
-  std::vector<int> node;
-  std::vector<double> weight;
-  double length = 0.0;
-  double dot(const std::vector<double>& T) const {
-    double s = 0.0;
-    for (std::size_t k = 0; k < node.size(); ++k) s += weight[k] * T[node[k]];
-    return s;
-  }
-};
-
-struct Assembled {
-  SpMat K, M, pattern;         // conduction, mass, and the union pattern (all zeros)
-  std::vector<SpMat> R;        // unit-h Robin matrix per tag
-  std::vector<TagWeights> tag; // per tag
-  std::vector<double> area_w;  // ∫ φ_i dA [m^2]
-};
-
-Assembled assemble(const Mesh& m, MassType mass) {
-  using detail::shape;
-  using detail::shape_grad;
-  using detail::tri_geom;
-  using detail::tri_rule;
-  const int n = static_cast<int>(m.num_nodes());
-  const int npt = m.nodes_per_triangle();
-  const auto& q = tri_rule();
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  tk.reserve(m.triangles.size() * npt * npt);
-  tm.reserve(m.triangles.size() * npt * npt);
-  Assembled a;
-  a.area_w.assign(n, 0.0);
-  for (std::size_t e = 0; e < m.triangles.size(); ++e) {
-    const auto& t = m.triangles[e];
-    const auto& mat = m.materials[m.triangle_material[e]];
-    const auto g = tri_geom(m, t);
-    double ke[6][6] = {}, me[6][6] = {};
-    for (int k = 0; k < q.n; ++k) {
-      const auto N = shape(m.order, q.l[k]);
-      const auto G = shape_grad(m.order, q.l[k], g);
-      const double w = q.w[k] * g.area;
-      for (int i = 0; i < npt; ++i) {
-        a.area_w[t[i]] += w * N[i];
-        for (int j = 0; j < npt; ++j) {
-          ke[i][j] += w * mat.conductivity * dot(G[i], G[j]);
-          me[i][j] += w * mat.density * mat.specific_heat * N[i] * N[j];
-        }
-      }
-    }
-    if (mass == MassType::Lumped) {
-      // HRZ: diagonal scaled to the element's total heat capacity (equals
-      // row-sum lumping for P1; keeps P2 vertex masses positive).
-      double total = 0.0, diag = 0.0;
-      for (int i = 0; i < npt; ++i) {
-        diag += me[i][i];
-        for (int j = 0; j < npt; ++j) total += me[i][j];
-      }
-      for (int i = 0; i < npt; ++i) {
-        const double d = me[i][i] * total / diag;
-        for (int j = 0; j < npt; ++j) me[i][j] = 0.0;
-        me[i][i] = d;
-      }
-    }
-    for (int i = 0; i < npt; ++i)
-      for (int j = 0; j < npt; ++j) {
-        tk.emplace_back(t[i], t[j], ke[i][j]);
-        if (me[i][j] != 0.0) tm.emplace_back(t[i], t[j], me[i][j]);
-      }
-  }
-  a.K.resize(n, n);
-  a.K.setFromTriplets(tk.begin(), tk.end());
-  a.M.resize(n, n);
-  a.M.setFromTriplets(tm.begin(), tm.end());
-
-  const std::size_t ntags = m.tag_names.size();
-  a.R.assign(ntags, SpMat(n, n));
-  a.tag.assign(ntags, TagWeights{});
-  std::vector<std::vector<Eigen::Triplet<double>>> tr(ntags);
-  std::vector<std::vector<double>> wdense(ntags);
-  const detail::EdgeRule eq;
-  const int nper = m.order == 1 ? 2 : 3;
-  for (const auto& be : m.boundary_edges) {
-    const double len = norm(m.nodes[be.nodes[1]] - m.nodes[be.nodes[0]]);
-    double re[3][3] = {}, we[3] = {};
-    for (int k = 0; k < 3; ++k) {
-      const auto N = detail::edge_shape(m.order, eq.s[k]);
-      for (int i = 0; i < nper; ++i) {
-        we[i] += eq.w[k] * len * N[i];
-        for (int j = 0; j < nper; ++j) re[i][j] += eq.w[k] * len * N[i] * N[j];
-      }
-    }
-    auto& wd = wdense[be.tag];
-    if (wd.empty()) wd.assign(n, 0.0);
-    for (int i = 0; i < nper; ++i) {
-      wd[be.nodes[i]] += we[i];
-      for (int j = 0; j < nper; ++j) tr[be.tag].emplace_back(be.nodes[i], be.nodes[j], re[i][j]);
-    }
-    a.tag[be.tag].length += len;
-  }
-  for (std::size_t t = 0; t < ntags; ++t) {
-    a.R[t].setFromTriplets(tr[t].begin(), tr[t].end());
-    for (int i = 0; i < n && !wdense[t].empty(); ++i)
-      if (wdense[t][i] != 0.0) {
-        a.tag[t].node.push_back(i);
-        a.tag[t].weight.push_back(wdense[t][i]);
-      }
-  }
-  // Union pattern: K already contains the full element connectivity (every
-  // mass and boundary entry couples nodes of one element), so all system
-  // matrices share K's pattern; keep explicit zeros so the pattern is fixed.
-  a.pattern = a.K;
-  for (int k = 0; k < a.pattern.outerSize(); ++k)
-    for (SpMat::InnerIterator it(a.pattern, k); it; ++it) it.valueRef() = 0.0;
-  a.pattern.makeCompressed();
-  return a;
-}
-
-/// target += c A, where A's pattern is a subset of target's.
-void axpy_into(SpMat& target, double c, const SpMat& A) {
-  for (int k = 0; k < A.outerSize(); ++k) {
-    SpMat::InnerIterator it_t(target, k);
-    for (SpMat::InnerIterator it(A, k); it; ++it) {
-      while (it_t && it_t.row() < it.row()) ++it_t;
-      if (!it_t || it_t.row() != it.row())
-        throw InvalidInput("mesh: boundary edge (" + std::to_string(it.row()) + ", " + std::to_string(k) +
-                           ") is not an edge of any triangle");
-      it_t.valueRef() += c * it.value();
-    }
-  }
-}
 
 }  // namespace
 
@@ -196,6 +69,12 @@ void HeatLoads::validate(const Mesh& mesh) const {
     if (!(b.heat_transfer_coeff >= 0 && finite(b.heat_transfer_coeff)))
       throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].heat_transfer_coeff: got " +
                          std::to_string(b.heat_transfer_coeff) + " W/(m^2 K), allowed >= 0");
+    if (!(b.contact_conductance >= 0 && finite(b.contact_conductance)))
+      throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].contact_conductance: got " +
+                         std::to_string(b.contact_conductance) + " W/(m^2 K), allowed >= 0");
+    if (!(b.contact_temperature > 0 && finite(b.contact_temperature)))
+      throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].contact_temperature: got " +
+                         std::to_string(b.contact_temperature) + " K, allowed > 0");
     if (!(b.reference_temperature > 0 && finite(b.reference_temperature)))
       throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].reference_temperature: got " +
                          std::to_string(b.reference_temperature) + " K, allowed > 0");
@@ -222,7 +101,8 @@ struct HeatSolver::Impl {
   SolverOptions opt;
   Assembled a;
   std::size_t ntags = 0;
-  std::vector<double> q, h, Tref;  // per tag
+  std::vector<double> q, h, Tref;  // per tag: flux, Robin coefficient and reference
+  std::vector<double> hc, Tc;      // per tag: contact conductance and temperature
   double qv = 0.0;
   std::vector<double> extra;
   std::vector<double> mass_w;      // M 1 [J/(m K)] per node
@@ -242,6 +122,7 @@ struct HeatSolver::Impl {
   Eigen::SparseMatrix<double, Eigen::RowMajor> M_rows, B_rows;
   detail::CholmodLLT llt;
   std::vector<double> step_heat;   // per tag
+  std::vector<double> step_contact_heat;  // per tag
   SolverStats stats;
 
   Impl(const Mesh& m, const HeatLoads& loads, const SolverOptions& o) : mesh(m), opt(o), llt(o) {
@@ -254,11 +135,16 @@ struct HeatSolver::Impl {
     q.assign(ntags, 0.0);
     h.assign(ntags, 0.0);
     Tref.assign(ntags, loads.initial_temperature);
+    hc.assign(ntags, 0.0);
+    Tc.assign(ntags, loads.initial_temperature);
+    step_contact_heat.assign(ntags, 0.0);
     for (const auto& b : loads.boundaries) {
       const int t = mesh.tag_id(b.tag);
       q[t] = b.heat_flux;
       h[t] = b.heat_transfer_coeff;
       Tref[t] = b.reference_temperature;
+      hc[t] = b.contact_conductance;
+      Tc[t] = b.contact_temperature;
     }
     qv = loads.volumetric_source;
     const int n = static_cast<int>(mesh.num_nodes());
@@ -282,7 +168,7 @@ struct HeatSolver::Impl {
     if (!extra.empty())
       for (std::size_t i = 0; i < f.size(); ++i) f[i] += extra[i];
     for (std::size_t t = 0; t < ntags; ++t) {
-      const double g = q[t] + h[t] * Tref[t];
+      const double g = q[t] + h[t] * Tref[t] + hc[t] * Tc[t];
       if (g == 0.0) continue;
       const auto& tw = a.tag[t];
       for (std::size_t k = 0; k < tw.node.size(); ++k) f[tw.node[k]] += g * tw.weight[k];
@@ -299,7 +185,7 @@ struct HeatSolver::Impl {
       if (k_coef != 0.0) {
         axpy_into(X, k_coef, a.K);
         for (std::size_t t = 0; t < ntags; ++t)
-          if (h[t] != 0.0) axpy_into(X, k_coef * h[t], a.R[t]);
+          if (h[t] + hc[t] != 0.0) axpy_into(X, k_coef * (h[t] + hc[t]), a.R[t]);
       }
       return X;
     };
@@ -336,7 +222,12 @@ struct HeatSolver::Impl {
 
   double tag_heat(std::size_t t, const std::vector<double>& field) const {
     const auto& tw = a.tag[t];
-    return q[t] * tw.length + h[t] * (Tref[t] * tw.length - tw.dot(field));
+    const double integral = tw.dot(field);
+    return q[t] * tw.length + h[t] * (Tref[t] * tw.length - integral) + hc[t] * (Tc[t] * tw.length - integral);
+  }
+  double tag_contact_heat(std::size_t t, const std::vector<double>& field) const {
+    const auto& tw = a.tag[t];
+    return hc[t] * (Tc[t] * tw.length - tw.dot(field));
   }
 
   void step(double time) {
@@ -344,42 +235,62 @@ struct HeatSolver::Impl {
     update_f();
     const bool bdf2 = opt.scheme == TimeScheme::BDF2 && history >= 1;
     const Kind want = bdf2 ? Kind::Bdf2 : Kind::Theta;
-    if (matrices_dirty || factored != want) factor(want);
+    if (matrices_dirty || factored != want) {
+      const auto tf = Clock::now();
+      factor(want);
+      step_time_excluded += seconds_since(tf);  // reported as assembly/factorization
+    }
     // rhs = B T^n (+ BDF2 history) + f
     const int n = static_cast<int>(T.size());
-    Eigen::Map<const Eigen::VectorXd> Tn(T.data(), n);
-    Eigen::Map<Eigen::VectorXd> r(rhs.data(), n);
-    Eigen::Map<Eigen::VectorXd> w(work.data(), n);
+    // rhs = f + P x with P = M (BE, BDF2) or B (CN), in one fused pass over
+    // the rows: BE x = T^n/dt, BDF2 x = (2 T^n − ½ T^{n−1})/dt, CN x = T^n.
     const double idt = 1.0 / opt.time_step;
-    if (bdf2) {  // rhs = M (2 T^n − ½ T^{n−1}) / dt + f
-      w = (2.0 * idt) * Tn - (0.5 * idt) * Eigen::Map<const Eigen::VectorXd>(T_prev.data(), n);
-      r.noalias() = M_rows * w;
-    } else if (opt.scheme == TimeScheme::CrankNicolson) {
-      r.noalias() = B_rows * Tn;
-    } else {  // backward Euler: rhs = M T^n / dt + f
-      w = idt * Tn;
-      r.noalias() = M_rows * w;
+    const bool bdf2_rhs = bdf2;
+    const double ca = bdf2 ? 2.0 * idt : (opt.scheme == TimeScheme::CrankNicolson ? 1.0 : idt);
+    const double cb = bdf2 ? -0.5 * idt : 0.0;
+    const auto& P = opt.scheme == TimeScheme::CrankNicolson ? B_rows : M_rows;
+    const int* outer = P.outerIndexPtr();
+    const int* inner = P.innerIndexPtr();
+    const double* val = P.valuePtr();
+    const double* Tn = T.data();
+    const double* Tp = T_prev.data();
+    const double* x = Tn;
+    if (bdf2_rhs) {  // combine the two levels first: one gather per non-zero below
+      double* w = work.data();
+      for (int i = 0; i < n; ++i) w[i] = Tn[i] + (cb / ca) * Tp[i];
+      x = w;
     }
-    r += Eigen::Map<const Eigen::VectorXd>(f.data(), n);
+    for (int i = 0; i < n; ++i) {
+      double acc = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) acc += val[k] * x[inner[k]];
+      rhs[i] = f[i] + ca * acc;
+    }
     const bool cn = opt.scheme == TimeScheme::CrankNicolson;
     if (cn)
-      for (std::size_t t = 0; t < ntags; ++t) step_heat[t] = 0.5 * tag_heat(t, T);
+      for (std::size_t t = 0; t < ntags; ++t) {
+        step_heat[t] = 0.5 * tag_heat(t, T);
+        step_contact_heat[t] = 0.5 * tag_contact_heat(t, T);
+      }
     const auto ts = Clock::now();
     llt.solve(rhs.data(), work.data());
     stats.solve_seconds += seconds_since(ts);
     ++stats.num_solves;
-    for (double v : work)
-      if (!std::isfinite(v))
-        throw SolverError("heat solver: non-finite temperature after a step", time,
-                          "check the loads and materials; reduce the time step");
+    // a NaN or Inf anywhere propagates into the sum (one vectorised pass)
+    if (!std::isfinite(Eigen::Map<const Eigen::VectorXd>(work.data(), n).sum()))
+      throw SolverError("heat solver: non-finite temperature after a step", time,
+                        "check the loads and materials; reduce the time step");
     T_prev.swap(T);
     T.swap(work);
-    for (std::size_t t = 0; t < ntags; ++t)
+    for (std::size_t t = 0; t < ntags; ++t) {
       step_heat[t] = cn ? step_heat[t] + 0.5 * tag_heat(t, T) : tag_heat(t, T);
+      step_contact_heat[t] = cn ? step_contact_heat[t] + 0.5 * tag_contact_heat(t, T) : tag_contact_heat(t, T);
+    }
     ++history;
     ++stats.num_steps;
-    stats.step_seconds += seconds_since(t0);
+    stats.step_seconds += seconds_since(t0) - step_time_excluded;
+    step_time_excluded = 0.0;
   }
+  double step_time_excluded = 0.0;
 };
 
 HeatSolver::HeatSolver(const Mesh& mesh, const HeatLoads& loads, const SolverOptions& options)
@@ -421,6 +332,22 @@ void HeatSolver::set_heat_transfer_coeff(const std::string& tag, double v) {
     impl_->f_dirty = true;
   }
 }
+void HeatSolver::set_contact_temperature(const std::string& tag, double v) {
+  if (!(v > 0 && finite(v)))
+    throw InvalidInput("set_contact_temperature(" + tag + "): got " + std::to_string(v) + " K, allowed > 0");
+  impl_->Tc[impl_->mesh.tag_id(tag)] = v;
+  impl_->f_dirty = true;
+}
+void HeatSolver::set_contact_conductance(const std::string& tag, double v) {
+  if (!(v >= 0 && finite(v)))
+    throw InvalidInput("set_contact_conductance(" + tag + "): got " + std::to_string(v) + " W/(m^2 K), allowed >= 0");
+  auto& hc = impl_->hc[impl_->mesh.tag_id(tag)];
+  if (hc != v) {
+    hc = v;
+    impl_->matrices_dirty = true;
+    impl_->f_dirty = true;
+  }
+}
 void HeatSolver::set_time_step(double dt) {
   if (!(dt > 0 && finite(dt))) throw InvalidInput("set_time_step: got " + std::to_string(dt) + " s, allowed > 0");
   if (dt != impl_->opt.time_step) {
@@ -449,7 +376,7 @@ void HeatSolver::advance(int n) {
 std::vector<double> HeatSolver::solve_steady() {
   auto& I = *impl_;
   bool any = false;
-  for (double hv : I.h) any |= hv > 0;
+  for (std::size_t t = 0; t < I.ntags; ++t) any |= I.h[t] + I.hc[t] > 0;
   if (!any)
     throw FactorizationError(
         "steady heat problem is singular: no boundary tag has a heat transfer coefficient > 0; "
@@ -458,7 +385,7 @@ std::vector<double> HeatSolver::solve_steady() {
   SpMat A = I.a.pattern;
   axpy_into(A, 1.0, I.a.K);
   for (std::size_t t = 0; t < I.ntags; ++t)
-    if (I.h[t] != 0.0) axpy_into(A, I.h[t], I.a.R[t]);
+    if (I.h[t] + I.hc[t] != 0.0) axpy_into(A, I.h[t] + I.hc[t], I.a.R[t]);
   detail::CholmodLLT llt(I.opt);
   const auto t0 = Clock::now();
   llt.factorize(A, "steady conduction");
@@ -487,6 +414,10 @@ double HeatSolver::boundary_heat(const std::string& tag) const {
   return impl_->tag_heat(static_cast<std::size_t>(impl_->mesh.tag_id(tag)), impl_->T);
 }
 const std::vector<double>& HeatSolver::last_step_boundary_heat() const { return impl_->step_heat; }
+const std::vector<double>& HeatSolver::last_step_contact_heat() const { return impl_->step_contact_heat; }
+double HeatSolver::contact_heat(const std::string& tag) const {
+  return impl_->tag_contact_heat(static_cast<std::size_t>(impl_->mesh.tag_id(tag)), impl_->T);
+}
 double HeatSolver::source_power() const {
   double s = impl_->qv * impl_->area;
   for (double v : impl_->extra) s += v;
@@ -509,6 +440,33 @@ double HeatSolver::measure_bare_solve_seconds(int repetitions) {
 }
 
 // ---------------------------------------------------------------------------
+double time_to_steady(const std::vector<double>& times, const std::vector<double>& series, double steady_value,
+                      double band_abs, double band_rel) {
+  if (times.size() != series.size() || times.empty())
+    throw InvalidInput("time_to_steady: times and series must be non-empty and of equal size");
+  const double rise = std::abs(steady_value - series.front());
+  const double band = std::max(band_abs, band_rel * rise);
+  int first = -1;
+  for (int k = static_cast<int>(series.size()) - 1; k >= 0; --k) {
+    if (std::abs(series[k] - steady_value) <= band) first = k;
+    else break;
+  }
+  return first >= 0 ? times[first] : std::numeric_limits<double>::quiet_NaN();
+}
+
+void finish_steady_metrics(TransientResult& r, const TransientOptions& options) {
+  const std::vector<double>* series = &r.sensor_temperature;
+  double target = r.steady_sensor;
+  if (options.steady_monitor == Monitor::Max) {
+    series = &r.max_temperature;
+    target = r.steady_max;
+  } else if (options.steady_monitor == Monitor::Mean) {
+    series = &r.mean_temperature;
+    target = r.steady_mean;
+  }
+  r.time_to_steady = time_to_steady(r.times, *series, target, options.steady_band_abs, options.steady_band_rel);
+}
+
 Vec2 default_sensor_point(const Mesh& mesh) {
   const auto b = mesh.bounding_box();
   return {0.5 * (b[0] + b[2]), b[3]};
@@ -544,23 +502,7 @@ TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const Tr
   r.steady_max = *std::max_element(r.steady_field.begin(), r.steady_field.end());
   r.steady_mean = solver.mean_temperature(r.steady_field);
   r.steady_sensor = evaluate(solver.mesh(), r.steady_field, loc);
-  const std::vector<double>* series = &r.sensor_temperature;
-  double target = r.steady_sensor;
-  if (options.steady_monitor == Monitor::Max) {
-    series = &r.max_temperature;
-    target = r.steady_max;
-  } else if (options.steady_monitor == Monitor::Mean) {
-    series = &r.mean_temperature;
-    target = r.steady_mean;
-  }
-  const double rise = std::abs(target - series->front());
-  const double band = std::max(options.steady_band_abs, options.steady_band_rel * rise);
-  int first = -1;
-  for (int k = static_cast<int>(series->size()) - 1; k >= 0; --k) {
-    if (std::abs((*series)[k] - target) <= band) first = k;
-    else break;
-  }
-  if (first >= 0) r.time_to_steady = r.times[first];
+  finish_steady_metrics(r, options);
   r.stats = solver.stats();
   return r;
 }

@@ -2,22 +2,24 @@
 //
 // Model (DESIGN §7, paper section III): in the section Ω (per metre of belt)
 //   ρ c ∂T/∂t = ∇·(λ ∇T) + q_v                       in Ω,
-//   −λ ∂T/∂n = −q_tag − h_tag (T_ref,tag − T)         on each tagged boundary,
+//   λ ∂T/∂n = q_tag + h_tag (T_ref,tag − T) + h_c,tag (T_c,tag − T)  on each tag,
 // i.e. a boundary tag may carry an imposed heat flux into the body q [W/m^2]
-// (the flanks' friction heat P̄_f) and a Robin exchange h (T_ref − T)
-// [W/m^2] (convection to air at T_a, or a contact conductance to a pulley at
-// T_p(t)); untreated boundaries are adiabatic. λ, ρ, c per material region;
-// q_v [W/m^3] uniform (P̄_h), plus an optional nodal load vector.
+// (the flanks' friction heat P̄_f), a Robin exchange h (T_ref − T) [W/m^2]
+// (convection to air at T_a) and a second one h_c (T_c − T) (contact
+// conductance to a pulley at T_p(t)); untreated boundaries are adiabatic.
+// λ, ρ, c per material region; q_v [W/m^3] uniform (P̄_h), plus an optional
+// nodal load vector.
 //
-// Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ h_tag R_tag) T = f, with
+// Discretisation: P1/P2 Galerkin, M dT/dt + (K + Σ (h + h_c)_tag R_tag) T = f, with
 // consistent or lumped mass M (row-sum for P1, diagonal scaling "HRZ" for P2,
 // which keeps every node's mass positive). Fixed-step backward Euler,
 // Crank–Nicolson (loads held constant over a step) or BDF2 (first step by
 // backward Euler); direct steady solve (K + Σ h R) T = f.
 // Linear systems: CHOLMOD Cholesky; the symbolic analysis is done once, the
 // numeric factor is reused for every step and redone only when the step or
-// an h changes (and once when BDF2 leaves its start-up step). Flux, source,
-// reference temperatures and the extra load only change the right-hand side.
+// an h or h_c changes (and once when BDF2 leaves its start-up step). Flux,
+// source, reference/contact temperatures and the extra load only change the
+// right-hand side.
 //
 // Energy: with E = Σ_i (M 1)_i T_i [J/m] the discrete balance holds exactly
 // per step: BE  (E¹−E⁰)/dt = Q(T¹) + S; CN (E¹−E⁰)/dt = ½(Q(T⁰)+Q(T¹)) + S;
@@ -43,8 +45,9 @@ enum class MassType { Consistent, Lumped };
 /// CHOLMOD factorization kind (measured: simplicial is faster for 2D
 /// sections up to ~1e5 unknowns with Debian's reference BLAS; see bench_thermal).
 enum class CholmodMode { Simplicial, Supernodal, Auto };
-/// Fill-reducing ordering: CHOLMOD's default strategy (AMD, METIS if AMD
-/// fills badly), or one method forced.
+/// Fill-reducing ordering. Default: CHOLMOD's own strategy (AMD, METIS if
+/// AMD fills badly) below 5e4 unknowns, METIS from 5e4 (measured faster for
+/// the refined section in bench_thermal); or one method forced.
 enum class CholmodOrdering { Default, AMD, METIS, NESDIS };
 
 const char* to_string(TimeScheme s);
@@ -57,7 +60,9 @@ struct BoundaryLoad {
   std::string tag;                       ///< boundary tag name ("flanks", "top", "bottom", ...)
   double heat_flux = 0.0;                ///< imposed heat flux into the section [W/m^2]
   double heat_transfer_coeff = 0.0;      ///< Robin coefficient h ≥ 0 [W/(m^2 K)]
-  double reference_temperature = 293.15; ///< Robin reference (air or pulley) temperature [K]
+  double reference_temperature = 293.15; ///< Robin reference (air) temperature [K]
+  double contact_conductance = 0.0;      ///< second Robin term h_c ≥ 0, e.g. to a pulley [W/(m^2 K)]
+  double contact_temperature = 293.15;   ///< its reference temperature T_p [K]
 };
 
 /// Loads of the section (all constant unless changed on a HeatSolver).
@@ -87,7 +92,7 @@ struct SolverStats {
   double assembly_seconds = 0.0;  ///< matrices and load vectors
   double analysis_seconds = 0.0;  ///< CHOLMOD symbolic analysis (ordering)
   double factorization_seconds = 0.0;
-  double step_seconds = 0.0;      ///< total time in step() (rhs, solve, bookkeeping)
+  double step_seconds = 0.0;      ///< time in step() for rhs, solve and bookkeeping (refactorizations excluded)
   double solve_seconds = 0.0;     ///< of which CHOLMOD triangular solves
   long factor_nonzeros = 0;       ///< nnz(L)
   bool supernodal = false;        ///< kind of the last factor
@@ -106,12 +111,14 @@ class HeatSolver {
   // ---- right-hand-side changes (no refactorization)
   void set_heat_flux(const std::string& tag, double heat_flux);                 ///< [W/m^2]
   void set_reference_temperature(const std::string& tag, double temperature);   ///< [K]
+  void set_contact_temperature(const std::string& tag, double temperature);     ///< pulley T_p [K]
   void set_volumetric_source(double source);                                    ///< [W/m^3]
   /// Extra nodal load b [W/m] added to f (e.g. from assemble_boundary_load); empty = none.
   void set_extra_load(std::vector<double> load);
 
   // ---- matrix changes (the next step refactors)
   void set_heat_transfer_coeff(const std::string& tag, double h);  ///< [W/(m^2 K)]
+  void set_contact_conductance(const std::string& tag, double h_c);  ///< [W/(m^2 K)]
   void set_time_step(double dt);                                   ///< [s]
 
   /// Replace the state (size num_nodes, [K]) and restart the multistep history.
@@ -135,8 +142,13 @@ class HeatSolver {
   double stored_energy() const;                     ///< E = 1ᵀ M T [J/m] (from 0 K)
   /// Heat entering through tag `tag` at the current state [W/m].
   double boundary_heat(const std::string& tag) const;
-  /// Per tag (Mesh::tag_names order), scheme-consistent heat of the last step [W/m].
+  /// Of which through the contact term h_c (T_c − T) [W/m] (negative = into the pulley).
+  double contact_heat(const std::string& tag) const;
+  /// Per tag (Mesh::tag_names order), scheme-consistent heat of the last step [W/m]
+  /// (all terms: flux, Robin, contact).
   const std::vector<double>& last_step_boundary_heat() const;
+  /// Per tag, scheme-consistent contact-term heat of the last step [W/m].
+  const std::vector<double>& last_step_contact_heat() const;
   /// Heat generated inside: q_v A + Σ extra load [W/m].
   double source_power() const;
   double time_step() const;
@@ -181,8 +193,16 @@ struct TransientResult {
   /// First time after which the monitored quantity stays within the band of
   /// its steady value [s]; NaN if not reached within the duration.
   double time_to_steady = std::numeric_limits<double>::quiet_NaN();
-  SolverStats stats;
+  SolverStats stats;  ///< includes the steady solve's factorization
 };
+
+/// First time after which `series` stays within max(band_abs [K],
+/// band_rel·|steady_value − series[0]|) of `steady_value` [s]; NaN if never.
+double time_to_steady(const std::vector<double>& times, const std::vector<double>& series, double steady_value,
+                      double band_abs = 0.5, double band_rel = 0.01);
+
+/// Fill result.time_to_steady from the monitored series and steady values.
+void finish_steady_metrics(TransientResult& result, const TransientOptions& options);
 
 /// Default sensor: the midpoint of the top of the bounding box, (x_mid, y_max).
 Vec2 default_sensor_point(const Mesh& mesh);
