@@ -102,6 +102,8 @@ void init_losses(py::module_& m) {
         "Loads for PowerLosses at belt speed [m/s] with heat partition alpha (ignored if profile.alpha > 0).");
   m.def("steady_lumped_rise", &steady_lumped_rise, "loads"_a, "geometry"_a,
         "Steady lumped temperature rise of the 2D model [K].");
+  m.def("steady_lumped_temperature", &steady_lumped_temperature, "loads"_a, "geometry"_a, "ambient_temperature"_a,
+        "T_a + steady_lumped_rise [K].");
   m.def("steady_balance_rise", &steady_balance_rise, "alpha"_a, "external_total"_a, "internal"_a,
         "air_contact_area"_a, "heat_transfer_coeff"_a, "Eq. 2 solved for T_b - T_a [K].");
   m.def("format_side_by_side", &format_side_by_side, "a"_a, "b"_a, "Two load sets as a text table.");

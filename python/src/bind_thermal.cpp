@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "bindings.hpp"
+#include "vbelt/thermal/adaptive.hpp"
 #include "vbelt/thermal/belt_thermal.hpp"
 #include "vbelt/thermal/gmsh.hpp"
 #include "vbelt/thermal/heat_solver.hpp"
@@ -225,7 +226,10 @@ void bind_solver(py::module_& m) {
   bl.def_readwrite("tag", &BoundaryLoad::tag, "Boundary tag name ('flanks', 'top', 'bottom', ...).")
       .def_readwrite("heat_flux", &BoundaryLoad::heat_flux, "Imposed heat flux into the section [W/m^2].")
       .def_readwrite("heat_transfer_coeff", &BoundaryLoad::heat_transfer_coeff, "Robin coefficient h [W/(m^2 K)].")
-      .def_readwrite("reference_temperature", &BoundaryLoad::reference_temperature, "Robin reference temperature [K].");
+      .def_readwrite("reference_temperature", &BoundaryLoad::reference_temperature, "Robin reference (air) temperature [K].")
+      .def_readwrite("contact_conductance", &BoundaryLoad::contact_conductance,
+                     "Second Robin term h_c, e.g. to a pulley [W/(m^2 K)].")
+      .def_readwrite("contact_temperature", &BoundaryLoad::contact_temperature, "Its reference temperature T_p [K].");
 
   py::class_<HeatLoads> hl(m, "HeatLoads", "Loads of the section.");
   def_kwargs_init<HeatLoads>(hl);
@@ -261,6 +265,8 @@ void bind_solver(py::module_& m) {
            py::arg_v("options", SolverOptions{}, "SolverOptions()"), release())
       .def("set_heat_flux", &HeatSolver::set_heat_flux, "tag"_a, "heat_flux"_a, "[W/m^2].")
       .def("set_reference_temperature", &HeatSolver::set_reference_temperature, "tag"_a, "temperature"_a, "[K].")
+      .def("set_contact_temperature", &HeatSolver::set_contact_temperature, "tag"_a, "temperature"_a, "Pulley T_p [K].")
+      .def("set_contact_conductance", &HeatSolver::set_contact_conductance, "tag"_a, "h_c"_a, "[W/(m^2 K)].")
       .def("set_volumetric_source", &HeatSolver::set_volumetric_source, "source"_a, "[W/m^3].")
       .def("set_extra_load", [](HeatSolver& s, const py::array_t<double, py::array::forcecast>& b) {
              s.set_extra_load(b.size() ? to_vector(b) : std::vector<double>{});
@@ -288,6 +294,7 @@ void bind_solver(py::module_& m) {
       .def("mean_temperature", [](const HeatSolver& s) { return s.mean_temperature(); }, "Area-weighted mean [K].")
       .def("stored_energy", &HeatSolver::stored_energy, "1^T M T [J/m].")
       .def("boundary_heat", &HeatSolver::boundary_heat, "tag"_a, "Heat entering through a tag [W/m].")
+      .def("contact_heat", &HeatSolver::contact_heat, "tag"_a, "Heat entering through a tag's contact term [W/m].")
       .def("source_power", &HeatSolver::source_power, "Heat generated inside [W/m].")
       .def_property_readonly("stats", &HeatSolver::stats, "SolverStats.");
 
@@ -322,6 +329,30 @@ void bind_solver(py::module_& m) {
       .def_readonly("time_to_steady", &TransientResult::time_to_steady, "[s]; NaN if not reached.")
       .def_readonly("stats", &TransientResult::stats, "SolverStats.");
 
+  py::class_<AdaptiveOptions> ao(m, "AdaptiveOptions", "Options of the adaptive (CVODE BDF) transient.");
+  def_kwargs_init<AdaptiveOptions>(ao);
+  ao.def_readwrite("relative_tolerance", &AdaptiveOptions::relative_tolerance, "CVODE rtol [-].")
+      .def_readwrite("absolute_tolerance", &AdaptiveOptions::absolute_tolerance, "CVODE atol [K].")
+      .def_readwrite("initial_step", &AdaptiveOptions::initial_step, "[s]; 0 = CVODE's estimate.")
+      .def_readwrite("max_step", &AdaptiveOptions::max_step, "[s]; 0 = unlimited.")
+      .def_readwrite("max_order", &AdaptiveOptions::max_order, "BDF order limit 1..5.")
+      .def_readwrite("max_num_steps", &AdaptiveOptions::max_num_steps, "Steps allowed per output interval.")
+      .def_readwrite("output_interval", &AdaptiveOptions::output_interval, "Spacing of the recorded history [s].")
+      .def("validate", &AdaptiveOptions::validate);
+  m.def("run_transient_adaptive", &run_transient_adaptive, "mesh"_a, "loads"_a,
+        py::arg_v("options", TransientOptions{}, "TransientOptions()"),
+        py::arg_v("adaptive", AdaptiveOptions{}, "AdaptiveOptions()"), release(),
+        "Like run_transient with adaptive steps (CVODE BDF, CHOLMOD linear solver); SolverError naming the "
+        "CVODE flag on failure.");
+  m.def("time_to_steady",
+        [](const py::array_t<double, py::array::forcecast>& t, const py::array_t<double, py::array::forcecast>& y,
+           double steady, double band_abs, double band_rel) {
+          return time_to_steady(to_vector(t), to_vector(y), steady, band_abs, band_rel);
+        },
+        "times"_a, "series"_a, "steady_value"_a, "band_abs"_a = 0.5, "band_rel"_a = 0.01,
+        "First time [s] after which the series stays within max(band_abs [K], band_rel |steady - series[0]|) of "
+        "the steady value; NaN if never.");
+
   m.def("default_sensor_point", &default_sensor_point, "mesh"_a, "Midpoint of the top of the bounding box [m].");
   m.def("run_transient", &run_transient, "mesh"_a, "loads"_a, py::arg_v("options", TransientOptions{}, "TransientOptions()"), release(),
         "Transient from loads.initial_temperature with constant loads, plus the steady solve.");
@@ -354,7 +385,10 @@ void bind_belt_thermal(py::module_& m) {
   py::class_<BeltLoadOptions> bo(m, "BeltLoadOptions", "Boundary-condition choices of the belt thermal model.");
   def_kwargs_init<BeltLoadOptions>(bo);
   bo.def_readwrite("convect_flanks", &BeltLoadOptions::convect_flanks, "Robin h_b also on the flanks.")
-      .def_readwrite("initial_temperature", &BeltLoadOptions::initial_temperature, "[K]; 0 = ambient.");
+      .def_readwrite("initial_temperature", &BeltLoadOptions::initial_temperature, "[K]; 0 = ambient.")
+      .def_readwrite("flank_contact_conductance", &BeltLoadOptions::flank_contact_conductance,
+                     "Contact term on the flanks h_c [W/(m^2 K)] (0 = none).")
+      .def_readwrite("pulley_temperature", &BeltLoadOptions::pulley_temperature, "Its reference T_p [K]; 0 = ambient.");
   m.def("make_heat_loads", &make_heat_loads, "loads"_a, "ambient_temperature"_a, py::arg_v("options", BeltLoadOptions{}, "BeltLoadOptions()"),
         "HeatLoads of the section for EquivalentLoads with air at ambient_temperature [K].");
 

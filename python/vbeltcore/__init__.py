@@ -33,7 +33,7 @@ from ._core import (  # noqa: F401
     TensionMeaning, GivenLosses, Case, CaseList, CaseTable, StaticState, static_state, layout_report,
     # losses and thermal loads
     PowerLosses, ConvectionPolynomial, LoadGeometry, LoadProfile, EquivalentLoads, effusivity, heat_partition,
-    convection_coefficient, equivalent_loads, steady_lumped_rise, steady_balance_rise, format_side_by_side,
+    convection_coefficient, equivalent_loads, steady_lumped_rise, steady_lumped_temperature, steady_balance_rise, format_side_by_side,
     PaperCase, PaperTableVIIIRow, PaperReference, load_paper_reference,
     QuasiStaticOptions, QuasiStaticResult, quasi_static,
     # life
@@ -42,7 +42,8 @@ from ._core import (  # noqa: F401
     Material, Mesh, MeshOptions, SectionGeometry, GmshReadOptions, make_section_mesh, make_rectangle_mesh,
     make_quadratic, fig1_layers, section_geometry, top_midpoint, read_gmsh, evaluate,
     TimeScheme, MassType, CholmodMode, CholmodOrdering, Monitor, BoundaryLoad, HeatLoads, SolverOptions, SolverStats, HeatSolver,
-    TransientOptions, TransientResult, default_sensor_point, run_transient, solve_steady, write_vtu,
+    TransientOptions, TransientResult, AdaptiveOptions, run_transient_adaptive, time_to_steady,
+    default_sensor_point, run_transient, solve_steady, write_vtu,
     write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
     PaperCaseOptions, PaperCaseResult, run_paper_case,
     # pipeline

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'Drive', 'DutyCycleLife', 'DutyPoint', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'section_geometry', 'section_load_geometry', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'Drive', 'DutyCycleLife', 'DutyPoint', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -2357,6 +2357,22 @@ class BoundaryLoad:
         Create with default values; keyword arguments set fields of the same name.
         """
     @property
+    def contact_conductance(self) -> float:
+        """
+        Second Robin term h_c, e.g. to a pulley [W/(m^2 K)].
+        """
+    @contact_conductance.setter
+    def contact_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_temperature(self) -> float:
+        """
+        Its reference temperature T_p [K].
+        """
+    @contact_temperature.setter
+    def contact_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def heat_flux(self) -> float:
         """
         Imposed heat flux into the section [W/m^2].
@@ -2375,7 +2391,7 @@ class BoundaryLoad:
     @property
     def reference_temperature(self) -> float:
         """
-        Robin reference temperature [K].
+        Robin reference (air) temperature [K].
         """
     @reference_temperature.setter
     def reference_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2558,6 +2574,10 @@ class HeatSolver:
         """
         Heat entering through a tag [W/m].
         """
+    def contact_heat(self, tag: str) -> float:
+        """
+        Heat entering through a tag's contact term [W/m].
+        """
     def max_temperature(self) -> float:
         """
         Nodal maximum [K].
@@ -2565,6 +2585,14 @@ class HeatSolver:
     def mean_temperature(self) -> float:
         """
         Area-weighted mean [K].
+        """
+    def set_contact_conductance(self, tag: str, h_c: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        [W/(m^2 K)].
+        """
+    def set_contact_temperature(self, tag: str, temperature: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Pulley T_p [K].
         """
     def set_extra_load(self, load: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
         """
@@ -2755,6 +2783,72 @@ class TransientResult:
         """
         float64 (k,) [s].
         """
+class AdaptiveOptions:
+    """
+    Options of the adaptive (CVODE BDF) transient.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def absolute_tolerance(self) -> float:
+        """
+        CVODE atol [K].
+        """
+    @absolute_tolerance.setter
+    def absolute_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_step(self) -> float:
+        """
+        [s]; 0 = CVODE's estimate.
+        """
+    @initial_step.setter
+    def initial_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_num_steps(self) -> int:
+        """
+        Steps allowed per output interval.
+        """
+    @max_num_steps.setter
+    def max_num_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_order(self) -> int:
+        """
+        BDF order limit 1..5.
+        """
+    @max_order.setter
+    def max_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_step(self) -> float:
+        """
+        [s]; 0 = unlimited.
+        """
+    @max_step.setter
+    def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def output_interval(self) -> float:
+        """
+        Spacing of the recorded history [s].
+        """
+    @output_interval.setter
+    def output_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relative_tolerance(self) -> float:
+        """
+        CVODE rtol [-].
+        """
+    @relative_tolerance.setter
+    def relative_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class BeltLoadOptions:
     """
     Boundary-condition choices of the belt thermal model.
@@ -2772,12 +2866,28 @@ class BeltLoadOptions:
     def convect_flanks(self, arg0: bool) -> None:
         ...
     @property
+    def flank_contact_conductance(self) -> float:
+        """
+        Contact term on the flanks h_c [W/(m^2 K)] (0 = none).
+        """
+    @flank_contact_conductance.setter
+    def flank_contact_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def initial_temperature(self) -> float:
         """
         [K]; 0 = ambient.
         """
     @initial_temperature.setter
     def initial_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulley_temperature(self) -> float:
+        """
+        Its reference T_p [K]; 0 = ambient.
+        """
+    @pulley_temperature.setter
+    def pulley_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class PaperCaseOptions:
     """
@@ -3650,6 +3760,10 @@ def run_transient(mesh: Mesh, loads: HeatLoads, options: TransientOptions = ...)
     """
     Transient from loads.initial_temperature with constant loads, plus the steady solve.
     """
+def run_transient_adaptive(mesh: Mesh, loads: HeatLoads, options: TransientOptions = ..., adaptive: AdaptiveOptions = ...) -> TransientResult:
+    """
+    Like run_transient with adaptive steps (CVODE BDF, CHOLMOD linear solver); SolverError naming the CVODE flag on failure.
+    """
 def section_geometry(section: BeltSection) -> SectionGeometry:
     """
     Area, flank length, widths and perimeter of a section.
@@ -3678,6 +3792,10 @@ def steady_lumped_rise(loads: EquivalentLoads, geometry: LoadGeometry) -> float:
     """
     Steady lumped temperature rise of the 2D model [K].
     """
+def steady_lumped_temperature(loads: EquivalentLoads, geometry: LoadGeometry, ambient_temperature: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    T_a + steady_lumped_rise [K].
+    """
 def stretched_length(belt: Belt, tension: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Stretched belt length under uniform tension T [N]: L0 (1 + T/EA) [m].
@@ -3697,6 +3815,10 @@ def tensioner_belt_moment(drive: Drive, layout: Layout, tension: typing.Supports
 def tensioner_centre(tensioner: Tensioner, angle: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     Tensioner pulley centre (x, y) [m] for an arm angle [rad].
+    """
+def time_to_steady(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], series: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], steady_value: typing.SupportsFloat | typing.SupportsIndex, band_abs: typing.SupportsFloat | typing.SupportsIndex = 0.5, band_rel: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> float:
+    """
+    First time [s] after which the series stays within max(band_abs [K], band_rel |steady - series[0]|) of the steady value; NaN if never.
     """
 def top_midpoint(section: BeltSection) -> tuple[float, float]:
     """

@@ -175,3 +175,22 @@ def test_quasi_static_torque_balance(table):
     assert abs(q.tension_change[k]) == pytest.approx(90.0 / r2, rel=1e-9)
     assert not q.gross_slip
     assert q.losses.internal == pytest.approx(q.bending_hysteresis_loss + q.tension_hysteresis_loss, rel=1e-9)
+
+
+def test_contact_term_and_adaptive_transient():
+    q, h, hc, Ta, Tp = 2000.0, 20.0, 30.0, 293.15, 320.0
+    _, mesh, loads = uniform_strip(q, h, Ta)
+    b = loads.boundaries[0]
+    b.contact_conductance, b.contact_temperature = hc, Tp
+    loads.boundaries = [b]
+    T = vb.solve_steady(mesh, loads)
+    # Uniform field: q + h (Ta - T) + hc (Tp - T) = 0.
+    assert T == pytest.approx(np.full(mesh.num_nodes, (q + h * Ta + hc * Tp) / (h + hc)), rel=1e-12)
+    opts = vb.TransientOptions(duration=200.0, solver=vb.SolverOptions(time_step=0.25))
+    fixed = vb.run_transient(mesh, loads, opts)
+    adaptive = vb.run_transient_adaptive(mesh, loads, opts, vb.AdaptiveOptions(output_interval=10.0,
+                                                                               relative_tolerance=1e-7,
+                                                                               absolute_tolerance=1e-6))
+    assert adaptive.times[-1] == pytest.approx(200.0)
+    assert adaptive.final_field == pytest.approx(fixed.final_field, abs=2e-3)
+    assert vb.time_to_steady([0.0, 1.0, 2.0, 3.0], [0.0, 5.0, 9.8, 10.0], 10.0) == pytest.approx(2.0)
