@@ -1,0 +1,191 @@
+// vbeltcore — belt-chain dynamics: the heat-source model (DESIGN §3, §5).
+//
+// Model (SI units throughout):
+//   Belt: closed planar chain of N nodes, lumped mass m = ρ_l L0 / N [kg].
+//     Axial element between neighbours: T = EA ε + c_a ε̇, ε = l/l0 − 1 [-],
+//       c_a = belt.axial_damping [N s].
+//     Bending element at each node on the turning angle φ between its two
+//       segments: M = (EI/l0) φ + c_b' φ̇, c_b' = (c_b/l0)(l0/l_ref) [N m s]
+//       (the viscous bending damper is scaled with the node spacing like k_c,
+//       so its dissipation does not grow as the chain is refined).
+//   Pulleys: rigid, one rotational DOF ω_j each (I_j ω̇_j = Σ contact torques
+//     + load torque). The driving pulley follows ω_d(t) = Ω s(t/t_r), s the
+//     quintic smooth step (from rest to Ω in the ramp time t_r, then held);
+//     load torques ramp with the same s(t).
+//   Tensioner arm: angle θ about the pivot, inertia m_a a² [kg m²]; moment =
+//     belt moment + spring (M_pre − k_t (θ − θ_s)) − M_c θ̇/√(θ̇² + ω_s²)
+//     (regularized Coulomb) + penalty stops outside [θ_min, θ_max].
+//   Contact of node i with pulley j (paper eq. 1): δ = R_j − |x_i − c_j|,
+//     F_N = k_c δ^e + step(δ, 0, 0, δ_p, c_p) δ̇ (cubic step), F_N ≥ 0, with
+//     k_c and c_p scaled by l0/l_ref. In a V-groove of included angle β the
+//     flank normal force is F_N/(2 sin(β/2)) per flank and the friction
+//     capacity μ' F_N with μ' = μ/sin(β/2); on a flat (back-side) pulley μ.
+//     Friction: F_t = −μ' F_N v_t/√(v_t² + v_s²) (regularized Coulomb),
+//     v_t the tangential velocity of the node relative to the pulley rim.
+//   Bending/tension hysteresis (DESIGN §5), post-processed from every node's
+//     curvature and every element's strain history: each half-cycle of range
+//     Δκ dissipates (π/2) η EI Δκ² l0 (a pass 0 → 1/R → 0 gives π η EI l0/R²),
+//     each strain half-cycle (π/2) η EA Δε² l0; η = η0 (f/f0)^n with f the
+//     belt revolution frequency V/L [Hz].
+// Integration: CVODE (BDF, Newton) with an analytic sparse Jacobian
+// (forward-mode dual numbers per element) and KLU; the contact candidate set
+// is refreshed between internal steps (contact stepping).
+// Energy balance: P_in = Σ P_out + P_friction + P_contact_damping
+//   + P_belt_dampers + P_arm + dE/dt (the post-processed hysteresis is an
+//   additional heat source estimate, not a force in the equations).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vbelt/cases/case_table.hpp"
+#include "vbelt/layout/drive.hpp"
+#include "vbelt/losses/power_losses.hpp"
+
+namespace vbelt::dynamics {
+
+/// One operating point (what a cases::Case carries, without the drive).
+struct OperatingPoint {
+  double driving_speed = 0.0;                  ///< driving pulley speed Ω [rad/s], > 0
+  std::map<std::string, double> load_torque;   ///< load torque per pulley name [N m], opposing rotation
+  double tension = 0.0;                        ///< [N], meaning given by tension_meaning
+  cases::TensionMeaning tension_meaning = cases::TensionMeaning::SlackSpan;
+};
+
+/// Options of the dynamic simulation. Every field has a default; validate()
+/// throws vbelt::InvalidInput naming the field, its value and the allowed range.
+struct DynamicsOptions {
+  int num_nodes = 200;              ///< belt nodes N [-], >= 20
+  double rtol = 1e-6;               ///< CVODE relative tolerance [-]
+  double atol_position = 1e-8;      ///< absolute tolerance of node positions and arm angle [m], [rad]
+  double atol_velocity = 1e-5;      ///< absolute tolerance of node and pulley velocities [m/s], [rad/s]
+  double max_step = 2e-3;           ///< maximum internal step [s]
+  double output_interval = 5e-4;    ///< sampling interval of the time histories and the hysteresis model [s]
+  double ramp_time = 0.3;           ///< duration of the smooth speed/torque ramp from rest [s]
+  double settle_time = 0.05;        ///< time at rest before the ramp starts (contact seating) [s]
+  int max_revolutions = 12;         ///< give up (status NotSettled) after this many belt revolutions after the ramp
+  int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
+  double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
+  double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
+  double arm_stiction_rate = 1e-2;  ///< regularization rate ω_s of the tensioner pivot friction [rad/s]
+  double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
+  double contact_margin = 2e-3;     ///< broad-phase margin: a node is a contact candidate when δ > −margin [m]
+  double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
+  double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
+  double reference_spacing = 0.0;   ///< node spacing the drive's k_c, c_p, c_b belong to [m]; 0: drive.contact.reference_spacing, else L0/200
+  // Hysteresis model (DESIGN §5): η = eta0 (f/f0)^n, f the belt revolution frequency.
+  double hysteresis_eta0 = 0.179;   ///< loss factor at f0 [-] (0 disables the model)
+  double hysteresis_f0 = 1.0;       ///< reference frequency [Hz]
+  double hysteresis_n = 0.476;      ///< frequency exponent [-]
+  double hysteresis_tension_eta = -1.0; ///< loss factor of tension cycles [-]; < 0: same η as bending
+  double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
+  double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
+  bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
+
+  void validate() const;
+};
+
+enum class SteadyStatus { Settled, NotSettled };
+const char* to_string(SteadyStatus s);
+
+/// Summary of a run (returned by value, also inside SolverError messages).
+struct DynamicsReport {
+  SteadyStatus status = SteadyStatus::NotSettled;
+  std::string message;
+  double time_reached = 0.0;        ///< simulated time [s]
+  int revolutions = 0;              ///< whole belt revolutions after the ramp [-]
+  double max_relative_change = 0.0; ///< change of cycle averages between the last two revolutions [-]
+  long num_steps = 0, num_rhs_evals = 0, num_jac_evals = 0, num_lin_setups = 0;
+  long num_nonlin_iters = 0, num_nonlin_conv_fails = 0, num_err_test_fails = 0;
+  double wall_time = 0.0;           ///< [s]
+  double jacobian_time = 0.0;       ///< wall time in Jacobian evaluation [s]
+  double linear_solve_time = 0.0;   ///< wall time in KLU setup (factorization) and solves [s]
+  double rhs_time = 0.0;            ///< wall time in right-hand-side evaluations [s]
+};
+
+/// Time histories sampled every output_interval (columns of equal length).
+struct TimeHistory {
+  std::vector<double> time;                            ///< [s]
+  std::vector<std::vector<double>> span_tension;       ///< [span][sample] axial force at mid-span [N]
+  std::vector<std::vector<double>> pulley_speed;       ///< [pulley][sample] |ω| [rad/s]
+  std::vector<std::vector<double>> slip;               ///< [pulley][sample] 1 − |ω_j| r_j/(|ω_d| r_d) [-]
+  std::vector<double> tensioner_angle;                 ///< arm angle [rad] (empty without tensioner)
+  std::vector<double> tensioner_force;                 ///< |belt force on the tensioner pulley| [N]
+  std::vector<double> input_power;                     ///< instantaneous driving power [W]
+};
+
+/// Cycle-averaged results per pulley (indexed like drive.pulleys).
+struct PulleyResult {
+  std::string name;
+  double speed = 0.0;              ///< mean |ω| [rad/s]
+  double slip = 0.0;               ///< mean 1 − |ω| r/(|ω_d| r_d) [-]
+  double torque = 0.0;             ///< mean torque the belt exerts on the pulley, positive along its rotation [N m]
+  double output_power = 0.0;       ///< load torque × |ω| [W] (driven pulleys)
+  double friction_loss = 0.0;      ///< Σ F_t·v_rel over its contacts [W]
+  double contact_damping_loss = 0.0; ///< normal contact damper dissipation [W]
+  double external_loss() const { return friction_loss + contact_damping_loss; }
+};
+
+/// Cycle averages over the last (reported) revolution.
+struct CycleAverages {
+  double period = 0.0;                  ///< averaging period [s]
+  double input_power = 0.0;             ///< [W]
+  std::vector<PulleyResult> pulleys;
+  std::vector<double> span_tension;     ///< [span] mean mid-span tension [N]; span k runs from pulley k to k+1
+  double axial_damper_loss = 0.0;       ///< [W]
+  double bending_damper_loss = 0.0;     ///< [W]
+  double arm_loss = 0.0;                ///< pivot friction and stop damping of the tensioner arm [W]
+  double bending_hysteresis_loss = 0.0; ///< DESIGN §5 model from the curvature histories [W]
+  double tension_hysteresis_loss = 0.0; ///< DESIGN §5 model from the strain histories [W]
+  double energy_rate = 0.0;             ///< dE/dt averaged [W]
+  double energy_residual = 0.0;         ///< P_in − ΣP_out − losses in the equations − dE/dt [W]
+  double tensioner_angle = 0.0;         ///< mean arm angle [rad]
+  double tensioner_force = 0.0;         ///< mean |belt force on the tensioner pulley| [N]
+  double loss_factor = 0.0;             ///< η used by the hysteresis model [-]
+  /// Internal loss: belt dampers + hysteresis model [W].
+  double internal_loss() const {
+    return axial_damper_loss + bending_damper_loss + bending_hysteresis_loss + tension_hysteresis_loss;
+  }
+  double external_loss() const {
+    double s = 0.0;
+    for (const auto& p : pulleys) s += p.external_loss();
+    return s;
+  }
+  double output_power() const {
+    double s = 0.0;
+    for (const auto& p : pulleys) s += p.output_power;
+    return s;
+  }
+};
+
+struct DynamicsResult {
+  DynamicsReport report;
+  CycleAverages average;
+  TimeHistory history;
+  std::vector<std::string> span_names;   ///< "driving->tensioner", ...
+  double belt_speed = 0.0;               ///< nominal pitch-line speed Ω r_d [m/s]
+  double revolution_period = 0.0;        ///< L/V [s]
+  double installed_tension = 0.0;        ///< uniform tension of the initial state [N]
+  double node_spacing = 0.0;             ///< rest length l0 [m]
+};
+
+/// Run the drive from rest at the operating point to steady state.
+/// Throws InvalidInput for bad options or inputs, SolverError when the
+/// integrator fails (message: what failed, at what time, what to try).
+/// Thread-safe: no shared state; one SUNDIALS context per call.
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
+/// Same, for a case (its drive, speed, torques and tension).
+DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {});
+
+/// Operating point of a case.
+OperatingPoint operating_point(const cases::Case& c);
+
+/// Hand-over to the thermal stage: external = friction + contact damping per
+/// pulley, internal = belt dampers + hysteresis model.
+losses::PowerLosses to_power_losses(const Drive& drive, const DynamicsResult& result);
+
+/// Loss factor of the hysteresis model at belt speed V [m/s] and length L [m].
+double hysteresis_loss_factor(const DynamicsOptions& options, double belt_speed, double belt_length);
+
+}  // namespace vbelt::dynamics

@@ -1,0 +1,548 @@
+// vbeltcore — belt-chain model: element forces, right-hand side, exact
+// sparse Jacobian, powers and energy. Equations: dynamics.hpp, chain_model.hpp.
+#include "dynamics/detail/chain_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "dynamics/detail/dual.hpp"
+
+namespace vbelt::dynamics::detail {
+namespace {
+
+template <class S>
+struct V2 {
+  S x, y;
+};
+template <class S> V2<S> sub(const V2<S>& a, const V2<S>& b) { return {a.x - b.x, a.y - b.y}; }
+template <class S> S dotp(const V2<S>& a, const V2<S>& b) { return a.x * b.x + a.y * b.y; }
+template <class S> S crossp(const V2<S>& a, const V2<S>& b) { return a.x * b.y - a.y * b.x; }
+
+// ---- axial element: nodes a, b; inputs qa, qb, ua, ub ----------------------
+// T = EA ε + c_a ε̇; force on a: +T e, on b: −T e.
+template <class S>
+void axial(const ChainModel& m, const S* q_a, const S* q_b, const S* u_a, const S* u_b, S* f_a, S* f_b,
+           double* damper_power) {
+  const V2<S> d{q_b[0] - q_a[0], q_b[1] - q_a[1]};
+  const S l = sqrt(d.x * d.x + d.y * d.y);
+  const V2<S> e{d.x / l, d.y / l};
+  const S strain = l / m.rest_length - 1.0;
+  const S strain_rate = ((u_b[0] - u_a[0]) * e.x + (u_b[1] - u_a[1]) * e.y) / m.rest_length;
+  const S tension = m.axial_stiffness * strain + m.axial_damping * strain_rate;
+  f_a[0] = tension * e.x;
+  f_a[1] = tension * e.y;
+  f_b[0] = -f_a[0];
+  f_b[1] = -f_a[1];
+  if (damper_power) *damper_power = m.axial_damping * value(strain_rate) * value(strain_rate) * m.rest_length;
+}
+
+// ---- bending element at node i (neighbours a = i−1, b = i+1) --------------
+// φ = turning angle between d1 = q_i − q_a and d2 = q_b − q_i;
+// ∂φ/∂q_a = perp(d1)/|d1|², ∂φ/∂q_b = perp(d2)/|d2|², ∂φ/∂q_i = −(sum);
+// M = k_b φ + c_b φ̇; generalized force −M ∂φ/∂q.
+template <class S>
+void bending(const ChainModel& m, const S* q[3], const S* u[3], S* f[3], double* damper_power) {
+  const V2<S> d1{q[1][0] - q[0][0], q[1][1] - q[0][1]};
+  const V2<S> d2{q[2][0] - q[1][0], q[2][1] - q[1][1]};
+  const S phi = atan2(crossp(d1, d2), dotp(d1, d2));
+  const S n1 = d1.x * d1.x + d1.y * d1.y;
+  const S n2 = d2.x * d2.x + d2.y * d2.y;
+  const V2<S> ga{-d1.y / n1, d1.x / n1};
+  const V2<S> gb{-d2.y / n2, d2.x / n2};
+  const V2<S> gi{-(ga.x + gb.x), -(ga.y + gb.y)};
+  const S phi_dot = ga.x * u[0][0] + ga.y * u[0][1] + gi.x * u[1][0] + gi.y * u[1][1] + gb.x * u[2][0] +
+                    gb.y * u[2][1];
+  const S moment = m.bending_stiffness * phi + m.bending_damping * phi_dot;
+  f[0][0] = -moment * ga.x;
+  f[0][1] = -moment * ga.y;
+  f[1][0] = -moment * gi.x;
+  f[1][1] = -moment * gi.y;
+  f[2][0] = -moment * gb.x;
+  f[2][1] = -moment * gb.y;
+  if (damper_power) *damper_power = m.bending_damping * value(phi_dot) * value(phi_dot);
+}
+
+// ---- contact of one node with one pulley (paper eq. 1) --------------------
+// Inputs: q (2), u (2), ω, θ, θ̇. Outputs: force on the node (2), torque on
+// the pulley about its axle, moment on the tensioner arm about the pivot.
+struct ContactPower {
+  double friction = 0.0, damping = 0.0;
+};
+template <class S>
+bool contact(const ChainModel& m, const PulleyModel& p, const S& qx, const S& qy, const S& ux, const S& uy,
+             const S& omega, const S& theta, const S& theta_dot, S out[4], ContactPower* pw) {
+  S cx, cy, cdx, cdy;
+  if (p.on_arm) {
+    const S ct = cos(theta), st = sin(theta);
+    cx = m.pivot.x + m.arm_length * ct;
+    cy = m.pivot.y + m.arm_length * st;
+    cdx = -m.arm_length * st * theta_dot;
+    cdy = m.arm_length * ct * theta_dot;
+  } else {
+    cx = p.centre.x;
+    cy = p.centre.y;
+    cdx = 0.0;
+    cdy = 0.0;
+  }
+  const S rx = qx - cx, ry = qy - cy;
+  const S dist = sqrt(rx * rx + ry * ry);
+  const S delta = p.radius - dist;
+  if (!(value(delta) > 0.0)) return false;
+  const S nx = rx / dist, ny = ry / dist;
+  const S tx = -ny, ty = nx;
+  const S vx = ux - cdx, vy = uy - cdy;
+  const S delta_dot = -(vx * nx + vy * ny);
+  const S elastic = m.contact_stiffness * pow(delta, m.contact_exponent);
+  S step;
+  if (value(delta) >= m.damping_depth) {
+    step = 1.0;
+  } else {
+    const S x = delta / m.damping_depth;
+    step = x * x * (3.0 - 2.0 * x);
+  }
+  S normal = elastic + step * m.contact_damping * delta_dot;
+  if (value(normal) < 0.0) normal = 0.0;  // no adhesion while separating
+  const S vt = vx * tx + vy * ty - omega * dist;
+  const double vs = m.stiction_velocity;
+  const S tangential = -p.friction * normal * vt / sqrt(vt * vt + vs * vs);
+  out[0] = normal * nx + tangential * tx;
+  out[1] = normal * ny + tangential * ty;
+  out[2] = -dist * tangential;
+  if (p.on_arm) {
+    // moment about the pivot of the force on the pulley, −out, at its centre
+    out[3] = -((cx - m.pivot.x) * out[1] - (cy - m.pivot.y) * out[0]);
+  } else {
+    out[3] = 0.0;
+  }
+  if (pw) {
+    pw->friction = -value(tangential) * value(vt);
+    pw->damping = (value(normal) - value(elastic)) * value(delta_dot);
+  }
+  return true;
+}
+
+// Tensioner arm moment other than the belt: spring, pivot friction, stops.
+template <class S>
+S arm_moment(const ChainModel& m, const S& theta, const S& theta_dot, double* loss) {
+  S moment = m.arm_preload - m.arm_stiffness * (theta - m.arm_reference);
+  const double ws = m.arm_stiction_rate;
+  const S fr = m.arm_friction * theta_dot / sqrt(theta_dot * theta_dot + ws * ws);
+  moment = moment - fr;
+  double l = value(fr) * value(theta_dot);
+  if (value(theta) < m.arm_min) {
+    moment = moment + m.stop_stiffness * (m.arm_min - theta) - m.stop_damping * theta_dot;
+    l += m.stop_damping * value(theta_dot) * value(theta_dot);
+  } else if (value(theta) > m.arm_max) {
+    moment = moment + m.stop_stiffness * (m.arm_max - theta) - m.stop_damping * theta_dot;
+    l += m.stop_damping * value(theta_dot) * value(theta_dot);
+  }
+  if (loss) *loss = l;
+  return moment;
+}
+
+inline int wrap(int i, int n) { return (i % n + n) % n; }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+double ChainModel::ramp(double t) const {
+  const double x = (t - settle_time) / ramp_time;
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  return x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+}
+double ChainModel::ramp_rate(double t) const {
+  const double x = (t - settle_time) / ramp_time;
+  if (x <= 0.0 || x >= 1.0) return 0.0;
+  return 30.0 * x * x * (1.0 - x) * (1.0 - x) / ramp_time;
+}
+
+Vec2 ChainModel::centre(int j, const double* y) const {
+  const auto& p = pulleys[static_cast<std::size_t>(j)];
+  if (!p.on_arm) return p.centre;
+  const double th = y[itheta()];
+  return {pivot.x + arm_length * std::cos(th), pivot.y + arm_length * std::sin(th)};
+}
+
+double ChainModel::omega(int j, double t, const double* y) const {
+  const auto& p = pulleys[static_cast<std::size_t>(j)];
+  return p.state < 0 ? driving_omega(t) : y[p.state];
+}
+
+void ChainModel::finalize() {
+  num_free = 0;
+  for (auto& p : pulleys) p.state = -1;
+  for (std::size_t j = 0; j < pulleys.size(); ++j)
+    if (static_cast<int>(j) != driving) pulleys[j].state = 4 * num_nodes + num_free++;
+  candidates.assign(pulleys.size(), {});
+
+  // Pattern: collect (col, row) pairs per column, then sort.
+  const int n = size();
+  std::vector<std::vector<long long>> cols(static_cast<std::size_t>(n));
+  auto add = [&](int row, int col) { cols[static_cast<std::size_t>(col)].push_back(row); };
+  for (int k = 0; k < n; ++k) add(k, k);
+  for (int i = 0; i < num_nodes; ++i)
+    for (int c = 0; c < 2; ++c) add(iq(i) + c, iu(i) + c);
+  // node–node couplings through axial and bending elements: i with i±1, i±2
+  for (int i = 0; i < num_nodes; ++i)
+    for (int o = -2; o <= 2; ++o) {
+      const int k = wrap(i + o, num_nodes);
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) {
+          add(iu(i) + r, iq(k) + c);
+          add(iu(i) + r, iu(k) + c);
+        }
+    }
+  // contacts: every node with every pulley
+  for (const auto& p : pulleys) {
+    std::vector<int> ext_cols;
+    std::vector<int> ext_rows;
+    if (p.state >= 0) {
+      ext_cols.push_back(p.state);
+      ext_rows.push_back(p.state);
+    }
+    if (p.on_arm) {
+      ext_cols.push_back(itheta());
+      ext_cols.push_back(itheta_dot());
+      ext_rows.push_back(itheta_dot());
+    }
+    for (int i = 0; i < num_nodes; ++i) {
+      std::vector<int> node_cols{iq(i), iq(i) + 1, iu(i), iu(i) + 1};
+      std::vector<int> node_rows{iu(i), iu(i) + 1};
+      for (int r : node_rows)
+        for (int c : ext_cols) add(r, c);
+      for (int r : ext_rows) {
+        for (int c : node_cols) add(r, c);
+        for (int c : ext_cols) add(r, c);
+      }
+    }
+  }
+  if (has_arm) {
+    add(itheta(), itheta_dot());
+    add(itheta_dot(), itheta());
+  }
+  col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  row_idx.clear();
+  for (int c = 0; c < n; ++c) {
+    auto& v = cols[static_cast<std::size_t>(c)];
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    row_idx.insert(row_idx.end(), v.begin(), v.end());
+    col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
+  }
+}
+
+long long ChainModel::slot(int row, int col) const {
+  const auto b = row_idx.begin() + col_ptr[static_cast<std::size_t>(col)];
+  const auto e = row_idx.begin() + col_ptr[static_cast<std::size_t>(col) + 1];
+  const auto it = std::lower_bound(b, e, static_cast<long long>(row));
+  if (it == e || *it != row)
+    throw std::logic_error("Jacobian entry (" + std::to_string(row) + ", " + std::to_string(col) +
+                           ") is missing from the sparsity pattern");
+  return it - row_idx.begin();
+}
+
+void ChainModel::update_candidates(const double* y) {
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    auto& list = candidates[j];
+    list.clear();
+    const Vec2 c = centre(static_cast<int>(j), y);
+    const double reach = pulleys[j].radius + contact_margin;
+    const double reach2 = reach * reach;
+    for (int i = 0; i < num_nodes; ++i) {
+      const double dx = y[iq(i)] - c.x, dy = y[iq(i) + 1] - c.y;
+      if (dx * dx + dy * dy < reach2) list.push_back(i);
+    }
+  }
+}
+
+void ChainModel::rhs(double t, const double* y, double* ydot) const {
+  const int n = size();
+  const int nn = num_nodes;
+  std::fill(ydot, ydot + n, 0.0);
+  double* acc = ydot + 2 * nn;  // node forces first, divided by the mass at the end
+  for (int k = 0; k < 2 * nn; ++k) ydot[k] = y[2 * nn + k];
+  for (int i = 0; i < nn; ++i) {
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    double fa[2], fb[2];
+    axial<double>(*this, y + iq(i), y + iq(b), y + iu(i), y + iu(b), fa, fb, nullptr);
+    acc[2 * i] += fa[0];
+    acc[2 * i + 1] += fa[1];
+    acc[2 * b] += fb[0];
+    acc[2 * b + 1] += fb[1];
+  }
+  for (int i = 0; i < nn; ++i) {
+    const int a = (i == 0) ? nn - 1 : i - 1;
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    const double* q[3] = {y + iq(a), y + iq(i), y + iq(b)};
+    const double* u[3] = {y + iu(a), y + iu(i), y + iu(b)};
+    double f0[2], f1[2], f2[2];
+    double* f[3] = {f0, f1, f2};
+    bending<double>(*this, q, u, f, nullptr);
+    acc[2 * a] += f0[0];
+    acc[2 * a + 1] += f0[1];
+    acc[2 * i] += f1[0];
+    acc[2 * i + 1] += f1[1];
+    acc[2 * b] += f2[0];
+    acc[2 * b + 1] += f2[1];
+  }
+  const double theta = has_arm ? y[itheta()] : 0.0;
+  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
+  double arm_belt = 0.0;
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const auto& p = pulleys[j];
+    const double om = omega(static_cast<int>(j), t, y);
+    double torque = 0.0;
+    for (int i : candidates[j]) {
+      double out[4];
+      if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
+                           nullptr))
+        continue;
+      acc[2 * i] += out[0];
+      acc[2 * i + 1] += out[1];
+      torque += out[2];
+      arm_belt += out[3];
+    }
+    if (p.state >= 0) ydot[p.state] = (torque - p.sense * p.load_torque * ramp(t)) / p.inertia;
+  }
+  const double inv_m = 1.0 / node_mass;
+  for (int k = 0; k < 2 * nn; ++k) acc[k] *= inv_m;
+  if (has_arm) {
+    ydot[itheta()] = theta_dot;
+    ydot[itheta_dot()] = (arm_belt + arm_moment<double>(*this, theta, theta_dot, nullptr)) / arm_inertia;
+  }
+}
+
+void ChainModel::jacobian(double t, const double* y, double* values) const {
+  std::fill(values, values + nnz(), 0.0);
+  const int nn = num_nodes;
+  const double inv_m = 1.0 / node_mass;
+  for (int k = 0; k < 2 * nn; ++k) values[slot(k, 2 * nn + k)] += 1.0;
+  // axial: inputs qa(0,1) qb(2,3) ua(4,5) ub(6,7)
+  using D8 = Dual<8>;
+  for (int i = 0; i < nn; ++i) {
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    D8 qa[2], qb[2], ua[2], ub[2];
+    for (int c = 0; c < 2; ++c) {
+      qa[c] = D8::variable(y[iq(i) + c], c);
+      qb[c] = D8::variable(y[iq(b) + c], 2 + c);
+      ua[c] = D8::variable(y[iu(i) + c], 4 + c);
+      ub[c] = D8::variable(y[iu(b) + c], 6 + c);
+    }
+    D8 fa[2], fb[2];
+    axial<D8>(*this, qa, qb, ua, ub, fa, fb, nullptr);
+    const int cols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
+    for (int r = 0; r < 2; ++r)
+      for (int k = 0; k < 8; ++k) {
+        values[slot(iu(i) + r, cols[k])] += fa[r].d[static_cast<std::size_t>(k)] * inv_m;
+        values[slot(iu(b) + r, cols[k])] += fb[r].d[static_cast<std::size_t>(k)] * inv_m;
+      }
+  }
+  // bending: inputs q_a q_i q_b (0..5), u_a u_i u_b (6..11)
+  using D12 = Dual<12>;
+  for (int i = 0; i < nn; ++i) {
+    const int idx[3] = {(i == 0) ? nn - 1 : i - 1, i, (i + 1 == nn) ? 0 : i + 1};
+    D12 qv[3][2], uv[3][2], fv[3][2];
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 2; ++c) {
+        qv[a][c] = D12::variable(y[iq(idx[a]) + c], 2 * a + c);
+        uv[a][c] = D12::variable(y[iu(idx[a]) + c], 6 + 2 * a + c);
+      }
+    const D12* q[3] = {qv[0], qv[1], qv[2]};
+    const D12* u[3] = {uv[0], uv[1], uv[2]};
+    D12* f[3] = {fv[0], fv[1], fv[2]};
+    bending<D12>(*this, q, u, f, nullptr);
+    int cols[12];
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 2; ++c) {
+        cols[2 * a + c] = iq(idx[a]) + c;
+        cols[6 + 2 * a + c] = iu(idx[a]) + c;
+      }
+    for (int a = 0; a < 3; ++a)
+      for (int r = 0; r < 2; ++r)
+        for (int k = 0; k < 12; ++k)
+          values[slot(iu(idx[a]) + r, cols[k])] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
+  }
+  // contacts: inputs q(0,1) u(2,3) ω(4) θ(5) θ̇(6)
+  using D7 = Dual<7>;
+  const double theta = has_arm ? y[itheta()] : 0.0;
+  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const auto& p = pulleys[j];
+    const double om = omega(static_cast<int>(j), t, y);
+    for (int i : candidates[j]) {
+      D7 qx = D7::variable(y[iq(i)], 0), qy = D7::variable(y[iq(i) + 1], 1);
+      D7 ux = D7::variable(y[iu(i)], 2), uy = D7::variable(y[iu(i) + 1], 3);
+      D7 w = p.state >= 0 ? D7::variable(om, 4) : D7(om);
+      D7 th = D7::variable(theta, 5), thd = D7::variable(theta_dot, 6);
+      D7 out[4];
+      if (!contact<D7>(*this, p, qx, qy, ux, uy, w, th, thd, out, nullptr)) continue;
+      int cols[7] = {iq(i), iq(i) + 1, iu(i), iu(i) + 1, p.state, -1, -1};
+      if (p.on_arm) {
+        cols[5] = itheta();
+        cols[6] = itheta_dot();
+      }
+      const int rows[4] = {iu(i), iu(i) + 1, p.state, p.on_arm ? itheta_dot() : -1};
+      const double scale[4] = {inv_m, inv_m, 1.0 / p.inertia, has_arm ? 1.0 / arm_inertia : 0.0};
+      for (int r = 0; r < 4; ++r) {
+        if (rows[r] < 0) continue;
+        for (int k = 0; k < 7; ++k) {
+          if (cols[k] < 0) continue;
+          const double v = out[r].d[static_cast<std::size_t>(k)];
+          if (v != 0.0) values[slot(rows[r], cols[k])] += v * scale[r];
+        }
+      }
+    }
+  }
+  if (has_arm) {
+    values[slot(itheta(), itheta_dot())] += 1.0;
+    using D2 = Dual<2>;
+    const D2 m = arm_moment<D2>(*this, D2::variable(theta, 0), D2::variable(theta_dot, 1), nullptr);
+    values[slot(itheta_dot(), itheta())] += m.d[0] / arm_inertia;
+    values[slot(itheta_dot(), itheta_dot())] += m.d[1] / arm_inertia;
+  }
+}
+
+void ChainModel::powers(double t, const double* y, PowerTerms& pw) const {
+  const std::size_t np = pulleys.size();
+  pw.friction.assign(np, 0.0);
+  pw.contact_damping.assign(np, 0.0);
+  pw.output.assign(np, 0.0);
+  pw.belt_torque.assign(np, 0.0);
+  pw.axial_damper = pw.bending_damper = pw.arm = 0.0;
+  const int nn = num_nodes;
+  for (int i = 0; i < nn; ++i) {
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    double fa[2], fb[2], pd = 0.0;
+    axial<double>(*this, y + iq(i), y + iq(b), y + iu(i), y + iu(b), fa, fb, &pd);
+    pw.axial_damper += pd;
+    const int a = (i == 0) ? nn - 1 : i - 1;
+    const double* q[3] = {y + iq(a), y + iq(i), y + iq(b)};
+    const double* u[3] = {y + iu(a), y + iu(i), y + iu(b)};
+    double f0[2], f1[2], f2[2];
+    double* f[3] = {f0, f1, f2};
+    bending<double>(*this, q, u, f, &pd);
+    pw.bending_damper += pd;
+  }
+  const double theta = has_arm ? y[itheta()] : 0.0;
+  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
+  for (std::size_t j = 0; j < np; ++j) {
+    const auto& p = pulleys[j];
+    const double om = omega(static_cast<int>(j), t, y);
+    double torque = 0.0;
+    for (int i : candidates[j]) {
+      double out[4];
+      ContactPower cp;
+      if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
+                           &cp))
+        continue;
+      torque += out[2];
+      pw.friction[j] += cp.friction;
+      pw.contact_damping[j] += cp.damping;
+    }
+    pw.belt_torque[j] = torque * p.sense;
+    if (p.state >= 0) {
+      pw.output[j] = p.sense * p.load_torque * ramp(t) * om;
+    } else {
+      pw.input = (p.inertia * driving_alpha(t) - torque) * om;
+    }
+  }
+  if (has_arm) {
+    double loss = 0.0;
+    arm_moment<double>(*this, theta, theta_dot, &loss);
+    pw.arm = loss;
+  }
+}
+
+void ChainModel::quad_rhs(double t, const double* y, double* q) const {
+  PowerTerms pw;
+  powers(t, y, pw);
+  const std::size_t np = pulleys.size();
+  q[0] = pw.input;
+  for (std::size_t j = 0; j < np; ++j) {
+    q[1 + j] = pw.friction[j];
+    q[1 + np + j] = pw.contact_damping[j];
+    q[1 + 2 * np + j] = pw.output[j];
+    q[1 + 3 * np + j] = pw.belt_torque[j];
+  }
+  q[1 + 4 * np] = pw.axial_damper;
+  q[2 + 4 * np] = pw.bending_damper;
+  q[3 + 4 * np] = pw.arm;
+}
+
+double ChainModel::energy(double t, const double* y) const {
+  const int nn = num_nodes;
+  double e = 0.0;
+  for (int i = 0; i < nn; ++i) {
+    e += 0.5 * node_mass * (y[iu(i)] * y[iu(i)] + y[iu(i) + 1] * y[iu(i) + 1]);
+    const double eps = element_strain(y, i);
+    e += 0.5 * axial_stiffness * eps * eps * rest_length;
+    const int a = (i == 0) ? nn - 1 : i - 1;
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    const double d1x = y[iq(i)] - y[iq(a)], d1y = y[iq(i) + 1] - y[iq(a) + 1];
+    const double d2x = y[iq(b)] - y[iq(i)], d2y = y[iq(b) + 1] - y[iq(i) + 1];
+    const double phi = std::atan2(d1x * d2y - d1y * d2x, d1x * d2x + d1y * d2y);
+    e += 0.5 * bending_stiffness * phi * phi;
+  }
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const double om = omega(static_cast<int>(j), t, y);
+    e += 0.5 * pulleys[j].inertia * om * om;
+    const Vec2 c = centre(static_cast<int>(j), y);
+    for (int i : candidates[j]) {
+      const double d = pulleys[j].radius - std::hypot(y[iq(i)] - c.x, y[iq(i) + 1] - c.y);
+      if (d > 0.0) e += contact_stiffness * std::pow(d, contact_exponent + 1.0) / (contact_exponent + 1.0);
+    }
+  }
+  if (has_arm) {
+    const double th = y[itheta()], thd = y[itheta_dot()];
+    e += 0.5 * arm_inertia * thd * thd;
+    const double dth = th - arm_reference;
+    e += 0.5 * arm_stiffness * dth * dth - arm_preload * dth;
+    if (th < arm_min) e += 0.5 * stop_stiffness * (arm_min - th) * (arm_min - th);
+    if (th > arm_max) e += 0.5 * stop_stiffness * (th - arm_max) * (th - arm_max);
+  }
+  return e;
+}
+
+double ChainModel::element_strain(const double* y, int i) const {
+  const int b = (i + 1 == num_nodes) ? 0 : i + 1;
+  return std::hypot(y[iq(b)] - y[iq(i)], y[iq(b) + 1] - y[iq(i) + 1]) / rest_length - 1.0;
+}
+
+double ChainModel::element_tension(const double* y, int i) const {
+  const int b = (i + 1 == num_nodes) ? 0 : i + 1;
+  double fa[2], fb[2];
+  axial<double>(*this, y + iq(i), y + iq(b), y + iu(i), y + iu(b), fa, fb, nullptr);
+  const double dx = y[iq(b)] - y[iq(i)], dy = y[iq(b) + 1] - y[iq(i) + 1];
+  return (fa[0] * dx + fa[1] * dy) / std::hypot(dx, dy);
+}
+
+double ChainModel::node_curvature(const double* y, int i) const {
+  const int nn = num_nodes;
+  const int a = (i == 0) ? nn - 1 : i - 1;
+  const int b = (i + 1 == nn) ? 0 : i + 1;
+  const double d1x = y[iq(i)] - y[iq(a)], d1y = y[iq(i) + 1] - y[iq(a) + 1];
+  const double d2x = y[iq(b)] - y[iq(i)], d2y = y[iq(b) + 1] - y[iq(i) + 1];
+  const double phi = std::atan2(d1x * d2y - d1y * d2x, d1x * d2x + d1y * d2y);
+  return 2.0 * phi / (std::hypot(d1x, d1y) + std::hypot(d2x, d2y));
+}
+
+Vec2 ChainModel::pulley_force(const double* y, int j, double t) const {
+  const auto& p = pulleys[static_cast<std::size_t>(j)];
+  const double om = omega(j, t, y);
+  const double theta = has_arm ? y[itheta()] : 0.0;
+  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
+  Vec2 f;
+  for (int i : candidates[static_cast<std::size_t>(j)]) {
+    double out[4];
+    if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
+                         nullptr))
+      continue;
+    f.x -= out[0];
+    f.y -= out[1];
+  }
+  return f;
+}
+
+}  // namespace vbelt::dynamics::detail

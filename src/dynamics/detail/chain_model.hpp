@@ -1,0 +1,125 @@
+// vbeltcore — the belt-chain model behind dynamics::simulate (private).
+//
+// State vector y (all SI):
+//   [0, 2N)          node positions q_i = (x, y) [m]
+//   [2N, 4N)         node velocities u_i [m/s]
+//   [4N, 4N+nf)      angular speeds ω_j of the pulleys that are not driven
+//                    kinematically (all but the driving pulley) [rad/s]
+//   4N+nf, 4N+nf+1   tensioner arm angle θ [rad] and rate θ̇ [rad/s] (if any)
+// Equations and force laws: see include/vbelt/dynamics/dynamics.hpp.
+// Element forces are templates on the scalar (double or Dual<K>): the
+// Jacobian is exact and comes from the same code as the right-hand side.
+#pragma once
+
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "vbelt/core/types.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/layout/drive.hpp"
+
+namespace vbelt::dynamics::detail {
+
+/// Per-pulley data of the model.
+struct PulleyModel {
+  std::string name;
+  double radius = 0.0;        ///< R [m]
+  double inertia = 0.0;       ///< [kg m^2]
+  double friction = 0.0;      ///< μ' (μ/sin(β/2) in a V-groove, μ flat) [-]
+  int sense = 1;              ///< rotation sense σ (+1 counter-clockwise)
+  double load_torque = 0.0;   ///< magnitude opposing rotation [N m]
+  int state = -1;             ///< index of ω in y, −1 for the driving pulley
+  bool on_arm = false;        ///< carried by the tensioner arm
+  Vec2 centre;                ///< fixed centre [m] (initial centre if on the arm)
+};
+
+/// Instantaneous powers [W] and torques [N m] (quadrature integrands).
+/// Layout of the quadrature vector: see ChainModel::quad_size().
+struct PowerTerms {
+  double input = 0.0;
+  std::vector<double> friction, contact_damping, output, belt_torque;
+  double axial_damper = 0.0, bending_damper = 0.0, arm = 0.0;
+};
+
+class ChainModel {
+ public:
+  // ---- configuration (filled by the setup in dynamics.cpp) ----------------
+  int num_nodes = 0;
+  double node_mass = 0.0;          ///< [kg]
+  double rest_length = 0.0;        ///< l0 [m]
+  double axial_stiffness = 0.0;    ///< EA [N]
+  double axial_damping = 0.0;      ///< c_a [N s]
+  double bending_stiffness = 0.0;  ///< EI/l0 per turning angle [N m/rad]
+  double bending_damping = 0.0;    ///< per turning-angle rate [N m s/rad]
+  double contact_stiffness = 0.0;  ///< k_c per node [N/m^e]
+  double contact_exponent = 1.5;
+  double contact_damping = 0.0;    ///< c_p per node [N s/m]
+  double damping_depth = 1e-4;     ///< δ_p [m]
+  double stiction_velocity = 1e-3; ///< v_s [m/s]
+  double contact_margin = 2e-3;    ///< [m]
+  std::vector<PulleyModel> pulleys;
+  int driving = 0;                 ///< index of the driving pulley
+  double driving_speed = 0.0;      ///< Ω [rad/s] (magnitude)
+  double settle_time = 0.0, ramp_time = 0.0;  ///< [s]
+  // tensioner arm
+  bool has_arm = false;
+  int arm_pulley = -1;
+  Vec2 pivot;
+  double arm_length = 0.0, arm_inertia = 0.0;
+  double arm_stiffness = 0.0, arm_preload = 0.0, arm_reference = 0.0;
+  double arm_friction = 0.0, arm_stiction_rate = 1e-2;
+  double arm_min = 0.0, arm_max = 0.0, stop_stiffness = 1e4, stop_damping = 50.0;
+
+  // ---- sizes and indices --------------------------------------------------
+  int num_free = 0;                ///< pulleys with a speed state
+  int size() const { return 4 * num_nodes + num_free + (has_arm ? 2 : 0); }
+  int iq(int i) const { return 2 * i; }
+  int iu(int i) const { return 2 * num_nodes + 2 * i; }
+  int itheta() const { return 4 * num_nodes + num_free; }
+  int itheta_dot() const { return itheta() + 1; }
+  int quad_size() const { return 1 + 4 * static_cast<int>(pulleys.size()) + 3; }
+
+  /// Finish setup: state indices and the Jacobian pattern.
+  void finalize();
+
+  // ---- kinematics of the prescribed motion --------------------------------
+  double ramp(double t) const;       ///< s(t) in [0, 1]
+  double ramp_rate(double t) const;  ///< ds/dt [1/s]
+  double driving_omega(double t) const { return pulleys[driving].sense * driving_speed * ramp(t); }
+  double driving_alpha(double t) const { return pulleys[driving].sense * driving_speed * ramp_rate(t); }
+
+  // ---- evaluation ---------------------------------------------------------
+  void update_candidates(const double* y);
+  void rhs(double t, const double* y, double* ydot) const;
+  /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.
+  void jacobian(double t, const double* y, double* values) const;
+  void powers(double t, const double* y, PowerTerms& p) const;
+  void quad_rhs(double t, const double* y, double* q) const;
+  double energy(double t, const double* y) const;
+  /// Axial force of element i (node i to i+1) [N].
+  double element_tension(const double* y, int i) const;
+  /// Discrete curvature at node i (turning angle / mean segment length) [1/m].
+  double node_curvature(const double* y, int i) const;
+  /// Element strain ε [-].
+  double element_strain(const double* y, int i) const;
+  /// Belt force on pulley j [N] (sum over its contacts).
+  Vec2 pulley_force(const double* y, int j, double t) const;
+  Vec2 centre(int j, const double* y) const;
+  double omega(int j, double t, const double* y) const;
+
+  // ---- Jacobian pattern (CSC, fixed) --------------------------------------
+  std::vector<long long> col_ptr, row_idx;
+  long long nnz() const { return static_cast<long long>(row_idx.size()); }
+
+  // ---- contact candidates (refreshed between internal steps) --------------
+  std::vector<std::vector<int>> candidates;  ///< [pulley] node indices
+
+  // ---- error hand-over from the C callbacks --------------------------------
+  mutable std::exception_ptr error;
+
+ private:
+  long long slot(int row, int col) const;
+};
+
+}  // namespace vbelt::dynamics::detail
