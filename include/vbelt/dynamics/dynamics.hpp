@@ -61,6 +61,11 @@ struct DynamicsOptions {
   double atol_position = 1e-8;      ///< absolute tolerance of node positions and arm angle [m], [rad]
   double atol_velocity = 1e-5;      ///< absolute tolerance of node and pulley velocities [m/s], [rad/s]
   double max_step = 2e-3;           ///< maximum internal step [s]
+  int max_order = 5;                ///< maximum BDF order [-], 1..5
+  int max_nonlin_iters = 3;         ///< Newton iterations per step before CVODE cuts the step [-]
+  double nonlin_conv_coef = 0.1;    ///< Newton convergence coefficient (CVodeSetNonlinConvCoef) [-]
+  int lsetup_frequency = 20;        ///< steps between linear-solver setups (CVodeSetLSetupFrequency) [-]
+  int jac_eval_frequency = 51;      ///< steps between Jacobian evaluations (CVodeSetJacEvalFrequency) [-]
   double output_interval = 5e-4;    ///< sampling interval of the time histories and the hysteresis model [s]
   double ramp_time = 0.3;           ///< duration of the smooth speed/torque ramp from rest [s]
   double settle_time = 0.05;        ///< time at rest before the ramp starts (contact seating) [s]
@@ -81,6 +86,7 @@ struct DynamicsOptions {
   double hysteresis_tension_eta = -1.0; ///< loss factor of tension cycles [-]; < 0: same η as bending
   double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
   double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
+  bool initial_spin = false;        ///< start with the belt running at the nominal speed (no ramp; tests, quick runs)
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
 
   void validate() const;
@@ -139,6 +145,7 @@ struct CycleAverages {
   double bending_hysteresis_loss = 0.0; ///< DESIGN §5 model from the curvature histories [W]
   double tension_hysteresis_loss = 0.0; ///< DESIGN §5 model from the strain histories [W]
   double energy_rate = 0.0;             ///< dE/dt averaged [W]
+  double energy_start = 0.0, energy_end = 0.0; ///< mechanical energy E at the ends of the period [J]
   double energy_residual = 0.0;         ///< P_in − ΣP_out − losses in the equations − dE/dt [W]
   double tensioner_angle = 0.0;         ///< mean arm angle [rad]
   double tensioner_force = 0.0;         ///< mean |belt force on the tensioner pulley| [N]

@@ -1,12 +1,12 @@
 // vbeltcore — belt-chain model: element forces, right-hand side, exact
 // sparse Jacobian, powers and energy. Equations: dynamics.hpp, chain_model.hpp.
-#include "dynamics/detail/chain_model.hpp"
+#include "chain_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "dynamics/detail/dual.hpp"
+#include "dual.hpp"
 
 namespace vbelt::dynamics::detail {
 namespace {
@@ -63,61 +63,91 @@ void bending(const ChainModel& m, const S* q[3], const S* u[3], S* f[3], double*
   if (damper_power) *damper_power = m.bending_damping * value(phi_dot) * value(phi_dot);
 }
 
-// ---- contact of one node with one pulley (paper eq. 1) --------------------
-// Inputs: q (2), u (2), ω, θ, θ̇. Outputs: force on the node (2), torque on
-// the pulley about its axle, moment on the tensioner arm about the pivot.
+// ---- contact of one belt segment with one pulley (paper eq. 1) -----------
+// The segment a–b (a straight element of the chain) touches the pulley circle
+// at its point closest to the centre, p = a + λ (b − a), λ ∈ [0, 1]; the
+// penetration is δ = R − |p − c|. Segment (not node) contact makes the chain
+// wrap as a circumscribed polygon: a segment rolls onto the pulley without
+// the radial impact a node would make at every entry (no chordal action).
+// Inputs: qa(0,1) qb(2,3) ua(4,5) ub(6,7) ω(8) θ(9) θ̇(10).
+// Outputs: force on a (0,1), on b (2,3), torque on the pulley about its axle
+// (4), moment on the tensioner arm about the pivot (5).
 struct ContactPower {
-  double friction = 0.0, damping = 0.0;
+  double friction = 0.0, damping = 0.0, potential = 0.0;
 };
 template <class S>
-bool contact(const ChainModel& m, const PulleyModel& p, const S& qx, const S& qy, const S& ux, const S& uy,
-             const S& omega, const S& theta, const S& theta_dot, S out[4], ContactPower* pw) {
+bool contact(const ChainModel& m, const PulleyModel& p, const S* in, S out[6], ContactPower* pw) {
   S cx, cy, cdx, cdy;
   if (p.on_arm) {
-    const S ct = cos(theta), st = sin(theta);
+    const S ct = cos(in[9]), st = sin(in[9]);
     cx = m.pivot.x + m.arm_length * ct;
     cy = m.pivot.y + m.arm_length * st;
-    cdx = -m.arm_length * st * theta_dot;
-    cdy = m.arm_length * ct * theta_dot;
+    cdx = -m.arm_length * st * in[10];
+    cdy = m.arm_length * ct * in[10];
   } else {
     cx = p.centre.x;
     cy = p.centre.y;
     cdx = 0.0;
     cdy = 0.0;
   }
-  const S rx = qx - cx, ry = qy - cy;
+  const S ex = in[2] - in[0], ey = in[3] - in[1];
+  const S len2 = ex * ex + ey * ey;
+  S lam = ((cx - in[0]) * ex + (cy - in[1]) * ey) / len2;
+  if (value(lam) < 0.0) lam = 0.0;
+  if (value(lam) > 1.0) lam = 1.0;
+  const S px = in[0] + lam * ex, py = in[1] + lam * ey;
+  const S rx = px - cx, ry = py - cy;
   const S dist = sqrt(rx * rx + ry * ry);
   const S delta = p.radius - dist;
-  if (!(value(delta) > 0.0)) return false;
+  // Smooth positive part of δ (width δ_s): the force law and its derivative
+  // are smooth across contact onset, so the Newton iteration sees a contact
+  // before it closes; at δ = −margin the force is negligible (< 1e-6 of the
+  // seating force).
+  const double ds = m.onset_width;
+  if (!(value(delta) > -m.contact_margin)) return false;
+  const S delta_pos = 0.5 * (delta + sqrt(delta * delta + ds * ds));
   const S nx = rx / dist, ny = ry / dist;
   const S tx = -ny, ty = nx;
-  const S vx = ux - cdx, vy = uy - cdy;
+  const S one_minus = 1.0 - lam;
+  const S vx = one_minus * in[4] + lam * in[6] - cdx;
+  const S vy = one_minus * in[5] + lam * in[7] - cdy;
   const S delta_dot = -(vx * nx + vy * ny);
-  const S elastic = m.contact_stiffness * pow(delta, m.contact_exponent);
+  const S elastic = m.contact_stiffness * pow(delta_pos, m.contact_exponent);
   S step;
-  if (value(delta) >= m.damping_depth) {
+  if (value(delta) <= 0.0) {
+    step = 0.0;
+  } else if (value(delta) >= m.damping_depth) {
     step = 1.0;
   } else {
     const S x = delta / m.damping_depth;
     step = x * x * (3.0 - 2.0 * x);
   }
-  S normal = elastic + step * m.contact_damping * delta_dot;
-  if (value(normal) < 0.0) normal = 0.0;  // no adhesion while separating
-  const S vt = vx * tx + vy * ty - omega * dist;
+  const S raw = elastic + step * m.contact_damping * delta_dot;
+  // smooth max(raw, 0): no adhesion while separating, without a kink
+  const S soft = 0.1 * elastic;
+  const S normal = 0.5 * (raw + sqrt(raw * raw + soft * soft));
+  const S vt = vx * tx + vy * ty - in[8] * dist;
   const double vs = m.stiction_velocity;
   const S tangential = -p.friction * normal * vt / sqrt(vt * vt + vs * vs);
-  out[0] = normal * nx + tangential * tx;
-  out[1] = normal * ny + tangential * ty;
-  out[2] = -dist * tangential;
+  const S fx = normal * nx + tangential * tx;
+  const S fy = normal * ny + tangential * ty;
+  out[0] = one_minus * fx;
+  out[1] = one_minus * fy;
+  out[2] = lam * fx;
+  out[3] = lam * fy;
+  out[4] = -dist * tangential;
   if (p.on_arm) {
-    // moment about the pivot of the force on the pulley, −out, at its centre
-    out[3] = -((cx - m.pivot.x) * out[1] - (cy - m.pivot.y) * out[0]);
+    // moment about the pivot of the force on the pulley, −F, at its centre
+    out[5] = -((cx - m.pivot.x) * fy - (cy - m.pivot.y) * fx);
   } else {
-    out[3] = 0.0;
+    out[5] = 0.0;
   }
   if (pw) {
     pw->friction = -value(tangential) * value(vt);
     pw->damping = (value(normal) - value(elastic)) * value(delta_dot);
+    // potential of the elastic law in δ⁺ (dδ⁺/dδ ≈ 1 where the force matters)
+    pw->potential = m.contact_stiffness * std::pow(value(delta_pos), m.contact_exponent + 1.0) /
+                    (m.contact_exponent + 1.0);
   }
   return true;
 }
@@ -143,16 +173,34 @@ S arm_moment(const ChainModel& m, const S& theta, const S& theta_dot, double* lo
 
 inline int wrap(int i, int n) { return (i % n + n) % n; }
 
+// Inputs of the contact of segment i (nodes i, i+1) with pulley p.
+void gather(const ChainModel& m, int i, double om, double theta, double theta_dot, const double* y, double in[11]) {
+  const int b = (i + 1 == m.num_nodes) ? 0 : i + 1;
+  in[0] = y[m.iq(i)];
+  in[1] = y[m.iq(i) + 1];
+  in[2] = y[m.iq(b)];
+  in[3] = y[m.iq(b) + 1];
+  in[4] = y[m.iu(i)];
+  in[5] = y[m.iu(i) + 1];
+  in[6] = y[m.iu(b)];
+  in[7] = y[m.iu(b) + 1];
+  in[8] = om;
+  in[9] = theta;
+  in[10] = theta_dot;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
 double ChainModel::ramp(double t) const {
+  if (ramp_time <= 0.0) return 1.0;
   const double x = (t - settle_time) / ramp_time;
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
   return x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
 }
 double ChainModel::ramp_rate(double t) const {
+  if (ramp_time <= 0.0) return 0.0;
   const double x = (t - settle_time) / ramp_time;
   if (x <= 0.0 || x >= 1.0) return 0.0;
   return 30.0 * x * x * (1.0 - x) * (1.0 - x) / ramp_time;
@@ -251,22 +299,31 @@ void ChainModel::update_candidates(const double* y) {
     const double reach = pulleys[j].radius + contact_margin;
     const double reach2 = reach * reach;
     for (int i = 0; i < num_nodes; ++i) {
-      const double dx = y[iq(i)] - c.x, dy = y[iq(i) + 1] - c.y;
+      const int b = (i + 1 == num_nodes) ? 0 : i + 1;
+      const double ax = y[iq(i)], ay = y[iq(i) + 1];
+      const double ex = y[iq(b)] - ax, ey = y[iq(b) + 1] - ay;
+      double lam = ((c.x - ax) * ex + (c.y - ay) * ey) / (ex * ex + ey * ey);
+      lam = std::clamp(lam, 0.0, 1.0);
+      const double dx = ax + lam * ex - c.x, dy = ay + lam * ey - c.y;
       if (dx * dx + dy * dy < reach2) list.push_back(i);
     }
   }
 }
 
 void ChainModel::rhs(double t, const double* y, double* ydot) const {
-  const int n = size();
+  const int n = dynamic_size();
   const int nn = num_nodes;
-  std::fill(ydot, ydot + n, 0.0);
+  const std::size_t np = pulleys.size();
+  std::fill(ydot, ydot + size(), 0.0);
   double* acc = ydot + 2 * nn;  // node forces first, divided by the mass at the end
+  double* quad = ydot + n;
   for (int k = 0; k < 2 * nn; ++k) ydot[k] = y[2 * nn + k];
+  double axial_power = 0.0, bending_power = 0.0;
   for (int i = 0; i < nn; ++i) {
     const int b = (i + 1 == nn) ? 0 : i + 1;
-    double fa[2], fb[2];
-    axial<double>(*this, y + iq(i), y + iq(b), y + iu(i), y + iu(b), fa, fb, nullptr);
+    double fa[2], fb[2], pd = 0.0;
+    axial<double>(*this, y + iq(i), y + iq(b), y + iu(i), y + iu(b), fa, fb, &pd);
+    axial_power += pd;
     acc[2 * i] += fa[0];
     acc[2 * i + 1] += fa[1];
     acc[2 * b] += fb[0];
@@ -277,9 +334,10 @@ void ChainModel::rhs(double t, const double* y, double* ydot) const {
     const int b = (i + 1 == nn) ? 0 : i + 1;
     const double* q[3] = {y + iq(a), y + iq(i), y + iq(b)};
     const double* u[3] = {y + iu(a), y + iu(i), y + iu(b)};
-    double f0[2], f1[2], f2[2];
+    double f0[2], f1[2], f2[2], pd = 0.0;
     double* f[3] = {f0, f1, f2};
-    bending<double>(*this, q, u, f, nullptr);
+    bending<double>(*this, q, u, f, &pd);
+    bending_power += pd;
     acc[2 * a] += f0[0];
     acc[2 * a + 1] += f0[1];
     acc[2 * i] += f1[0];
@@ -290,27 +348,45 @@ void ChainModel::rhs(double t, const double* y, double* ydot) const {
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   double arm_belt = 0.0;
-  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+  const double s = ramp(t);
+  for (std::size_t j = 0; j < np; ++j) {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
-    double torque = 0.0;
+    double torque = 0.0, fric = 0.0, damp = 0.0;
     for (int i : candidates[j]) {
-      double out[4];
-      if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
-                           nullptr))
-        continue;
+      double in[11], out[6];
+      ContactPower cp;
+      gather(*this, i, om, theta, theta_dot, y, in);
+      if (!contact<double>(*this, p, in, out, &cp)) continue;
+      const int b = (i + 1 == nn) ? 0 : i + 1;
       acc[2 * i] += out[0];
       acc[2 * i + 1] += out[1];
-      torque += out[2];
-      arm_belt += out[3];
+      acc[2 * b] += out[2];
+      acc[2 * b + 1] += out[3];
+      torque += out[4];
+      arm_belt += out[5];
+      fric += cp.friction;
+      damp += cp.damping;
     }
-    if (p.state >= 0) ydot[p.state] = (torque - p.sense * p.load_torque * ramp(t)) / p.inertia;
+    quad[1 + j] = fric;
+    quad[1 + np + j] = damp;
+    quad[1 + 3 * np + j] = torque * p.sense;
+    if (p.state >= 0) {
+      ydot[p.state] = (torque - p.sense * p.load_torque * s) / p.inertia;
+      quad[1 + 2 * np + j] = p.sense * p.load_torque * s * om;
+    } else {
+      quad[0] = (p.inertia * driving_alpha(t) - torque) * om;
+    }
   }
   const double inv_m = 1.0 / node_mass;
   for (int k = 0; k < 2 * nn; ++k) acc[k] *= inv_m;
+  quad[1 + 4 * np] = axial_power;
+  quad[2 + 4 * np] = bending_power;
   if (has_arm) {
+    double loss = 0.0;
     ydot[itheta()] = theta_dot;
-    ydot[itheta_dot()] = (arm_belt + arm_moment<double>(*this, theta, theta_dot, nullptr)) / arm_inertia;
+    ydot[itheta_dot()] = (arm_belt + arm_moment<double>(*this, theta, theta_dot, &loss)) / arm_inertia;
+    quad[3 + 4 * np] = loss;
   }
 }
 
@@ -364,30 +440,32 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         for (int k = 0; k < 12; ++k)
           values[slot(iu(idx[a]) + r, cols[k])] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
   }
-  // contacts: inputs q(0,1) u(2,3) ω(4) θ(5) θ̇(6)
-  using D7 = Dual<7>;
+  // contacts: inputs qa qb ua ub ω θ θ̇ (see contact())
+  using D11 = Dual<11>;
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
     for (int i : candidates[j]) {
-      D7 qx = D7::variable(y[iq(i)], 0), qy = D7::variable(y[iq(i) + 1], 1);
-      D7 ux = D7::variable(y[iu(i)], 2), uy = D7::variable(y[iu(i) + 1], 3);
-      D7 w = p.state >= 0 ? D7::variable(om, 4) : D7(om);
-      D7 th = D7::variable(theta, 5), thd = D7::variable(theta_dot, 6);
-      D7 out[4];
-      if (!contact<D7>(*this, p, qx, qy, ux, uy, w, th, thd, out, nullptr)) continue;
-      int cols[7] = {iq(i), iq(i) + 1, iu(i), iu(i) + 1, p.state, -1, -1};
+      double inv[11];
+      gather(*this, i, om, theta, theta_dot, y, inv);
+      D11 in[11];
+      for (int k = 0; k < 11; ++k) in[k] = D11::variable(inv[k], k);
+      if (p.state < 0) in[8] = D11(om);
+      D11 out[6];
+      if (!contact<D11>(*this, p, in, out, nullptr)) continue;
+      const int b = (i + 1 == nn) ? 0 : i + 1;
+      int cols[11] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1, p.state, -1, -1};
       if (p.on_arm) {
-        cols[5] = itheta();
-        cols[6] = itheta_dot();
+        cols[9] = itheta();
+        cols[10] = itheta_dot();
       }
-      const int rows[4] = {iu(i), iu(i) + 1, p.state, p.on_arm ? itheta_dot() : -1};
-      const double scale[4] = {inv_m, inv_m, 1.0 / p.inertia, has_arm ? 1.0 / arm_inertia : 0.0};
-      for (int r = 0; r < 4; ++r) {
+      const int rows[6] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1, p.state, p.on_arm ? itheta_dot() : -1};
+      const double scale[6] = {inv_m, inv_m, inv_m, inv_m, 1.0 / p.inertia, has_arm ? 1.0 / arm_inertia : 0.0};
+      for (int r = 0; r < 6; ++r) {
         if (rows[r] < 0) continue;
-        for (int k = 0; k < 7; ++k) {
+        for (int k = 0; k < 11; ++k) {
           if (cols[k] < 0) continue;
           const double v = out[r].d[static_cast<std::size_t>(k)];
           if (v != 0.0) values[slot(rows[r], cols[k])] += v * scale[r];
@@ -432,12 +510,11 @@ void ChainModel::powers(double t, const double* y, PowerTerms& pw) const {
     const double om = omega(static_cast<int>(j), t, y);
     double torque = 0.0;
     for (int i : candidates[j]) {
-      double out[4];
+      double in[11], out[6];
       ContactPower cp;
-      if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
-                           &cp))
-        continue;
-      torque += out[2];
+      gather(*this, i, om, theta, theta_dot, y, in);
+      if (!contact<double>(*this, p, in, out, &cp)) continue;
+      torque += out[4];
       pw.friction[j] += cp.friction;
       pw.contact_damping[j] += cp.damping;
     }
@@ -453,22 +530,6 @@ void ChainModel::powers(double t, const double* y, PowerTerms& pw) const {
     arm_moment<double>(*this, theta, theta_dot, &loss);
     pw.arm = loss;
   }
-}
-
-void ChainModel::quad_rhs(double t, const double* y, double* q) const {
-  PowerTerms pw;
-  powers(t, y, pw);
-  const std::size_t np = pulleys.size();
-  q[0] = pw.input;
-  for (std::size_t j = 0; j < np; ++j) {
-    q[1 + j] = pw.friction[j];
-    q[1 + np + j] = pw.contact_damping[j];
-    q[1 + 2 * np + j] = pw.output[j];
-    q[1 + 3 * np + j] = pw.belt_torque[j];
-  }
-  q[1 + 4 * np] = pw.axial_damper;
-  q[2 + 4 * np] = pw.bending_damper;
-  q[3 + 4 * np] = pw.arm;
 }
 
 double ChainModel::energy(double t, const double* y) const {
@@ -488,10 +549,13 @@ double ChainModel::energy(double t, const double* y) const {
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const double om = omega(static_cast<int>(j), t, y);
     e += 0.5 * pulleys[j].inertia * om * om;
-    const Vec2 c = centre(static_cast<int>(j), y);
+    const double theta = has_arm ? y[itheta()] : 0.0;
+    const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
     for (int i : candidates[j]) {
-      const double d = pulleys[j].radius - std::hypot(y[iq(i)] - c.x, y[iq(i) + 1] - c.y);
-      if (d > 0.0) e += contact_stiffness * std::pow(d, contact_exponent + 1.0) / (contact_exponent + 1.0);
+      double in[11], out[6];
+      ContactPower cp;
+      gather(*this, i, om, theta, theta_dot, y, in);
+      if (contact<double>(*this, pulleys[j], in, out, &cp)) e += cp.potential;
     }
   }
   if (has_arm) {
@@ -535,12 +599,11 @@ Vec2 ChainModel::pulley_force(const double* y, int j, double t) const {
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   Vec2 f;
   for (int i : candidates[static_cast<std::size_t>(j)]) {
-    double out[4];
-    if (!contact<double>(*this, p, y[iq(i)], y[iq(i) + 1], y[iu(i)], y[iu(i) + 1], om, theta, theta_dot, out,
-                         nullptr))
-      continue;
-    f.x -= out[0];
-    f.y -= out[1];
+    double in[11], out[6];
+    gather(*this, i, om, theta, theta_dot, y, in);
+    if (!contact<double>(*this, p, in, out, nullptr)) continue;
+    f.x -= out[0] + out[2];
+    f.y -= out[1] + out[3];
   }
   return f;
 }

@@ -35,7 +35,10 @@ struct PulleyModel {
 };
 
 /// Instantaneous powers [W] and torques [N m] (quadrature integrands).
-/// Layout of the quadrature vector: see ChainModel::quad_size().
+/// Layout of the energy-integral states (offsets from iquad()):
+///   0 input, 1+j friction_j, 1+np+j contact damping_j, 1+2np+j output_j,
+///   1+3np+j belt torque_j (∫ torque dt), 1+4np axial damper,
+///   2+4np bending damper, 3+4np arm.
 struct PowerTerms {
   double input = 0.0;
   std::vector<double> friction, contact_damping, output, belt_torque;
@@ -58,6 +61,7 @@ class ChainModel {
   double damping_depth = 1e-4;     ///< δ_p [m]
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
+  double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
   std::vector<PulleyModel> pulleys;
   int driving = 0;                 ///< index of the driving pulley
   double driving_speed = 0.0;      ///< Ω [rad/s] (magnitude)
@@ -73,7 +77,11 @@ class ChainModel {
 
   // ---- sizes and indices --------------------------------------------------
   int num_free = 0;                ///< pulleys with a speed state
-  int size() const { return 4 * num_nodes + num_free + (has_arm ? 2 : 0); }
+  int dynamic_size() const { return 4 * num_nodes + num_free + (has_arm ? 2 : 0); }
+  /// Full state: the dynamic states followed by quad_size() energy integrals
+  /// (∫ power dt, appended as ODE states: CVODE itself has no quadratures).
+  int size() const { return dynamic_size() + quad_size(); }
+  int iquad() const { return dynamic_size(); }
   int iq(int i) const { return 2 * i; }
   int iu(int i) const { return 2 * num_nodes + 2 * i; }
   int itheta() const { return 4 * num_nodes + num_free; }
@@ -95,7 +103,6 @@ class ChainModel {
   /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.
   void jacobian(double t, const double* y, double* values) const;
   void powers(double t, const double* y, PowerTerms& p) const;
-  void quad_rhs(double t, const double* y, double* q) const;
   double energy(double t, const double* y) const;
   /// Axial force of element i (node i to i+1) [N].
   double element_tension(const double* y, int i) const;

@@ -1,0 +1,64 @@
+// Benchmark of the belt-chain dynamics (not a test): the 4LZ-6A drive of the
+// seed paper (data/drive_4lz6a.yaml), Table IV case 7 (600 rpm, 30 N m on
+// driven2, 120 N slack-span tension), run from rest to steady state.
+// Prints wall seconds per simulated second, step and Jacobian counts, the
+// linear-solve share, and the cycle-averaged results.
+//   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30]
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/io/yaml_input.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vbelt;
+  const int nodes = argc > 1 ? std::atoi(argv[1]) : 200;
+  const std::string file = argc > 2 ? argv[2] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
+  const double rpm = argc > 3 ? std::atof(argv[3]) : 600.0;
+  const double torque = argc > 4 ? std::atof(argv[4]) : 30.0;
+  try {
+    const Drive drive = io::load_drive(file);
+    dynamics::OperatingPoint op;
+    op.driving_speed = units::rpm(rpm);
+    op.load_torque["driven2"] = torque;
+    op.tension = 120.0;
+    op.tension_meaning = cases::TensionMeaning::SlackSpan;
+    dynamics::DynamicsOptions opt;
+    opt.num_nodes = nodes;
+    opt.record_histories = false;
+    const auto r = dynamics::simulate(drive, op, opt);
+    const auto& rep = r.report;
+    const auto& a = r.average;
+    std::printf("4LZ-6A, %d nodes, %.0f rpm, %.1f N m on driven2, 120 N slack span\n", nodes, rpm, torque);
+    std::printf("status: %s (%s)\n", to_string(rep.status), rep.message.c_str());
+    std::printf("simulated %.3f s in %.2f s wall: %.3f s wall per simulated second\n", rep.time_reached,
+                rep.wall_time, rep.wall_time / rep.time_reached);
+    std::printf("steps %ld, rhs evals %ld, Jacobian evals %ld, linear setups %ld, Newton iters %ld, "
+                "conv fails %ld, err-test fails %ld\n",
+                rep.num_steps, rep.num_rhs_evals, rep.num_jac_evals, rep.num_lin_setups, rep.num_nonlin_iters,
+                rep.num_nonlin_conv_fails, rep.num_err_test_fails);
+    std::printf("time shares: rhs %.1f %%, Jacobian %.1f %%, linear solve (KLU) %.1f %%\n",
+                100 * rep.rhs_time / rep.wall_time, 100 * rep.jacobian_time / rep.wall_time,
+                100 * rep.linear_solve_time / rep.wall_time);
+    std::printf("belt speed %.3f m/s, revolution %.3f s, installed tension %.1f N, l0 %.2f mm\n", r.belt_speed,
+                r.revolution_period, r.installed_tension, 1e3 * r.node_spacing);
+    for (std::size_t k = 0; k < a.span_tension.size(); ++k)
+      std::printf("  span %-22s %8.1f N\n", r.span_names[k].c_str(), a.span_tension[k]);
+    std::printf("  %-10s %9s %9s %9s %9s %9s %9s\n", "pulley", "speed", "slip", "torque", "P_out", "fric", "c_damp");
+    for (const auto& p : a.pulleys)
+      std::printf("  %-10s %9.3f %9.5f %9.3f %9.2f %9.3f %9.3f\n", p.name.c_str(), p.speed, p.slip, p.torque,
+                  p.output_power, p.friction_loss, p.contact_damping_loss);
+    std::printf("input %.2f W; dampers axial %.2f W bending %.2f W; hysteresis bending %.2f W tension %.2f W; "
+                "arm %.3f W; dE/dt %.3f W; residual %.3f W (%.3f %% of input)\n",
+                a.input_power, a.axial_damper_loss, a.bending_damper_loss, a.bending_hysteresis_loss,
+                a.tension_hysteresis_loss, a.arm_loss, a.energy_rate, a.energy_residual,
+                100 * a.energy_residual / a.input_power);
+    std::printf("tensioner angle %.3f deg, force %.1f N\n", a.tensioner_angle * 180 / units::pi, a.tensioner_force);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_dynamics: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

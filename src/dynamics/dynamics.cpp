@@ -1,0 +1,836 @@
+// vbeltcore — belt-chain dynamics driver: setup from the drive and the
+// operating point, CVODE (BDF + Newton + KLU with the exact sparse Jacobian)
+// in one-step mode with contact-candidate refresh between internal steps,
+// sampling, the hysteresis cycle counters (DESIGN §5), revolution averages
+// and the steady-state test. Model equations: include/vbelt/dynamics/dynamics.hpp.
+//
+// Initial state: the static layout under the installed tension T_inst,
+// belt at rest. T_inst by the case's tension meaning:
+//   Installed   T_inst = T;
+//   HubForce    T_inst such that |F_hub| on the tensioner pulley equals T;
+//   SlackSpan   T_inst = length-weighted mean of the loaded span tensions
+//               (slack span T, rising by M_j/r_j across each driven pulley j
+//               in the direction of travel), i.e. the rest state whose loop
+//               length equals that of the loaded running belt. With the
+//               tensioner spring preloaded to balance the loaded hub force
+//               (span tensions less the centrifugal ρ_l V²), the arm needs no
+//               pivot friction to hold the slack span at T in steady state.
+// Without a tensioner arm the centre distance is taken as set so that the
+// belt carries T_inst (belt.pitch_length is not used then).
+// Discretization: nodes equally spaced along the pitch path, radially seated
+// on the wraps by the static contact deflection; the rest length l0 follows
+// from the polygon length: N l0 (1 + T_inst/EA) = Σ chords.
+#include "vbelt/dynamics/dynamics.hpp"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "dynamics/detail/chain_model.hpp"
+#include "dynamics/detail/setup.hpp"
+#include "dynamics/detail/sundials_raii.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/layout/layout.hpp"
+
+namespace vbelt::dynamics {
+
+const char* to_string(SteadyStatus s) { return s == SteadyStatus::Settled ? "settled" : "not_settled"; }
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+void check_range(bool ok, const std::string& field, double v, const std::string& range) {
+  if (!ok) throw InvalidInput("DynamicsOptions." + field + ": got " + num(v) + ", allowed " + range);
+}
+
+}  // namespace
+
+void DynamicsOptions::validate() const {
+  check_range(num_nodes >= 20 && num_nodes <= 100000, "num_nodes", num_nodes, "[20, 100000]");
+  check_range(rtol > 0 && rtol <= 1e-2, "rtol", rtol, "(0, 1e-2]");
+  check_range(atol_position > 0 && atol_position <= 1e-3, "atol_position", atol_position, "(0, 1e-3] m");
+  check_range(atol_velocity > 0 && atol_velocity <= 1.0, "atol_velocity", atol_velocity, "(0, 1] m/s");
+  check_range(max_step > 0 && max_step <= 0.1, "max_step", max_step, "(0, 0.1] s");
+  check_range(output_interval > 0 && output_interval <= 0.05, "output_interval", output_interval, "(0, 0.05] s");
+  check_range(max_order >= 1 && max_order <= 5, "max_order", max_order, "[1, 5]");
+  check_range(max_nonlin_iters >= 1 && max_nonlin_iters <= 50, "max_nonlin_iters", max_nonlin_iters, "[1, 50]");
+  check_range(nonlin_conv_coef > 0 && nonlin_conv_coef <= 1, "nonlin_conv_coef", nonlin_conv_coef, "(0, 1]");
+  check_range(lsetup_frequency >= 1, "lsetup_frequency", lsetup_frequency, ">= 1");
+  check_range(jac_eval_frequency >= lsetup_frequency, "jac_eval_frequency", jac_eval_frequency, ">= lsetup_frequency");
+  check_range(ramp_time > 0 && ramp_time <= 100, "ramp_time", ramp_time, "(0, 100] s");
+  check_range(settle_time >= 0 && settle_time <= 10, "settle_time", settle_time, "[0, 10] s");
+  check_range(max_revolutions >= 2 && max_revolutions <= 10000, "max_revolutions", max_revolutions,
+              "[2, 10000]");
+  check_range(min_revolutions >= 1 && min_revolutions < max_revolutions, "min_revolutions", min_revolutions,
+              "[1, max_revolutions)");
+  check_range(steady_tolerance > 0 && steady_tolerance < 1, "steady_tolerance", steady_tolerance, "(0, 1)");
+  check_range(stiction_velocity <= 0 || stiction_velocity < 1.0, "stiction_velocity", stiction_velocity,
+              "<= 0 (use the drive's) or (0, 1) m/s");
+  check_range(arm_stiction_rate > 0 && arm_stiction_rate < 10, "arm_stiction_rate", arm_stiction_rate,
+              "(0, 10) rad/s");
+  check_range(contact_margin > 0 && contact_margin < 0.1, "contact_margin", contact_margin, "(0, 0.1) m");
+  check_range(stop_stiffness > 0, "stop_stiffness", stop_stiffness, "> 0 N m/rad");
+  check_range(stop_damping >= 0, "stop_damping", stop_damping, ">= 0 N m s/rad");
+  check_range(reference_spacing >= 0, "reference_spacing", reference_spacing, ">= 0 m");
+  check_range(hysteresis_eta0 >= 0 && hysteresis_eta0 < 2, "hysteresis_eta0", hysteresis_eta0, "[0, 2)");
+  check_range(hysteresis_f0 > 0, "hysteresis_f0", hysteresis_f0, "> 0 Hz");
+  check_range(std::abs(hysteresis_n) < 3, "hysteresis_n", hysteresis_n, "(-3, 3)");
+  check_range(hysteresis_tension_eta < 2, "hysteresis_tension_eta", hysteresis_tension_eta, "< 2");
+  check_range(curvature_threshold > 0, "curvature_threshold", curvature_threshold, "> 0 1/m");
+  check_range(strain_threshold > 0, "strain_threshold", strain_threshold, "> 0");
+}
+
+double hysteresis_loss_factor(const DynamicsOptions& o, double belt_speed, double belt_length) {
+  const double f = std::abs(belt_speed) / belt_length;
+  if (o.hysteresis_eta0 <= 0.0 || f <= 0.0) return 0.0;
+  return o.hysteresis_eta0 * std::pow(f / o.hysteresis_f0, o.hysteresis_n);
+}
+
+OperatingPoint operating_point(const cases::Case& c) {
+  OperatingPoint op;
+  op.driving_speed = c.driving_speed;
+  op.load_torque = c.load_torque;
+  op.tension = c.tension;
+  op.tension_meaning = c.tension_meaning;
+  return op;
+}
+
+DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options) {
+  return simulate(c.drive, operating_point(c), options);
+}
+
+losses::PowerLosses to_power_losses(const Drive& drive, const DynamicsResult& r) {
+  losses::PowerLosses pl;
+  pl.source = "dynamics";
+  for (std::size_t j = 0; j < drive.pulleys.size(); ++j) {
+    pl.pulley_names.push_back(drive.pulleys[j].name);
+    pl.external.push_back(j < r.average.pulleys.size() ? r.average.pulleys[j].external_loss() : 0.0);
+  }
+  pl.internal = r.average.internal_loss();
+  return pl;
+}
+
+namespace {
+
+using detail::ChainModel;
+
+// ---------------------------------------------------------------------------
+// Setup
+
+// Span tensions of the loaded running belt: slack span (leaving the driving
+// pulley) at T, + M_j/r_j across each driven pulley in the travel direction.
+std::vector<double> loaded_span_tensions(const Drive& drive, const OperatingPoint& op, double T) {
+  const std::size_t np = drive.pulleys.size();
+  std::size_t d = 0;
+  for (std::size_t j = 0; j < np; ++j)
+    if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
+  std::vector<double> span(np, T);  // span k runs from pulley k to k+1
+  double t = T;
+  for (std::size_t k = 1; k < np; ++k) {
+    const std::size_t j = (d + k) % np;
+    auto it = op.load_torque.find(drive.pulleys[j].name);
+    if (it != op.load_torque.end()) t += it->second / drive.pulleys[j].radius;
+    span[j] = t;
+  }
+  span[d] = T;
+  return span;
+}
+
+double weighted_tension(const layout::Layout& lay, const std::vector<double>& span) {
+  const std::size_t np = span.size();
+  double s = 0.0;
+  for (std::size_t k = 0; k < np; ++k) {
+    s += lay.path.spans[k].length * span[k];
+    const std::size_t prev = (k + np - 1) % np;
+    s += lay.path.wraps[k].arc_length * 0.5 * (span[prev] + span[k]);
+  }
+  return s / lay.path.length;
+}
+
+Vec2 span_dir(const layout::Layout& lay, std::size_t k) { return lay.path.spans[k].direction; }
+
+}  // namespace
+
+namespace detail {
+void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S) {
+  const std::size_t np = drive.pulleys.size();
+  const Belt& belt = drive.belt;
+  std::size_t d = 0;
+  for (std::size_t j = 0; j < np; ++j)
+    if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
+  const double T = op.tension;
+  const auto spans_loaded = loaded_span_tensions(drive, op, T);
+  const bool arm = drive.tensioner.has_value();
+  const std::size_t ja = arm ? drive.pulley_index(drive.tensioner->pulley) : 0;
+
+  // 1. installed tension and the rest layout
+  double T_inst = T;
+  auto layout_at = [&](double tension) {
+    if (arm) return layout::solve_tensioner(drive, layout::stretched_length(belt, tension)).layout;
+    return layout::compute_layout(drive);
+  };
+  layout::Layout lay = layout_at(T);
+  if (op.tension_meaning == cases::TensionMeaning::SlackSpan) {
+    for (int it = 0; it < 3; ++it) {
+      T_inst = weighted_tension(lay, spans_loaded);
+      lay = layout_at(T_inst);
+    }
+  } else if (op.tension_meaning == cases::TensionMeaning::HubForce) {
+    if (!arm) throw InvalidInput("tension meaning hub_force needs a tensioner arm in drive '" + drive.name + "'");
+    for (int it = 0; it < 30; ++it) {
+      const double per_newton = norm(layout::hub_force(lay, ja, 1.0));
+      const double next = T / per_newton;
+      const bool done = std::abs(next - T_inst) < 1e-9 * T;
+      T_inst = next;
+      lay = layout_at(T_inst);
+      if (done) break;
+    }
+  }
+  S.lay = lay;
+  S.installed_tension = T_inst;
+  S.belt_length = lay.path.length;
+
+  // 2. model parameters
+  ChainModel& m = S.model;
+  const int N = o.num_nodes;
+  m.num_nodes = N;
+  m.axial_stiffness = belt.axial_stiffness;
+  m.axial_damping = belt.axial_damping;
+  const double l_ref = o.reference_spacing > 0 ? o.reference_spacing
+                       : drive.contact.reference_spacing > 0 ? drive.contact.reference_spacing
+                                                             : belt.pitch_length / 200.0;
+  m.contact_exponent = drive.contact.exponent;
+  m.damping_depth = drive.contact.damping_depth > 0 ? drive.contact.damping_depth : 1e-4;
+  m.stiction_velocity = o.stiction_velocity > 0 ? o.stiction_velocity : drive.contact.stiction_velocity;
+  require(m.stiction_velocity > 0, "stiction velocity must be > 0: got " + num(m.stiction_velocity) + " m/s");
+  m.driving = static_cast<int>(d);
+  m.driving_speed = op.driving_speed;
+  m.settle_time = o.settle_time;
+  m.ramp_time = o.ramp_time;
+  const double V = op.driving_speed * drive.pulleys[d].radius;
+  double r_min = std::numeric_limits<double>::max();
+  for (std::size_t j = 0; j < np; ++j) {
+    const Pulley& p = drive.pulleys[j];
+    detail::PulleyModel pm;
+    pm.name = p.name;
+    pm.radius = p.radius;
+    pm.inertia = p.inertia;
+    pm.friction = p.groove == GrooveType::V ? drive.contact.friction_coefficient / std::sin(0.5 * p.groove_angle)
+                                            : drive.contact.friction_coefficient;
+    pm.sense = lay.path.wraps[j].sense;
+    auto it = op.load_torque.find(p.name);
+    pm.load_torque = it != op.load_torque.end() ? it->second : 0.0;
+    pm.on_arm = arm && j == ja;
+    pm.centre = lay.centres[j];
+    m.pulleys.push_back(pm);
+    r_min = std::min(r_min, p.radius);
+  }
+  m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
+
+  // 3. nodes on the path; first guess of l0 for the seating deflection
+  const double L = lay.path.length;
+  double l0 = L / N / (1.0 + T_inst / belt.axial_stiffness);
+  std::vector<Vec2> pos(static_cast<std::size_t>(N));
+  for (int pass = 0; pass < 2; ++pass) {
+    const double scale = l0 / l_ref;
+    m.contact_stiffness = drive.contact.stiffness * scale;
+    m.contact_damping = drive.contact.damping * scale;
+    for (int i = 0; i < N; ++i) {
+      const auto pt = layout::point_at(lay, (i + 0.5) * L / N);
+      Vec2 x = pt.position;
+      if (pt.on_pulley) {
+        const std::size_t j = pt.index;
+        const Vec2 c = lay.centres[j];
+        const double R = drive.pulleys[j].radius;
+        const double fn = T_inst * (L / N) / R;  // segment share of the wrap pressure
+        const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
+        const Vec2 rad = (1.0 / R) * (x - c);
+        // segments tangent to the seated circle: nodes at (R − seat)/cos(φ/2)
+        const double half = 0.5 * (L / N) / R;
+        x = c + ((R - seat) / std::cos(half)) * rad;
+      }
+      pos[static_cast<std::size_t>(i)] = x;
+    }
+    double chords = 0.0;
+    for (int i = 0; i < N; ++i) chords += norm(pos[static_cast<std::size_t>((i + 1) % N)] - pos[static_cast<std::size_t>(i)]);
+    l0 = chords / N / (1.0 + T_inst / belt.axial_stiffness);
+  }
+  m.rest_length = l0;
+  m.node_mass = belt.linear_density * l0;
+  m.bending_stiffness = belt.bending_stiffness / l0;
+  m.bending_damping = belt.bending_damping / l_ref;
+
+  // 4. tensioner arm
+  if (arm) {
+    const Tensioner& t = *drive.tensioner;
+    m.has_arm = true;
+    m.arm_pulley = static_cast<int>(ja);
+    m.pivot = t.pivot;
+    m.arm_length = t.arm_length;
+    m.arm_inertia = std::max(t.mass, 1e-3) * t.arm_length * t.arm_length;
+    m.arm_stiffness = t.torsional_stiffness;
+    m.arm_friction = o.tensioner_friction_torque >= 0 ? o.tensioner_friction_torque : t.friction_torque;
+    m.arm_stiction_rate = o.arm_stiction_rate;
+    m.arm_min = t.angle_min;
+    m.arm_max = t.angle_max;
+    m.stop_stiffness = o.stop_stiffness;
+    m.stop_damping = o.stop_damping;
+    m.arm_reference = *lay.tensioner_angle;
+    // belt moment on the arm at the target state
+    const std::size_t in = (ja + np - 1) % np;
+    double T_in = T_inst, T_out = T_inst;
+    if (op.tension_meaning == cases::TensionMeaning::SlackSpan) {
+      const double Tc = belt.linear_density * V * V;
+      T_in = spans_loaded[in] - Tc;
+      T_out = spans_loaded[ja] - Tc;
+    }
+    const Vec2 F = T_out * span_dir(lay, ja) - T_in * span_dir(lay, in);
+    const double moment = cross(lay.centres[ja] - t.pivot, F);
+    m.arm_preload = -moment;
+  }
+  m.finalize();
+
+  // 5. initial state
+  S.y0.assign(static_cast<std::size_t>(m.size()), 0.0);
+  for (int i = 0; i < N; ++i) {
+    S.y0[static_cast<std::size_t>(m.iq(i))] = pos[static_cast<std::size_t>(i)].x;
+    S.y0[static_cast<std::size_t>(m.iq(i) + 1)] = pos[static_cast<std::size_t>(i)].y;
+  }
+  if (arm) S.y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
+  if (o.initial_spin) {
+    // belt already running at the nominal pitch-line speed along the path,
+    // pulleys at the matching speeds; no ramp
+    m.settle_time = 0.0;
+    m.ramp_time = 0.0;
+    for (int i = 0; i < N; ++i) {
+      const auto pt = layout::point_at(lay, (i + 0.5) * L / N);
+      S.y0[static_cast<std::size_t>(m.iu(i))] = V * pt.tangent.x;
+      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = V * pt.tangent.y;
+    }
+    for (const auto& pm : m.pulleys)
+      if (pm.state >= 0) S.y0[static_cast<std::size_t>(pm.state)] = pm.sense * V / pm.radius;
+  }
+
+  // spans for the tension histories
+  for (std::size_t k = 0; k < np; ++k) {
+    const auto& sp = lay.path.spans[k];
+    S.span_mid.push_back(0.5 * (sp.start + sp.end));
+    S.span_start.push_back(sp.start);
+    S.span_dir.push_back(sp.direction);
+    S.span_len.push_back(sp.length);
+    S.span_names.push_back(drive.pulleys[k].name + "->" + drive.pulleys[(k + 1) % np].name);
+  }
+}
+
+}  // namespace detail
+
+namespace {
+using detail::Setup;
+
+// ---------------------------------------------------------------------------
+// Half-cycle counter (DESIGN §5): reversals of a signal larger than a
+// threshold close a half-cycle of range Δ = |peak − previous reversal|.
+struct CycleCounter {
+  std::vector<double> last_reversal, extreme;
+  std::vector<int> direction;
+  double threshold = 0.0;
+  void init(std::size_t n, double thr) {
+    last_reversal.assign(n, 0.0);
+    extreme.assign(n, 0.0);
+    direction.assign(n, 0);
+    threshold = thr;
+    started = false;
+  }
+  bool started = false;
+  /// Feed one sample per point; returns Σ Δ² of the half-cycles closed.
+  template <class F>
+  double update(std::size_t n, F&& value) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = value(i);
+      if (!started) {
+        last_reversal[i] = extreme[i] = v;
+        continue;
+      }
+      int& dir = direction[i];
+      double& r = last_reversal[i];
+      double& e = extreme[i];
+      if (dir == 0) {
+        if (v - r > threshold) {
+          dir = 1;
+          e = v;
+        } else if (r - v > threshold) {
+          dir = -1;
+          e = v;
+        }
+      } else if (dir == 1) {
+        if (v > e) {
+          e = v;
+        } else if (e - v > threshold) {
+          sum += (e - r) * (e - r);
+          r = e;
+          e = v;
+          dir = -1;
+        }
+      } else {
+        if (v < e) {
+          e = v;
+        } else if (v - e > threshold) {
+          sum += (r - e) * (r - e);
+          r = e;
+          e = v;
+          dir = 1;
+        }
+      }
+    }
+    started = true;
+    return sum;
+  }
+};
+
+// ---------------------------------------------------------------------------
+// CVODE callbacks: never let an exception cross the C frames.
+struct CallbackData {
+  ChainModel* model = nullptr;
+  double rhs_time = 0.0, jac_time = 0.0;
+};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* cb = static_cast<CallbackData*>(user);
+  const auto t0 = Clock::now();
+  try {
+    const double* yv = N_VGetArrayPointer(y);
+    const int n = cb->model->dynamic_size();
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(yv[k])) return 1;  // recoverable: CVODE cuts the step
+    cb->model->rhs(t, yv, N_VGetArrayPointer(ydot));
+  } catch (...) {
+    cb->model->error = std::current_exception();
+    return -1;
+  }
+  cb->rhs_time += seconds_since(t0);
+  return 0;
+}
+
+int jac_cb(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* cb = static_cast<CallbackData*>(user);
+  const auto t0 = Clock::now();
+  try {
+    const ChainModel& m = *cb->model;
+    sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
+    if (SUNSparseMatrix_NNZ(J) < m.nnz()) return -1;
+    for (std::size_t k = 0; k < m.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(m.col_ptr[k]);
+    for (std::size_t k = 0; k < m.row_idx.size(); ++k) rowval[k] = static_cast<sunindextype>(m.row_idx[k]);
+    m.jacobian(t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+  } catch (...) {
+    cb->model->error = std::current_exception();
+    return -1;
+  }
+  cb->jac_time += seconds_since(t0);
+  return 0;
+}
+
+// A linear solver that forwards to KLU and measures its setup/solve time.
+struct TimedSolverContent {
+  SUNLinearSolver inner = nullptr;
+  double time = 0.0;
+};
+SUNLinearSolver_Type timed_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID timed_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int timed_init(SUNLinearSolver S) {
+  return SUNLinSolInitialize(static_cast<TimedSolverContent*>(S->content)->inner);
+}
+int timed_setup(SUNLinearSolver S, SUNMatrix A) {
+  auto* c = static_cast<TimedSolverContent*>(S->content);
+  const auto t0 = Clock::now();
+  const int r = SUNLinSolSetup(c->inner, A);
+  c->time += seconds_since(t0);
+  return r;
+}
+int timed_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
+  auto* c = static_cast<TimedSolverContent*>(S->content);
+  const auto t0 = Clock::now();
+  const int r = SUNLinSolSolve(c->inner, A, x, b, tol);
+  c->time += seconds_since(t0);
+  return r;
+}
+sunindextype timed_lastflag(SUNLinearSolver S) {
+  return SUNLinSolLastFlag(static_cast<TimedSolverContent*>(S->content)->inner);
+}
+int timed_free(SUNLinearSolver S) {
+  if (!S) return 0;
+  S->content = nullptr;  // owned by the caller
+  SUNLinSolFreeEmpty(S);
+  return 0;
+}
+
+struct RevolutionSums {
+  std::vector<double> tension, speed, slip;
+  double arm_angle = 0.0, arm_force = 0.0;
+  int samples = 0;
+  void reset(std::size_t ns, std::size_t np) {
+    tension.assign(ns, 0.0);
+    speed.assign(np, 0.0);
+    slip.assign(np, 0.0);
+    arm_angle = arm_force = 0.0;
+    samples = 0;
+  }
+};
+
+struct Snapshot {
+  double t = 0.0;
+  std::vector<double> quad;
+  double energy = 0.0;
+  double w_bend = 0.0, w_tension = 0.0;
+};
+
+double rel_change(double a, double b, double floor) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+  const auto wall0 = Clock::now();
+  o.validate();
+  drive.validate();
+  require(op.driving_speed > 0 && std::isfinite(op.driving_speed),
+          "driving speed must be > 0: got " + num(op.driving_speed) + " rad/s");
+  require(op.tension > 0 && std::isfinite(op.tension), "tension must be > 0: got " + num(op.tension) + " N");
+  for (const auto& [name, torque] : op.load_torque) {
+    const auto& p = drive.pulleys[drive.pulley_index(name)];
+    require(std::isfinite(torque) && torque >= 0,
+            "load torque on '" + name + "' must be >= 0: got " + num(torque) + " N m");
+    require(torque == 0 || p.role == PulleyRole::Driven,
+            "load torque on '" + name + "': only driven pulleys carry a load (role " + to_string(p.role) + ")");
+  }
+
+  Setup S;
+  detail::setup_drive(drive, op, o, S);
+  ChainModel& m = S.model;
+  const std::size_t np = m.pulleys.size();
+  const std::size_t ns = S.span_mid.size();
+  const int N = m.num_nodes;
+  const int n = m.size();
+
+  DynamicsResult res;
+  res.span_names = S.span_names;
+  res.installed_tension = S.installed_tension;
+  res.node_spacing = m.rest_length;
+  const double r_d = m.pulleys[static_cast<std::size_t>(m.driving)].radius;
+  res.belt_speed = op.driving_speed * r_d;
+  res.revolution_period = S.belt_length / res.belt_speed;
+  const double eta = hysteresis_loss_factor(o, res.belt_speed, S.belt_length);
+  const double eta_t = o.hysteresis_tension_eta >= 0 ? o.hysteresis_tension_eta : eta;
+
+  // ---- SUNDIALS objects (RAII; context declared first, freed last) --------
+  auto ctx = detail::make_context();
+  detail::VectorPtr y(N_VNew_Serial(n, *ctx));
+  detail::VectorPtr atol(N_VNew_Serial(n, *ctx));
+  detail::VectorPtr ysample(N_VNew_Serial(n, *ctx));
+  if (!y || !atol || !ysample) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
+  std::copy(S.y0.begin(), S.y0.end(), N_VGetArrayPointer(y.get()));
+  double* av = N_VGetArrayPointer(atol.get());
+  for (int k = 0; k < n; ++k) av[k] = o.atol_velocity;
+  for (int k = 0; k < 2 * N; ++k) av[k] = o.atol_position;
+  if (m.has_arm) av[m.itheta()] = o.atol_position / m.arm_length;
+  for (int k = m.iquad(); k < n; ++k) av[k] = 1e12;  // energy integrals: no error control
+  m.update_candidates(S.y0.data());
+
+  CallbackData cb;
+  cb.model = &m;
+  detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
+  if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
+  void* mem = cvode.get();
+  detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
+  detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
+  detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
+  detail::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
+  if (!A) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
+  detail::SolverPtr klu(SUNLinSol_KLU(y.get(), A.get(), *ctx));
+  if (!klu) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+  TimedSolverContent timed;
+  timed.inner = klu.get();
+  detail::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
+  if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
+  LS->content = &timed;
+  LS->ops->gettype = timed_type;
+  LS->ops->getid = timed_id;
+  LS->ops->initialize = timed_init;
+  LS->ops->setup = timed_setup;
+  LS->ops->solve = timed_solve;
+  LS->ops->lastflag = timed_lastflag;
+  LS->ops->free = timed_free;
+  detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
+  detail::check_cvode(CVodeSetJacFn(mem, jac_cb), "CVodeSetJacFn", 0.0);
+  detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
+  detail::check_cvode(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
+  detail::check_cvode(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
+  detail::check_cvode(CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
+  detail::check_cvode(CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
+  detail::check_cvode(CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
+  detail::check_cvode(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
+  detail::check_cvode(CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
+  detail::check_cvode(CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
+
+  // ---- sampling grid aligned to whole revolutions -------------------------
+  const double T_rev = res.revolution_period;
+  const int per_rev = std::max(4, static_cast<int>(std::ceil(T_rev / o.output_interval)));
+  const double dt = T_rev / per_rev;
+  const double t_ramped = o.initial_spin ? 0.0 : o.settle_time + o.ramp_time;
+  const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
+  const long i_end = i0 + static_cast<long>(o.max_revolutions + 1) * per_rev;
+  const double t_end = i_end * dt;
+  detail::check_cvode(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime", 0.0);
+
+  CycleCounter curv, strain;
+  curv.init(static_cast<std::size_t>(N), o.curvature_threshold);
+  strain.init(static_cast<std::size_t>(N), o.strain_threshold);
+  double w_bend = 0.0, w_tension = 0.0;  // accumulated hysteresis energy [J]
+  const double EI = drive.belt.bending_stiffness, EA = drive.belt.axial_stiffness;
+
+  // span tension: mean axial force of the elements whose midpoints lie in
+  // the middle half of the span (within 5 mm of its line)
+  auto span_tension = [&](const double* yv, std::size_t k) {
+    const Vec2 a0 = S.span_start[k], dir = S.span_dir[k];
+    const double len = S.span_len[k];
+    double sum = 0.0;
+    int cnt = 0;
+    int best = 0;
+    double bd = std::numeric_limits<double>::max();
+    for (int i = 0; i < N; ++i) {
+      const int b = (i + 1) % N;
+      const Vec2 mid{0.5 * (yv[m.iq(i)] + yv[m.iq(b)]), 0.5 * (yv[m.iq(i) + 1] + yv[m.iq(b) + 1])};
+      const Vec2 rel = mid - a0;
+      const double along = dot(rel, dir), off = std::abs(cross(dir, rel));
+      if (off < 5e-3 && along > 0.25 * len && along < 0.75 * len) {
+        sum += m.element_tension(yv, i);
+        ++cnt;
+      }
+      const double dd = std::abs(along - 0.5 * len) + off;
+      if (dd < bd) {
+        bd = dd;
+        best = i;
+      }
+    }
+    return cnt > 0 ? sum / cnt : m.element_tension(yv, best);
+  };
+
+  TimeHistory& H = res.history;
+  if (o.record_histories) {
+    H.span_tension.assign(ns, {});
+    H.pulley_speed.assign(np, {});
+    H.slip.assign(np, {});
+  }
+  RevolutionSums sums;
+  sums.reset(ns, np);
+  std::vector<Snapshot> marks;  // revolution boundaries
+  std::vector<CycleAverages> revs;
+  DynamicsReport& rep = res.report;
+  int settled_at = -1;
+  double settle_change = 0.0;
+  bool finished = false;
+
+  auto make_average = [&](const Snapshot& s0, const Snapshot& s1, const RevolutionSums& rs) {
+    CycleAverages a;
+    const double T = s1.t - s0.t;
+    a.period = T;
+    auto q = [&](int k) { return (s1.quad[static_cast<std::size_t>(k)] - s0.quad[static_cast<std::size_t>(k)]) / T; };
+    a.input_power = q(0);
+    a.pulleys.resize(np);
+    for (std::size_t j = 0; j < np; ++j) {
+      auto& p = a.pulleys[j];
+      p.name = m.pulleys[j].name;
+      p.friction_loss = q(1 + static_cast<int>(j));
+      p.contact_damping_loss = q(1 + static_cast<int>(np + j));
+      p.output_power = q(1 + static_cast<int>(2 * np + j));
+      p.torque = q(1 + static_cast<int>(3 * np + j));
+      p.speed = rs.speed[j] / rs.samples;
+      p.slip = rs.slip[j] / rs.samples;
+    }
+    a.axial_damper_loss = q(1 + static_cast<int>(4 * np));
+    a.bending_damper_loss = q(2 + static_cast<int>(4 * np));
+    a.arm_loss = q(3 + static_cast<int>(4 * np));
+    a.bending_hysteresis_loss = (s1.w_bend - s0.w_bend) / T;
+    a.tension_hysteresis_loss = (s1.w_tension - s0.w_tension) / T;
+    a.energy_rate = (s1.energy - s0.energy) / T;
+    a.energy_start = s0.energy;
+    a.energy_end = s1.energy;
+    a.span_tension.resize(ns);
+    for (std::size_t k = 0; k < ns; ++k) a.span_tension[k] = rs.tension[k] / rs.samples;
+    a.tensioner_angle = rs.arm_angle / rs.samples;
+    a.tensioner_force = rs.arm_force / rs.samples;
+    a.loss_factor = eta;
+    double mech = a.output_power() + a.axial_damper_loss + a.bending_damper_loss + a.arm_loss + a.energy_rate;
+    for (const auto& p : a.pulleys) mech += p.external_loss();
+    a.energy_residual = a.input_power - mech;
+    return a;
+  };
+  auto change = [&](const CycleAverages& a, const CycleAverages& b) {
+    const double loss_scale = std::max(1.0, a.external_loss() + a.internal_loss());
+    double c = rel_change(a.input_power, b.input_power, loss_scale);
+    for (std::size_t k = 0; k < ns; ++k)
+      c = std::max(c, rel_change(a.span_tension[k], b.span_tension[k], S.installed_tension));
+    for (std::size_t j = 0; j < np; ++j)
+      c = std::max(c, rel_change(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.02 * loss_scale));
+    c = std::max(c, rel_change(a.internal_loss(), b.internal_loss(), 0.02 * loss_scale));
+    return c;
+  };
+
+  auto process_sample = [&](long i, const double* yv) {
+    const double t = i * dt;
+    // hysteresis counters
+    const double sb = curv.update(static_cast<std::size_t>(N), [&](std::size_t k) {
+      return m.node_curvature(yv, static_cast<int>(k));
+    });
+    const double st = strain.update(static_cast<std::size_t>(N), [&](std::size_t k) {
+      return m.element_strain(yv, static_cast<int>(k));
+    });
+    w_bend += 0.5 * units::pi * eta * EI * m.rest_length * sb;
+    w_tension += 0.5 * units::pi * eta_t * EA * m.rest_length * st;
+    // sampled quantities
+    const double wd = std::abs(m.driving_omega(t));
+    std::vector<double> tens(ns);
+    for (std::size_t k = 0; k < ns; ++k) tens[k] = span_tension(yv, k);
+    double arm_angle = 0.0, arm_force = 0.0;
+    if (m.has_arm) {
+      arm_angle = yv[m.itheta()];
+      arm_force = norm(m.pulley_force(yv, m.arm_pulley, t));
+    }
+    if (o.record_histories) {
+      H.time.push_back(t);
+      for (std::size_t k = 0; k < ns; ++k) H.span_tension[k].push_back(tens[k]);
+      for (std::size_t j = 0; j < np; ++j) {
+        const double w = std::abs(m.omega(static_cast<int>(j), t, yv));
+        H.pulley_speed[j].push_back(w);
+        H.slip[j].push_back(wd > 0 ? 1.0 - w * m.pulleys[j].radius / (wd * r_d) : 0.0);
+      }
+      if (m.has_arm) {
+        H.tensioner_angle.push_back(arm_angle);
+        H.tensioner_force.push_back(arm_force);
+      }
+      detail::PowerTerms pw;
+      m.powers(t, yv, pw);
+      H.input_power.push_back(pw.input);
+    }
+    if (i > i0) {
+      for (std::size_t k = 0; k < ns; ++k) sums.tension[k] += tens[k];
+      for (std::size_t j = 0; j < np; ++j) {
+        const double w = std::abs(m.omega(static_cast<int>(j), t, yv));
+        sums.speed[j] += w;
+        sums.slip[j] += 1.0 - w * m.pulleys[j].radius / (wd * r_d);
+      }
+      sums.arm_angle += arm_angle;
+      sums.arm_force += arm_force;
+      ++sums.samples;
+    }
+    if (i >= i0 && (i - i0) % per_rev == 0) {
+      Snapshot s;
+      s.t = t;
+      s.quad.assign(yv + m.iquad(), yv + n);
+      s.energy = m.energy(t, yv);
+      s.w_bend = w_bend;
+      s.w_tension = w_tension;
+      marks.push_back(s);
+      if (marks.size() >= 2) {
+        revs.push_back(make_average(marks[marks.size() - 2], marks.back(), sums));
+        sums.reset(ns, np);
+        const int r = static_cast<int>(revs.size());
+        rep.revolutions = r;
+        if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2]);
+        if (settled_at < 0 && r >= std::max(2, o.min_revolutions) && rep.max_relative_change < o.steady_tolerance) {
+          settled_at = r;
+          settle_change = rep.max_relative_change;
+        }
+        if (settled_at >= 0 && r >= settled_at + 1) finished = true;
+        if (r >= o.max_revolutions) finished = true;
+      }
+    }
+  };
+
+  // ---- integration loop ---------------------------------------------------
+  double t = 0.0;
+  long next = 0;
+  double* ys = N_VGetArrayPointer(ysample.get());
+  process_sample(next++, S.y0.data());
+  const std::string hint =
+      "try a smaller max_step, a larger stiction_velocity, looser rtol/atol, or fewer nodes";
+  while (!finished) {
+    const int flag = CVode(mem, t_end, y.get(), &t, CV_ONE_STEP);
+    if (m.error) std::rethrow_exception(m.error);
+    if (flag < 0) {
+      std::ostringstream os;
+      os << "CVODE failed at t = " << t << " s with " << detail::cvode_flag_name(flag) << " (" << flag
+         << ") after " << rep.revolutions << " revolutions";
+      throw SolverError(os.str(), t, hint);
+    }
+    m.update_candidates(N_VGetArrayPointer(y.get()));
+    while (!finished && next <= i_end && next * dt <= t + 1e-12) {
+      detail::check_cvode(CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
+      process_sample(next, ys);
+      ++next;
+    }
+    if (flag == CV_TSTOP_RETURN || next > i_end) break;
+  }
+
+  // ---- report --------------------------------------------------------------
+  long v = 0;
+  CVodeGetNumSteps(mem, &v);
+  rep.num_steps = v;
+  CVodeGetNumRhsEvals(mem, &v);
+  rep.num_rhs_evals = v;
+  CVodeGetNumJacEvals(mem, &v);
+  rep.num_jac_evals = v;
+  CVodeGetNumLinSolvSetups(mem, &v);
+  rep.num_lin_setups = v;
+  CVodeGetNumNonlinSolvIters(mem, &v);
+  rep.num_nonlin_iters = v;
+  CVodeGetNumNonlinSolvConvFails(mem, &v);
+  rep.num_nonlin_conv_fails = v;
+  CVodeGetNumErrTestFails(mem, &v);
+  rep.num_err_test_fails = v;
+  rep.time_reached = t;
+  rep.rhs_time = cb.rhs_time;
+  rep.jacobian_time = cb.jac_time;
+  rep.linear_solve_time = timed.time;
+  if (revs.empty())
+    throw SolverError("dynamics ended before one whole revolution after the ramp", t, hint);
+  res.average = revs.back();
+  std::ostringstream msg;
+  if (settled_at >= 0) {
+    rep.status = SteadyStatus::Settled;
+    msg << "settled after " << settled_at << " revolutions (change " << settle_change
+        << "); reported averages are those of revolution " << rep.revolutions << " (change "
+        << rep.max_relative_change << ")";
+  } else {
+    rep.status = SteadyStatus::NotSettled;
+    msg << "not settled after " << rep.revolutions << " revolutions: last change between revolutions "
+        << rep.max_relative_change << " > tolerance " << o.steady_tolerance
+        << "; averages are those of the last revolution";
+  }
+  rep.message = msg.str();
+  rep.wall_time = seconds_since(wall0);
+  return res;
+}
+
+}  // namespace vbelt::dynamics
