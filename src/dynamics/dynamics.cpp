@@ -240,33 +240,61 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   }
   m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
 
-  // 3. nodes on the path; first guess of l0 for the seating deflection
+  // 3. nodes on the path. On a wrap the segments are tangent to the seated
+  // circle (radius R − seat), so the nodes lie at (R − seat)/cos(φ/2),
+  // φ = 2 atan(l/(2(R − seat))). Nodes are marched along the path at equal
+  // chord length l (uniform strain, the static state), with l chosen so that
+  // the N-th node closes the loop.
   const double L = lay.path.length;
-  double l0 = L / N / (1.0 + T_inst / belt.axial_stiffness);
+  const double guess = L / N;
+  {
+    const double scale = guess / (1.0 + T_inst / belt.axial_stiffness) / l_ref;
+    m.contact_stiffness = drive.contact.stiffness * scale;
+    m.contact_damping = drive.contact.damping * scale;
+  }
+  auto place = [&](double s, double l) {
+    const auto pt = layout::point_at(lay, s);
+    if (!pt.on_pulley) return pt.position;
+    const std::size_t j = pt.index;
+    const Vec2 c = lay.centres[j];
+    const double R = drive.pulleys[j].radius;
+    const double fn = T_inst * l / R;  // segment share of the wrap pressure
+    const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
+    const double rho = R - seat;
+    const double half = std::atan(0.5 * l / rho);
+    return c + (rho / std::cos(half) / R) * (pt.position - c);
+  };
+  std::vector<double> arc(static_cast<std::size_t>(N) + 1);
+  auto march = [&](double l) {
+    arc[0] = 0.5 * guess;
+    for (int i = 1; i <= N; ++i) {
+      const double s0 = arc[static_cast<std::size_t>(i) - 1];
+      const Vec2 x0 = place(s0, l);
+      double lo = s0, hi = s0 + 2.0 * l;
+      for (int it = 0; it < 50; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (norm(place(mid, l) - x0) < l ? lo : hi) = mid;
+      }
+      arc[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
+    }
+    return arc[static_cast<std::size_t>(N)] - arc[0] - L;  // > 0: chord too long
+  };
+  double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
+  for (int it = 0; it < 50; ++it) {
+    const double mid = 0.5 * (lo_l + hi_l);
+    (march(mid) > 0 ? hi_l : lo_l) = mid;
+  }
+  const double chord = 0.5 * (lo_l + hi_l);
+  march(chord);
   std::vector<Vec2> pos(static_cast<std::size_t>(N));
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = place(arc[static_cast<std::size_t>(i)], chord);
+  std::vector<Vec2> tangent(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i) tangent[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]).tangent;
+  double l0 = chord / (1.0 + T_inst / belt.axial_stiffness);
+  {
     const double scale = l0 / l_ref;
     m.contact_stiffness = drive.contact.stiffness * scale;
     m.contact_damping = drive.contact.damping * scale;
-    for (int i = 0; i < N; ++i) {
-      const auto pt = layout::point_at(lay, (i + 0.5) * L / N);
-      Vec2 x = pt.position;
-      if (pt.on_pulley) {
-        const std::size_t j = pt.index;
-        const Vec2 c = lay.centres[j];
-        const double R = drive.pulleys[j].radius;
-        const double fn = T_inst * (L / N) / R;  // segment share of the wrap pressure
-        const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
-        const Vec2 rad = (1.0 / R) * (x - c);
-        // segments tangent to the seated circle: nodes at (R − seat)/cos(φ/2)
-        const double half = 0.5 * (L / N) / R;
-        x = c + ((R - seat) / std::cos(half)) * rad;
-      }
-      pos[static_cast<std::size_t>(i)] = x;
-    }
-    double chords = 0.0;
-    for (int i = 0; i < N; ++i) chords += norm(pos[static_cast<std::size_t>((i + 1) % N)] - pos[static_cast<std::size_t>(i)]);
-    l0 = chords / N / (1.0 + T_inst / belt.axial_stiffness);
   }
   m.rest_length = l0;
   m.node_mass = belt.linear_density * l0;
@@ -316,9 +344,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     m.settle_time = 0.0;
     m.ramp_time = 0.0;
     for (int i = 0; i < N; ++i) {
-      const auto pt = layout::point_at(lay, (i + 0.5) * L / N);
-      S.y0[static_cast<std::size_t>(m.iu(i))] = V * pt.tangent.x;
-      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = V * pt.tangent.y;
+      S.y0[static_cast<std::size_t>(m.iu(i))] = V * tangent[static_cast<std::size_t>(i)].x;
+      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = V * tangent[static_cast<std::size_t>(i)].y;
     }
     for (const auto& pm : m.pulleys)
       if (pm.state >= 0) S.y0[static_cast<std::size_t>(pm.state)] = pm.sense * V / pm.radius;

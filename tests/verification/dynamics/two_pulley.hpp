@@ -1,0 +1,69 @@
+// Two-pulley test drives for the dynamics tests (built in code, SI units).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/layout/drive.hpp"
+
+namespace vbelt::testing {
+
+/// Driving pulley at the origin, driven pulley at (C, 0), both V-grooved
+/// (38°), belt counter-clockwise. Table II belt values unless changed.
+inline Drive two_pulley_drive(double radius = 0.05, double centre_distance = 0.3, double mu = 0.3) {
+  Drive d;
+  d.name = "two-pulley test drive";
+  Pulley a;
+  a.name = "driving";
+  a.role = PulleyRole::Driving;
+  a.radius = radius;
+  a.centre = {0.0, 0.0};
+  a.inertia = 0.01;
+  a.groove = GrooveType::V;
+  a.groove_angle = units::deg(38.0);
+  Pulley b = a;
+  b.name = "driven";
+  b.role = PulleyRole::Driven;
+  b.centre = {centre_distance, 0.0};
+  d.pulleys = {a, b};
+  d.travel_sense = 1;
+  d.belt.pitch_length = 2 * centre_distance + 2 * units::pi * radius;
+  d.belt.axial_stiffness = 8.4e5;
+  d.belt.bending_stiffness = 0.08;
+  d.belt.linear_density = 0.6;
+  d.belt.axial_damping = 12.0;
+  d.belt.bending_damping = 1e-4;
+  d.contact.stiffness = 4000.0 * std::pow(1000.0, 1.5);  // 4000 N/mm^1.5
+  d.contact.exponent = 1.5;
+  d.contact.damping = 5e4;
+  d.contact.damping_depth = 1e-4;
+  d.contact.reference_spacing = 0.01766;
+  d.contact.friction_coefficient = mu;
+  d.contact.stiction_velocity = 1e-3;
+  return d;
+}
+
+/// Options for short test runs (reduced N, short ramp, few revolutions).
+inline dynamics::DynamicsOptions quick_options(int nodes = 40) {
+  dynamics::DynamicsOptions o;
+  o.num_nodes = nodes;
+  o.ramp_time = 0.1;
+  o.settle_time = 0.02;
+  o.max_revolutions = 8;
+  o.min_revolutions = 2;
+  o.record_histories = false;
+  return o;
+}
+
+inline dynamics::OperatingPoint loaded_point(double rpm, double torque, double tension) {
+  dynamics::OperatingPoint op;
+  op.driving_speed = units::rpm(rpm);
+  op.load_torque["driven"] = torque;
+  op.tension = tension;
+  op.tension_meaning = cases::TensionMeaning::Installed;
+  return op;
+}
+
+}  // namespace vbelt::testing
