@@ -1,0 +1,141 @@
+// Unit tests of the dynamics module's API: option validation, input checks,
+// the hysteresis loss factor, the hand-over to PowerLosses, and the exact
+// sparse Jacobian against central finite differences of the right-hand side.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "../../../src/dynamics/detail/setup.hpp"
+#include "../../verification/dynamics/two_pulley.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+
+using namespace vbelt;
+
+TEST(DynamicsOptions, DefaultsAreValid) { EXPECT_NO_THROW(dynamics::DynamicsOptions{}.validate()); }
+
+TEST(DynamicsOptions, ValidateNamesFieldValueAndRange) {
+  dynamics::DynamicsOptions o;
+  o.num_nodes = 5;
+  try {
+    o.validate();
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("num_nodes"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("[20, 100000]"), std::string::npos) << msg;
+  }
+  o = {};
+  o.steady_tolerance = 0.0;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o = {};
+  o.min_revolutions = o.max_revolutions;
+  EXPECT_THROW(o.validate(), InvalidInput);
+}
+
+TEST(DynamicsSimulate, RejectsBadOperatingPoints) {
+  const Drive d = vbelt::testing::two_pulley_drive();
+  auto op = vbelt::testing::loaded_point(300, 1.0, 300);
+  op.load_torque["nowhere"] = 1.0;
+  EXPECT_THROW(dynamics::simulate(d, op), InvalidInput);
+  op = vbelt::testing::loaded_point(300, -1.0, 300);
+  EXPECT_THROW(dynamics::simulate(d, op), InvalidInput);
+  op = vbelt::testing::loaded_point(300, 1.0, 300);
+  op.load_torque["driving"] = 1.0;  // only driven pulleys carry loads
+  EXPECT_THROW(dynamics::simulate(d, op), InvalidInput);
+  op = vbelt::testing::loaded_point(0, 1.0, 300);
+  EXPECT_THROW(dynamics::simulate(d, op), InvalidInput);
+}
+
+// η = η0 (f/f0)^n with f = V/L reproduces the loss factors that match the
+// paper's Table V internal friction on the 4LZ-6A drive (DESIGN §5):
+// η ≈ 0.14 at 300 rpm and ≈ 0.26 at 1100 rpm (r_d = 66.75 mm, L = 3.532 m).
+TEST(DynamicsHysteresis, LossFactorMatchesCalibrationPoints) {
+  const dynamics::DynamicsOptions o;
+  const double r = 0.06675, L = 3.532;
+  EXPECT_NEAR(dynamics::hysteresis_loss_factor(o, units::rpm(300) * r, L), 0.14, 0.005);
+  EXPECT_NEAR(dynamics::hysteresis_loss_factor(o, units::rpm(1100) * r, L), 0.26, 0.008);
+  dynamics::DynamicsOptions off;
+  off.hysteresis_eta0 = 0.0;
+  EXPECT_EQ(dynamics::hysteresis_loss_factor(off, 5.0, L), 0.0);
+}
+
+TEST(DynamicsResult, ConvertsToPowerLosses) {
+  const Drive d = vbelt::testing::two_pulley_drive();
+  dynamics::DynamicsResult r;
+  r.average.pulleys.resize(2);
+  r.average.pulleys[0].friction_loss = 1.5;
+  r.average.pulleys[0].contact_damping_loss = 0.5;
+  r.average.pulleys[1].friction_loss = 3.0;
+  r.average.axial_damper_loss = 1.0;
+  r.average.bending_damper_loss = 2.0;
+  r.average.bending_hysteresis_loss = 10.0;
+  r.average.tension_hysteresis_loss = 0.25;
+  const auto pl = dynamics::to_power_losses(d, r);
+  ASSERT_EQ(pl.pulley_names.size(), 2u);
+  EXPECT_EQ(pl.pulley_names[1], "driven");
+  EXPECT_DOUBLE_EQ(pl.external[0], 2.0);
+  EXPECT_DOUBLE_EQ(pl.external[1], 3.0);
+  EXPECT_DOUBLE_EQ(pl.internal, 13.25);
+  EXPECT_DOUBLE_EQ(pl.external_total(), 5.0);
+  EXPECT_EQ(pl.source, "dynamics");
+}
+
+// The analytic (dual-number) Jacobian equals central differences of the
+// right-hand side at a perturbed, moving state with active contacts.
+TEST(DynamicsJacobian, MatchesFiniteDifferences) {
+  const Drive d = vbelt::testing::two_pulley_drive(0.1, 0.5, 0.3);
+  auto o = vbelt::testing::quick_options(30);
+  dynamics::detail::Setup S;
+  dynamics::detail::setup_drive(d, vbelt::testing::loaded_point(600, 20, 300), o, S);
+  auto& m = S.model;
+  std::vector<double> y = S.y0;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < m.num_nodes; ++i) {
+    for (int c = 0; c < 2; ++c) {
+      y[static_cast<std::size_t>(m.iu(i) + c)] = 3.0 * u(gen);
+      y[static_cast<std::size_t>(m.iq(i) + c)] += 5e-5 * u(gen);
+    }
+  }
+  for (const auto& p : m.pulleys)
+    if (p.state >= 0) y[static_cast<std::size_t>(p.state)] = 50.0;
+  m.update_candidates(y.data());
+  const double t = 0.5;
+  const int n = m.size();
+  std::vector<double> J(static_cast<std::size_t>(m.nnz())), fp(static_cast<std::size_t>(n)),
+      fm(static_cast<std::size_t>(n));
+  m.jacobian(t, y.data(), J.data());
+  double max_entry = 0.0;
+  for (double v : J) max_entry = std::max(max_entry, std::abs(v));
+  int checked = 0;
+  for (int c = 0; c < m.dynamic_size(); ++c) {
+    const double h = 1e-7 * std::max(1.0, std::abs(y[static_cast<std::size_t>(c)]));
+    auto yp = y, ym = y;
+    yp[static_cast<std::size_t>(c)] += h;
+    ym[static_cast<std::size_t>(c)] -= h;
+    m.rhs(t, yp.data(), fp.data());
+    m.rhs(t, ym.data(), fm.data());
+    for (int r = 0; r < m.dynamic_size(); ++r) {
+      const double fd = (fp[static_cast<std::size_t>(r)] - fm[static_cast<std::size_t>(r)]) / (2 * h);
+      double an = 0.0;
+      bool in_pattern = false;
+      for (long long k = m.col_ptr[static_cast<std::size_t>(c)]; k < m.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
+        if (m.row_idx[static_cast<std::size_t>(k)] == r) {
+          an = J[static_cast<std::size_t>(k)];
+          in_pattern = true;
+        }
+      if (!in_pattern) {
+        EXPECT_LT(std::abs(fd), 1e-9 * max_entry) << "entry (" << r << ", " << c << ") missing from the pattern";
+        continue;
+      }
+      // finite differences carry ~1e-7 relative noise of the largest entry
+      EXPECT_NEAR(an, fd, 1e-4 * std::abs(fd) + 1e-8 * max_entry) << "entry (" << r << ", " << c << ")";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
