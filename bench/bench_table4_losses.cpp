@@ -2,7 +2,7 @@
 // (data/table4.yaml on the 4LZ-6A drive), printed next to the paper's Tables
 // V/VI heat sources (AVL Excite TD results carried in the case file).
 // Not a test: each case runs from rest to steady state.
-//   bench_table4_losses [num_nodes=200] [case_table.yaml] [case ids...]
+//   bench_table4_losses [num_nodes=200] [max_revolutions=12] [case_table.yaml] [case ids...]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,14 +16,16 @@
 int main(int argc, char** argv) {
   using namespace vbelt;
   const int nodes = argc > 1 ? std::atoi(argv[1]) : 200;
-  const std::string file = argc > 2 ? argv[2] : std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml";
+  const int max_revolutions = argc > 2 ? std::atoi(argv[2]) : 12;
+  const std::string file = argc > 3 ? argv[3] : std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml";
   std::set<std::string> only;
-  for (int i = 3; i < argc; ++i) only.insert(argv[i]);
+  for (int i = 4; i < argc; ++i) only.insert(argv[i]);
   try {
     const auto table = io::load_case_table(file);
     dynamics::DynamicsOptions opt;
     opt.num_nodes = nodes;
     opt.record_histories = false;
+    opt.max_revolutions = max_revolutions;
     std::printf("%s, %d nodes. External friction per pulley and internal loss [W]: "
                 "dynamics (dyn) / paper Tables V-VI (ref)\n",
                 table.title.c_str(), nodes);
