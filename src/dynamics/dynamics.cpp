@@ -626,7 +626,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double dt = T_rev / per_rev;
   const double t_ramped = o.initial_spin ? 0.0 : o.settle_time + o.ramp_time;
   const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
-  const long i_end = i0 + static_cast<long>(o.max_revolutions + 1) * per_rev;
+  // generous end: the belt's actual speed differs from the nominal one
+  const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;
   const double t_end = i_end * dt;
   detail::check_cvode(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime", 0.0);
 
@@ -636,6 +637,21 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   double w_bend = 0.0, w_tension = 0.0;  // accumulated hysteresis energy [J]
   const double EI = drive.belt.bending_stiffness, EA = drive.belt.axial_stiffness;
 
+  auto nearest_element = [&](const double* yv, std::size_t k) {
+    int best = 0;
+    double bd = std::numeric_limits<double>::max();
+    for (int i = 0; i < N; ++i) {
+      const int b = (i + 1) % N;
+      const double mx = 0.5 * (yv[m.iq(i)] + yv[m.iq(b)]) - S.span_mid[k].x;
+      const double my = 0.5 * (yv[m.iq(i) + 1] + yv[m.iq(b) + 1]) - S.span_mid[k].y;
+      const double dd = mx * mx + my * my;
+      if (dd < bd) {
+        bd = dd;
+        best = i;
+      }
+    }
+    return best;
+  };
   // span tension: mean axial force of the elements whose midpoints lie in
   // the middle half of the span (within 5 mm of its line)
   auto span_tension = [&](const double* yv, std::size_t k) {
@@ -724,6 +740,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     return c;
   };
 
+  long passages = 0, passages_at_mark = 0;
+  int prev_ref = -1;
   auto process_sample = [&](long i, const double* yv) {
     const double t = i * dt;
     // hysteresis counters
@@ -771,7 +789,20 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       sums.arm_force += arm_force;
       ++sums.samples;
     }
-    if (i >= i0 && (i - i0) % per_rev == 0) {
+    // Whole belt revolutions are counted by node passages at a reference
+    // point (mid-span of span 0): N passages bring the node pattern back to
+    // where it was, so cycle averages carry no beat with the node passing.
+    {
+      const int ref = nearest_element(yv, 0);
+      if (prev_ref >= 0 && ref != prev_ref) {
+        const int back = ((prev_ref - ref) % N + N) % N;  // elements passed in the travel direction
+        passages += back <= N / 2 ? back : back - N;
+      }
+      prev_ref = ref;
+    }
+    const bool boundary = i >= i0 && (marks.empty() || passages - passages_at_mark >= N);
+    if (boundary) {
+      passages_at_mark = marks.empty() ? passages : passages_at_mark + N;
       Snapshot s;
       s.t = t;
       s.quad.assign(yv + m.iquad(), yv + n);

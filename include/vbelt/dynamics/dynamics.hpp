@@ -15,9 +15,13 @@
 //   Tensioner arm: angle θ about the pivot, inertia m_a a² [kg m²]; moment =
 //     belt moment + spring (M_pre − k_t (θ − θ_s)) − M_c θ̇/√(θ̇² + ω_s²)
 //     (regularized Coulomb) + penalty stops outside [θ_min, θ_max].
-//   Contact of node i with pulley j (paper eq. 1): δ = R_j − |x_i − c_j|,
-//     F_N = k_c δ^e + step(δ, 0, 0, δ_p, c_p) δ̇ (cubic step), F_N ≥ 0, with
-//     k_c and c_p scaled by l0/l_ref. In a V-groove of included angle β the
+//   Contact of belt segment i (nodes i, i+1) with pulley j (paper eq. 1) at
+//     the segment's point p closest to the centre: δ = R_j − |p − c_j|,
+//     F_N = k_c δ⁺^e + step(δ, 0, 0, δ_p, c_p) δ̇ (cubic step), F_N ≥ 0
+//     (smooth positive parts, width 5 µm / 10 % of the elastic force), with
+//     k_c and c_p scaled by l0/l_ref; the force acts at p and is shared by
+//     the two nodes. Segment contact lets the chain wrap as a circumscribed
+//     polygon without a radial impact at every node entry. In a V-groove of included angle β the
 //     flank normal force is F_N/(2 sin(β/2)) per flank and the friction
 //     capacity μ' F_N with μ' = μ/sin(β/2); on a flat (back-side) pulley μ.
 //     Friction: F_t = −μ' F_N v_t/√(v_t² + v_s²) (regularized Coulomb),
@@ -27,6 +31,13 @@
 //     Δκ dissipates (π/2) η EI Δκ² l0 (a pass 0 → 1/R → 0 gives π η EI l0/R²),
 //     each strain half-cycle (π/2) η EA Δε² l0; η = η0 (f/f0)^n with f the
 //     belt revolution frequency V/L [Hz].
+// Static initial state: nodes at equal chords l along the layout path (on a
+//   wrap at (R − seat)/cos(φ/2), segments tangent to the seated circle), rest
+//   length l0 = l/(1 + T_inst/EA), belt at rest.
+// Known limitation: the polygonal chain has a chordal excitation at the node
+//   passing frequency V/l0 with an amplitude ∝ (l0/R)²; it drives span
+//   vibration and micro-slip, raises the running span tensions above the
+//   installed value, and makes the friction and damper losses depend on N.
 // Integration: CVODE (BDF, Newton) with an analytic sparse Jacobian
 // (forward-mode dual numbers per element) and KLU; the contact candidate set
 // is refreshed between internal steps (contact stepping).
@@ -73,7 +84,7 @@ struct DynamicsOptions {
   int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
   double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
   double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
-  double arm_stiction_rate = 1e-2;  ///< regularization rate ω_s of the tensioner pivot friction [rad/s]
+  double arm_stiction_rate = 1e-4;  ///< regularization rate ω_s of the tensioner pivot friction [rad/s] (below it the arm creeps)
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   double contact_margin = 2e-3;     ///< broad-phase margin: a node is a contact candidate when δ > −margin [m]
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
