@@ -84,7 +84,12 @@ struct DynamicsOptions {
   int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
   double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
   double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
-  double arm_stiction_rate = 1e-4;  ///< regularization rate ω_s of the tensioner pivot friction [rad/s] (below it the arm creeps)
+  /// Regularization rate ω_s of the tensioner pivot friction [rad/s]. Below
+  /// ω_s the friction acts as a viscous damper M_c/ω_s, which stands for the
+  /// Coulomb friction dithered by the arm's vibration: the spring then holds
+  /// the slack-span tension on average (time constant ~0.5 s on the 4LZ-6A).
+  /// Much smaller values lock the arm where it starts.
+  double arm_stiction_rate = 1e-2;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   double contact_margin = 2e-3;     ///< broad-phase margin: a node is a contact candidate when δ > −margin [m]
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
