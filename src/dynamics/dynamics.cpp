@@ -741,6 +741,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   };
 
   long passages = 0, passages_at_mark = 0;
+  std::vector<double> last_sample;
+  double last_sample_time = 0.0;
   int prev_ref = -1;
   auto process_sample = [&](long i, const double* yv) {
     const double t = i * dt;
@@ -777,6 +779,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       detail::PowerTerms pw;
       m.powers(t, yv, pw);
       H.input_power.push_back(pw.input);
+      const int e = nearest_element(yv, 0);
+      H.belt_speed.push_back(dot(Vec2{yv[m.iu(e)], yv[m.iu(e) + 1]}, S.span_dir[0]));
     }
     if (i > i0) {
       for (std::size_t k = 0; k < ns; ++k) sums.tension[k] += tens[k];
@@ -800,6 +804,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       }
       prev_ref = ref;
     }
+    last_sample.assign(yv, yv + n);
+    last_sample_time = t;
     const bool boundary = i >= i0 && (marks.empty() || passages - passages_at_mark >= N);
     if (boundary) {
       passages_at_mark = marks.empty() ? passages : passages_at_mark + N;
@@ -871,11 +877,29 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   rep.rhs_time = cb.rhs_time;
   rep.jacobian_time = cb.jac_time;
   rep.linear_solve_time = timed.time;
-  if (revs.empty())
-    throw SolverError("dynamics ended before one whole revolution after the ramp", t, hint);
+  bool partial = false;
+  if (revs.empty()) {
+    // Not even one whole revolution (belt stalled by gross slip, or a
+    // revolution longer than the time allowed): average what was reached.
+    if (marks.empty() || !(last_sample_time > marks.front().t) || sums.samples == 0)
+      throw SolverError("dynamics ended before the averaging started", t, "raise max_revolutions");
+    Snapshot s;
+    s.t = last_sample_time;
+    s.quad.assign(last_sample.begin() + m.iquad(), last_sample.end());
+    s.energy = m.energy(s.t, last_sample.data());
+    s.w_bend = w_bend;
+    s.w_tension = w_tension;
+    revs.push_back(make_average(marks.front(), s, sums));
+    partial = true;
+  }
   res.average = revs.back();
   std::ostringstream msg;
-  if (settled_at >= 0) {
+  if (partial) {
+    rep.status = SteadyStatus::NotSettled;
+    msg << "no whole belt revolution after the ramp: " << (passages - passages_at_mark) << " of " << N
+        << " node passages at the reference point in " << (last_sample_time - marks.front().t)
+        << " s (gross slip or stalled belt?); averages are over that time";
+  } else if (settled_at >= 0) {
     rep.status = SteadyStatus::Settled;
     msg << "settled after " << settled_at << " revolutions (change " << settle_change
         << "); reported averages are those of revolution " << rep.revolutions << " (change "

@@ -135,6 +135,7 @@ struct TimeHistory {
   std::vector<double> tensioner_angle;                 ///< arm angle [rad] (empty without tensioner)
   std::vector<double> tensioner_force;                 ///< |belt force on the tensioner pulley| [N]
   std::vector<double> input_power;                     ///< instantaneous driving power [W]
+  std::vector<double> belt_speed;                      ///< speed of the belt at mid-span of span 0 [m/s]
 };
 
 /// Cycle-averaged results per pulley (indexed like drive.pulleys).

@@ -36,7 +36,10 @@ const dynamics::DynamicsResult& loaded_run() {
 
 // Undamped, frictionless chain started at speed (prescribed free spin): the
 // mechanical energy is conserved; the drift over one revolution is bounded by
-// the integration tolerance.
+// the integration tolerance. The speed is high (1500 rpm) so that the belt's
+// kinetic energy is far above the polygonal chain's cogging energy (the
+// bending energy depends on where the nodes sit relative to the tangent
+// points); at 300 rpm a frictionless 30-node belt is trapped by it.
 TEST(DynamicsPhysics, FreeSpinConservesEnergy) {
   Drive d = two_pulley_drive();
   d.contact.friction_coefficient = 0.0;
@@ -47,9 +50,10 @@ TEST(DynamicsPhysics, FreeSpinConservesEnergy) {
   o.initial_spin = true;
   o.max_revolutions = 2;
   o.min_revolutions = 1;
-  const auto r = dynamics::simulate(d, loaded_point(300, 0.0, 300.0), o);
+  const auto r = dynamics::simulate(d, loaded_point(1500, 0.0, 300.0), o);
   const auto& a = r.average;
   ASSERT_GT(a.energy_start, 0.0);
+  ASSERT_GT(a.period, 0.9 * r.revolution_period) << r.report.message;
   // BDF dissipates part of the undamped high-frequency vibration the
   // polygonal chain carries: the drift shrinks with rtol (−0.6 % per
   // revolution at rtol = 1e-6 with 30 nodes).
