@@ -586,12 +586,6 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
 
   CallbackData cb;
   cb.model = &m;
-  detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
-  if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
-  void* mem = cvode.get();
-  detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
-  detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
-  detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
   detail::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
   if (!A) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
   detail::SolverPtr klu(SUNLinSol_KLU(y.get(), A.get(), *ctx));
@@ -608,6 +602,14 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   LS->ops->solve = timed_solve;
   LS->ops->lastflag = timed_lastflag;
   LS->ops->free = timed_free;
+  // CVODE memory is declared after the matrix and the solvers, so it is
+  // freed before them.
+  detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
+  if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
+  void* mem = cvode.get();
+  detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
+  detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
+  detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
   detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
   detail::check_cvode(CVodeSetJacFn(mem, jac_cb), "CVodeSetJacFn", 0.0);
   detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
@@ -858,21 +860,14 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   }
 
   // ---- report --------------------------------------------------------------
-  long v = 0;
-  CVodeGetNumSteps(mem, &v);
-  rep.num_steps = v;
-  CVodeGetNumRhsEvals(mem, &v);
-  rep.num_rhs_evals = v;
-  CVodeGetNumJacEvals(mem, &v);
-  rep.num_jac_evals = v;
-  CVodeGetNumLinSolvSetups(mem, &v);
-  rep.num_lin_setups = v;
-  CVodeGetNumNonlinSolvIters(mem, &v);
-  rep.num_nonlin_iters = v;
-  CVodeGetNumNonlinSolvConvFails(mem, &v);
-  rep.num_nonlin_conv_fails = v;
-  CVodeGetNumErrTestFails(mem, &v);
-  rep.num_err_test_fails = v;
+  detail::check_cvode(CVodeGetNumSteps(mem, &rep.num_steps), "CVodeGetNumSteps", t);
+  detail::check_cvode(CVodeGetNumRhsEvals(mem, &rep.num_rhs_evals), "CVodeGetNumRhsEvals", t);
+  detail::check_cvode(CVodeGetNumJacEvals(mem, &rep.num_jac_evals), "CVodeGetNumJacEvals", t);
+  detail::check_cvode(CVodeGetNumLinSolvSetups(mem, &rep.num_lin_setups), "CVodeGetNumLinSolvSetups", t);
+  detail::check_cvode(CVodeGetNumNonlinSolvIters(mem, &rep.num_nonlin_iters), "CVodeGetNumNonlinSolvIters", t);
+  detail::check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &rep.num_nonlin_conv_fails),
+                      "CVodeGetNumNonlinSolvConvFails", t);
+  detail::check_cvode(CVodeGetNumErrTestFails(mem, &rep.num_err_test_fails), "CVodeGetNumErrTestFails", t);
   rep.time_reached = t;
   rep.rhs_time = cb.rhs_time;
   rep.jacobian_time = cb.jac_time;
