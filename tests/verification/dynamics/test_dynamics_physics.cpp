@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "two_pulley.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -152,4 +153,24 @@ TEST(DynamicsPhysics, DISABLED_LossesIndependentOfNodeCount) {
   for (std::size_t j = 0; j < 2; ++j)
     EXPECT_NEAR(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.03 * b.pulleys[j].external_loss());
   EXPECT_NEAR(a.internal_loss(), b.internal_loss(), 0.03 * b.internal_loss());
+}
+
+// Thread safety: two simulations running at the same time in two threads
+// (one SUNDIALS context each, no shared state) give bit-identical results.
+TEST(DynamicsPhysics, ParallelRunsAreIndependent) {
+  Drive d = two_pulley_drive();
+  d.contact.friction_coefficient = 0.0;
+  auto o = quick_options(30);
+  o.initial_spin = true;
+  o.max_revolutions = 2;
+  o.min_revolutions = 1;
+  const auto op = loaded_point(1500, 0.0, 300.0);
+  dynamics::DynamicsResult r1, r2;
+  std::thread t1([&] { r1 = dynamics::simulate(d, op, o); });
+  std::thread t2([&] { r2 = dynamics::simulate(d, op, o); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(r1.report.num_steps, r2.report.num_steps);
+  EXPECT_EQ(r1.average.energy_end, r2.average.energy_end);
+  EXPECT_EQ(r1.average.span_tension, r2.average.span_tension);
 }
