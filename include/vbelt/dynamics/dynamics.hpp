@@ -91,7 +91,7 @@ struct DynamicsOptions {
   /// Much smaller values lock the arm where it starts.
   double arm_stiction_rate = 1e-2;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
-  double contact_margin = 2e-3;     ///< broad-phase margin: a node is a contact candidate when δ > −margin [m]
+  double contact_margin = 2e-3;     ///< broad-phase margin: a segment is a contact candidate when it comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
   double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
   double reference_spacing = 0.0;   ///< node spacing the drive's k_c, c_p, c_b belong to [m]; 0: drive.contact.reference_spacing, else L0/200
