@@ -46,6 +46,9 @@ from ._core import (  # noqa: F401
     default_sensor_point, run_transient, solve_steady, write_vtu,
     write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
     PaperCaseOptions, PaperCaseResult, run_paper_case,
+    # dynamics
+    OperatingPoint, DynamicsOptions, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
+    DynamicsResult, simulate, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
     LossSource, PipelineOptions, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
     summary_row, write_results, compare_report,

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'Drive', 'DutyCycleLife', 'DutyPoint', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3628,6 +3628,628 @@ class CaseResult:
         """
         Load torque per driven pulley [N m].
         """
+class OperatingPoint:
+    """
+    One operating point (speed, load torques, tension).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> OperatingPoint:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    @property
+    def driving_speed(self) -> float:
+        """
+        Driving pulley speed [rad/s], > 0.
+        """
+    @driving_speed.setter
+    def driving_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def load_torque(self) -> dict[str, float]:
+        """
+        Load torque per pulley name [N m] (dict, copied).
+        """
+    @load_torque.setter
+    def load_torque(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def tension(self) -> float:
+        """
+        [N], meaning given by tension_meaning.
+        """
+    @tension.setter
+    def tension(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tension_meaning(self) -> TensionMeaning:
+        """
+        TensionMeaning.
+        """
+    @tension_meaning.setter
+    def tension_meaning(self, arg0: TensionMeaning) -> None:
+        ...
+class DynamicsOptions:
+    """
+    Options of the dynamic simulation (SI).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> DynamicsOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def validate(self) -> None:
+        """
+        InvalidInputError naming the field, value and range.
+        """
+    @property
+    def arm_stiction_rate(self) -> float:
+        """
+        Pivot friction regularization [rad/s].
+        """
+    @arm_stiction_rate.setter
+    def arm_stiction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atol_position(self) -> float:
+        """
+        Absolute tolerance of positions [m], [rad].
+        """
+    @atol_position.setter
+    def atol_position(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atol_velocity(self) -> float:
+        """
+        Absolute tolerance of velocities [m/s], [rad/s].
+        """
+    @atol_velocity.setter
+    def atol_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_margin(self) -> float:
+        """
+        Broad-phase contact margin [m].
+        """
+    @contact_margin.setter
+    def contact_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def curvature_threshold(self) -> float:
+        """
+        Curvature reversal threshold [1/m].
+        """
+    @curvature_threshold.setter
+    def curvature_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_eta0(self) -> float:
+        """
+        Loss factor at f0 [-] (0 disables).
+        """
+    @hysteresis_eta0.setter
+    def hysteresis_eta0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_f0(self) -> float:
+        """
+        Reference frequency [Hz].
+        """
+    @hysteresis_f0.setter
+    def hysteresis_f0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_n(self) -> float:
+        """
+        Frequency exponent [-].
+        """
+    @hysteresis_n.setter
+    def hysteresis_n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_tension_eta(self) -> float:
+        """
+        Loss factor of tension cycles [-]; < 0: same as bending.
+        """
+    @hysteresis_tension_eta.setter
+    def hysteresis_tension_eta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_spin(self) -> bool:
+        """
+        Start at the nominal speed (no ramp).
+        """
+    @initial_spin.setter
+    def initial_spin(self, arg0: bool) -> None:
+        ...
+    @property
+    def jac_eval_frequency(self) -> int:
+        """
+        Steps between Jacobian evaluations.
+        """
+    @jac_eval_frequency.setter
+    def jac_eval_frequency(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lsetup_frequency(self) -> int:
+        """
+        Steps between linear-solver setups.
+        """
+    @lsetup_frequency.setter
+    def lsetup_frequency(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_nonlin_iters(self) -> int:
+        """
+        Newton iterations per step.
+        """
+    @max_nonlin_iters.setter
+    def max_nonlin_iters(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_order(self) -> int:
+        """
+        Maximum BDF order 1..5.
+        """
+    @max_order.setter
+    def max_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_revolutions(self) -> int:
+        """
+        Give up after this many revolutions.
+        """
+    @max_revolutions.setter
+    def max_revolutions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_step(self) -> float:
+        """
+        Maximum internal step [s].
+        """
+    @max_step.setter
+    def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_revolutions(self) -> int:
+        """
+        Revolutions before settling is tested.
+        """
+    @min_revolutions.setter
+    def min_revolutions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nonlin_conv_coef(self) -> float:
+        """
+        Newton convergence coefficient.
+        """
+    @nonlin_conv_coef.setter
+    def nonlin_conv_coef(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def num_nodes(self) -> int:
+        """
+        Belt nodes N [-], >= 20.
+        """
+    @num_nodes.setter
+    def num_nodes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def output_interval(self) -> float:
+        """
+        Sampling interval of the histories [s].
+        """
+    @output_interval.setter
+    def output_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ramp_time(self) -> float:
+        """
+        Speed/torque ramp from rest [s].
+        """
+    @ramp_time.setter
+    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_histories(self) -> bool:
+        """
+        Keep the time histories.
+        """
+    @record_histories.setter
+    def record_histories(self, arg0: bool) -> None:
+        ...
+    @property
+    def reference_spacing(self) -> float:
+        """
+        Node spacing of k_c, c_p, c_b [m]; 0: the drive's, else L0/200.
+        """
+    @reference_spacing.setter
+    def reference_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rtol(self) -> float:
+        """
+        CVODE relative tolerance [-].
+        """
+    @rtol.setter
+    def rtol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def settle_time(self) -> float:
+        """
+        Time at rest before the ramp [s].
+        """
+    @settle_time.setter
+    def settle_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady_tolerance(self) -> float:
+        """
+        Relative change of cycle averages [-].
+        """
+    @steady_tolerance.setter
+    def steady_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stiction_velocity(self) -> float:
+        """
+        v_s [m/s]; <= 0: the drive's.
+        """
+    @stiction_velocity.setter
+    def stiction_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_damping(self) -> float:
+        """
+        Travel-stop damping [N m s/rad].
+        """
+    @stop_damping.setter
+    def stop_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_stiffness(self) -> float:
+        """
+        Travel-stop stiffness [N m/rad].
+        """
+    @stop_stiffness.setter
+    def stop_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def strain_threshold(self) -> float:
+        """
+        Strain reversal threshold [-].
+        """
+    @strain_threshold.setter
+    def strain_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tensioner_friction_torque(self) -> float:
+        """
+        Pivot Coulomb torque [N m]; < 0: the drive's.
+        """
+    @tensioner_friction_torque.setter
+    def tensioner_friction_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SteadyStatus(enum.Enum):
+    """
+    Whether the run reached steady state.
+    """
+    NOT_SETTLED: typing.ClassVar[SteadyStatus]
+    SETTLED: typing.ClassVar[SteadyStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class DynamicsReport:
+    """
+    Summary of a dynamics run.
+    """
+    @property
+    def jacobian_time(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def linear_solve_time(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def max_relative_change(self) -> float:
+        """
+        [-].
+        """
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def num_err_test_fails(self) -> int:
+        ...
+    @property
+    def num_jac_evals(self) -> int:
+        ...
+    @property
+    def num_lin_setups(self) -> int:
+        ...
+    @property
+    def num_nonlin_conv_fails(self) -> int:
+        ...
+    @property
+    def num_nonlin_iters(self) -> int:
+        ...
+    @property
+    def num_rhs_evals(self) -> int:
+        ...
+    @property
+    def num_steps(self) -> int:
+        ...
+    @property
+    def revolutions(self) -> int:
+        ...
+    @property
+    def rhs_time(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def status(self) -> SteadyStatus:
+        ...
+    @property
+    def time_reached(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def wall_time(self) -> float:
+        """
+        [s].
+        """
+class TimeHistory:
+    """
+    Time histories sampled every output_interval.
+    """
+    @property
+    def belt_speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Belt speed at mid-span of span 0, float64 (k,) [m/s].
+        """
+    @property
+    def input_power(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Driving power, float64 (k,) [W].
+        """
+    @property
+    def pulley_speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        |omega|, float64 (num_pulleys, k) [rad/s].
+        """
+    @property
+    def slip(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        1 - |omega_j| r_j/(|omega_d| r_d), float64 (num_pulleys, k) [-].
+        """
+    @property
+    def span_tension(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Mid-span axial force, float64 (num_spans, k) [N].
+        """
+    @property
+    def tensioner_angle(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Arm angle, float64 (k,) [rad] (empty without tensioner).
+        """
+    @property
+    def tensioner_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Belt force on the tensioner pulley, float64 (k,) [N].
+        """
+    @property
+    def time(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [s].
+        """
+class PulleyResult:
+    """
+    Cycle-averaged results of one pulley.
+    """
+    def external_loss(self) -> float:
+        """
+        friction + contact damping [W].
+        """
+    @property
+    def contact_damping_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def friction_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def output_power(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def slip(self) -> float:
+        """
+        [-].
+        """
+    @property
+    def speed(self) -> float:
+        """
+        Mean |omega| [rad/s].
+        """
+    @property
+    def torque(self) -> float:
+        """
+        Mean belt torque along its rotation [N m].
+        """
+class CycleAverages:
+    """
+    Cycle averages over the last revolution.
+    """
+    def external_loss(self) -> float:
+        """
+        Sum over pulleys [W].
+        """
+    def internal_loss(self) -> float:
+        """
+        Belt dampers + hysteresis [W].
+        """
+    def losses(self) -> dict:
+        """
+        All cycle-averaged powers [W] as a dict (external per pulley, internal parts).
+        """
+    def output_power(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def arm_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def axial_damper_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def bending_damper_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def bending_hysteresis_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def energy_end(self) -> float:
+        """
+        [J].
+        """
+    @property
+    def energy_rate(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def energy_residual(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def energy_start(self) -> float:
+        """
+        [J].
+        """
+    @property
+    def input_power(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def loss_factor(self) -> float:
+        """
+        [-].
+        """
+    @property
+    def period(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def pulleys(self) -> list[PulleyResult]:
+        """
+        List of PulleyResult (route order).
+        """
+    @property
+    def span_tension(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Mean mid-span tension per span, float64 (num_spans,) [N].
+        """
+    @property
+    def tension_hysteresis_loss(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def tensioner_angle(self) -> float:
+        """
+        [rad].
+        """
+    @property
+    def tensioner_force(self) -> float:
+        """
+        [N].
+        """
+class DynamicsResult:
+    """
+    Result of simulate().
+    """
+    @property
+    def average(self) -> CycleAverages:
+        ...
+    @property
+    def belt_speed(self) -> float:
+        """
+        [m/s].
+        """
+    @property
+    def history(self) -> TimeHistory:
+        ...
+    @property
+    def installed_tension(self) -> float:
+        """
+        [N].
+        """
+    @property
+    def node_spacing(self) -> float:
+        """
+        [m].
+        """
+    @property
+    def report(self) -> DynamicsReport:
+        ...
+    @property
+    def revolution_period(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def span_names(self) -> list[str]:
+        ...
 def case_table_from_yaml_text(text: str, name: str = '<string>', base_dir: os.PathLike | str | bytes = ...) -> CaseTable:
     """
     Parse case-table YAML text; `base_dir` resolves the drive file it names.
@@ -3684,6 +4306,10 @@ def hub_force(layout: Layout, pulley: typing.SupportsInt | typing.SupportsIndex,
     """
     Hub force (Fx, Fy) [N] the belt exerts on pulley index `pulley` at uniform span tension [N].
     """
+def hysteresis_loss_factor(options: DynamicsOptions, belt_speed: typing.SupportsFloat | typing.SupportsIndex, belt_length: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    eta of the hysteresis model at belt speed [m/s] and length [m].
+    """
 def layout_report(case: Case, state: StaticState) -> str:
     """
     Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.
@@ -3728,6 +4354,10 @@ def miner_damage(times: collections.abc.Sequence[typing.SupportsFloat | typing.S
     """
     Consumed fraction of life D = integral dt / L(T(t)) over a sampled history; times [s] increasing, temperatures [K].
     """
+def operating_point(case: Case) -> OperatingPoint:
+    """
+    OperatingPoint of a case.
+    """
 def point_at(layout: Layout, s: typing.SupportsFloat | typing.SupportsIndex) -> PathPoint:
     """
     Point on the path at arc length s [m] from the entry of pulley 0's wrap.
@@ -3771,6 +4401,16 @@ def section_geometry(section: BeltSection) -> SectionGeometry:
 def section_load_geometry(section: BeltSection, belt_length: typing.SupportsFloat | typing.SupportsIndex) -> LoadGeometry:
     """
     LoadGeometry of a section (area, flank length, perimeter) with belt length [m].
+    """
+@typing.overload
+def simulate(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
+    """
+    Run the drive from rest to steady state (SolverError if the integrator fails).
+    """
+@typing.overload
+def simulate(case: Case, options: DynamicsOptions = ...) -> DynamicsResult:
+    """
+    Same, for a case.
     """
 def solve_steady(mesh: Mesh, loads: HeatLoads, options: SolverOptions = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -3819,6 +4459,10 @@ def tensioner_centre(tensioner: Tensioner, angle: typing.SupportsFloat | typing.
 def time_to_steady(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], series: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], steady_value: typing.SupportsFloat | typing.SupportsIndex, band_abs: typing.SupportsFloat | typing.SupportsIndex = 0.5, band_rel: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> float:
     """
     First time [s] after which the series stays within max(band_abs [K], band_rel |steady - series[0]|) of the steady value; NaN if never.
+    """
+def to_power_losses(drive: Drive, result: DynamicsResult) -> PowerLosses:
+    """
+    PowerLosses hand-over: external = friction + contact damping per pulley, internal = dampers + hysteresis.
     """
 def top_midpoint(section: BeltSection) -> tuple[float, float]:
     """

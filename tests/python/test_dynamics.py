@@ -1,0 +1,87 @@
+"""Dynamics bindings: a short two-pulley run with numpy histories and cycle-averaged losses."""
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import vbeltcore as vb
+
+
+def two_pulley(radius=0.05, centre_distance=0.3):
+    groove = dict(groove=vb.GrooveType.V, groove_angle=math.radians(38), inertia=0.01, radius=radius)
+    a = vb.Pulley(name="driving", role=vb.PulleyRole.DRIVING, centre=(0.0, 0.0), **groove)
+    b = vb.Pulley(name="driven", role=vb.PulleyRole.DRIVEN, centre=(centre_distance, 0.0), **groove)
+    belt = vb.Belt(pitch_length=2 * centre_distance + 2 * math.pi * radius, axial_stiffness=8.4e5,
+                   bending_stiffness=0.08, linear_density=0.6, axial_damping=12.0, bending_damping=1e-4,
+                   section=vb.BeltSection(top_width=0.017, height=0.013, wedge_angle=math.radians(40)),
+                   conductivity=0.26, density=1300.0, specific_heat=1900.0)
+    contact = vb.ContactParams(stiffness=4000 * 1000 ** 1.5, exponent=1.5, damping=5e4, damping_depth=1e-4,
+                               reference_spacing=0.01766, friction_coefficient=0.3, stiction_velocity=1e-3)
+    return vb.Drive(name="two pulleys", pulleys=[a, b], travel_sense=1, belt=belt, contact=contact)
+
+
+@pytest.fixture(scope="module")
+def run():
+    drive = two_pulley()
+    options = vb.DynamicsOptions(num_nodes=40, ramp_time=0.1, settle_time=0.02, max_revolutions=8,
+                                 min_revolutions=2)
+    point = vb.OperatingPoint(driving_speed=300 * 2 * math.pi / 60, load_torque={"driven": 5.0}, tension=300.0)
+    # The solve releases the GIL: Python keeps running while it integrates.
+    box, ticks = {}, 0
+    worker = threading.Thread(target=lambda: box.setdefault("r", vb.simulate(drive, point, options)))
+    worker.start()
+    while worker.is_alive():
+        ticks += 1
+        time.sleep(0.005)
+    worker.join()
+    return drive, box["r"], ticks
+
+
+def test_settles_with_torque_balance(run):
+    drive, r, ticks = run
+    assert ticks > 20
+    assert r.report.status == vb.SteadyStatus.SETTLED, r.report.message
+    a = r.average
+    assert a.span_tension.shape == (2,) and a.span_tension.dtype == np.float64
+    # Tight minus slack span tension carries the load torque: M / r = 100 N.
+    assert a.span_tension[1] - a.span_tension[0] == pytest.approx(5.0 / 0.05, rel=0.1)
+    # Energy balance of the equations closes over the averaging period.
+    assert abs(a.energy_residual) < 0.005 * a.input_power
+    assert r.span_names == ["driving->driven", "driven->driving"]
+
+
+def test_histories_are_arrays(run):
+    _, r, _ = run
+    h = r.history
+    k = h.time.shape[0]
+    assert k > 100 and np.all(np.diff(h.time) > 0)
+    assert h.span_tension.shape == (2, k) and h.pulley_speed.shape == (2, k) and h.slip.shape == (2, k)
+    assert h.input_power.shape == (k,) and h.belt_speed.shape == (k,)
+    assert h.tensioner_angle.shape == (0,)  # no tensioner
+    assert h.pulley_speed.dtype == np.float64
+    # The driving pulley ends at the prescribed speed.
+    assert h.pulley_speed[0, -1] == pytest.approx(300 * 2 * math.pi / 60, rel=1e-6)
+
+
+def test_losses_hand_over(run):
+    drive, r, _ = run
+    losses = r.average.losses()
+    assert set(losses["external"]) == {"driving", "driven"}
+    pl = vb.to_power_losses(drive, r)
+    assert pl.source == "dynamics" and pl.pulley_names == ["driving", "driven"]
+    assert pl.external == pytest.approx([losses["external"][n]["total"] for n in pl.pulley_names])
+    assert pl.internal == pytest.approx(losses["internal_total"])
+    assert losses["internal_total"] == pytest.approx(
+        losses["axial_damper"] + losses["bending_damper"] + losses["bending_hysteresis"] + losses["tension_hysteresis"])
+    assert r.average.output_power() == pytest.approx(5.0 * r.average.pulleys[1].speed, rel=1e-6)
+
+
+def test_options_validation():
+    with pytest.raises(vb.InvalidInputError, match="num_nodes"):
+        vb.DynamicsOptions(num_nodes=5).validate()
+    d = vb.DynamicsOptions()
+    assert vb.DynamicsOptions.from_dict(d.to_dict()) == d
