@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
   std::string case_file, out_dir = "results", losses, profile, compare_file;
   int jobs = 1;
   bool quiet = false, layout_only = false, no_coupling = false;
-  std::optional<double> duration, time_step, mesh_size_mm, max_sim_time;
-  std::optional<int> order, nodes;
+  std::optional<double> duration, time_step, mesh_size_mm;
+  std::optional<int> order, nodes, max_revolutions;
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -63,15 +63,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 5.0));
   app.add_option("--order", order, "finite element order 1 or 2 (default 1)")->check(CLI::IsMember({1, 2}));
   app.add_option("--nodes", nodes, "belt nodes of the dynamics model (default 200)")->check(CLI::Range(20, 5000));
-  app.add_option("--max-sim-time", max_sim_time, "dynamics: give up settling after this simulated time [s]")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--max-revolutions", max_revolutions,
+                 "dynamics: give up settling after this many belt revolutions (default 12)")
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--no-pulley-coupling", no_coupling, "uncoupled paper model: no heat exchange with the pulleys");
   app.add_option("--compare", compare_file, "reference YAML (e.g. data/paper_reference.yaml): print our Tables "
                                             "V/VI/VIII analogues next to the paper's")
       ->check(CLI::ExistingFile);
   app.footer(
       "Settings: a case table may hold `settings:` (losses, load_profile, duration, time_step, element_size,\n"
-      "element_order, num_nodes, max_simulated_time, pulley_coupling, contact_conductance, life: {...});\n"
+      "element_order, pulley_coupling, contact_conductance, dynamics: {...}, life: {...});\n"
       "command-line options override them. Every value in input files carries its unit (e.g. '133.5 mm').\n"
       "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
   try {
@@ -94,8 +95,8 @@ int main(int argc, char** argv) {
     if (time_step) opts.time_step = *time_step;
     if (mesh_size_mm) opts.element_size = *mesh_size_mm * 1e-3;
     if (order) opts.element_order = *order;
-    if (nodes) opts.num_nodes = *nodes;
-    if (max_sim_time) opts.max_simulated_time = *max_sim_time;
+    if (nodes) opts.dynamics.num_nodes = *nodes;
+    if (max_revolutions) opts.dynamics.max_revolutions = *max_revolutions;
     if (no_coupling) opts.pulley_coupling = false;
     opts.validate();
   } catch (const Error& e) {

@@ -31,10 +31,7 @@ const char* to_string(LossSource s) {
 void PipelineOptions::validate() const {
   require(load_profile == "physical" || load_profile == "paper",
           "settings.load_profile must be 'physical' or 'paper', got '" + load_profile + "'");
-  require(num_nodes >= 20 && num_nodes <= 5000,
-          "settings.num_nodes must be in [20, 5000], got " + std::to_string(num_nodes));
-  require(max_simulated_time > 0 && max_simulated_time <= 3600,
-          "settings.max_simulated_time must be in (0, 3600] s, got " + std::to_string(max_simulated_time));
+  dynamics.validate();
   require(duration > 0 && duration <= 1e6, "settings.duration must be in (0, 1e6] s, got " + std::to_string(duration));
   require(time_step > 0 && time_step <= duration,
           "settings.time_step must be in (0, duration] s, got " + std::to_string(time_step));
@@ -58,8 +55,23 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   if (auto v = r.opt_choice("losses", {"dynamics", "given", "quasi_static"}))
     o.loss_source = *v == "given" ? LossSource::Given : *v == "quasi_static" ? LossSource::QuasiStatic : LossSource::Dynamics;
   if (auto v = r.opt_choice("load_profile", {"physical", "paper"})) o.load_profile = *v;
-  if (auto v = r.opt_integer("num_nodes")) o.num_nodes = *v;
-  o.max_simulated_time = r.quantity_or("max_simulated_time", "s", o.max_simulated_time);
+  if (auto dn = r.opt_node("dynamics")) {
+    io::detail::MapReader dr(*dn, case_file, "settings.dynamics");
+    auto& d = o.dynamics;
+    if (auto v = dr.opt_integer("num_nodes")) d.num_nodes = *v;
+    d.rtol = dr.quantity_or("rtol", "1", d.rtol);
+    d.max_step = dr.quantity_or("max_step", "s", d.max_step);
+    d.output_interval = dr.quantity_or("output_interval", "s", d.output_interval);
+    d.ramp_time = dr.quantity_or("ramp_time", "s", d.ramp_time);
+    if (auto v = dr.opt_integer("max_revolutions")) d.max_revolutions = *v;
+    if (auto v = dr.opt_integer("min_revolutions")) d.min_revolutions = *v;
+    d.steady_tolerance = dr.quantity_or("steady_tolerance", "1", d.steady_tolerance);
+    d.stiction_velocity = dr.quantity_or("stiction_velocity", "m/s", d.stiction_velocity);
+    d.hysteresis_eta0 = dr.quantity_or("hysteresis_eta0", "1", d.hysteresis_eta0);
+    d.hysteresis_f0 = dr.quantity_or("hysteresis_f0", "Hz", d.hysteresis_f0);
+    d.hysteresis_n = dr.quantity_or("hysteresis_n", "1", d.hysteresis_n);
+    dr.finish();
+  }
   o.duration = r.quantity_or("duration", "s", o.duration);
   o.time_step = r.quantity_or("time_step", "s", o.time_step);
   if (auto v = r.opt_bool("settle")) o.settle = *v;

@@ -27,7 +27,11 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
     if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
     return q.losses;
   }
-  throw SolverError("the dynamics stage is not built into this version", 0.0, "--losses given");
+  const auto result = dynamics::simulate(c, o.dynamics);
+  if (result.report.status != dynamics::SteadyStatus::Settled)
+    throw SolverError("the belt-chain dynamics did not settle: " + result.report.message, result.report.time_reached,
+                      "more settings.dynamics.max_revolutions, or --losses quasi_static for an estimate");
+  return dynamics::to_power_losses(c.drive, result);
 }
 
 }  // namespace vbelt::cases::detail

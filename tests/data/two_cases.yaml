@@ -9,7 +9,7 @@ settings:
   duration: 300 s
   time_step: 2 s
   element_size: 1.0 mm
-  num_nodes: 100
+  dynamics: {num_nodes: 100}
 cases:
   - id: 1
     speed: 300 rpm

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "vbelt/cases/case_table.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/life/life.hpp"
 #include "vbelt/losses/power_losses.hpp"
 
@@ -45,9 +46,7 @@ const char* to_string(LossSource s);
 struct PipelineOptions {
   LossSource loss_source = LossSource::Dynamics;
   std::string load_profile = "physical";   ///< "physical" or "paper" (DESIGN §6)
-  // dynamics
-  int num_nodes = 200;                     ///< belt nodes [-]
-  double max_simulated_time = 60.0;        ///< give up settling after this [s]
+  dynamics::DynamicsOptions dynamics;      ///< belt-chain model settings (num_nodes, tolerances, ...)
   // thermal
   double duration = 900.0;                 ///< transient from ambient, at least [s]
   bool settle = true;                      ///< go on after `duration` until the steady band is reached
@@ -102,6 +101,7 @@ struct CaseResult {
   double life_factor = 0.0;                  ///< L(T_steady)/L_ref
   double consumed_life_transient = 0.0;      ///< Miner damage of the transient history [-]
   std::vector<StageTiming> timings;
+  std::string dynamics_report;               ///< status, revolutions, steps, residual (dynamics source)
 };
 
 /// Progress callback: (case id, stage, elapsed seconds since the case started).
