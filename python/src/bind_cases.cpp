@@ -66,8 +66,7 @@ void bind_pipeline(py::module_& m) {
   def_kwargs_init<PipelineOptions>(options_cls);
   options_cls.def_readwrite("loss_source", &PipelineOptions::loss_source, "LossSource.")
       .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (DESIGN §6).")
-      .def_readwrite("num_nodes", &PipelineOptions::num_nodes, "Belt nodes of the dynamics [-].")
-      .def_readwrite("max_simulated_time", &PipelineOptions::max_simulated_time, "Dynamics settling limit [s].")
+      .def_readwrite("dynamics", &PipelineOptions::dynamics, "DynamicsOptions of the belt-chain model.")
       .def_readwrite("duration", &PipelineOptions::duration, "Transient from ambient, at least [s].")
       .def_readwrite("settle", &PipelineOptions::settle, "Go on after `duration` until the steady band is reached.")
       .def_readwrite("max_duration", &PipelineOptions::max_duration, "Limit of the settling run [s].")
@@ -140,6 +139,8 @@ void bind_pipeline(py::module_& m) {
       .def_readonly("life_factor", &CaseResult::life_factor, "L(T_steady)/L_ref [-].")
       .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient, "Miner damage of the transient [-].")
       .def_readonly("timings", &CaseResult::timings, "List of StageTiming.")
+      .def_readonly("dynamics_report", &CaseResult::dynamics_report,
+                    "Status, revolutions, steps and energy residual of the dynamics (dynamics loss source).")
       .def("__repr__", [](const CaseResult& r) {
         return "CaseResult(id='" + r.id + "', ok=" + (r.ok ? "True" : "False") +
                ", T_steady_C=" + std::to_string(r.T_steady_C) + ")";

@@ -13,7 +13,7 @@ PYBIND11_MODULE(_core, m) {
   vbelt::python::init_losses(m);
   vbelt::python::init_life(m);
   vbelt::python::init_thermal(m);
-  vbelt::python::init_cases(m);
   vbelt::python::init_dynamics(m);
+  vbelt::python::init_cases(m);
   vbelt::python::init_io(m);
 }

@@ -2983,651 +2983,6 @@ class PaperCaseResult:
         """
         The loads given to the FEM.
         """
-class TensionMeaning(enum.Enum):
-    """
-    What a case's tension means (DESIGN §2).
-    """
-    HUB_FORCE: typing.ClassVar[TensionMeaning]
-    INSTALLED: typing.ClassVar[TensionMeaning]
-    SLACK_SPAN: typing.ClassVar[TensionMeaning]
-    @classmethod
-    def __new__(cls, value):
-        ...
-class GivenLosses:
-    """
-    Loss values given in the case file [W].
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict[str, typing.Any]:
-        """
-        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
-        """
-    @classmethod
-    def from_dict(cls, data: dict[str, typing.Any]) -> GivenLosses:
-        """
-        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
-        """
-    def __eq__(self, other: object) -> bool:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Create with default values; keyword arguments set fields of the same name.
-        """
-    @property
-    def external(self) -> dict[str, float]:
-        """
-        Friction loss per pulley name [W] (dict, copied).
-        """
-    @external.setter
-    def external(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
-        ...
-    @property
-    def internal(self) -> float:
-        """
-        Internal (hysteresis) loss [W].
-        """
-    @internal.setter
-    def internal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class Case:
-    """
-    One operating point: driving speed, load torques, belt tension, drive.
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict[str, typing.Any]:
-        """
-        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
-        """
-    @classmethod
-    def from_dict(cls, data: dict[str, typing.Any]) -> Case:
-        """
-        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
-        """
-    def __copy__(self) -> Case:
-        ...
-    def __deepcopy__(self, memo: dict) -> Case:
-        ...
-    def __eq__(self, other: object) -> bool:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Create with default values; keyword arguments set fields of the same name.
-        """
-    def copy(self) -> Case:
-        """
-        A deep copy.
-        """
-    @property
-    def drive(self) -> Drive:
-        """
-        The drive with this case's overrides applied (by reference).
-        """
-    @drive.setter
-    def drive(self, arg0: Drive) -> None:
-        ...
-    @property
-    def driving_speed(self) -> float:
-        """
-        Driving pulley speed [rad/s].
-        """
-    @driving_speed.setter
-    def driving_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def duration(self) -> float:
-        """
-        Duration in a duty cycle [s] (0 = not given).
-        """
-    @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def given_losses(self) -> GivenLosses | None:
-        """
-        GivenLosses or None (copied).
-        """
-    @given_losses.setter
-    def given_losses(self, arg0: GivenLosses | None) -> None:
-        ...
-    @property
-    def id(self) -> str:
-        """
-        Case id, e.g. '1' or 'extreme'.
-        """
-    @id.setter
-    def id(self, arg0: str) -> None:
-        ...
-    @property
-    def load_torque(self) -> dict[str, float]:
-        """
-        Load torque per driven pulley name [N m] (dict, copied: assign a new dict to change it).
-        """
-    @load_torque.setter
-    def load_torque(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
-        ...
-    @property
-    def tension(self) -> float:
-        """
-        Belt tension [N]; meaning given by tension_meaning.
-        """
-    @tension.setter
-    def tension(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def tension_meaning(self) -> TensionMeaning:
-        """
-        TensionMeaning.
-        """
-    @tension_meaning.setter
-    def tension_meaning(self, arg0: TensionMeaning) -> None:
-        ...
-    @property
-    def where(self) -> SourceLocation:
-        """
-        Where the case is defined.
-        """
-    @where.setter
-    def where(self, arg0: SourceLocation) -> None:
-        ...
-class CaseList:
-    """
-    List of cases (by reference).
-    """
-    def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> CaseList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> Case:
-        ...
-    @typing.overload
-    def __init__(self) -> None:
-        ...
-    @typing.overload
-    def __init__(self, arg0: CaseList) -> None:
-        """
-        Copy constructor
-        """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
-    def __iter__(self) -> collections.abc.Iterator[Case]:
-        ...
-    def __len__(self) -> int:
-        ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: Case) -> None:
-        ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: CaseList) -> None:
-        """
-        Assign list elements using a slice object
-        """
-    def append(self, x: Case) -> None:
-        """
-        Add an item to the end of the list
-        """
-    def clear(self) -> None:
-        """
-        Clear the contents
-        """
-    @typing.overload
-    def extend(self, L: CaseList) -> None:
-        """
-        Extend the list by appending all the items in the given list
-        """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
-        """
-        Extend the list by appending all the items in the given list
-        """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: Case) -> None:
-        """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> Case:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> Case:
-        """
-        Remove and return the item at index ``i``
-        """
-class CaseTable:
-    """
-    A table of operating cases on one drive.
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict[str, typing.Any]:
-        """
-        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
-        """
-    @classmethod
-    def from_dict(cls, data: dict[str, typing.Any]) -> CaseTable:
-        """
-        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
-        """
-    def __copy__(self) -> CaseTable:
-        ...
-    def __deepcopy__(self, memo: dict) -> CaseTable:
-        ...
-    def __eq__(self, other: object) -> bool:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Create with default values; keyword arguments set fields of the same name.
-        """
-    def __len__(self) -> int:
-        ...
-    def case(self, id: str) -> Case:
-        """
-        The case with this id (by reference).
-        """
-    def copy(self) -> CaseTable:
-        """
-        A deep copy.
-        """
-    @property
-    def cases(self) -> CaseList:
-        """
-        Cases (CaseList, by reference).
-        """
-    @cases.setter
-    def cases(self, arg0: CaseList) -> None:
-        ...
-    @property
-    def drive_file(self) -> str:
-        """
-        The drive file it references (resolved path).
-        """
-    @drive_file.setter
-    def drive_file(self, arg0: str) -> None:
-        ...
-    @property
-    def source_file(self) -> str:
-        """
-        The case table file.
-        """
-    @source_file.setter
-    def source_file(self, arg0: str) -> None:
-        ...
-    @property
-    def title(self) -> str:
-        """
-        Title.
-        """
-    @title.setter
-    def title(self, arg0: str) -> None:
-        ...
-class StaticState:
-    """
-    The drive at rest under a case's installed tension.
-    """
-    @property
-    def layout(self) -> Layout:
-        """
-        Layout at rest (tensioner solved, if any).
-        """
-    @property
-    def span_tension(self) -> float:
-        """
-        Uniform span tension at rest [N].
-        """
-    @property
-    def target_length(self) -> float:
-        """
-        Stretched belt length solved for [m].
-        """
-class LossSource(enum.Enum):
-    """
-    Where the pipeline takes the power losses from.
-    """
-    DYNAMICS: typing.ClassVar[LossSource]
-    GIVEN: typing.ClassVar[LossSource]
-    QUASI_STATIC: typing.ClassVar[LossSource]
-    @classmethod
-    def __new__(cls, value):
-        ...
-class PipelineOptions:
-    """
-    Options of the whole study (the `settings:` of a case table; belt_sim's options).
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __repr__(self) -> str:
-        ...
-    def to_dict(self) -> dict[str, typing.Any]:
-        """
-        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
-        """
-    @classmethod
-    def from_dict(cls, data: dict[str, typing.Any]) -> PipelineOptions:
-        """
-        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
-        """
-    def __eq__(self, other: object) -> bool:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Create with default values; keyword arguments set fields of the same name.
-        """
-    def copy(self) -> PipelineOptions:
-        ...
-    def validate(self) -> None:
-        """
-        InvalidInputError naming the field, value and range.
-        """
-    @property
-    def contact_conductance(self) -> float:
-        """
-        h_c belt-groove [W/(m^2 K)].
-        """
-    @contact_conductance.setter
-    def contact_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def default_face_width(self) -> float:
-        """
-        Pulley width when not given [m].
-        """
-    @default_face_width.setter
-    def default_face_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def duration(self) -> float:
-        """
-        Transient from ambient, at least [s].
-        """
-    @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def early_window(self) -> float:
-        """
-        Unsteady phase for the coupling report [s].
-        """
-    @early_window.setter
-    def early_window(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def element_order(self) -> int:
-        """
-        1 or 2.
-        """
-    @element_order.setter
-    def element_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def element_size(self) -> float:
-        """
-        Section mesh size [m].
-        """
-    @element_size.setter
-    def element_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def life(self) -> LifeOptions:
-        """
-        LifeOptions.
-        """
-    @life.setter
-    def life(self, arg0: LifeOptions) -> None:
-        ...
-    @property
-    def load_profile(self) -> str:
-        """
-        'physical' or 'paper' (DESIGN §6).
-        """
-    @load_profile.setter
-    def load_profile(self, arg0: str) -> None:
-        ...
-    @property
-    def loss_source(self) -> LossSource:
-        """
-        LossSource.
-        """
-    @loss_source.setter
-    def loss_source(self, arg0: LossSource) -> None:
-        ...
-    @property
-    def max_duration(self) -> float:
-        """
-        Limit of the settling run [s].
-        """
-    @max_duration.setter
-    def max_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_simulated_time(self) -> float:
-        """
-        Dynamics settling limit [s].
-        """
-    @max_simulated_time.setter
-    def max_simulated_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def num_nodes(self) -> int:
-        """
-        Belt nodes of the dynamics [-].
-        """
-    @num_nodes.setter
-    def num_nodes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def pulley_coupling(self) -> bool:
-        """
-        Lumped pulley thermal coupling (DESIGN §8).
-        """
-    @pulley_coupling.setter
-    def pulley_coupling(self, arg0: bool) -> None:
-        ...
-    @property
-    def settle(self) -> bool:
-        """
-        Go on after `duration` until the steady band is reached.
-        """
-    @settle.setter
-    def settle(self, arg0: bool) -> None:
-        ...
-    @property
-    def time_step(self) -> float:
-        """
-        Transient time step [s].
-        """
-    @time_step.setter
-    def time_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class StageTiming:
-    """
-    Wall time of one pipeline stage.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def seconds(self) -> float:
-        """
-        [s].
-        """
-    @property
-    def stage(self) -> str:
-        ...
-class CaseResult:
-    """
-    Result of one case (the numbers of summary.csv; temperatures in degC where named _C).
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def Pf_bar(self) -> float:
-        """
-        Flank heat flux [W/m^2].
-        """
-    @property
-    def Ph_bar(self) -> float:
-        """
-        Volumetric source [W/m^3].
-        """
-    @property
-    def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [degC].
-        """
-    @property
-    def T_max_transient_C(self) -> float:
-        """
-        [degC].
-        """
-    @property
-    def T_mean_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [degC].
-        """
-    @property
-    def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [degC].
-        """
-    @property
-    def T_steady_C(self) -> float:
-        """
-        Steady belt temperature [degC].
-        """
-    @property
-    def T_steady_lumped_C(self) -> float:
-        """
-        Steady lumped balance, eq. 2 [degC].
-        """
-    @property
-    def alpha(self) -> float:
-        """
-        Heat partition [-].
-        """
-    @property
-    def belt_speed(self) -> float:
-        """
-        Pitch-line speed [m/s].
-        """
-    @property
-    def consumed_life_transient(self) -> float:
-        """
-        Miner damage of the transient [-].
-        """
-    @property
-    def coupling_dT_early_C(self) -> float:
-        """
-        max |T_coupled - T_uncoupled| over the early window [K].
-        """
-    @property
-    def error(self) -> str:
-        """
-        Message when not ok (stage named).
-        """
-    @property
-    def failed_stage(self) -> str:
-        ...
-    @property
-    def final_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Field at the end, float64 (n,) [K].
-        """
-    @property
-    def h_b(self) -> float:
-        """
-        Convection coefficient [W/(m^2 K)].
-        """
-    @property
-    def id(self) -> str:
-        ...
-    @property
-    def life_factor(self) -> float:
-        """
-        L(T_steady)/L_ref [-].
-        """
-    @property
-    def losses(self) -> PowerLosses:
-        """
-        PowerLosses [W].
-        """
-    @property
-    def mesh(self) -> Mesh:
-        """
-        The section Mesh the fields live on (None if the thermal stage did not run).
-        """
-    @property
-    def ok(self) -> bool:
-        """
-        False if a stage failed (see error, failed_stage).
-        """
-    @property
-    def pulley_T_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).
-        """
-    @property
-    def pulley_names(self) -> list[str]:
-        ...
-    @property
-    def speed_rpm(self) -> float:
-        """
-        Driving speed [rpm].
-        """
-    @property
-    def steady_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Steady field, float64 (n,) [K].
-        """
-    @property
-    def t_steady_s(self) -> float:
-        """
-        Time to steady state [s].
-        """
-    @property
-    def tension_N(self) -> float:
-        """
-        [N].
-        """
-    @property
-    def tensioner_angle_deg(self) -> float:
-        """
-        [deg].
-        """
-    @property
-    def time_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [s].
-        """
-    @property
-    def timings(self) -> list[StageTiming]:
-        """
-        List of StageTiming.
-        """
-    @property
-    def torque_Nm(self) -> dict[str, float]:
-        """
-        Load torque per driven pulley [N m].
-        """
 class OperatingPoint:
     """
     One operating point (speed, load torques, tension).
@@ -3675,12 +3030,12 @@ class OperatingPoint:
     def tension(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def tension_meaning(self) -> TensionMeaning:
+    def tension_meaning(self) -> ...:
         """
         TensionMeaning.
         """
     @tension_meaning.setter
-    def tension_meaning(self, arg0: TensionMeaning) -> None:
+    def tension_meaning(self, arg0: ...) -> None:
         ...
 class DynamicsOptions:
     """
@@ -4250,6 +3605,648 @@ class DynamicsResult:
     @property
     def span_names(self) -> list[str]:
         ...
+class TensionMeaning(enum.Enum):
+    """
+    What a case's tension means (DESIGN §2).
+    """
+    HUB_FORCE: typing.ClassVar[TensionMeaning]
+    INSTALLED: typing.ClassVar[TensionMeaning]
+    SLACK_SPAN: typing.ClassVar[TensionMeaning]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class GivenLosses:
+    """
+    Loss values given in the case file [W].
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> GivenLosses:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    @property
+    def external(self) -> dict[str, float]:
+        """
+        Friction loss per pulley name [W] (dict, copied).
+        """
+    @external.setter
+    def external(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def internal(self) -> float:
+        """
+        Internal (hysteresis) loss [W].
+        """
+    @internal.setter
+    def internal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Case:
+    """
+    One operating point: driving speed, load torques, belt tension, drive.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> Case:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __copy__(self) -> Case:
+        ...
+    def __deepcopy__(self, memo: dict) -> Case:
+        ...
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> Case:
+        """
+        A deep copy.
+        """
+    @property
+    def drive(self) -> Drive:
+        """
+        The drive with this case's overrides applied (by reference).
+        """
+    @drive.setter
+    def drive(self, arg0: Drive) -> None:
+        ...
+    @property
+    def driving_speed(self) -> float:
+        """
+        Driving pulley speed [rad/s].
+        """
+    @driving_speed.setter
+    def driving_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def duration(self) -> float:
+        """
+        Duration in a duty cycle [s] (0 = not given).
+        """
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def given_losses(self) -> GivenLosses | None:
+        """
+        GivenLosses or None (copied).
+        """
+    @given_losses.setter
+    def given_losses(self, arg0: GivenLosses | None) -> None:
+        ...
+    @property
+    def id(self) -> str:
+        """
+        Case id, e.g. '1' or 'extreme'.
+        """
+    @id.setter
+    def id(self, arg0: str) -> None:
+        ...
+    @property
+    def load_torque(self) -> dict[str, float]:
+        """
+        Load torque per driven pulley name [N m] (dict, copied: assign a new dict to change it).
+        """
+    @load_torque.setter
+    def load_torque(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def tension(self) -> float:
+        """
+        Belt tension [N]; meaning given by tension_meaning.
+        """
+    @tension.setter
+    def tension(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tension_meaning(self) -> TensionMeaning:
+        """
+        TensionMeaning.
+        """
+    @tension_meaning.setter
+    def tension_meaning(self, arg0: TensionMeaning) -> None:
+        ...
+    @property
+    def where(self) -> SourceLocation:
+        """
+        Where the case is defined.
+        """
+    @where.setter
+    def where(self, arg0: SourceLocation) -> None:
+        ...
+class CaseList:
+    """
+    List of cases (by reference).
+    """
+    def __bool__(self) -> bool:
+        """
+        Check whether the list is nonempty
+        """
+    @typing.overload
+    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Delete the list elements at index ``i``
+        """
+    @typing.overload
+    def __delitem__(self, arg0: slice) -> None:
+        """
+        Delete list elements using a slice object
+        """
+    @typing.overload
+    def __getitem__(self, s: slice) -> CaseList:
+        """
+        Retrieve list elements using a slice object
+        """
+    @typing.overload
+    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> Case:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, arg0: CaseList) -> None:
+        """
+        Copy constructor
+        """
+    @typing.overload
+    def __init__(self, arg0: collections.abc.Iterable) -> None:
+        ...
+    def __iter__(self) -> collections.abc.Iterator[Case]:
+        ...
+    def __len__(self) -> int:
+        ...
+    @typing.overload
+    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: Case) -> None:
+        ...
+    @typing.overload
+    def __setitem__(self, arg0: slice, arg1: CaseList) -> None:
+        """
+        Assign list elements using a slice object
+        """
+    def append(self, x: Case) -> None:
+        """
+        Add an item to the end of the list
+        """
+    def clear(self) -> None:
+        """
+        Clear the contents
+        """
+    @typing.overload
+    def extend(self, L: CaseList) -> None:
+        """
+        Extend the list by appending all the items in the given list
+        """
+    @typing.overload
+    def extend(self, L: collections.abc.Iterable) -> None:
+        """
+        Extend the list by appending all the items in the given list
+        """
+    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: Case) -> None:
+        """
+        Insert an item at a given position.
+        """
+    @typing.overload
+    def pop(self) -> Case:
+        """
+        Remove and return the last item
+        """
+    @typing.overload
+    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> Case:
+        """
+        Remove and return the item at index ``i``
+        """
+class CaseTable:
+    """
+    A table of operating cases on one drive.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> CaseTable:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __copy__(self) -> CaseTable:
+        ...
+    def __deepcopy__(self, memo: dict) -> CaseTable:
+        ...
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def __len__(self) -> int:
+        ...
+    def case(self, id: str) -> Case:
+        """
+        The case with this id (by reference).
+        """
+    def copy(self) -> CaseTable:
+        """
+        A deep copy.
+        """
+    @property
+    def cases(self) -> CaseList:
+        """
+        Cases (CaseList, by reference).
+        """
+    @cases.setter
+    def cases(self, arg0: CaseList) -> None:
+        ...
+    @property
+    def drive_file(self) -> str:
+        """
+        The drive file it references (resolved path).
+        """
+    @drive_file.setter
+    def drive_file(self, arg0: str) -> None:
+        ...
+    @property
+    def source_file(self) -> str:
+        """
+        The case table file.
+        """
+    @source_file.setter
+    def source_file(self, arg0: str) -> None:
+        ...
+    @property
+    def title(self) -> str:
+        """
+        Title.
+        """
+    @title.setter
+    def title(self, arg0: str) -> None:
+        ...
+class StaticState:
+    """
+    The drive at rest under a case's installed tension.
+    """
+    @property
+    def layout(self) -> Layout:
+        """
+        Layout at rest (tensioner solved, if any).
+        """
+    @property
+    def span_tension(self) -> float:
+        """
+        Uniform span tension at rest [N].
+        """
+    @property
+    def target_length(self) -> float:
+        """
+        Stretched belt length solved for [m].
+        """
+class LossSource(enum.Enum):
+    """
+    Where the pipeline takes the power losses from.
+    """
+    DYNAMICS: typing.ClassVar[LossSource]
+    GIVEN: typing.ClassVar[LossSource]
+    QUASI_STATIC: typing.ClassVar[LossSource]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class PipelineOptions:
+    """
+    Options of the whole study (the `settings:` of a case table; belt_sim's options).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> PipelineOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> PipelineOptions:
+        ...
+    def validate(self) -> None:
+        """
+        InvalidInputError naming the field, value and range.
+        """
+    @property
+    def contact_conductance(self) -> float:
+        """
+        h_c belt-groove [W/(m^2 K)].
+        """
+    @contact_conductance.setter
+    def contact_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def default_face_width(self) -> float:
+        """
+        Pulley width when not given [m].
+        """
+    @default_face_width.setter
+    def default_face_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def duration(self) -> float:
+        """
+        Transient from ambient, at least [s].
+        """
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dynamics(self) -> DynamicsOptions:
+        """
+        DynamicsOptions of the belt-chain model.
+        """
+    @dynamics.setter
+    def dynamics(self, arg0: DynamicsOptions) -> None:
+        ...
+    @property
+    def early_window(self) -> float:
+        """
+        Unsteady phase for the coupling report [s].
+        """
+    @early_window.setter
+    def early_window(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def element_order(self) -> int:
+        """
+        1 or 2.
+        """
+    @element_order.setter
+    def element_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def element_size(self) -> float:
+        """
+        Section mesh size [m].
+        """
+    @element_size.setter
+    def element_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def life(self) -> LifeOptions:
+        """
+        LifeOptions.
+        """
+    @life.setter
+    def life(self, arg0: LifeOptions) -> None:
+        ...
+    @property
+    def load_profile(self) -> str:
+        """
+        'physical' or 'paper' (DESIGN §6).
+        """
+    @load_profile.setter
+    def load_profile(self, arg0: str) -> None:
+        ...
+    @property
+    def loss_source(self) -> LossSource:
+        """
+        LossSource.
+        """
+    @loss_source.setter
+    def loss_source(self, arg0: LossSource) -> None:
+        ...
+    @property
+    def max_duration(self) -> float:
+        """
+        Limit of the settling run [s].
+        """
+    @max_duration.setter
+    def max_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulley_coupling(self) -> bool:
+        """
+        Lumped pulley thermal coupling (DESIGN §8).
+        """
+    @pulley_coupling.setter
+    def pulley_coupling(self, arg0: bool) -> None:
+        ...
+    @property
+    def settle(self) -> bool:
+        """
+        Go on after `duration` until the steady band is reached.
+        """
+    @settle.setter
+    def settle(self, arg0: bool) -> None:
+        ...
+    @property
+    def time_step(self) -> float:
+        """
+        Transient time step [s].
+        """
+    @time_step.setter
+    def time_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class StageTiming:
+    """
+    Wall time of one pipeline stage.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def seconds(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def stage(self) -> str:
+        ...
+class CaseResult:
+    """
+    Result of one case (the numbers of summary.csv; temperatures in degC where named _C).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def Pf_bar(self) -> float:
+        """
+        Flank heat flux [W/m^2].
+        """
+    @property
+    def Ph_bar(self) -> float:
+        """
+        Volumetric source [W/m^3].
+        """
+    @property
+    def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [degC].
+        """
+    @property
+    def T_max_transient_C(self) -> float:
+        """
+        [degC].
+        """
+    @property
+    def T_mean_C(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [degC].
+        """
+    @property
+    def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [degC].
+        """
+    @property
+    def T_steady_C(self) -> float:
+        """
+        Steady belt temperature [degC].
+        """
+    @property
+    def T_steady_lumped_C(self) -> float:
+        """
+        Steady lumped balance, eq. 2 [degC].
+        """
+    @property
+    def alpha(self) -> float:
+        """
+        Heat partition [-].
+        """
+    @property
+    def belt_speed(self) -> float:
+        """
+        Pitch-line speed [m/s].
+        """
+    @property
+    def consumed_life_transient(self) -> float:
+        """
+        Miner damage of the transient [-].
+        """
+    @property
+    def coupling_dT_early_C(self) -> float:
+        """
+        max |T_coupled - T_uncoupled| over the early window [K].
+        """
+    @property
+    def dynamics_report(self) -> str:
+        """
+        Status, revolutions, steps and energy residual of the dynamics (dynamics loss source).
+        """
+    @property
+    def error(self) -> str:
+        """
+        Message when not ok (stage named).
+        """
+    @property
+    def failed_stage(self) -> str:
+        ...
+    @property
+    def final_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Field at the end, float64 (n,) [K].
+        """
+    @property
+    def h_b(self) -> float:
+        """
+        Convection coefficient [W/(m^2 K)].
+        """
+    @property
+    def id(self) -> str:
+        ...
+    @property
+    def life_factor(self) -> float:
+        """
+        L(T_steady)/L_ref [-].
+        """
+    @property
+    def losses(self) -> PowerLosses:
+        """
+        PowerLosses [W].
+        """
+    @property
+    def mesh(self) -> Mesh:
+        """
+        The section Mesh the fields live on (None if the thermal stage did not run).
+        """
+    @property
+    def ok(self) -> bool:
+        """
+        False if a stage failed (see error, failed_stage).
+        """
+    @property
+    def pulley_T_C(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).
+        """
+    @property
+    def pulley_names(self) -> list[str]:
+        ...
+    @property
+    def speed_rpm(self) -> float:
+        """
+        Driving speed [rpm].
+        """
+    @property
+    def steady_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Steady field, float64 (n,) [K].
+        """
+    @property
+    def t_steady_s(self) -> float:
+        """
+        Time to steady state [s].
+        """
+    @property
+    def tension_N(self) -> float:
+        """
+        [N].
+        """
+    @property
+    def tensioner_angle_deg(self) -> float:
+        """
+        [deg].
+        """
+    @property
+    def time_s(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [s].
+        """
+    @property
+    def timings(self) -> list[StageTiming]:
+        """
+        List of StageTiming.
+        """
+    @property
+    def torque_Nm(self) -> dict[str, float]:
+        """
+        Load torque per driven pulley [N m].
+        """
 def case_table_from_yaml_text(text: str, name: str = '<string>', base_dir: os.PathLike | str | bytes = ...) -> CaseTable:
     """
     Parse case-table YAML text; `base_dir` resolves the drive file it names.
@@ -4354,7 +4351,7 @@ def miner_damage(times: collections.abc.Sequence[typing.SupportsFloat | typing.S
     """
     Consumed fraction of life D = integral dt / L(T(t)) over a sampled history; times [s] increasing, temperatures [K].
     """
-def operating_point(case: Case) -> OperatingPoint:
+def operating_point(case: ...) -> OperatingPoint:
     """
     OperatingPoint of a case.
     """
@@ -4408,7 +4405,7 @@ def simulate(drive: Drive, operating_point: OperatingPoint, options: DynamicsOpt
     Run the drive from rest to steady state (SolverError if the integrator fails).
     """
 @typing.overload
-def simulate(case: Case, options: DynamicsOptions = ...) -> DynamicsResult:
+def simulate(case: ..., options: DynamicsOptions = ...) -> DynamicsResult:
     """
     Same, for a case.
     """

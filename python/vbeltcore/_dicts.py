@@ -38,7 +38,7 @@ FIELDS: dict[type, tuple[str, ...]] = {
                         "activation_energy"),
     _core.DutyPoint: ("name", "temperature", "duration"),
     _core.Circle: ("centre", "signed_radius", "name"),
-    _core.PipelineOptions: ("loss_source", "load_profile", "num_nodes", "max_simulated_time", "duration", "settle",
+    _core.PipelineOptions: ("loss_source", "load_profile", "dynamics", "duration", "settle",
                             "max_duration", "time_step", "element_size", "element_order", "pulley_coupling",
                             "contact_conductance", "default_face_width", "early_window", "life"),
     _core.DynamicsOptions: ("num_nodes", "rtol", "atol_position", "atol_velocity", "max_step", "max_order",
@@ -76,6 +76,7 @@ NESTED: dict[tuple[type, str], type] = {
     (_core.Case, "drive"): _core.Drive,
     (_core.CaseTable, "cases"): _core.Case,
     (_core.PipelineOptions, "life"): _core.LifeOptions,
+    (_core.PipelineOptions, "dynamics"): _core.DynamicsOptions,
     (_core.HeatLoads, "boundaries"): _core.BoundaryLoad,
     (_core.LoadProfile, "convection"): _core.ConvectionPolynomial,
 }

@@ -123,3 +123,40 @@ def test_progress_exception_is_raised_after_the_run():
     with pytest.raises(ValueError, match="progress failed"):
         vb.run_table(table, jobs=2, progress=progress)
     assert len(calls) == 1  # later calls are skipped
+
+
+def test_dynamics_pipeline_equals_belt_sim(tmp_path):
+    """The dynamics loss source end to end on a small two-pulley drive written from Python."""
+    from test_dynamics import two_pulley
+
+    vb.save_drive(two_pulley(), tmp_path / "two_pulley.yaml")
+    (tmp_path / "cases.yaml").write_text("""
+title: dynamics through the pipeline
+drive: two_pulley.yaml
+settings:
+  losses: dynamics
+  duration: 60 s
+  time_step: 2 s
+  settle: false
+  element_size: 1.5 mm
+  dynamics: {num_nodes: 40, ramp_time: 0.1 s, max_revolutions: 6, min_revolutions: 2}
+cases:
+  - {id: a, speed: 300 rpm, tension: 300 N, torque: {driven: 5 N m}}
+""")
+    table = vb.load_case_table(tmp_path / "cases.yaml")
+    results = vb.run_table(table)
+    r = results[0]
+    assert r.ok, r.error
+    assert r.losses.source == "dynamics"
+    assert r.losses.internal > 0 and all(v > 0 for v in r.losses.external)
+    assert isinstance(r.dynamics_report, str)
+    exe = belt_sim_path()
+    if exe is None:
+        pytest.skip("belt_sim not built (set VBELT_BELT_SIM)")
+    out = tmp_path / "out"
+    proc = subprocess.run([str(exe), "--case", str(tmp_path / "cases.yaml"), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    with open(out / "summary.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[1:] == [vb.summary_row(table, x) for x in results]
