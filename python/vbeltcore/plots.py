@@ -161,7 +161,8 @@ def plot_losses(items: Iterable[Any], ax: Any = None, *, labels: Sequence[str] |
     ax.set_xticklabels(labels)
     ax.set_xlabel("case")
     ax.set_ylabel("power loss [W]")
-    ax.legend(fontsize=8, ncol=min(n_bars, 3))
+    ax.set_ylim(0.0, 1.3 * float(values.max()) if values.size and values.max() > 0 else 1.0)
+    ax.legend(fontsize=8, ncol=min(n_bars, 6), loc="upper center")
     ax.grid(True, axis="y", alpha=0.3)
     return ax
 
