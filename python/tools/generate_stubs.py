@@ -57,6 +57,10 @@ def main() -> int:
     core = core.replace("@staticmethod\n    def to_dict(obj: typing.Any) -> dict[str, typing.Any]:",
                         "def to_dict(self) -> dict[str, typing.Any]:")
     core = core.replace("def __eq__(self, other):", "def __eq__(self, other: object) -> bool:")
+    # Optional members returned by pointer: None when absent.
+    core = core.replace("def tensioner(self) -> Tensioner:", "def tensioner(self) -> Tensioner | None:")
+    core = core.replace("def mesh(self) -> Mesh:\n        \"\"\"\n        The section Mesh the fields live on",
+                        "def mesh(self) -> Mesh | None:\n        \"\"\"\n        The section Mesh the fields live on")
     out, cls = [], None
     for line in core.splitlines():
         m = re.match(r"class (\w+)", line)

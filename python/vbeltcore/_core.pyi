@@ -1029,7 +1029,7 @@ class Drive:
     def source_file(self, arg0: str) -> None:
         ...
     @property
-    def tensioner(self) -> Tensioner:
+    def tensioner(self) -> Tensioner | None:
         """
         Tensioner arm, or None.
         """
@@ -4190,7 +4190,7 @@ class CaseResult:
         PowerLosses [W].
         """
     @property
-    def mesh(self) -> Mesh:
+    def mesh(self) -> Mesh | None:
         """
         The section Mesh the fields live on (None if the thermal stage did not run).
         """
