@@ -3,6 +3,8 @@
 // V/VI heat sources (AVL Excite TD results carried in the case file).
 // Not a test: each case runs from rest to steady state.
 //   bench_table4_losses [num_nodes=200] [max_revolutions=12] [case_table.yaml] [case ids...]
+// Runs start with the drive at speed (DynamicsOptions::initial_spin, load
+// torques ramped); set VBELT_FROM_REST=1 to start from rest instead.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
     opt.num_nodes = nodes;
     opt.record_histories = false;
     opt.max_revolutions = max_revolutions;
+    opt.initial_spin = std::getenv("VBELT_FROM_REST") == nullptr;  // see DynamicsOptions::initial_spin
     std::printf("%s, %d nodes. External friction per pulley and internal loss [W]: "
                 "dynamics (dyn) / paper Tables V-VI (ref)\n",
                 table.title.c_str(), nodes);

@@ -340,9 +340,9 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   if (arm) S.y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
   if (o.initial_spin) {
     // belt already running at the nominal pitch-line speed along the path,
-    // pulleys at the matching speeds; no ramp
+    // pulleys at the matching speeds; only the load torques ramp
     m.settle_time = 0.0;
-    m.ramp_time = 0.0;
+    m.spin_start = true;
     for (int i = 0; i < N; ++i) {
       S.y0[static_cast<std::size_t>(m.iu(i))] = V * tangent[static_cast<std::size_t>(i)].x;
       S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = V * tangent[static_cast<std::size_t>(i)].y;
@@ -626,7 +626,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double T_rev = res.revolution_period;
   const int per_rev = std::max(4, static_cast<int>(std::ceil(T_rev / o.output_interval)));
   const double dt = T_rev / per_rev;
-  const double t_ramped = o.initial_spin ? 0.0 : o.settle_time + o.ramp_time;
+  const double t_ramped = o.initial_spin ? o.ramp_time : o.settle_time + o.ramp_time;
   const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
   // generous end: the belt's actual speed differs from the nominal one
   const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;

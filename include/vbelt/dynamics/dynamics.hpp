@@ -102,7 +102,11 @@ struct DynamicsOptions {
   double hysteresis_tension_eta = -1.0; ///< loss factor of tension cycles [-]; < 0: same η as bending
   double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
   double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
-  bool initial_spin = false;        ///< start with the belt running at the nominal speed (no ramp; tests, quick runs)
+  /// Start with the belt and all pulleys running at the nominal speeds (the
+  /// driving speed held from t = 0, only the load torques ramp over
+  /// ramp_time). Skips the slow friction spin-up of heavy idlers (the 4LZ-6A
+  /// idler, 0.7 kg m² on a back-side wrap, needs seconds to follow a ramp).
+  bool initial_spin = false;
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
 
   void validate() const;

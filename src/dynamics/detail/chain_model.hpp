@@ -66,6 +66,7 @@ class ChainModel {
   int driving = 0;                 ///< index of the driving pulley
   double driving_speed = 0.0;      ///< Ω [rad/s] (magnitude)
   double settle_time = 0.0, ramp_time = 0.0;  ///< [s]
+  bool spin_start = false;         ///< running from t = 0 (only the load torques ramp)
   // tensioner arm
   bool has_arm = false;
   int arm_pulley = -1;
@@ -94,8 +95,12 @@ class ChainModel {
   // ---- kinematics of the prescribed motion --------------------------------
   double ramp(double t) const;       ///< s(t) in [0, 1]
   double ramp_rate(double t) const;  ///< ds/dt [1/s]
-  double driving_omega(double t) const { return pulleys[driving].sense * driving_speed * ramp(t); }
-  double driving_alpha(double t) const { return pulleys[driving].sense * driving_speed * ramp_rate(t); }
+  double driving_omega(double t) const {
+    return pulleys[driving].sense * driving_speed * (spin_start ? 1.0 : ramp(t));
+  }
+  double driving_alpha(double t) const {
+    return spin_start ? 0.0 : pulleys[driving].sense * driving_speed * ramp_rate(t);
+  }
 
   // ---- evaluation ---------------------------------------------------------
   void update_candidates(const double* y);
