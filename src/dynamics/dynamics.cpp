@@ -84,6 +84,8 @@ void DynamicsOptions::validate() const {
   check_range(contact_margin > 0 && contact_margin < 0.1, "contact_margin", contact_margin, "(0, 0.1) m");
   check_range(stop_stiffness > 0, "stop_stiffness", stop_stiffness, "> 0 N m/rad");
   check_range(stop_damping >= 0, "stop_damping", stop_damping, ">= 0 N m s/rad");
+  check_range(wrap_margin_angle >= 0 && wrap_margin_angle < 3.14159, "wrap_margin_angle", wrap_margin_angle,
+              "[0, pi) rad");
   check_range(reference_spacing >= 0, "reference_spacing", reference_spacing, ">= 0 m");
   check_range(hysteresis_eta0 >= 0 && hysteresis_eta0 < 2, "hysteresis_eta0", hysteresis_eta0, "[0, 2)");
   check_range(hysteresis_f0 > 0, "hysteresis_f0", hysteresis_f0, "> 0 Hz");
@@ -235,9 +237,12 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     pm.load_torque = it != op.load_torque.end() ? it->second : 0.0;
     pm.on_arm = arm && j == ja;
     pm.centre = lay.centres[j];
+    pm.wrap_entry = lay.path.wraps[j].entry_polar_angle;
+    pm.wrap_angle = lay.path.wraps[j].angle;
     m.pulleys.push_back(pm);
     r_min = std::min(r_min, p.radius);
   }
+  m.wrap_margin = o.contact_on_wraps_only ? o.wrap_margin_angle : -1.0;
   m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
 
   // 3. nodes on the path. On a wrap the segments are tangent to the seated

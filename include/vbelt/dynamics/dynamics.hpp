@@ -92,6 +92,13 @@ struct DynamicsOptions {
   double arm_stiction_rate = 1e-2;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   double contact_margin = 2e-3;     ///< broad-phase margin: a segment is a contact candidate when it comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
+  /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
+  /// (false: every segment with every pulley). On the reconstructed 4LZ-6A
+  /// layout the span tensioner→driven2 passes ~1 mm inside driven1's pitch
+  /// circle; with contact everywhere it rides on driven1 and the friction
+  /// there raises the tensioner's outgoing span tension.
+  bool contact_on_wraps_only = false;
+  double wrap_margin_angle = 0.35;  ///< [rad] (20°)
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
   double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
   double reference_spacing = 0.0;   ///< node spacing the drive's k_c, c_p, c_b belong to [m]; 0: drive.contact.reference_spacing, else L0/200

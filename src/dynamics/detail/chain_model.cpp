@@ -305,7 +305,15 @@ void ChainModel::update_candidates(const double* y) {
       double lam = ((c.x - ax) * ex + (c.y - ay) * ey) / (ex * ex + ey * ey);
       lam = std::clamp(lam, 0.0, 1.0);
       const double dx = ax + lam * ex - c.x, dy = ay + lam * ey - c.y;
-      if (dx * dx + dy * dy < reach2) list.push_back(i);
+      if (!(dx * dx + dy * dy < reach2)) continue;
+      if (wrap_margin >= 0.0) {
+        // position along the static wrap, in the wrap's sense, from its entry
+        const auto& p = pulleys[j];
+        double a = p.sense * (std::atan2(dy, dx) - p.wrap_entry);
+        a = std::remainder(a - 0.5 * p.wrap_angle, 2.0 * 3.14159265358979323846) + 0.5 * p.wrap_angle;
+        if (a < -wrap_margin || a > p.wrap_angle + wrap_margin) continue;
+      }
+      list.push_back(i);
     }
   }
 }

@@ -32,6 +32,9 @@ struct PulleyModel {
   int state = -1;             ///< index of ω in y, −1 for the driving pulley
   bool on_arm = false;        ///< carried by the tensioner arm
   Vec2 centre;                ///< fixed centre [m] (initial centre if on the arm)
+  // static wrap arc, for the optional restriction of contact to the wraps
+  double wrap_entry = 0.0;    ///< polar angle of the wrap entry [rad]
+  double wrap_angle = 0.0;    ///< wrap angle [rad]
 };
 
 /// Instantaneous powers [W] and torques [N m] (quadrature integrands).
@@ -62,6 +65,7 @@ class ChainModel {
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
   double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
+  double wrap_margin = -1.0;       ///< < 0: contact anywhere; else only within the wrap arc ± this angle [rad]
   std::vector<PulleyModel> pulleys;
   int driving = 0;                 ///< index of the driving pulley
   double driving_speed = 0.0;      ///< Ω [rad/s] (magnitude)
