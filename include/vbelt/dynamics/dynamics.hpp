@@ -92,6 +92,13 @@ struct DynamicsOptions {
   double arm_stiction_rate = 1e-2;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   double contact_margin = 2e-3;     ///< broad-phase margin: a segment is a contact candidate when it comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
+  /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
+  /// (false: every segment with every pulley). On the reconstructed 4LZ-6A
+  /// layout the span tensioner→driven2 passes ~1 mm inside driven1's pitch
+  /// circle; with contact everywhere it rides on driven1 and the friction
+  /// there raises the tensioner's outgoing span tension.
+  bool contact_on_wraps_only = false;
+  double wrap_margin_angle = 0.35;  ///< [rad] (20°)
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
   double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
   double reference_spacing = 0.0;   ///< node spacing the drive's k_c, c_p, c_b belong to [m]; 0: drive.contact.reference_spacing, else L0/200
@@ -102,7 +109,11 @@ struct DynamicsOptions {
   double hysteresis_tension_eta = -1.0; ///< loss factor of tension cycles [-]; < 0: same η as bending
   double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
   double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
-  bool initial_spin = false;        ///< start with the belt running at the nominal speed (no ramp; tests, quick runs)
+  /// Start with the belt and all pulleys running at the nominal speeds (the
+  /// driving speed held from t = 0, only the load torques ramp over
+  /// ramp_time). Skips the slow friction spin-up of heavy idlers (the 4LZ-6A
+  /// idler, 0.7 kg m² on a back-side wrap, needs seconds to follow a ramp).
+  bool initial_spin = false;
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
 
   void validate() const;
