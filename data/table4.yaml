@@ -6,6 +6,21 @@
 # them (belt_sim --losses given); the extreme case has no published losses.
 title: 4LZ-6A single-factor study (paper Table IV) and extreme case
 drive: drive_4lz6a.yaml
+# Stage settings of the main job (docs/input_format.md; command-line options
+# override them). The loss source is the quasi-static belt theory (creep plus
+# the bending/tension hysteresis model, DESIGN §4-5): milliseconds per case.
+# `--losses dynamics` runs the SUNDIALS belt-chain model instead (minutes of
+# wall time per case at 200 nodes, see the dynamics benchmark), with the
+# options below; `--losses given` uses the paper's Tables V/VI.
+settings:
+  losses: quasi_static
+  load_profile: physical
+  dynamics:
+    # In the reconstructed layout the span tensioner -> driven2 passes inside
+    # driven1's pitch circle (layout warning); contact is restricted to the
+    # wrap arcs so that span does not ride on driven1.
+    contact_on_wraps_only: true
+    initial_spin: true
 defaults:
   tension: 120 N
   tension_meaning: slack_span

@@ -70,6 +70,9 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
     d.hysteresis_eta0 = dr.quantity_or("hysteresis_eta0", "1", d.hysteresis_eta0);
     d.hysteresis_f0 = dr.quantity_or("hysteresis_f0", "Hz", d.hysteresis_f0);
     d.hysteresis_n = dr.quantity_or("hysteresis_n", "1", d.hysteresis_n);
+    if (auto v = dr.opt_bool("initial_spin")) d.initial_spin = *v;
+    if (auto v = dr.opt_bool("contact_on_wraps_only")) d.contact_on_wraps_only = *v;
+    d.wrap_margin_angle = dr.quantity_or("wrap_margin_angle", "rad", d.wrap_margin_angle);
     dr.finish();
   }
   o.duration = r.quantity_or("duration", "s", o.duration);
