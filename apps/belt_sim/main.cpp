@@ -149,6 +149,8 @@ int main(int argc, char** argv) {
   print_summary(table, results);
   int failed = 0;
   for (const auto& r : results)
+    if (!r.dynamics_report.empty()) log += "case " + r.id + " dynamics: " + r.dynamics_report + "\n";
+  for (const auto& r : results)
     if (!r.ok) {
       ++failed;
       std::cerr << "belt_sim: " << r.error << "\n";

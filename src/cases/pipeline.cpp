@@ -136,7 +136,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
 
     stage = "losses";
     t0 = Clock::now();
-    r.losses = detail::compute_losses(c, st, options);
+    r.losses = detail::compute_losses(c, st, options, r.dynamics_report);
     mark(stage, t0);
 
     stage = "loads";
@@ -274,6 +274,7 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
     nlohmann::json timings;
     for (const auto& t : r.timings) timings[t.stage] = t.seconds;
     jr["stage_seconds"] = timings;
+    if (!r.dynamics_report.empty()) jr["dynamics_report"] = r.dynamics_report;
     j["cases"].push_back(jr);
     summary.add_row(std::move(row));
     if (!r.ok) continue;

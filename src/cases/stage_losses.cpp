@@ -1,10 +1,13 @@
 // Pipeline stage: power losses (dynamics to steady state, or given values).
+#include <cstdio>
+
 #include "detail/stages.hpp"
 #include "vbelt/losses/quasi_static.hpp"
 
 namespace vbelt::cases::detail {
 
-losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o) {
+losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
+                                   std::string& report) {
   if (o.loss_source == LossSource::Given) {
     if (!c.given_losses)
       throw InvalidInput(c.where, "losses",
@@ -28,6 +31,15 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
     return q.losses;
   }
   const auto result = dynamics::simulate(c, o.dynamics);
+  const auto& rep = result.report;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s after %d revolutions (t = %.3f s, last change %.3g); %ld steps, %ld Jacobians, %.1f s wall; "
+                "energy residual %.3g W of %.3g W input",
+                dynamics::to_string(rep.status), rep.revolutions, rep.time_reached, rep.max_relative_change,
+                rep.num_steps, rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
+                result.average.input_power);
+  report = buf;
   if (result.report.status != dynamics::SteadyStatus::Settled)
     throw SolverError("the belt-chain dynamics did not settle: " + result.report.message, result.report.time_reached,
                       "more settings.dynamics.max_revolutions, or --losses quasi_static for an estimate");
