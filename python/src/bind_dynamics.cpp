@@ -89,7 +89,11 @@ void init_dynamics(py::module_& m) {
                      "Loss factor of tension cycles [-]; < 0: same as bending.")
       .def_readwrite("curvature_threshold", &DynamicsOptions::curvature_threshold, "Curvature reversal threshold [1/m].")
       .def_readwrite("strain_threshold", &DynamicsOptions::strain_threshold, "Strain reversal threshold [-].")
-      .def_readwrite("initial_spin", &DynamicsOptions::initial_spin, "Start at the nominal speed (no ramp).")
+      .def_readwrite("contact_on_wraps_only", &DynamicsOptions::contact_on_wraps_only,
+                     "Restrict contact to each pulley's static wrap arc +- wrap_margin_angle.")
+      .def_readwrite("wrap_margin_angle", &DynamicsOptions::wrap_margin_angle, "[rad].")
+      .def_readwrite("initial_spin", &DynamicsOptions::initial_spin,
+                     "Start with belt and pulleys at the nominal speeds; only the load torques ramp.")
       .def_readwrite("record_histories", &DynamicsOptions::record_histories, "Keep the time histories.")
       .def("validate", &DynamicsOptions::validate, "InvalidInputError naming the field, value and range.");
 

@@ -3096,6 +3096,14 @@ class DynamicsOptions:
     def contact_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def contact_on_wraps_only(self) -> bool:
+        """
+        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle.
+        """
+    @contact_on_wraps_only.setter
+    def contact_on_wraps_only(self, arg0: bool) -> None:
+        ...
+    @property
     def curvature_threshold(self) -> float:
         """
         Curvature reversal threshold [1/m].
@@ -3138,7 +3146,7 @@ class DynamicsOptions:
     @property
     def initial_spin(self) -> bool:
         """
-        Start at the nominal speed (no ramp).
+        Start with belt and pulleys at the nominal speeds; only the load torques ramp.
         """
     @initial_spin.setter
     def initial_spin(self, arg0: bool) -> None:
@@ -3310,6 +3318,14 @@ class DynamicsOptions:
         """
     @tensioner_friction_torque.setter
     def tensioner_friction_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wrap_margin_angle(self) -> float:
+        """
+        [rad].
+        """
+    @wrap_margin_angle.setter
+    def wrap_margin_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SteadyStatus(enum.Enum):
     """
