@@ -152,7 +152,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
     stage = "life";
     t0 = Clock::now();
     r.life_factor = life::life_factor(units::celsius(r.T_steady_C), options.life);
-    std::vector<double> TK(r.T_mean_C.size());
+    std::vector<double> TK(r.T_max_C.size());
     std::transform(r.T_max_C.begin(), r.T_max_C.end(), TK.begin(), [](double v) { return units::celsius(v); });
     r.consumed_life_transient = life::miner_damage(r.time_s, TK, options.life);
     mark(stage, t0);

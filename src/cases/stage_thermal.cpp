@@ -86,17 +86,18 @@ struct ThermalRun {
 
 class CoupledSection {
  public:
-  CoupledSection(const thermal::Mesh& mesh, thermal::HeatLoads loads, std::vector<PulleyLump> pulleys, double h_b,
-                 double hc, double belt_length, double ambient, double dt)
-      : mesh_(mesh), pulleys_(std::move(pulleys)), h_b_(h_b), hc_(hc), L_(belt_length), Ta_(ambient),
+  // The flanks keep their convection h_b (T_a − T) and gain the thermal
+  // module's contact term h_c Φ (T_c − T), Φ = Σ φ_j, T_c = Σ φ_j T_j / Φ:
+  // only T_c changes from step to step (right-hand side only).
+  CoupledSection(const thermal::Mesh& mesh, thermal::HeatLoads loads, std::vector<PulleyLump> pulleys, double hc,
+                 double belt_length, double ambient, double dt)
+      : mesh_(mesh), pulleys_(std::move(pulleys)), hc_(hc), L_(belt_length), Ta_(ambient),
         flanks_(mesh.tag_id("flanks")), P_(mesh.boundary_length(flanks_)) {
-    phi_sum_ = 0.0;
     for (const auto& q : pulleys_) phi_sum_ += q.fraction;
-    h_flank_ = h_b_ + hc_ * phi_sum_;
     for (auto& b : loads.boundaries)
       if (b.tag == "flanks") {
-        b.heat_transfer_coeff = h_flank_;
-        b.reference_temperature = flank_reference();
+        b.contact_conductance = hc_ * phi_sum_;
+        b.contact_temperature = contact_temperature();
       }
     thermal::SolverOptions so;
     so.time_step = dt;
@@ -104,11 +105,12 @@ class CoupledSection {
     loc_ = thermal::locate(mesh_, thermal::default_sensor_point(mesh_));
   }
 
-  // T_ref of the flanks: (h_b T_a + h_c Σ φ_j T_j) / h_flank.
-  double flank_reference() const {
-    double s = h_b_ * Ta_;
-    for (const auto& q : pulleys_) s += hc_ * q.fraction * q.T;
-    return s / h_flank_;
+  // T_c = Σ φ_j T_j / Σ φ_j (T_a without pulleys).
+  double contact_temperature() const {
+    if (phi_sum_ <= 0.0) return Ta_;
+    double s = 0.0;
+    for (const auto& q : pulleys_) s += q.fraction * q.T;
+    return s / phi_sum_;
   }
 
   // ∮_flanks T ds of a nodal field (exact for P1/P2 edge interpolation) [K m].
@@ -125,25 +127,25 @@ class CoupledSection {
     return integral;
   }
 
-  // Coupled steady state. The belt's steady field is affine in x = T_ref − T_a:
+  // Coupled steady state. The belt's steady field is affine in x = T_c − T_a:
   // T = A + x G (two solves). Each pulley's steady balance gives T_j = c_j + d_j x,
-  // and T_ref's definition closes a scalar linear equation for x.
+  // and T_c's definition closes a scalar linear equation for x.
   std::vector<double> steady() {
-    solver_->set_reference_temperature("flanks", Ta_);
+    solver_->set_contact_temperature("flanks", Ta_);
     const std::vector<double> fA = solver_->solve_steady();
-    if (pulleys_.empty() || hc_ == 0.0) return fA;
-    solver_->set_reference_temperature("flanks", Ta_ + 1.0);
+    if (pulleys_.empty() || hc_ == 0.0 || phi_sum_ <= 0.0) return fA;
+    solver_->set_contact_temperature("flanks", Ta_ + 1.0);
     std::vector<double> fG = solver_->solve_steady();
     for (std::size_t i = 0; i < fG.size(); ++i) fG[i] -= fA[i];
     const double IA = flank_integral(fA), IG = flank_integral(fG);
-    double num = 0.0, den = h_flank_;
+    double num = 0.0, den = phi_sum_;
     for (const auto& q : pulleys_) {
       const double k = hc_ * q.fraction * L_;
       const double denom = q.h_area + k * P_;
       const double cj = (q.heat_in + q.h_area * Ta_ + k * IA) / denom;
       const double dj = k * IG / denom;
-      num += hc_ * q.fraction * (cj - Ta_);
-      den -= hc_ * q.fraction * dj;
+      num += q.fraction * (cj - Ta_);
+      den -= q.fraction * dj;
     }
     const double x = num / den;
     std::vector<double> f(fA.size());
@@ -154,7 +156,7 @@ class CoupledSection {
   // One step of the belt (pulley temperatures lagged), then the pulleys
   // (implicit Euler): C (T⁺ − T)/dt = Q_in − hA (T⁺ − T_a) − h_c φ L (P T⁺ − ∮T).
   void step(double dt) {
-    solver_->set_reference_temperature("flanks", flank_reference());
+    solver_->set_contact_temperature("flanks", contact_temperature());
     solver_->step();
     const double integral = flank_integral(solver_->temperature());
     for (auto& q : pulleys_) {
@@ -178,15 +180,15 @@ class CoupledSection {
  private:
   const thermal::Mesh& mesh_;
   std::vector<PulleyLump> pulleys_;
-  double h_b_, hc_, L_, Ta_;
+  double hc_, L_, Ta_;
   int flanks_;
-  double P_, phi_sum_ = 0.0, h_flank_ = 0.0;
+  double P_, phi_sum_ = 0.0;
   std::unique_ptr<thermal::HeatSolver> solver_;
   thermal::PointLocation loc_;
 };
 
 // Steady band of DESIGN §7: within max(0.5 K, 1 % of the rise) of the steady value.
-double steady_band(double initial, double final_value) { return std::max(0.5, 0.01 * std::abs(final_value - initial)); }
+constexpr double band_abs = 0.5, band_rel = 0.01;
 
 // Run from ambient: at least `min_duration`; if `settle`, go on until the
 // sensor is within the steady band (at most `max_duration`).
@@ -195,7 +197,7 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
   ThermalRun run;
   run.steady_field = sec.steady();
   run.steady_sensor = sec.sensor(run.steady_field);
-  const double band = steady_band(Ta, run.steady_sensor);
+  const double band = std::max(band_abs, band_rel * std::abs(run.steady_sensor - Ta));
   sec.record(run);
   const int min_steps = static_cast<int>(std::ceil(min_duration / dt - 1e-9));
   const int max_steps = static_cast<int>(std::ceil(std::max(min_duration, max_duration) / dt - 1e-9));
@@ -204,10 +206,7 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
     sec.record(run);
     if (n >= min_steps && (!settle || std::abs(run.tsens.back() - run.steady_sensor) <= band)) break;
   }
-  for (std::size_t i = run.t.size(); i-- > 0;) {
-    if (std::abs(run.tsens[i] - run.steady_sensor) > band) break;
-    run.time_to_steady = run.t[i];
-  }
+  run.time_to_steady = thermal::time_to_steady(run.t, run.tsens, run.steady_sensor, band_abs, band_rel);
   run.final_field = sec.field();
   return run;
 }
@@ -237,10 +236,10 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
     pulleys.push_back(q);
   }
 
-  CoupledSection uncoupled(mesh, loads, {}, r.h_b, 0.0, L, Ta, o.time_step);
+  CoupledSection uncoupled(mesh, loads, {}, 0.0, L, Ta, o.time_step);
   ThermalRun run;
   if (o.pulley_coupling) {
-    CoupledSection coupled(mesh, loads, pulleys, r.h_b, o.contact_conductance, L, Ta, o.time_step);
+    CoupledSection coupled(mesh, loads, pulleys, o.contact_conductance, L, Ta, o.time_step);
     run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
     // The uncoupled paper model over the unsteady phase, for the report.
     const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0);

@@ -11,9 +11,9 @@
 //   Q_j = h_c φ_j L_b ∮_flanks (T_j − T) ds     (heat from pulley j into the belt),
 // with C_j = m_j c_steel, φ_j = r_j θ_j / L_b the fraction of the belt in
 // contact with pulley j, h_c the belt–groove contact conductance. On the
-// belt section the flanks see convection to air and, smeared over the
-// revolution, the contact conductance: h_flank = h_b + h_c Σφ_j,
-// T_ref = (h_b T_a + h_c Σ φ_j T_j)/h_flank. The pulleys are advanced with
+// belt section the flanks see convection to air h_b (T_a − T) and, smeared
+// over the revolution, the contact term h_c Σφ_j (T_c − T) with
+// T_c = Σ φ_j T_j / Σ φ_j. The pulleys are advanced with
 // the same step as the FEM (implicit Euler, after the belt step).
 // Assumptions: pulley convection uses the belt's h_b(V) on the pulley's
 // faces and rim; masses from the drive file or a solid steel disc of the
