@@ -81,6 +81,7 @@ void DynamicsOptions::validate() const {
               "<= 0 (use the drive's) or (0, 1) m/s");
   check_range(arm_stiction_rate > 0 && arm_stiction_rate < 10, "arm_stiction_rate", arm_stiction_rate,
               "(0, 10) rad/s");
+  check_range(contact_points >= 1 && contact_points <= 4, "contact_points", contact_points, "[1, 4]");
   check_range(contact_margin > 0 && contact_margin < 0.1, "contact_margin", contact_margin, "(0, 0.1) m");
   check_range(stop_stiffness > 0, "stop_stiffness", stop_stiffness, "> 0 N m/rad");
   check_range(stop_damping >= 0, "stop_damping", stop_damping, ">= 0 N m s/rad");
@@ -242,6 +243,22 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     m.pulleys.push_back(pm);
     r_min = std::min(r_min, p.radius);
   }
+  {
+    // Gauss-Legendre points on [0, 1]
+    static const std::vector<std::vector<double>> xs = {
+        {0.0}, {-0.5773502691896257, 0.5773502691896257}, {-0.7745966692414834, 0.0, 0.7745966692414834},
+        {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526}};
+    static const std::vector<std::vector<double>> ws = {
+        {2.0}, {1.0, 1.0}, {0.5555555555555556, 0.8888888888888888, 0.5555555555555556},
+        {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538}};
+    const auto q = static_cast<std::size_t>(o.contact_points - 1);
+    m.contact_points.clear();
+    m.contact_weights.clear();
+    for (std::size_t g = 0; g < xs[q].size(); ++g) {
+      m.contact_points.push_back(0.5 * (1.0 + xs[q][g]));
+      m.contact_weights.push_back(0.5 * ws[q][g]);
+    }
+  }
   m.wrap_margin = o.contact_on_wraps_only ? o.wrap_margin_angle : -1.0;
   m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
 
@@ -263,7 +280,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = drive.pulleys[j].radius;
-    const double fn = T_inst * l / R;  // segment share of the wrap pressure
+    const double fn = T_inst * l / R;  // one piece's share of the wrap pressure
     const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
     const double rho = R - seat;
     const double half = std::atan(0.5 * l / rho);

@@ -15,17 +15,21 @@
 //   Tensioner arm: angle θ about the pivot, inertia m_a a² [kg m²]; moment =
 //     belt moment + spring (M_pre − k_t (θ − θ_s)) − M_c θ̇/√(θ̇² + ω_s²)
 //     (regularized Coulomb) + penalty stops outside [θ_min, θ_max].
-//   Contact of belt segment i (nodes i, i+1) with pulley j (paper eq. 1) at
-//     the segment's point p closest to the centre: δ = R_j − |p − c_j|,
-//     F_N = k_c δ⁺^e + step(δ, 0, 0, δ_p, c_p) δ̇ (cubic step), F_N ≥ 0
-//     (smooth positive parts, width 5 µm / 10 % of the elastic force), with
-//     k_c and c_p scaled by l0/l_ref; the force acts at p and is shared by
-//     the two nodes. Segment contact lets the chain wrap as a circumscribed
-//     polygon without a radial impact at every node entry. In a V-groove of included angle β the
+//   Contact (paper eq. 1) on a smooth belt surface: the uniform quadratic
+//     B-spline of the node polygon, p(s) = Σ w_k(s) q_k over the nodes
+//     i−1, i, i+1 of piece i (C¹, tangent to each chord at its midpoint,
+//     straight on a span, within O((l0/R)⁴ R) of the circle on a seated
+//     wrap), evaluated at contact_points Gauss points per piece. At a point:
+//     δ = R_j − |p − c_j|, F_N = g (k_c δ⁺^e + step(δ, 0, 0, δ_p, c_p) δ̇)
+//     (cubic step, g the Gauss weight), F_N ≥ 0 (smooth positive parts,
+//     width 5 µm / 10 % of the elastic force), with k_c and c_p scaled by
+//     l0/l_ref; the force is shared by the three nodes with the weights
+//     w_k. A belt point thus closes onto a pulley tangentially: no chordal
+//     impact at every node entry. In a V-groove of included angle β the
 //     flank normal force is F_N/(2 sin(β/2)) per flank and the friction
 //     capacity μ' F_N with μ' = μ/sin(β/2); on a flat (back-side) pulley μ.
 //     Friction: F_t = −μ' F_N v_t/√(v_t² + v_s²) (regularized Coulomb),
-//     v_t the tangential velocity of the node relative to the pulley rim.
+//     v_t the tangential velocity of the belt point relative to the rim.
 //   Bending/tension hysteresis (DESIGN §5), post-processed from every node's
 //     curvature and every element's strain history: each half-cycle of range
 //     Δκ dissipates (π/2) η EI Δκ² l0 (a pass 0 → 1/R → 0 gives π η EI l0/R²),
@@ -91,9 +95,12 @@ struct DynamicsOptions {
   /// Much smaller values lock the arm where it starts.
   double arm_stiction_rate = 1e-2;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
-  double contact_margin = 2e-3;     ///< broad-phase margin: a segment is a contact candidate when it comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
+  /// Gauss points per contact piece (the B-spline piece of one node, see the
+  /// model notes above) [-], 1..4.
+  int contact_points = 2;
+  double contact_margin = 2e-3;     ///< broad-phase margin: a contact piece is a candidate when one of its points comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
   /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
-  /// (false: every segment with every pulley). On the reconstructed 4LZ-6A
+  /// (false: every piece with every pulley). On the reconstructed 4LZ-6A
   /// layout the span tensioner→driven2 passes ~1 mm inside driven1's pitch
   /// circle; with contact everywhere it rides on driven1 and the friction
   /// there raises the tensioner's outgoing span tension.

@@ -63,39 +63,52 @@ void bending(const ChainModel& m, const S* q[3], const S* u[3], S* f[3], double*
   if (damper_power) *damper_power = m.bending_damping * value(phi_dot) * value(phi_dot);
 }
 
-// ---- contact of one belt segment with one pulley (paper eq. 1) -----------
-// The segment a–b (a straight element of the chain) touches the pulley circle
-// at its point closest to the centre, p = a + λ (b − a), λ ∈ [0, 1]; the
-// penetration is δ = R − |p − c|. Segment (not node) contact makes the chain
-// wrap as a circumscribed polygon: a segment rolls onto the pulley without
-// the radial impact a node would make at every entry (no chordal action).
-// Inputs: qa(0,1) qb(2,3) ua(4,5) ub(6,7) ω(8) θ(9) θ̇(10).
-// Outputs: force on a (0,1), on b (2,3), torque on the pulley about its axle
-// (4), moment on the tensioner arm about the pivot (5).
+// ---- contact of one belt element with one pulley (paper eq. 1) -----------
+// Smooth contact geometry. The belt surface that touches the pulleys is the
+// uniform quadratic B-spline of the node polygon: the piece of node i runs
+// from the midpoint of chord (i−1, i) to that of (i, i+1),
+//   p(s) = w0 q_{i−1} + w1 q_i + w2 q_{i+1},
+//   w0 = (1 − s)²/2, w1 = −s² + s + 1/2, w2 = s²/2,  s ∈ [0, 1],
+// and the material point's velocity is v(s) = Σ w_k u_k. The curve is C¹
+// (tangent to every chord at its midpoint), straight where the nodes are
+// collinear, and within O((l/R)⁴ R) of the circle on a seated circumscribed
+// polygon, so a belt point closes onto a pulley tangentially: no chordal
+// impact when a node enters a wrap and no kink in the contact force (the
+// previous segment contact at the closest point had both). The contact law
+// is evaluated at Q Gauss points per piece (weights g_q, Σ g_q = 1), each
+// carrying g_q of the element's k_c and c_p; the force at a point is shared
+// by the three nodes with the weights w_k (virtual work).
+// At a point: δ = R − |p − c|,
+//   F_N = k δ⁺^e + step(δ, 0, 0, δ_p, 1) c_p δ̇, smooth max(F_N, 0),
+//   F_t = −μ' F_N v_t/√(v_t² + v_s²), v_t = (v − v_c)·t − ω |p − c|.
+// Inputs: q_{i−1}(0,1) q_i(2,3) q_{i+1}(4,5) u_{i−1}(6,7) u_i(8,9)
+// u_{i+1}(10,11) ω(12) θ(13) θ̇(14). Outputs: force on the three nodes
+// (0..5), torque on the pulley about its axle (6), moment on the tensioner
+// arm about the pivot (7).
+constexpr int kContactInputs = 15;
+constexpr int kContactOutputs = 8;
 struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
 };
 template <class S>
-bool contact(const ChainModel& m, const PulleyModel& p, const S* in, S out[6], ContactPower* pw) {
+bool contact(const ChainModel& m, const PulleyModel& p, const S* in, double s, double weight, S out[8],
+             ContactPower* pw) {
   S cx, cy, cdx, cdy;
   if (p.on_arm) {
-    const S ct = cos(in[9]), st = sin(in[9]);
+    const S ct = cos(in[13]), st = sin(in[13]);
     cx = m.pivot.x + m.arm_length * ct;
     cy = m.pivot.y + m.arm_length * st;
-    cdx = -m.arm_length * st * in[10];
-    cdy = m.arm_length * ct * in[10];
+    cdx = -m.arm_length * st * in[14];
+    cdy = m.arm_length * ct * in[14];
   } else {
     cx = p.centre.x;
     cy = p.centre.y;
     cdx = 0.0;
     cdy = 0.0;
   }
-  const S ex = in[2] - in[0], ey = in[3] - in[1];
-  const S len2 = ex * ex + ey * ey;
-  S lam = ((cx - in[0]) * ex + (cy - in[1]) * ey) / len2;
-  if (value(lam) < 0.0) lam = 0.0;
-  if (value(lam) > 1.0) lam = 1.0;
-  const S px = in[0] + lam * ex, py = in[1] + lam * ey;
+  const double w0 = 0.5 * (1.0 - s) * (1.0 - s), w2 = 0.5 * s * s, w1 = 1.0 - w0 - w2;
+  const S px = w0 * in[0] + w1 * in[2] + w2 * in[4];
+  const S py = w0 * in[1] + w1 * in[3] + w2 * in[5];
   const S rx = px - cx, ry = py - cy;
   const S dist = sqrt(rx * rx + ry * ry);
   const S delta = p.radius - dist;
@@ -108,11 +121,10 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, S out[6], C
   const S delta_pos = 0.5 * (delta + sqrt(delta * delta + ds * ds));
   const S nx = rx / dist, ny = ry / dist;
   const S tx = -ny, ty = nx;
-  const S one_minus = 1.0 - lam;
-  const S vx = one_minus * in[4] + lam * in[6] - cdx;
-  const S vy = one_minus * in[5] + lam * in[7] - cdy;
+  const S vx = w0 * in[6] + w1 * in[8] + w2 * in[10] - cdx;
+  const S vy = w0 * in[7] + w1 * in[9] + w2 * in[11] - cdy;
   const S delta_dot = -(vx * nx + vy * ny);
-  const S elastic = m.contact_stiffness * pow(delta_pos, m.contact_exponent);
+  const S elastic = weight * m.contact_stiffness * pow(delta_pos, m.contact_exponent);
   S step;
   if (value(delta) <= 0.0) {
     step = 0.0;
@@ -122,31 +134,33 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, S out[6], C
     const S x = delta / m.damping_depth;
     step = x * x * (3.0 - 2.0 * x);
   }
-  const S raw = elastic + step * m.contact_damping * delta_dot;
+  const S raw = elastic + step * (weight * m.contact_damping) * delta_dot;
   // smooth max(raw, 0): no adhesion while separating, without a kink
   const S soft = 0.1 * elastic;
   const S normal = 0.5 * (raw + sqrt(raw * raw + soft * soft));
-  const S vt = vx * tx + vy * ty - in[8] * dist;
+  const S vt = vx * tx + vy * ty - in[12] * dist;
   const double vs = m.stiction_velocity;
   const S tangential = -p.friction * normal * vt / sqrt(vt * vt + vs * vs);
   const S fx = normal * nx + tangential * tx;
   const S fy = normal * ny + tangential * ty;
-  out[0] = one_minus * fx;
-  out[1] = one_minus * fy;
-  out[2] = lam * fx;
-  out[3] = lam * fy;
-  out[4] = -dist * tangential;
+  out[0] = w0 * fx;
+  out[1] = w0 * fy;
+  out[2] = w1 * fx;
+  out[3] = w1 * fy;
+  out[4] = w2 * fx;
+  out[5] = w2 * fy;
+  out[6] = -dist * tangential;
   if (p.on_arm) {
     // moment about the pivot of the force on the pulley, −F, at its centre
-    out[5] = -((cx - m.pivot.x) * fy - (cy - m.pivot.y) * fx);
+    out[7] = -((cx - m.pivot.x) * fy - (cy - m.pivot.y) * fx);
   } else {
-    out[5] = 0.0;
+    out[7] = 0.0;
   }
   if (pw) {
     pw->friction = -value(tangential) * value(vt);
     pw->damping = (value(normal) - value(elastic)) * value(delta_dot);
     // potential of the elastic law in δ⁺ (dδ⁺/dδ ≈ 1 where the force matters)
-    pw->potential = m.contact_stiffness * std::pow(value(delta_pos), m.contact_exponent + 1.0) /
+    pw->potential = weight * m.contact_stiffness * std::pow(value(delta_pos), m.contact_exponent + 1.0) /
                     (m.contact_exponent + 1.0);
   }
   return true;
@@ -173,20 +187,26 @@ S arm_moment(const ChainModel& m, const S& theta, const S& theta_dot, double* lo
 
 inline int wrap(int i, int n) { return (i % n + n) % n; }
 
-// Inputs of the contact of segment i (nodes i, i+1) with pulley p.
-void gather(const ChainModel& m, int i, double om, double theta, double theta_dot, const double* y, double in[11]) {
-  const int b = (i + 1 == m.num_nodes) ? 0 : i + 1;
-  in[0] = y[m.iq(i)];
-  in[1] = y[m.iq(i) + 1];
-  in[2] = y[m.iq(b)];
-  in[3] = y[m.iq(b) + 1];
-  in[4] = y[m.iu(i)];
-  in[5] = y[m.iu(i) + 1];
-  in[6] = y[m.iu(b)];
-  in[7] = y[m.iu(b) + 1];
-  in[8] = om;
-  in[9] = theta;
-  in[10] = theta_dot;
+// Nodes of the contact piece of node i: i−1, i, i+1.
+inline void piece_nodes(const ChainModel& m, int i, int idx[3]) {
+  idx[0] = (i == 0) ? m.num_nodes - 1 : i - 1;
+  idx[1] = i;
+  idx[2] = (i + 1 == m.num_nodes) ? 0 : i + 1;
+}
+
+// Inputs of the contact of piece i with a pulley.
+void gather(const ChainModel& m, int i, double om, double theta, double theta_dot, const double* y,
+            double in[kContactInputs]) {
+  int idx[3];
+  piece_nodes(m, i, idx);
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 2; ++c) {
+      in[2 * a + c] = y[m.iq(idx[a]) + c];
+      in[6 + 2 * a + c] = y[m.iu(idx[a]) + c];
+    }
+  in[12] = om;
+  in[13] = theta;
+  in[14] = theta_dot;
 }
 
 }  // namespace
@@ -292,28 +312,35 @@ long long ChainModel::slot(int row, int col) const {
 }
 
 void ChainModel::update_candidates(const double* y) {
+  // A piece is a candidate when one of its contact points comes within
+  // R + margin of the pulley centre (and, optionally, lies on the static
+  // wrap arc ± wrap_margin).
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     auto& list = candidates[j];
     list.clear();
+    const auto& p = pulleys[j];
     const Vec2 c = centre(static_cast<int>(j), y);
-    const double reach = pulleys[j].radius + contact_margin;
+    const double reach = p.radius + contact_margin;
     const double reach2 = reach * reach;
     for (int i = 0; i < num_nodes; ++i) {
-      const int b = (i + 1 == num_nodes) ? 0 : i + 1;
-      const double ax = y[iq(i)], ay = y[iq(i) + 1];
-      const double ex = y[iq(b)] - ax, ey = y[iq(b) + 1] - ay;
-      double lam = ((c.x - ax) * ex + (c.y - ay) * ey) / (ex * ex + ey * ey);
-      lam = std::clamp(lam, 0.0, 1.0);
-      const double dx = ax + lam * ex - c.x, dy = ay + lam * ey - c.y;
-      if (!(dx * dx + dy * dy < reach2)) continue;
-      if (wrap_margin >= 0.0) {
-        // position along the static wrap, in the wrap's sense, from its entry
-        const auto& p = pulleys[j];
-        double a = p.sense * (std::atan2(dy, dx) - p.wrap_entry);
-        a = std::remainder(a - 0.5 * p.wrap_angle, 2.0 * 3.14159265358979323846) + 0.5 * p.wrap_angle;
-        if (a < -wrap_margin || a > p.wrap_angle + wrap_margin) continue;
+      int idx[3];
+      piece_nodes(*this, i, idx);
+      bool near = false;
+      for (double s : contact_points) {
+        const double w0 = 0.5 * (1.0 - s) * (1.0 - s), w2 = 0.5 * s * s, w1 = 1.0 - w0 - w2;
+        const double dx = w0 * y[iq(idx[0])] + w1 * y[iq(idx[1])] + w2 * y[iq(idx[2])] - c.x;
+        const double dy = w0 * y[iq(idx[0]) + 1] + w1 * y[iq(idx[1]) + 1] + w2 * y[iq(idx[2]) + 1] - c.y;
+        if (!(dx * dx + dy * dy < reach2)) continue;
+        if (wrap_margin >= 0.0) {
+          // position along the static wrap, in the wrap's sense, from its entry
+          double a = p.sense * (std::atan2(dy, dx) - p.wrap_entry);
+          a = std::remainder(a - 0.5 * p.wrap_angle, 2.0 * 3.14159265358979323846) + 0.5 * p.wrap_angle;
+          if (a < -wrap_margin || a > p.wrap_angle + wrap_margin) continue;
+        }
+        near = true;
+        break;
       }
-      list.push_back(i);
+      if (near) list.push_back(i);
     }
   }
 }
@@ -362,19 +389,22 @@ void ChainModel::rhs(double t, const double* y, double* ydot) const {
     const double om = omega(static_cast<int>(j), t, y);
     double torque = 0.0, fric = 0.0, damp = 0.0;
     for (int i : candidates[j]) {
-      double in[11], out[6];
-      ContactPower cp;
+      double in[kContactInputs], out[kContactOutputs];
       gather(*this, i, om, theta, theta_dot, y, in);
-      if (!contact<double>(*this, p, in, out, &cp)) continue;
-      const int b = (i + 1 == nn) ? 0 : i + 1;
-      acc[2 * i] += out[0];
-      acc[2 * i + 1] += out[1];
-      acc[2 * b] += out[2];
-      acc[2 * b + 1] += out[3];
-      torque += out[4];
-      arm_belt += out[5];
-      fric += cp.friction;
-      damp += cp.damping;
+      int idx[3];
+      piece_nodes(*this, i, idx);
+      for (std::size_t g = 0; g < contact_points.size(); ++g) {
+        ContactPower cp;
+        if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, &cp)) continue;
+        for (int a = 0; a < 3; ++a) {
+          acc[2 * idx[a]] += out[2 * a];
+          acc[2 * idx[a] + 1] += out[2 * a + 1];
+        }
+        torque += out[6];
+        arm_belt += out[7];
+        fric += cp.friction;
+        damp += cp.damping;
+      }
     }
     quad[1 + j] = fric;
     quad[1 + np + j] = damp;
@@ -448,35 +478,48 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         for (int k = 0; k < 12; ++k)
           values[slot(iu(idx[a]) + r, cols[k])] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
   }
-  // contacts: inputs qa qb ua ub ω θ θ̇ (see contact())
-  using D11 = Dual<11>;
+  // contacts: inputs q u of the piece's three nodes, ω, θ, θ̇ (see contact())
+  using DC = Dual<kContactInputs>;
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
     for (int i : candidates[j]) {
-      double inv[11];
+      double inv[kContactInputs];
       gather(*this, i, om, theta, theta_dot, y, inv);
-      D11 in[11];
-      for (int k = 0; k < 11; ++k) in[k] = D11::variable(inv[k], k);
-      if (p.state < 0) in[8] = D11(om);
-      D11 out[6];
-      if (!contact<D11>(*this, p, in, out, nullptr)) continue;
-      const int b = (i + 1 == nn) ? 0 : i + 1;
-      int cols[11] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1, p.state, -1, -1};
-      if (p.on_arm) {
-        cols[9] = itheta();
-        cols[10] = itheta_dot();
-      }
-      const int rows[6] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1, p.state, p.on_arm ? itheta_dot() : -1};
-      const double scale[6] = {inv_m, inv_m, inv_m, inv_m, 1.0 / p.inertia, has_arm ? 1.0 / arm_inertia : 0.0};
-      for (int r = 0; r < 6; ++r) {
-        if (rows[r] < 0) continue;
-        for (int k = 0; k < 11; ++k) {
-          if (cols[k] < 0) continue;
-          const double v = out[r].d[static_cast<std::size_t>(k)];
-          if (v != 0.0) values[slot(rows[r], cols[k])] += v * scale[r];
+      DC in[kContactInputs];
+      for (int k = 0; k < kContactInputs; ++k) in[k] = DC::variable(inv[k], k);
+      if (p.state < 0) in[12] = DC(om);
+      int idx[3];
+      piece_nodes(*this, i, idx);
+      int cols[kContactInputs];
+      int rows[kContactOutputs];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          cols[2 * a + c] = iq(idx[a]) + c;
+          cols[6 + 2 * a + c] = iu(idx[a]) + c;
+          rows[2 * a + c] = iu(idx[a]) + c;
+        }
+      cols[12] = p.state;
+      cols[13] = p.on_arm ? itheta() : -1;
+      cols[14] = p.on_arm ? itheta_dot() : -1;
+      rows[6] = p.state;
+      rows[7] = p.on_arm ? itheta_dot() : -1;
+      double scale[kContactOutputs];
+      for (int r = 0; r < 6; ++r) scale[r] = inv_m;
+      scale[6] = 1.0 / p.inertia;
+      scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
+      for (std::size_t g = 0; g < contact_points.size(); ++g) {
+        DC out[kContactOutputs];
+        if (!contact<DC>(*this, p, in, contact_points[g], contact_weights[g], out, nullptr)) continue;
+        for (int r = 0; r < kContactOutputs; ++r) {
+          if (rows[r] < 0) continue;
+          for (int k = 0; k < kContactInputs; ++k) {
+            if (cols[k] < 0) continue;
+            const double v = out[r].d[static_cast<std::size_t>(k)];
+            if (v != 0.0) values[slot(rows[r], cols[k])] += v * scale[r];
+          }
         }
       }
     }
@@ -518,13 +561,15 @@ void ChainModel::powers(double t, const double* y, PowerTerms& pw) const {
     const double om = omega(static_cast<int>(j), t, y);
     double torque = 0.0;
     for (int i : candidates[j]) {
-      double in[11], out[6];
-      ContactPower cp;
+      double in[kContactInputs], out[kContactOutputs];
       gather(*this, i, om, theta, theta_dot, y, in);
-      if (!contact<double>(*this, p, in, out, &cp)) continue;
-      torque += out[4];
-      pw.friction[j] += cp.friction;
-      pw.contact_damping[j] += cp.damping;
+      for (std::size_t g = 0; g < contact_points.size(); ++g) {
+        ContactPower cp;
+        if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, &cp)) continue;
+        torque += out[6];
+        pw.friction[j] += cp.friction;
+        pw.contact_damping[j] += cp.damping;
+      }
     }
     pw.belt_torque[j] = torque * p.sense;
     if (p.state >= 0) {
@@ -560,10 +605,13 @@ double ChainModel::energy(double t, const double* y) const {
     const double theta = has_arm ? y[itheta()] : 0.0;
     const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
     for (int i : candidates[j]) {
-      double in[11], out[6];
-      ContactPower cp;
+      double in[kContactInputs], out[kContactOutputs];
       gather(*this, i, om, theta, theta_dot, y, in);
-      if (contact<double>(*this, pulleys[j], in, out, &cp)) e += cp.potential;
+      for (std::size_t g = 0; g < contact_points.size(); ++g) {
+        ContactPower cp;
+        if (contact<double>(*this, pulleys[j], in, contact_points[g], contact_weights[g], out, &cp))
+          e += cp.potential;
+      }
     }
   }
   if (has_arm) {
@@ -607,11 +655,13 @@ Vec2 ChainModel::pulley_force(const double* y, int j, double t) const {
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   Vec2 f;
   for (int i : candidates[static_cast<std::size_t>(j)]) {
-    double in[11], out[6];
+    double in[kContactInputs], out[kContactOutputs];
     gather(*this, i, om, theta, theta_dot, y, in);
-    if (!contact<double>(*this, p, in, out, nullptr)) continue;
-    f.x -= out[0] + out[2];
-    f.y -= out[1] + out[3];
+    for (std::size_t g = 0; g < contact_points.size(); ++g) {
+      if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, nullptr)) continue;
+      f.x -= out[0] + out[2] + out[4];
+      f.y -= out[1] + out[3] + out[5];
+    }
   }
   return f;
 }

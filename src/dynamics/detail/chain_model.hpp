@@ -65,6 +65,9 @@ class ChainModel {
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
   double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
+  /// Gauss points s_q on [0, 1] of each contact piece and their weights g_q
+  /// (Σ g_q = 1); see contact() in chain_model.cpp.
+  std::vector<double> contact_points{0.5}, contact_weights{1.0};
   double wrap_margin = -1.0;       ///< < 0: contact anywhere; else only within the wrap arc ± this angle [rad]
   std::vector<PulleyModel> pulleys;
   int driving = 0;                 ///< index of the driving pulley
@@ -129,7 +132,7 @@ class ChainModel {
   long long nnz() const { return static_cast<long long>(row_idx.size()); }
 
   // ---- contact candidates (refreshed between internal steps) --------------
-  std::vector<std::vector<int>> candidates;  ///< [pulley] node indices
+  std::vector<std::vector<int>> candidates;  ///< [pulley] pieces (by centre node) near it
 
   // ---- error hand-over from the C callbacks --------------------------------
   mutable std::exception_ptr error;
