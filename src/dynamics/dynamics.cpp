@@ -280,7 +280,13 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = drive.pulleys[j].radius;
-    const double fn = T_inst * l / R;  // one piece's share of the wrap pressure
+    // one piece's share of the wrap pressure; running at speed V the belt's
+    // centripetal load ρ_l V² is carried by its tension, so the seat is
+    // that of T − ρ_l V² (without it the belt would start too deep in the
+    // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
+    // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed)
+    const double T_seat = o.initial_spin ? std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst) : T_inst;
+    const double fn = T_seat * l / R;
     const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
     const double rho = R - seat;
     const double half = std::atan(0.5 * l / rho);
@@ -361,16 +367,40 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   }
   if (arm) S.y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
   if (o.initial_spin) {
-    // belt already running at the nominal pitch-line speed along the path,
-    // pulleys at the matching speeds; only the load torques ramp
+    // Belt already running, pulleys at the matching speeds; only the load
+    // torques ramp. The polygon runs as it would in steady rolling without
+    // creep: one node passes per angular pitch φ_j = 2 atan(l/(2ρ_j)) of
+    // each pulley (ρ_j the seated radius), ν = Ω/φ_d nodes per second, so
+    // ω_j = ν φ_j, span nodes move at ν l along the path and nodes on a
+    // wrap rotate rigidly with their pulley. (Nodes moving at the
+    // pitch-line speed instead slide on the wraps by ≈ V φ²/8 and launch
+    // tension waves of ~100 N on the stiff belt.)
     m.settle_time = 0.0;
     m.spin_start = true;
-    for (int i = 0; i < N; ++i) {
-      S.y0[static_cast<std::size_t>(m.iu(i))] = V * tangent[static_cast<std::size_t>(i)].x;
-      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = V * tangent[static_cast<std::size_t>(i)].y;
+    const double T_seat = std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst);
+    std::vector<double> pitch(np);
+    for (std::size_t j = 0; j < np; ++j) {
+      const double R = drive.pulleys[j].radius;
+      const double seat = std::pow(T_seat * chord / R / m.contact_stiffness, 1.0 / m.contact_exponent);
+      pitch[j] = 2.0 * std::atan(0.5 * chord / (R - seat));
     }
-    for (const auto& pm : m.pulleys)
-      if (pm.state >= 0) S.y0[static_cast<std::size_t>(pm.state)] = pm.sense * V / pm.radius;
+    const double nu = op.driving_speed / pitch[d];
+    for (int i = 0; i < N; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const auto pt = layout::point_at(lay, arc[k]);
+      Vec2 v = (nu * chord) * tangent[k];
+      if (pt.on_pulley) {
+        const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
+        const Vec2 r = pos[k] - lay.centres[pt.index];
+        v = Vec2{-w * r.y, w * r.x};
+      }
+      S.y0[static_cast<std::size_t>(m.iu(i))] = v.x;
+      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = v.y;
+    }
+    for (std::size_t j = 0; j < np; ++j) {
+      const auto& pm = m.pulleys[j];
+      if (pm.state >= 0) S.y0[static_cast<std::size_t>(pm.state)] = pm.sense * nu * pitch[j];
+    }
   }
 
   // spans for the tension histories

@@ -74,13 +74,19 @@ struct DynamicsOptions {
   int num_nodes = 200;              ///< belt nodes N [-], >= 20
   double rtol = 1e-6;               ///< CVODE relative tolerance [-]
   double atol_position = 1e-8;      ///< absolute tolerance of node positions and arm angle [m], [rad]
-  double atol_velocity = 1e-5;      ///< absolute tolerance of node and pulley velocities [m/s], [rad/s]
+  /// Absolute tolerance of node and pulley velocities [m/s], [rad/s]. 1e-4
+  /// m/s is below the creep velocities (mm/s) the losses come from; a
+  /// tighter value makes CVODE resolve the chain's kHz axial vibration.
+  double atol_velocity = 1e-4;
   double max_step = 2e-3;           ///< maximum internal step [s]
-  int max_order = 5;                ///< maximum BDF order [-], 1..5
+  /// Maximum BDF order [-], 1..5. Order 2 (A-stable) is fastest here: the
+  /// step is limited by Newton convergence at contact and stick–slip
+  /// transitions, not by the truncation error.
+  int max_order = 2;
   int max_nonlin_iters = 3;         ///< Newton iterations per step before CVODE cuts the step [-]
   double nonlin_conv_coef = 0.1;    ///< Newton convergence coefficient (CVodeSetNonlinConvCoef) [-]
-  int lsetup_frequency = 20;        ///< steps between linear-solver setups (CVodeSetLSetupFrequency) [-]
-  int jac_eval_frequency = 51;      ///< steps between Jacobian evaluations (CVodeSetJacEvalFrequency) [-]
+  int lsetup_frequency = 5;         ///< steps between linear-solver setups (CVodeSetLSetupFrequency) [-]
+  int jac_eval_frequency = 10;      ///< steps between Jacobian evaluations (CVodeSetJacEvalFrequency) [-]
   double output_interval = 5e-4;    ///< sampling interval of the time histories and the hysteresis model [s]
   double ramp_time = 0.3;           ///< duration of the smooth speed/torque ramp from rest [s]
   double settle_time = 0.05;        ///< time at rest before the ramp starts (contact seating) [s]
@@ -91,9 +97,13 @@ struct DynamicsOptions {
   /// Regularization rate ω_s of the tensioner pivot friction [rad/s]. Below
   /// ω_s the friction acts as a viscous damper M_c/ω_s, which stands for the
   /// Coulomb friction dithered by the arm's vibration: the spring then holds
-  /// the slack-span tension on average (time constant ~0.5 s on the 4LZ-6A).
-  /// Much smaller values lock the arm where it starts.
-  double arm_stiction_rate = 1e-2;
+  /// the slack-span tension on average. On the 4LZ-6A (M_c = 20 N m) 0.1
+  /// rad/s gives 200 N m s/rad and an arm time constant of ~0.2 s; the
+  /// running belt is longer than the layout path (bending stiffness lifts it
+  /// off near every tangent point, tens of newtons of span tension on a belt
+  /// with EA = 8.4e5 N), and at 1e-2 rad/s the arm needed ~15 revolutions to
+  /// take that up. Much smaller values lock the arm where it starts.
+  double arm_stiction_rate = 0.1;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   /// Gauss points per contact piece (the B-spline piece of one node, see the
   /// model notes above) [-], 1..4.
