@@ -1,6 +1,7 @@
 // Benchmark of the belt-chain dynamics (not a test): the 4LZ-6A drive of the
 // seed paper (data/drive_4lz6a.yaml), Table IV case 7 (600 rpm, 30 N m on
-// driven2, 120 N slack-span tension), run from rest to steady state.
+// driven2, 120 N slack-span tension), run to steady state with the settings
+// of data/table4.yaml (started at speed, contact on the wrap arcs).
 // Prints wall seconds per simulated second, step and Jacobian counts, the
 // linear-solve share, and the cycle-averaged results.
 //   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30]
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     dynamics::DynamicsOptions opt;
     opt.num_nodes = nodes;
     opt.record_histories = false;
+    opt.initial_spin = true;
+    opt.contact_on_wraps_only = true;
     const auto r = dynamics::simulate(drive, op, opt);
     const auto& rep = r.report;
     const auto& a = r.average;

@@ -45,7 +45,7 @@ FIELDS: dict[type, tuple[str, ...]] = {
                             "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency", "jac_eval_frequency",
                             "output_interval", "ramp_time", "settle_time", "max_revolutions", "min_revolutions",
                             "steady_tolerance", "stiction_velocity", "arm_stiction_rate", "tensioner_friction_torque",
-                            "contact_margin", "stop_stiffness", "stop_damping", "reference_spacing",
+                            "contact_points", "contact_margin", "stop_stiffness", "stop_damping", "reference_spacing",
                             "hysteresis_eta0", "hysteresis_f0", "hysteresis_n", "hysteresis_tension_eta",
                             "curvature_threshold", "strain_threshold", "contact_on_wraps_only", "wrap_margin_angle",
                             "initial_spin", "record_histories"),

@@ -73,6 +73,10 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
     if (auto v = dr.opt_bool("initial_spin")) d.initial_spin = *v;
     if (auto v = dr.opt_bool("contact_on_wraps_only")) d.contact_on_wraps_only = *v;
     d.wrap_margin_angle = dr.quantity_or("wrap_margin_angle", "rad", d.wrap_margin_angle);
+    if (auto v = dr.opt_integer("contact_points")) d.contact_points = *v;
+    if (auto v = dr.opt_integer("max_order")) d.max_order = *v;
+    d.atol_velocity = dr.quantity_or("atol_velocity", "m/s", d.atol_velocity);
+    d.arm_stiction_rate = dr.quantity_or("arm_stiction_rate", "rad/s", d.arm_stiction_rate);
     dr.finish();
   }
   o.duration = r.quantity_or("duration", "s", o.duration);

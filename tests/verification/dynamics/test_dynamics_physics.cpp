@@ -120,11 +120,17 @@ TEST(DynamicsPhysics, CapstanLimitOfSlipOnset) {
 // Elastic creep: with a radially stiff (linear) contact and v_s far below
 // the creep velocity, the driven pulley's speed loss should equal
 // (T_t − T_s)/EA (equal radii, so the polygon and seating terms cancel).
-// Disabled: at 40 nodes the model gives a speed loss about 28 % above
-// (T_t − T_s)/EA (2.51e-3 against 1.97e-3 at EA = 1e5 N, 600 rpm, 10 N m);
-// the excess is not explained by the regularization (v_s = 1e-4 m/s), the
-// seating or the bending damper, and is under investigation. Kept here as the
-// reference the model has to meet.
+// Disabled: the model's speed loss is above (T_t − T_s)/EA. At 40 nodes
+// (this test) 2.29e-3 against 1.97e-3 (+16 %). On r = 200 mm pulleys
+// (C = 500 mm, 40 N m) the excess is +50 % at 100 and at 200 nodes and
+// +30 % at 150 rpm. It does not depend on v_s (1e-4 or 1e-3 m/s), on the
+// contact or axial damping, or on μ (0.15 or 0.3), and depends only weakly
+// on EI. The same runs show a friction loss that does not depend on the
+// load (3.2 W per pulley at zero torque and zero slip, 600 rpm), with the
+// mean span tension raised above the installed value by transverse span
+// vibration. That vibration-driven micro-slip is the likely cause; it is
+// under investigation. The test is kept as the reference the model has to
+// meet.
 TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
   Drive d = two_pulley_drive();
   d.belt.axial_stiffness = 1e5;
@@ -141,11 +147,10 @@ TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
 
 // Node-count independence of the losses (N = 100 against 200 on the 4LZ-6A
 // belt; here 40 against 80 on the 0.91 m test belt, the same spacings).
-// Disabled: at 300 rpm, 10 N m the external friction part falls from 1.02 W
-// to 0.30 W per pulley and the bending damper from 14.8 W to 8.4 W when the
-// nodes are doubled; the bending hysteresis changes by 5 %. The polygonal
-// chain's chordal excitation (≈ (l0/R)²) drives micro-slip and span
-// vibration; see the module notes.
+// Disabled: at 300 rpm, 10 N m with the B-spline contact surface, the
+// external loss per pulley goes from 5.21 / 4.75 W at 40 nodes to 4.25 /
+// 4.13 W at 80 (+22 % / +15 %) and the internal loss from 92.7 to 86.8 W
+// (+7 %). With the earlier segment contact the change was 1.02 → 0.30 W.
 TEST(DynamicsPhysics, DISABLED_LossesIndependentOfNodeCount) {
   const Drive d = two_pulley_drive();
   const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(40)).average;
