@@ -11,10 +11,12 @@
 //   SlackSpan   T_inst = length-weighted mean of the loaded span tensions
 //               (slack span T, rising by M_j/r_j across each driven pulley j
 //               in the direction of travel), i.e. the rest state whose loop
-//               length equals that of the loaded running belt. With the
-//               tensioner spring preloaded to balance the loaded hub force
-//               (span tensions less the centrifugal ρ_l V²), the arm needs no
-//               pivot friction to hold the slack span at T in steady state.
+//               length equals that of the loaded running belt. The
+//               tensioner spring is preloaded to balance the loaded hub
+//               force of the effective tensions (slack span T, what loads
+//               the pulleys), so in steady running the slack span carries
+//               T + ρ_l V² in total (the centrifugal part comes out of the
+//               belt's inertia), as in the quasi-static theory.
 // Without a tensioner arm the centre distance is taken as set so that the
 // belt carries T_inst (belt.pitch_length is not used then).
 // Discretization: nodes equally spaced along the pitch path, radially seated
@@ -349,9 +351,11 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     const std::size_t in = (ja + np - 1) % np;
     double T_in = T_inst, T_out = T_inst;
     if (op.tension_meaning == cases::TensionMeaning::SlackSpan) {
-      const double Tc = belt.linear_density * V * V;
-      T_in = spans_loaded[in] - Tc;
-      T_out = spans_loaded[ja] - Tc;
+      // the spring holds the hub force of the effective (pulley-loading)
+      // tensions T − ρ_l V²: the slack span's effective tension is T, its
+      // running total T + ρ_l V² (as in the quasi-static theory)
+      T_in = spans_loaded[in];
+      T_out = spans_loaded[ja];
     }
     const Vec2 F = T_out * span_dir(lay, ja) - T_in * span_dir(lay, in);
     const double moment = cross(lay.centres[ja] - t.pivot, F);
@@ -956,6 +960,14 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     msg << "not settled after " << rep.revolutions << " revolutions: last change between revolutions "
         << rep.max_relative_change << " > tolerance " << o.steady_tolerance
         << "; averages are those of the last revolution";
+  }
+  if (!partial && marks.size() >= 2) {
+    // a revolution much longer than the nominal one means the belt does
+    // not follow the driving pulley: gross slip
+    const double period = (marks.back().t - marks.front().t) / static_cast<double>(marks.size() - 1);
+    if (period > 1.2 * T_rev)
+      msg << "; a belt revolution takes " << period << " s against the nominal " << T_rev
+          << " s: the belt slips grossly on the driving pulley (load above the friction capacity)";
   }
   rep.message = msg.str();
   rep.wall_time = seconds_since(wall0);

@@ -64,7 +64,7 @@ namespace vbelt::dynamics {
 struct OperatingPoint {
   double driving_speed = 0.0;                  ///< driving pulley speed Ω [rad/s], > 0
   std::map<std::string, double> load_torque;   ///< load torque per pulley name [N m], opposing rotation
-  double tension = 0.0;                        ///< [N], meaning given by tension_meaning
+  double tension = 0.0;                        ///< [N], meaning given by tension_meaning (SlackSpan: effective slack-span tension the tensioner holds; running total T + ρ_l V²)
   cases::TensionMeaning tension_meaning = cases::TensionMeaning::SlackSpan;
 };
 
