@@ -299,6 +299,53 @@ void ChainModel::finalize() {
     row_idx.insert(row_idx.end(), v.begin(), v.end());
     col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
   }
+
+  // slot tables of the element blocks (same orderings as in jacobian())
+  const int nn = num_nodes;
+  axial_slots_.assign(static_cast<std::size_t>(nn) * 32, -1);
+  bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
+  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactOutputs * kContactInputs, -1);
+  for (int i = 0; i < nn; ++i) {
+    const int b = (i + 1 == nn) ? 0 : i + 1;
+    const int acols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
+    const int arows[4] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1};
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 8; ++k)
+        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = slot(arows[r], acols[k]);
+    int idx[3];
+    piece_nodes(*this, i, idx);
+    int bcols[12];
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 2; ++c) {
+        bcols[2 * a + c] = iq(idx[a]) + c;
+        bcols[6 + 2 * a + c] = iu(idx[a]) + c;
+      }
+    for (int a = 0; a < 3; ++a)
+      for (int r = 0; r < 2; ++r)
+        for (int k = 0; k < 12; ++k)
+          bending_slots_[static_cast<std::size_t>(i * 72 + (2 * a + r) * 12 + k)] = slot(iu(idx[a]) + r, bcols[k]);
+    for (std::size_t j = 0; j < pulleys.size(); ++j) {
+      const auto& p = pulleys[j];
+      int ccols[kContactInputs];
+      int crows[kContactOutputs];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          ccols[2 * a + c] = iq(idx[a]) + c;
+          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
+          crows[2 * a + c] = iu(idx[a]) + c;
+        }
+      ccols[12] = p.state;
+      ccols[13] = p.on_arm ? itheta() : -1;
+      ccols[14] = p.on_arm ? itheta_dot() : -1;
+      crows[6] = p.state;
+      crows[7] = p.on_arm ? itheta_dot() : -1;
+      const std::size_t base = (j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs * kContactInputs;
+      for (int r = 0; r < kContactOutputs; ++r)
+        for (int k = 0; k < kContactInputs; ++k)
+          if (crows[r] >= 0 && ccols[k] >= 0)
+            contact_slots_[base + static_cast<std::size_t>(r * kContactInputs + k)] = slot(crows[r], ccols[k]);
+    }
+  }
 }
 
 long long ChainModel::slot(int row, int col) const {
@@ -446,11 +493,11 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     }
     D8 fa[2], fb[2];
     axial<D8>(*this, qa, qb, ua, ub, fa, fb, nullptr);
-    const int cols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
+    const long long* sl = &axial_slots_[static_cast<std::size_t>(i) * 32];
     for (int r = 0; r < 2; ++r)
       for (int k = 0; k < 8; ++k) {
-        values[slot(iu(i) + r, cols[k])] += fa[r].d[static_cast<std::size_t>(k)] * inv_m;
-        values[slot(iu(b) + r, cols[k])] += fb[r].d[static_cast<std::size_t>(k)] * inv_m;
+        values[sl[r * 8 + k]] += fa[r].d[static_cast<std::size_t>(k)] * inv_m;
+        values[sl[(2 + r) * 8 + k]] += fb[r].d[static_cast<std::size_t>(k)] * inv_m;
       }
   }
   // bending: inputs q_a q_i q_b (0..5), u_a u_i u_b (6..11)
@@ -467,16 +514,11 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     const D12* u[3] = {uv[0], uv[1], uv[2]};
     D12* f[3] = {fv[0], fv[1], fv[2]};
     bending<D12>(*this, q, u, f, nullptr);
-    int cols[12];
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 2; ++c) {
-        cols[2 * a + c] = iq(idx[a]) + c;
-        cols[6 + 2 * a + c] = iu(idx[a]) + c;
-      }
+    const long long* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int a = 0; a < 3; ++a)
       for (int r = 0; r < 2; ++r)
         for (int k = 0; k < 12; ++k)
-          values[slot(iu(idx[a]) + r, cols[k])] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
+          values[sl[(2 * a + r) * 12 + k]] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
   }
   // contacts: inputs q u of the piece's three nodes, ω, θ, θ̇ (see contact())
   using DC = Dual<kContactInputs>;
@@ -491,34 +533,22 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
       DC in[kContactInputs];
       for (int k = 0; k < kContactInputs; ++k) in[k] = DC::variable(inv[k], k);
       if (p.state < 0) in[12] = DC(om);
-      int idx[3];
-      piece_nodes(*this, i, idx);
-      int cols[kContactInputs];
-      int rows[kContactOutputs];
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 2; ++c) {
-          cols[2 * a + c] = iq(idx[a]) + c;
-          cols[6 + 2 * a + c] = iu(idx[a]) + c;
-          rows[2 * a + c] = iu(idx[a]) + c;
-        }
-      cols[12] = p.state;
-      cols[13] = p.on_arm ? itheta() : -1;
-      cols[14] = p.on_arm ? itheta_dot() : -1;
-      rows[6] = p.state;
-      rows[7] = p.on_arm ? itheta_dot() : -1;
       double scale[kContactOutputs];
       for (int r = 0; r < 6; ++r) scale[r] = inv_m;
       scale[6] = 1.0 / p.inertia;
       scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
+      const long long* sl =
+          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
+                          kContactInputs];
       for (std::size_t g = 0; g < contact_points.size(); ++g) {
         DC out[kContactOutputs];
         if (!contact<DC>(*this, p, in, contact_points[g], contact_weights[g], out, nullptr)) continue;
         for (int r = 0; r < kContactOutputs; ++r) {
-          if (rows[r] < 0) continue;
           for (int k = 0; k < kContactInputs; ++k) {
-            if (cols[k] < 0) continue;
+            const long long sk = sl[r * kContactInputs + k];
+            if (sk < 0) continue;
             const double v = out[r].d[static_cast<std::size_t>(k)];
-            if (v != 0.0) values[slot(rows[r], cols[k])] += v * scale[r];
+            if (v != 0.0) values[sk] += v * scale[r];
           }
         }
       }
