@@ -117,6 +117,26 @@ TEST(DynamicsPhysics, CapstanLimitOfSlipOnset) {
       << "tight " << b.span_tension[1] << " N, slack " << b.span_tension[0] << " N";
 }
 
+// Friction regularization convergence (issue item 3; bench_friction_convergence
+// prints the longer sequence): halving the stiction velocity from 1 mm/s to
+// 0.5 mm/s changes each pulley's external loss (friction + contact damping)
+// by less than 2 %. Two-pulley drive, 40 nodes, 300 rpm, 10 N m.
+TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
+  const Drive d = two_pulley_drive();
+  auto o = quick_options(40);
+  o.stiction_velocity = 1e-3;
+  const auto coarse = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
+  o.stiction_velocity = 5e-4;
+  const auto fine = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
+  ASSERT_EQ(coarse.report.status, dynamics::SteadyStatus::Settled) << coarse.report.message;
+  ASSERT_EQ(fine.report.status, dynamics::SteadyStatus::Settled) << fine.report.message;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double a = coarse.average.pulleys[j].external_loss(), b = fine.average.pulleys[j].external_loss();
+    ASSERT_GT(b, 0.1) << "pulley " << j;
+    EXPECT_NEAR(a, b, 0.02 * b) << "pulley " << j << ": " << a << " W at 1 mm/s, " << b << " W at 0.5 mm/s";
+  }
+}
+
 // Elastic creep: with a radially stiff (linear) contact and v_s far below
 // the creep velocity, the driven pulley's speed loss should equal
 // (T_t − T_s)/EA (equal radii, so the polygon and seating terms cancel).
