@@ -145,12 +145,16 @@ TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
 // (C = 500 mm, 40 N m) the excess is +50 % at 100 and at 200 nodes and
 // +30 % at 150 rpm. It does not depend on v_s (1e-4 or 1e-3 m/s), on the
 // contact or axial damping, or on μ (0.15 or 0.3), and depends only weakly
-// on EI. The same runs show a friction loss that does not depend on the
-// load (3.2 W per pulley at zero torque and zero slip, 600 rpm), with the
-// mean span tension raised above the installed value by transverse span
-// vibration. That vibration-driven micro-slip is the likely cause; it is
-// under investigation. The test is kept as the reference the model has to
-// meet.
+// on EI. It is not a high-speed effect: on r = 100 mm pulleys (60 nodes,
+// 20 N m) the excess is +30 % at 120 rpm and +33 % at 480 rpm. The same
+// runs show a friction loss that does not depend on the load (3.2 W per
+// pulley at zero torque and zero slip, 600 rpm, r = 200 mm) and, at zero
+// load and 60 rpm, span tensions 46 N above the installed 300 N (the bending
+// stiffness lifts the belt off near the tangent points and lengthens its
+// path by ~0.6 mm). Candidates: the bending boundary layer at entry and exit
+// (sqrt(EI/T) ≈ 16 mm, one node spacing) changing where the belt adheres,
+// and polygon-driven micro-slip; under investigation. The test is kept as
+// the reference the model has to meet.
 TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
   Drive d = two_pulley_drive();
   d.belt.axial_stiffness = 1e5;
