@@ -74,10 +74,12 @@ struct DynamicsOptions {
   int num_nodes = 200;              ///< belt nodes N [-], >= 20
   double rtol = 1e-6;               ///< CVODE relative tolerance [-]
   double atol_position = 1e-8;      ///< absolute tolerance of node positions and arm angle [m], [rad]
-  /// Absolute tolerance of node and pulley velocities [m/s], [rad/s]. 1e-4
-  /// m/s is below the creep velocities (mm/s) the losses come from; a
-  /// tighter value makes CVODE resolve the chain's kHz axial vibration.
-  double atol_velocity = 1e-4;
+  /// Absolute tolerance of node and pulley velocities [m/s], [rad/s]. 3e-5
+  /// m/s is well below the creep velocities (mm/s) the losses come from and
+  /// closes the energy balance of the 4LZ-6A cases to < 0.1 % of the input
+  /// power; 1e-4 costs the same and leaves ~0.5 % (BDF2 numerical damping),
+  /// 1e-5 makes CVODE resolve the chain's kHz axial vibration (1.5× slower).
+  double atol_velocity = 3e-5;
   double max_step = 2e-3;           ///< maximum internal step [s]
   /// Maximum BDF order [-], 1..5. Order 2 (A-stable) is fastest here: the
   /// step is limited by Newton convergence at contact and stick–slip
