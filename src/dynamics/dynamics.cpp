@@ -885,7 +885,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
           settle_change = rep.max_relative_change;
         }
         if (settled_at >= 0 && r >= settled_at + 1) finished = true;
-        if (r >= o.max_revolutions) finished = true;
+        // settled at the cap: still average over one more revolution
+        if (r >= o.max_revolutions && settled_at < 0) finished = true;
       }
     }
   };

@@ -92,7 +92,7 @@ struct DynamicsOptions {
   double output_interval = 5e-4;    ///< sampling interval of the time histories and the hysteresis model [s]
   double ramp_time = 0.3;           ///< duration of the smooth speed/torque ramp from rest [s]
   double settle_time = 0.05;        ///< time at rest before the ramp starts (contact seating) [s]
-  int max_revolutions = 12;         ///< give up (status NotSettled) after this many belt revolutions after the ramp
+  int max_revolutions = 12;         ///< give up (status NotSettled) after this many belt revolutions after the ramp (one more when the criterion is first met at the cap)
   int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
   double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
   double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
