@@ -245,22 +245,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     m.pulleys.push_back(pm);
     r_min = std::min(r_min, p.radius);
   }
-  {
-    // Gauss-Legendre points on [0, 1]
-    static const std::vector<std::vector<double>> xs = {
-        {0.0}, {-0.5773502691896257, 0.5773502691896257}, {-0.7745966692414834, 0.0, 0.7745966692414834},
-        {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526}};
-    static const std::vector<std::vector<double>> ws = {
-        {2.0}, {1.0, 1.0}, {0.5555555555555556, 0.8888888888888888, 0.5555555555555556},
-        {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538}};
-    const auto q = static_cast<std::size_t>(o.contact_points - 1);
-    m.contact_points.clear();
-    m.contact_weights.clear();
-    for (std::size_t g = 0; g < xs[q].size(); ++g) {
-      m.contact_points.push_back(0.5 * (1.0 + xs[q][g]));
-      m.contact_weights.push_back(0.5 * ws[q][g]);
-    }
-  }
+  m.set_contact_points(o.contact_points);
   m.wrap_margin = o.contact_on_wraps_only ? o.wrap_margin_angle : -1.0;
   m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
 
@@ -276,21 +261,24 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     m.contact_stiffness = drive.contact.stiffness * scale;
     m.contact_damping = drive.contact.damping * scale;
   }
+  // Seated radius ρ = R − seat of a piece of chord l on a pulley of radius R
+  // under its share T l / R of the wrap pressure. Running at speed V the
+  // belt's centripetal load ρ_l V² is carried by its tension, so the seat is
+  // that of T − ρ_l V² (without it the belt would start too deep in the
+  // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
+  // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed).
+  const double T_seat =
+      o.initial_spin ? std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst) : T_inst;
+  auto seated_radius = [&](double R, double l) {
+    return R - std::pow(T_seat * l / R / m.contact_stiffness, 1.0 / m.contact_exponent);
+  };
   auto place = [&](double s, double l) {
     const auto pt = layout::point_at(lay, s);
     if (!pt.on_pulley) return pt.position;
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = drive.pulleys[j].radius;
-    // one piece's share of the wrap pressure; running at speed V the belt's
-    // centripetal load ρ_l V² is carried by its tension, so the seat is
-    // that of T − ρ_l V² (without it the belt would start too deep in the
-    // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
-    // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed)
-    const double T_seat = o.initial_spin ? std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst) : T_inst;
-    const double fn = T_seat * l / R;
-    const double seat = std::pow(fn / m.contact_stiffness, 1.0 / m.contact_exponent);
-    const double rho = R - seat;
+    const double rho = seated_radius(R, l);
     const double half = std::atan(0.5 * l / rho);
     return c + (rho / std::cos(half) / R) * (pt.position - c);
   };
@@ -318,8 +306,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   march(chord);
   std::vector<Vec2> pos(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = place(arc[static_cast<std::size_t>(i)], chord);
-  std::vector<Vec2> tangent(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) tangent[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]).tangent;
+  std::vector<layout::PathPoint> path_at(static_cast<std::size_t>(N));  // path point of each node
+  for (int i = 0; i < N; ++i) path_at[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]);
   double l0 = chord / (1.0 + T_inst / belt.axial_stiffness);
   {
     const double scale = l0 / l_ref;
@@ -381,18 +369,14 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     // tension waves of ~100 N on the stiff belt.)
     m.settle_time = 0.0;
     m.spin_start = true;
-    const double T_seat = std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst);
     std::vector<double> pitch(np);
-    for (std::size_t j = 0; j < np; ++j) {
-      const double R = drive.pulleys[j].radius;
-      const double seat = std::pow(T_seat * chord / R / m.contact_stiffness, 1.0 / m.contact_exponent);
-      pitch[j] = 2.0 * std::atan(0.5 * chord / (R - seat));
-    }
+    for (std::size_t j = 0; j < np; ++j)
+      pitch[j] = 2.0 * std::atan(0.5 * chord / seated_radius(drive.pulleys[j].radius, chord));
     const double nu = op.driving_speed / pitch[d];
     for (int i = 0; i < N; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const auto pt = layout::point_at(lay, arc[k]);
-      Vec2 v = (nu * chord) * tangent[k];
+      const auto& pt = path_at[k];
+      Vec2 v = (nu * chord) * pt.tangent;
       if (pt.on_pulley) {
         const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
         const Vec2 r = pos[k] - lay.centres[pt.index];

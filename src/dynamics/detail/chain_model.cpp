@@ -91,7 +91,7 @@ struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
 };
 template <class S>
-bool contact(const ChainModel& m, const PulleyModel& p, const S* in, double s, double weight, S out[8],
+bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const ChainModel::ContactPoint& g, S out[8],
              ContactPower* pw) {
   S cx, cy, cdx, cdy;
   if (p.on_arm) {
@@ -106,7 +106,7 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, double s, d
     cdx = 0.0;
     cdy = 0.0;
   }
-  const double w0 = 0.5 * (1.0 - s) * (1.0 - s), w2 = 0.5 * s * s, w1 = 1.0 - w0 - w2;
+  const double w0 = g.w0, w1 = g.w1, w2 = g.w2, weight = g.weight;
   const S px = w0 * in[0] + w1 * in[2] + w2 * in[4];
   const S py = w0 * in[1] + w1 * in[3] + w2 * in[5];
   const S rx = px - cx, ry = py - cy;
@@ -159,9 +159,9 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, double s, d
   if (pw) {
     pw->friction = -value(tangential) * value(vt);
     pw->damping = (value(normal) - value(elastic)) * value(delta_dot);
-    // potential of the elastic law in δ⁺ (dδ⁺/dδ ≈ 1 where the force matters)
-    pw->potential = weight * m.contact_stiffness * std::pow(value(delta_pos), m.contact_exponent + 1.0) /
-                    (m.contact_exponent + 1.0);
+    // potential of the elastic law in δ⁺ (dδ⁺/dδ ≈ 1 where the force
+    // matters): ∫ g k δ^e dδ = elastic δ⁺/(e + 1)
+    pw->potential = value(elastic) * value(delta_pos) / (m.contact_exponent + 1.0);
   }
   return true;
 }
@@ -194,11 +194,9 @@ inline void piece_nodes(const ChainModel& m, int i, int idx[3]) {
   idx[2] = (i + 1 == m.num_nodes) ? 0 : i + 1;
 }
 
-// Inputs of the contact of piece i with a pulley.
-void gather(const ChainModel& m, int i, double om, double theta, double theta_dot, const double* y,
+// Inputs of the contact of the piece on nodes idx with a pulley.
+void gather(const ChainModel& m, const int idx[3], double om, double theta, double theta_dot, const double* y,
             double in[kContactInputs]) {
-  int idx[3];
-  piece_nodes(m, i, idx);
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 2; ++c) {
       in[2 * a + c] = y[m.iq(idx[a]) + c];
@@ -207,6 +205,26 @@ void gather(const ChainModel& m, int i, double om, double theta, double theta_do
   in[12] = om;
   in[13] = theta;
   in[14] = theta_dot;
+}
+
+// Calls f(idx, out, power) for every active contact point of pulley j
+// (the loop shared by rhs, powers, energy and pulley_force).
+template <class F>
+void for_each_contact(const ChainModel& m, std::size_t j, double t, const double* y, F&& f) {
+  const auto& p = m.pulleys[j];
+  const double om = m.omega(static_cast<int>(j), t, y);
+  const double theta = m.has_arm ? y[m.itheta()] : 0.0;
+  const double theta_dot = m.has_arm ? y[m.itheta_dot()] : 0.0;
+  for (int i : m.candidates[j]) {
+    int idx[3];
+    piece_nodes(m, i, idx);
+    double in[kContactInputs], out[kContactOutputs];
+    gather(m, idx, om, theta, theta_dot, y, in);
+    for (const auto& g : m.contact_quadrature) {
+      ContactPower cp;
+      if (contact<double>(m, p, in, g, out, &cp)) f(idx, out, cp);
+    }
+  }
 }
 
 }  // namespace
@@ -236,6 +254,28 @@ Vec2 ChainModel::centre(int j, const double* y) const {
 double ChainModel::omega(int j, double t, const double* y) const {
   const auto& p = pulleys[static_cast<std::size_t>(j)];
   return p.state < 0 ? driving_omega(t) : y[p.state];
+}
+
+void ChainModel::set_contact_points(int n) {
+  static const double xs[4][4] = {{0.0},
+                                  {-0.5773502691896257, 0.5773502691896257},
+                                  {-0.7745966692414834, 0.0, 0.7745966692414834},
+                                  {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526}};
+  static const double ws[4][4] = {{2.0},
+                                  {1.0, 1.0},
+                                  {0.5555555555555556, 0.8888888888888888, 0.5555555555555556},
+                                  {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538}};
+  if (n < 1 || n > 4) throw std::invalid_argument("contact points per piece must be 1..4");
+  contact_quadrature.clear();
+  for (int k = 0; k < n; ++k) {
+    ContactPoint g;
+    g.s = 0.5 * (1.0 + xs[n - 1][k]);  // Gauss–Legendre on [0, 1]
+    g.weight = 0.5 * ws[n - 1][k];
+    g.w0 = 0.5 * (1.0 - g.s) * (1.0 - g.s);
+    g.w2 = 0.5 * g.s * g.s;
+    g.w1 = 1.0 - g.w0 - g.w2;
+    contact_quadrature.push_back(g);
+  }
 }
 
 void ChainModel::finalize() {
@@ -373,10 +413,9 @@ void ChainModel::update_candidates(const double* y) {
       int idx[3];
       piece_nodes(*this, i, idx);
       bool near = false;
-      for (double s : contact_points) {
-        const double w0 = 0.5 * (1.0 - s) * (1.0 - s), w2 = 0.5 * s * s, w1 = 1.0 - w0 - w2;
-        const double dx = w0 * y[iq(idx[0])] + w1 * y[iq(idx[1])] + w2 * y[iq(idx[2])] - c.x;
-        const double dy = w0 * y[iq(idx[0]) + 1] + w1 * y[iq(idx[1]) + 1] + w2 * y[iq(idx[2]) + 1] - c.y;
+      for (const auto& g : contact_quadrature) {
+        const double dx = g.w0 * y[iq(idx[0])] + g.w1 * y[iq(idx[1])] + g.w2 * y[iq(idx[2])] - c.x;
+        const double dy = g.w0 * y[iq(idx[0]) + 1] + g.w1 * y[iq(idx[1]) + 1] + g.w2 * y[iq(idx[2]) + 1] - c.y;
         if (!(dx * dx + dy * dy < reach2)) continue;
         if (wrap_margin >= 0.0) {
           // position along the static wrap, in the wrap's sense, from its entry
@@ -435,24 +474,16 @@ void ChainModel::rhs(double t, const double* y, double* ydot) const {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
     double torque = 0.0, fric = 0.0, damp = 0.0;
-    for (int i : candidates[j]) {
-      double in[kContactInputs], out[kContactOutputs];
-      gather(*this, i, om, theta, theta_dot, y, in);
-      int idx[3];
-      piece_nodes(*this, i, idx);
-      for (std::size_t g = 0; g < contact_points.size(); ++g) {
-        ContactPower cp;
-        if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, &cp)) continue;
-        for (int a = 0; a < 3; ++a) {
-          acc[2 * idx[a]] += out[2 * a];
-          acc[2 * idx[a] + 1] += out[2 * a + 1];
-        }
-        torque += out[6];
-        arm_belt += out[7];
-        fric += cp.friction;
-        damp += cp.damping;
+    for_each_contact(*this, j, t, y, [&](const int idx[3], const double out[], const ContactPower& cp) {
+      for (int a = 0; a < 3; ++a) {
+        acc[2 * idx[a]] += out[2 * a];
+        acc[2 * idx[a] + 1] += out[2 * a + 1];
       }
-    }
+      torque += out[6];
+      arm_belt += out[7];
+      fric += cp.friction;
+      damp += cp.damping;
+    });
     quad[1 + j] = fric;
     quad[1 + np + j] = damp;
     quad[1 + 3 * np + j] = torque * p.sense;
@@ -528,8 +559,10 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
     for (int i : candidates[j]) {
+      int idx[3];
+      piece_nodes(*this, i, idx);
       double inv[kContactInputs];
-      gather(*this, i, om, theta, theta_dot, y, inv);
+      gather(*this, idx, om, theta, theta_dot, y, inv);
       DC in[kContactInputs];
       for (int k = 0; k < kContactInputs; ++k) in[k] = DC::variable(inv[k], k);
       if (p.state < 0) in[12] = DC(om);
@@ -540,9 +573,9 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
       const long long* sl =
           &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
                           kContactInputs];
-      for (std::size_t g = 0; g < contact_points.size(); ++g) {
+      for (const auto& g : contact_quadrature) {
         DC out[kContactOutputs];
-        if (!contact<DC>(*this, p, in, contact_points[g], contact_weights[g], out, nullptr)) continue;
+        if (!contact<DC>(*this, p, in, g, out, nullptr)) continue;
         for (int r = 0; r < kContactOutputs; ++r) {
           for (int k = 0; k < kContactInputs; ++k) {
             const long long sk = sl[r * kContactInputs + k];
@@ -590,17 +623,11 @@ void ChainModel::powers(double t, const double* y, PowerTerms& pw) const {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
     double torque = 0.0;
-    for (int i : candidates[j]) {
-      double in[kContactInputs], out[kContactOutputs];
-      gather(*this, i, om, theta, theta_dot, y, in);
-      for (std::size_t g = 0; g < contact_points.size(); ++g) {
-        ContactPower cp;
-        if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, &cp)) continue;
-        torque += out[6];
-        pw.friction[j] += cp.friction;
-        pw.contact_damping[j] += cp.damping;
-      }
-    }
+    for_each_contact(*this, j, t, y, [&](const int*, const double out[], const ContactPower& cp) {
+      torque += out[6];
+      pw.friction[j] += cp.friction;
+      pw.contact_damping[j] += cp.damping;
+    });
     pw.belt_torque[j] = torque * p.sense;
     if (p.state >= 0) {
       pw.output[j] = p.sense * p.load_torque * ramp(t) * om;
@@ -632,17 +659,7 @@ double ChainModel::energy(double t, const double* y) const {
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const double om = omega(static_cast<int>(j), t, y);
     e += 0.5 * pulleys[j].inertia * om * om;
-    const double theta = has_arm ? y[itheta()] : 0.0;
-    const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
-    for (int i : candidates[j]) {
-      double in[kContactInputs], out[kContactOutputs];
-      gather(*this, i, om, theta, theta_dot, y, in);
-      for (std::size_t g = 0; g < contact_points.size(); ++g) {
-        ContactPower cp;
-        if (contact<double>(*this, pulleys[j], in, contact_points[g], contact_weights[g], out, &cp))
-          e += cp.potential;
-      }
-    }
+    for_each_contact(*this, j, t, y, [&](const int*, const double*, const ContactPower& cp) { e += cp.potential; });
   }
   if (has_arm) {
     const double th = y[itheta()], thd = y[itheta_dot()];
@@ -679,20 +696,11 @@ double ChainModel::node_curvature(const double* y, int i) const {
 }
 
 Vec2 ChainModel::pulley_force(const double* y, int j, double t) const {
-  const auto& p = pulleys[static_cast<std::size_t>(j)];
-  const double om = omega(j, t, y);
-  const double theta = has_arm ? y[itheta()] : 0.0;
-  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   Vec2 f;
-  for (int i : candidates[static_cast<std::size_t>(j)]) {
-    double in[kContactInputs], out[kContactOutputs];
-    gather(*this, i, om, theta, theta_dot, y, in);
-    for (std::size_t g = 0; g < contact_points.size(); ++g) {
-      if (!contact<double>(*this, p, in, contact_points[g], contact_weights[g], out, nullptr)) continue;
-      f.x -= out[0] + out[2] + out[4];
-      f.y -= out[1] + out[3] + out[5];
-    }
-  }
+  for_each_contact(*this, static_cast<std::size_t>(j), t, y, [&](const int*, const double out[], const ContactPower&) {
+    f.x -= out[0] + out[2] + out[4];
+    f.y -= out[1] + out[3] + out[5];
+  });
   return f;
 }
 

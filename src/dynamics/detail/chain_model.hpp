@@ -65,9 +65,15 @@ class ChainModel {
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
   double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
-  /// Gauss points s_q on [0, 1] of each contact piece and their weights g_q
-  /// (Σ g_q = 1); see contact() in chain_model.cpp.
-  std::vector<double> contact_points{0.5}, contact_weights{1.0};
+  /// Contact points of a piece (see contact() in chain_model.cpp): Gauss
+  /// point s on [0, 1], its weight g (Σ g = 1) and the B-spline weights
+  /// w0, w1, w2 of the three nodes at s.
+  struct ContactPoint {
+    double s = 0.5, weight = 1.0, w0 = 0.125, w1 = 0.75, w2 = 0.125;
+  };
+  std::vector<ContactPoint> contact_quadrature{ContactPoint{}};
+  /// Gauss–Legendre rule with n points (1..4) per contact piece.
+  void set_contact_points(int n);
   double wrap_margin = -1.0;       ///< < 0: contact anywhere; else only within the wrap arc ± this angle [rad]
   std::vector<PulleyModel> pulleys;
   int driving = 0;                 ///< index of the driving pulley
