@@ -1,5 +1,7 @@
 #include "vbelt/core/error.hpp"
 
+#include <cstdio>
+
 namespace vbelt {
 
 std::string SourceLocation::str() const {
@@ -36,6 +38,12 @@ SolverError::SolverError(const std::string& what, double time, const std::string
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw InvalidInput(what);
+}
+
+std::string format_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
 }
 
 }  // namespace vbelt

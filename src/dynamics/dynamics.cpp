@@ -48,14 +48,8 @@ const char* to_string(SteadyStatus s) { return s == SteadyStatus::Settled ? "set
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 void check_range(bool ok, const std::string& field, double v, const std::string& range) {
-  if (!ok) throw InvalidInput("DynamicsOptions." + field + ": got " + num(v) + ", allowed " + range);
+  if (!ok) throw InvalidInput("DynamicsOptions." + field + ": got " + format_number(v) + ", allowed " + range);
 }
 
 }  // namespace
@@ -220,7 +214,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   m.contact_exponent = drive.contact.exponent;
   m.damping_depth = drive.contact.damping_depth > 0 ? drive.contact.damping_depth : 1e-4;
   m.stiction_velocity = o.stiction_velocity > 0 ? o.stiction_velocity : drive.contact.stiction_velocity;
-  require(m.stiction_velocity > 0, "stiction velocity must be > 0: got " + num(m.stiction_velocity) + " m/s");
+  require(m.stiction_velocity > 0, "stiction velocity must be > 0: got " + format_number(m.stiction_velocity) + " m/s");
   m.driving = static_cast<int>(d);
   m.driving_speed = op.driving_speed;
   m.settle_time = o.settle_time;
@@ -582,12 +576,12 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   o.validate();
   drive.validate();
   require(op.driving_speed > 0 && std::isfinite(op.driving_speed),
-          "driving speed must be > 0: got " + num(op.driving_speed) + " rad/s");
-  require(op.tension > 0 && std::isfinite(op.tension), "tension must be > 0: got " + num(op.tension) + " N");
+          "driving speed must be > 0: got " + format_number(op.driving_speed) + " rad/s");
+  require(op.tension > 0 && std::isfinite(op.tension), "tension must be > 0: got " + format_number(op.tension) + " N");
   for (const auto& [name, torque] : op.load_torque) {
     const auto& p = drive.pulleys[drive.pulley_index(name)];
     require(std::isfinite(torque) && torque >= 0,
-            "load torque on '" + name + "' must be >= 0: got " + num(torque) + " N m");
+            "load torque on '" + name + "' must be >= 0: got " + format_number(torque) + " N m");
     require(torque == 0 || p.role == PulleyRole::Driven,
             "load torque on '" + name + "': only driven pulleys carry a load (role " + to_string(p.role) + ")");
   }

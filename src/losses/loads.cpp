@@ -10,18 +10,13 @@
 namespace vbelt::losses {
 
 namespace {
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 void positive(double v, const char* field, const char* unit) {
   if (!(v > 0 && std::isfinite(v)))
-    throw InvalidInput(std::string(field) + ": got " + num(v) + " " + unit + ", allowed > 0");
+    throw InvalidInput(std::string(field) + ": got " + format_number(v) + " " + unit + ", allowed > 0");
 }
 void non_negative(double v, const char* field, const char* unit) {
   if (!(v >= 0 && std::isfinite(v)))
-    throw InvalidInput(std::string(field) + ": got " + num(v) + " " + unit + ", allowed >= 0");
+    throw InvalidInput(std::string(field) + ": got " + format_number(v) + " " + unit + ", allowed >= 0");
 }
 }  // namespace
 
@@ -46,7 +41,7 @@ double convection_coefficient(double V, const ConvectionPolynomial& k) {
   non_negative(V, "convection_coefficient: speed", "m/s");
   const double h = (((k.k1 * V + k.k2) * V + k.k3) * V + k.k4) * V + k.k5;
   if (!(h > 0))
-    throw InvalidInput("convection_coefficient: h_b(" + num(V) + " m/s) = " + num(h) +
+    throw InvalidInput("convection_coefficient: h_b(" + format_number(V) + " m/s) = " + format_number(h) +
                        " W/(m^2 K) is not positive; the polynomial is used outside its range");
   return h;
 }
@@ -64,7 +59,7 @@ void LoadProfile::validate() const {
   non_negative(friction_width, "LoadProfile.friction_width", "m");
   non_negative(section_area, "LoadProfile.section_area", "m^2");
   if (!(alpha >= 0 && alpha < 1))
-    throw InvalidInput("LoadProfile.alpha: got " + num(alpha) + ", allowed [0, 1) (0 = computed)");
+    throw InvalidInput("LoadProfile.alpha: got " + format_number(alpha) + ", allowed [0, 1) (0 = computed)");
 }
 
 LoadProfile LoadProfile::physical() { return LoadProfile{}; }
@@ -88,7 +83,7 @@ EquivalentLoads equivalent_loads(const PowerLosses& losses, double speed, const 
   r.profile = profile.name;
   r.alpha = profile.alpha > 0 ? profile.alpha : alpha;
   if (!(r.alpha > 0 && r.alpha < 1))
-    throw InvalidInput("equivalent_loads: alpha: got " + num(r.alpha) + ", allowed (0, 1)");
+    throw InvalidInput("equivalent_loads: alpha: got " + format_number(r.alpha) + ", allowed (0, 1)");
   r.alpha_applied = profile.apply_alpha ? r.alpha : 1.0;
   r.external_total = losses.external_total();
   r.internal = losses.internal;

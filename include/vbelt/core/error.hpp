@@ -71,4 +71,7 @@ class IoError : public Error {
 /// Use for option/parameter validation in code without a file location.
 void require(bool ok, const std::string& what);
 
+/// A value as error messages print it (6 significant digits, %g style).
+std::string format_number(double v);
+
 }  // namespace vbelt
