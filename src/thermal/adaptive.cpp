@@ -116,36 +116,28 @@ struct Problem {
 };
 
 // ---- callbacks: 0 = ok, < 0 = unrecoverable; exceptions are kept and rethrown
-int rhs_fn(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
-  auto* p = static_cast<Problem*>(data);
+template <class F>
+int guarded(Problem* p, F&& f) {
   try {
-    p->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    f();
     return 0;
   } catch (...) {
     p->error = std::current_exception();
     return -1;
   }
+}
+int rhs_fn(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  return guarded(p, [&] { p->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
 }
 SUNLinearSolver_Type ls_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
 int ls_setup(SUNLinearSolver S, SUNMatrix) {
   auto* p = static_cast<Problem*>(S->content);
-  try {
-    p->setup();
-    return 0;
-  } catch (...) {
-    p->error = std::current_exception();
-    return -1;
-  }
+  return guarded(p, [&] { p->setup(); });
 }
 int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   auto* p = static_cast<Problem*>(S->content);
-  try {
-    p->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
-    return 0;
-  } catch (...) {
-    p->error = std::current_exception();
-    return -1;
-  }
+  return guarded(p, [&] { p->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x)); });
 }
 
 /// RAII owner of the SUNDIALS objects.
