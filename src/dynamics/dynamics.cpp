@@ -793,8 +793,13 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     w_tension += 0.5 * units::pi * eta_t * EA * m.rest_length * st;
     // sampled quantities
     const double wd = std::abs(m.driving_omega(t));
-    std::vector<double> tens(ns);
+    std::vector<double> tens(ns), speed(np), slip(np);
     for (std::size_t k = 0; k < ns; ++k) tens[k] = span_tension(yv, k);
+    for (std::size_t j = 0; j < np; ++j) {
+      speed[j] = std::abs(m.omega(static_cast<int>(j), t, yv));
+      slip[j] = wd > 0 ? 1.0 - speed[j] * m.pulleys[j].radius / (wd * r_d) : 0.0;
+    }
+    const int ref = nearest_element(yv, 0);  // element at mid-span of span 0
     double arm_angle = 0.0, arm_force = 0.0;
     if (m.has_arm) {
       arm_angle = yv[m.itheta()];
@@ -804,9 +809,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       H.time.push_back(t);
       for (std::size_t k = 0; k < ns; ++k) H.span_tension[k].push_back(tens[k]);
       for (std::size_t j = 0; j < np; ++j) {
-        const double w = std::abs(m.omega(static_cast<int>(j), t, yv));
-        H.pulley_speed[j].push_back(w);
-        H.slip[j].push_back(wd > 0 ? 1.0 - w * m.pulleys[j].radius / (wd * r_d) : 0.0);
+        H.pulley_speed[j].push_back(speed[j]);
+        H.slip[j].push_back(slip[j]);
       }
       if (m.has_arm) {
         H.tensioner_angle.push_back(arm_angle);
@@ -815,15 +819,13 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       detail::PowerTerms pw;
       m.powers(t, yv, pw);
       H.input_power.push_back(pw.input);
-      const int e = nearest_element(yv, 0);
-      H.belt_speed.push_back(dot(Vec2{yv[m.iu(e)], yv[m.iu(e) + 1]}, S.span_dir[0]));
+      H.belt_speed.push_back(dot(Vec2{yv[m.iu(ref)], yv[m.iu(ref) + 1]}, S.span_dir[0]));
     }
     if (i > i0) {
       for (std::size_t k = 0; k < ns; ++k) sums.tension[k] += tens[k];
       for (std::size_t j = 0; j < np; ++j) {
-        const double w = std::abs(m.omega(static_cast<int>(j), t, yv));
-        sums.speed[j] += w;
-        sums.slip[j] += 1.0 - w * m.pulleys[j].radius / (wd * r_d);
+        sums.speed[j] += speed[j];
+        sums.slip[j] += slip[j];
       }
       sums.arm_angle += arm_angle;
       sums.arm_force += arm_force;
@@ -833,7 +835,6 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     // point (mid-span of span 0): N passages bring the node pattern back to
     // where it was, so cycle averages carry no beat with the node passing.
     {
-      const int ref = nearest_element(yv, 0);
       if (prev_ref >= 0 && ref != prev_ref) {
         const int back = ((prev_ref - ref) % N + N) % N;  // elements passed in the travel direction
         passages += back <= N / 2 ? back : back - N;
