@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -467,6 +468,10 @@ struct CycleCounter {
 struct CallbackData {
   ChainModel* model = nullptr;
   double rhs_time = 0.0, jac_time = 0.0;
+  std::vector<double> jac;        ///< last ∂f/∂y, in the model's CSC pattern
+  std::vector<long long> diag;    ///< positions of the diagonal in that pattern
+  bool pattern_set = false;       ///< pattern copied into CVODE's matrix
+  long num_jac_evals = 0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -491,22 +496,48 @@ int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-int jac_cb(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+// Newton matrix A = I − γ J (CVodeSetLinSysFn), built in one pass over the
+// non-zeros from the saved Jacobian, which is re-evaluated only when CVODE
+// asks for it (jok false). This replaces CVODE's default, which zeroes A,
+// copies the saved Jacobian into it and then adds the identity: three
+// passes over the matrix and its index arrays per linear setup.
+int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix A, booleantype jok, booleantype* jcur, realtype gamma,
+              void* user, N_Vector, N_Vector, N_Vector) {
   auto* cb = static_cast<CallbackData*>(user);
-  const auto t0 = Clock::now();
   try {
     const ChainModel& m = *cb->model;
-    sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
-    sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
-    if (SUNSparseMatrix_NNZ(J) < m.nnz()) return -1;
-    for (std::size_t k = 0; k < m.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(m.col_ptr[k]);
-    for (std::size_t k = 0; k < m.row_idx.size(); ++k) rowval[k] = static_cast<sunindextype>(m.row_idx[k]);
-    m.jacobian(t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+    const auto nnz = static_cast<std::size_t>(m.nnz());
+    if (!cb->pattern_set) {
+      if (SUNSparseMatrix_NNZ(A) < m.nnz()) return -1;
+      sunindextype* colptr = SUNSparseMatrix_IndexPointers(A);
+      sunindextype* rowval = SUNSparseMatrix_IndexValues(A);
+      for (std::size_t k = 0; k < m.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(m.col_ptr[k]);
+      for (std::size_t k = 0; k < nnz; ++k) rowval[k] = static_cast<sunindextype>(m.row_idx[k]);
+      cb->diag.clear();
+      for (std::size_t c = 0; c + 1 < m.col_ptr.size(); ++c)
+        for (auto k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k)
+          if (m.row_idx[static_cast<std::size_t>(k)] == static_cast<long long>(c)) cb->diag.push_back(k);
+      cb->jac.assign(nnz, 0.0);
+      cb->pattern_set = true;
+      jok = SUNFALSE;
+    }
+    if (!jok) {
+      const auto t0 = Clock::now();
+      m.jacobian(t, N_VGetArrayPointer(y), cb->jac.data());
+      cb->jac_time += seconds_since(t0);
+      ++cb->num_jac_evals;
+      *jcur = SUNTRUE;
+    } else {
+      *jcur = SUNFALSE;
+    }
+    double* a = SUNSparseMatrix_Data(A);
+    const double* jv = cb->jac.data();
+    for (std::size_t k = 0; k < nnz; ++k) a[k] = -gamma * jv[k];
+    for (long long k : cb->diag) a[k] += 1.0;
   } catch (...) {
     cb->model->error = std::current_exception();
     return -1;
   }
-  cb->jac_time += seconds_since(t0);
   return 0;
 }
 
@@ -645,7 +676,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
   detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
   detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
-  detail::check_cvode(CVodeSetJacFn(mem, jac_cb), "CVodeSetJacFn", 0.0);
+  detail::check_cvode(CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
   detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
   detail::check_cvode(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
   detail::check_cvode(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
@@ -898,7 +929,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   // ---- report --------------------------------------------------------------
   detail::check_cvode(CVodeGetNumSteps(mem, &rep.num_steps), "CVodeGetNumSteps", t);
   detail::check_cvode(CVodeGetNumRhsEvals(mem, &rep.num_rhs_evals), "CVodeGetNumRhsEvals", t);
-  detail::check_cvode(CVodeGetNumJacEvals(mem, &rep.num_jac_evals), "CVodeGetNumJacEvals", t);
+  rep.num_jac_evals = cb.num_jac_evals;
   detail::check_cvode(CVodeGetNumLinSolvSetups(mem, &rep.num_lin_setups), "CVodeGetNumLinSolvSetups", t);
   detail::check_cvode(CVodeGetNumNonlinSolvIters(mem, &rep.num_nonlin_iters), "CVodeGetNumNonlinSolvIters", t);
   detail::check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &rep.num_nonlin_conv_fails),
