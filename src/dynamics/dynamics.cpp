@@ -38,6 +38,7 @@
 #include <sstream>
 
 #include "dynamics/detail/chain_model.hpp"
+#include "dynamics/detail/reduced_newton.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/sundials_raii.hpp"
 #include "vbelt/core/units.hpp"
@@ -465,19 +466,19 @@ struct CycleCounter {
 
 // ---------------------------------------------------------------------------
 // CVODE callbacks: never let an exception cross the C frames.
-struct CallbackData {
-  ChainModel* model = nullptr;
-  double rhs_time = 0.0, jac_time = 0.0;
-  std::vector<double> jac;        ///< last ∂f/∂y, in the model's CSC pattern
-  std::vector<long long> diag;    ///< positions of the diagonal in that pattern
-  bool pattern_set = false;       ///< pattern copied into CVODE's matrix
-  long num_jac_evals = 0;
-};
-
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+struct CallbackData {
+  ChainModel* model = nullptr;
+  double rhs_time = 0.0, jac_time = 0.0;
+  std::vector<double> jac;        ///< last ∂f/∂y, in the model's CSC pattern
+  detail::ReducedNewton* reduced = nullptr;
+  double* s_values = nullptr;     ///< values of the reduced Newton matrix S
+  long num_jac_evals = 0;
+};
 
 int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* cb = static_cast<CallbackData*>(user);
@@ -496,29 +497,20 @@ int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-// Newton matrix A = I − γ J (CVodeSetLinSysFn), built in one pass over the
-// non-zeros from the saved Jacobian, which is re-evaluated only when CVODE
-// asks for it (jok false). This replaces CVODE's default, which zeroes A,
-// copies the saved Jacobian into it and then adds the identity: three
-// passes over the matrix and its index arrays per linear setup.
-int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix A, booleantype jok, booleantype* jcur, realtype gamma,
+// Linear-system callback (CVodeSetLinSysFn): re-evaluates the Jacobian only
+// when CVODE asks for it (jok false) and assembles the Newton matrix reduced
+// to the velocities, S = I − γ C − γ² K E (reduced_newton.hpp), in one pass
+// over the saved Jacobian. CVODE's own matrix A is not used: the linear
+// solver below works on S. (CVODE's default would zero A, copy the saved
+// Jacobian into it and add the identity on every setup, and factor the full
+// system.)
+int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jok, booleantype* jcur, realtype gamma,
               void* user, N_Vector, N_Vector, N_Vector) {
   auto* cb = static_cast<CallbackData*>(user);
   try {
     const ChainModel& m = *cb->model;
-    const auto nnz = static_cast<std::size_t>(m.nnz());
-    if (!cb->pattern_set) {
-      if (SUNSparseMatrix_NNZ(A) < m.nnz()) return -1;
-      sunindextype* colptr = SUNSparseMatrix_IndexPointers(A);
-      sunindextype* rowval = SUNSparseMatrix_IndexValues(A);
-      for (std::size_t k = 0; k < m.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(m.col_ptr[k]);
-      for (std::size_t k = 0; k < nnz; ++k) rowval[k] = static_cast<sunindextype>(m.row_idx[k]);
-      cb->diag.clear();
-      for (std::size_t c = 0; c + 1 < m.col_ptr.size(); ++c)
-        for (auto k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k)
-          if (m.row_idx[static_cast<std::size_t>(k)] == static_cast<long long>(c)) cb->diag.push_back(k);
-      cb->jac.assign(nnz, 0.0);
-      cb->pattern_set = true;
+    if (cb->jac.empty()) {
+      cb->jac.assign(static_cast<std::size_t>(m.nnz()), 0.0);
       jok = SUNFALSE;
     }
     if (!jok) {
@@ -530,10 +522,7 @@ int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix A, booleantype jok, bo
     } else {
       *jcur = SUNFALSE;
     }
-    double* a = SUNSparseMatrix_Data(A);
-    const double* jv = cb->jac.data();
-    for (std::size_t k = 0; k < nnz; ++k) a[k] = -gamma * jv[k];
-    for (long long k : cb->diag) a[k] += 1.0;
+    cb->reduced->assemble(gamma, cb->jac.data(), cb->s_values);
   } catch (...) {
     cb->model->error = std::current_exception();
     return -1;
@@ -541,37 +530,42 @@ int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix A, booleantype jok, bo
   return 0;
 }
 
-// A linear solver that forwards to KLU and measures its setup/solve time.
-struct TimedSolverContent {
-  SUNLinearSolver inner = nullptr;
+// The linear solver CVODE sees: solves M x = b through the reduced system
+// S x_U = b_U + γ K b_P with KLU (S assembled by linsys_cb), and measures
+// its setup (factorization) and solve time.
+struct ReducedSolverContent {
+  SUNLinearSolver klu = nullptr;  ///< KLU on S
+  SUNMatrix S = nullptr;
+  N_Vector xr = nullptr, br = nullptr;  ///< reduced solution and right-hand side
+  detail::ReducedNewton* reduced = nullptr;
   double time = 0.0;
 };
-SUNLinearSolver_Type timed_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID timed_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int timed_init(SUNLinearSolver S) {
-  return SUNLinSolInitialize(static_cast<TimedSolverContent*>(S->content)->inner);
-}
-int timed_setup(SUNLinearSolver S, SUNMatrix A) {
-  auto* c = static_cast<TimedSolverContent*>(S->content);
+ReducedSolverContent* content(SUNLinearSolver LS) { return static_cast<ReducedSolverContent*>(LS->content); }
+SUNLinearSolver_Type reduced_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID reduced_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int reduced_init(SUNLinearSolver LS) { return SUNLinSolInitialize(content(LS)->klu); }
+int reduced_setup(SUNLinearSolver LS, SUNMatrix) {
+  auto* c = content(LS);
   const auto t0 = Clock::now();
-  const int r = SUNLinSolSetup(c->inner, A);
+  const int r = SUNLinSolSetup(c->klu, c->S);
   c->time += seconds_since(t0);
   return r;
 }
-int timed_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
-  auto* c = static_cast<TimedSolverContent*>(S->content);
+int reduced_solve(SUNLinearSolver LS, SUNMatrix, N_Vector x, N_Vector b, realtype tol) {
+  auto* c = content(LS);
   const auto t0 = Clock::now();
-  const int r = SUNLinSolSolve(c->inner, A, x, b, tol);
+  const double* bv = N_VGetArrayPointer(b);
+  c->reduced->reduce(bv, N_VGetArrayPointer(c->br));
+  const int r = SUNLinSolSolve(c->klu, c->S, c->xr, c->br, tol);
+  if (r == 0) c->reduced->expand(bv, N_VGetArrayPointer(c->xr), N_VGetArrayPointer(x));
   c->time += seconds_since(t0);
   return r;
 }
-sunindextype timed_lastflag(SUNLinearSolver S) {
-  return SUNLinSolLastFlag(static_cast<TimedSolverContent*>(S->content)->inner);
-}
-int timed_free(SUNLinearSolver S) {
-  if (!S) return 0;
-  S->content = nullptr;  // owned by the caller
-  SUNLinSolFreeEmpty(S);
+sunindextype reduced_lastflag(SUNLinearSolver LS) { return SUNLinSolLastFlag(content(LS)->klu); }
+int reduced_free(SUNLinearSolver LS) {
+  if (!LS) return 0;
+  LS->content = nullptr;  // owned by the caller
+  SUNLinSolFreeEmpty(LS);
   return 0;
 }
 
@@ -651,22 +645,40 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
 
   CallbackData cb;
   cb.model = &m;
+  // CVODE's matrix (required by its direct-solver interface, not filled:
+  // the solver works on the reduced matrix S)
   detail::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
-  if (!A) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
-  detail::SolverPtr klu(SUNLinSol_KLU(y.get(), A.get(), *ctx));
+  detail::ReducedNewton reduced(m);
+  const int nu = reduced.size();
+  detail::MatrixPtr Smat(SUNSparseMatrix(nu, nu, static_cast<sunindextype>(reduced.row_idx.size()), CSC_MAT, *ctx));
+  detail::VectorPtr xr(N_VNew_Serial(nu, *ctx)), br(N_VNew_Serial(nu, *ctx));
+  if (!A || !Smat || !xr || !br) throw SolverError("SUNSparseMatrix/N_VNew_Serial failed", 0.0, "out of memory?");
+  {
+    sunindextype* colptr = SUNSparseMatrix_IndexPointers(Smat.get());
+    sunindextype* rowval = SUNSparseMatrix_IndexValues(Smat.get());
+    for (std::size_t k = 0; k < reduced.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(reduced.col_ptr[k]);
+    for (std::size_t k = 0; k < reduced.row_idx.size(); ++k) rowval[k] = static_cast<sunindextype>(reduced.row_idx[k]);
+  }
+  cb.reduced = &reduced;
+  cb.s_values = SUNSparseMatrix_Data(Smat.get());
+  detail::SolverPtr klu(SUNLinSol_KLU(xr.get(), Smat.get(), *ctx));
   if (!klu) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
-  TimedSolverContent timed;
-  timed.inner = klu.get();
+  ReducedSolverContent timed;
+  timed.klu = klu.get();
+  timed.S = Smat.get();
+  timed.xr = xr.get();
+  timed.br = br.get();
+  timed.reduced = &reduced;
   detail::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
   if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
   LS->content = &timed;
-  LS->ops->gettype = timed_type;
-  LS->ops->getid = timed_id;
-  LS->ops->initialize = timed_init;
-  LS->ops->setup = timed_setup;
-  LS->ops->solve = timed_solve;
-  LS->ops->lastflag = timed_lastflag;
-  LS->ops->free = timed_free;
+  LS->ops->gettype = reduced_type;
+  LS->ops->getid = reduced_id;
+  LS->ops->initialize = reduced_init;
+  LS->ops->setup = reduced_setup;
+  LS->ops->solve = reduced_solve;
+  LS->ops->lastflag = reduced_lastflag;
+  LS->ops->free = reduced_free;
   // CVODE memory is declared after the matrix and the solvers, so it is
   // freed before them.
   detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
@@ -917,7 +929,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
          << ") after " << rep.revolutions << " revolutions";
       throw SolverError(os.str(), t, hint);
     }
-    m.update_candidates(N_VGetArrayPointer(y.get()));
+    m.refresh_candidates(N_VGetArrayPointer(y.get()));
     while (!finished && next <= i_end && next * dt <= t + 1e-12) {
       detail::check_cvode(CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
       process_sample(next, ys);

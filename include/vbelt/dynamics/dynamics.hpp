@@ -43,8 +43,11 @@
 //   vibration and micro-slip, raises the running span tensions above the
 //   installed value, and makes the friction and damper losses depend on N.
 // Integration: CVODE (BDF, Newton) with an analytic sparse Jacobian
-// (forward-mode dual numbers per element) and KLU; the contact candidate set
-// is refreshed between internal steps (contact stepping).
+// (forward-mode dual numbers per element). The Newton system I − γJ is
+// reduced exactly to the velocities (positions eliminated through q̇ = u:
+// S = I − γC − γ²K, half the size) and factored by KLU; the contact
+// candidate set is refreshed between internal steps (contact stepping)
+// whenever a node has moved by a quarter of the contact margin.
 // Energy balance: P_in = Σ P_out + P_friction + P_contact_damping
 //   + P_belt_dampers + P_arm + dE/dt (the post-processed hysteresis is an
 //   additional heat source estimate, not a force in the equations).

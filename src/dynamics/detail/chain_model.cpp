@@ -85,6 +85,14 @@ void bending(const ChainModel& m, const S* q[3], const S* u[3], S* f[3], double*
 // u_{i+1}(10,11) ω(12) θ(13) θ̇(14). Outputs: force on the three nodes
 // (0..5), torque on the pulley about its axle (6), moment on the tensioner
 // arm about the pivot (7).
+// δ⁺^e without pow() for the common exponents (Hertz 1.5, linear, quadratic).
+template <class S>
+S contact_power(const S& x, double e) {
+  if (e == 1.5) return x * sqrt(x);
+  if (e == 1.0) return x;
+  if (e == 2.0) return x * x;
+  return pow(x, e);
+}
 constexpr int kContactInputs = 15;
 constexpr int kContactOutputs = 8;
 struct ContactPower {
@@ -124,7 +132,7 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
   const S vx = w0 * in[6] + w1 * in[8] + w2 * in[10] - cdx;
   const S vy = w0 * in[7] + w1 * in[9] + w2 * in[11] - cdy;
   const S delta_dot = -(vx * nx + vy * ny);
-  const S elastic = weight * m.contact_stiffness * pow(delta_pos, m.contact_exponent);
+  const S elastic = weight * m.contact_stiffness * contact_power(delta_pos, m.contact_exponent);
   S step;
   if (value(delta) <= 0.0) {
     step = 0.0;
@@ -398,10 +406,25 @@ long long ChainModel::slot(int row, int col) const {
   return it - row_idx.begin();
 }
 
+bool ChainModel::refresh_candidates(const double* y) {
+  const double lim = 0.25 * contact_margin;
+  bool moved = candidate_state.empty();
+  for (int i = 0; i < num_nodes && !moved; ++i) {
+    const double dx = y[iq(i)] - candidate_state[static_cast<std::size_t>(2 * i)];
+    const double dy = y[iq(i) + 1] - candidate_state[static_cast<std::size_t>(2 * i + 1)];
+    moved = dx * dx + dy * dy > lim * lim;
+  }
+  if (!moved && has_arm) moved = std::abs(y[itheta()] - candidate_state.back()) * arm_length > lim;
+  if (moved) update_candidates(y);
+  return moved;
+}
+
 void ChainModel::update_candidates(const double* y) {
   // A piece is a candidate when one of its contact points comes within
   // R + margin of the pulley centre (and, optionally, lies on the static
   // wrap arc ± wrap_margin).
+  candidate_state.assign(y, y + 2 * num_nodes);
+  candidate_state.push_back(has_arm ? y[itheta()] : 0.0);
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     auto& list = candidates[j];
     list.clear();

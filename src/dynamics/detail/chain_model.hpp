@@ -117,6 +117,11 @@ class ChainModel {
 
   // ---- evaluation ---------------------------------------------------------
   void update_candidates(const double* y);
+  /// update_candidates() only if a node (or the tensioner pulley's centre)
+  /// has moved more than a quarter of contact_margin since the last update:
+  /// a piece left out then still has all its points beyond R + 3/4 margin,
+  /// where the force is negligible. Returns whether it updated.
+  bool refresh_candidates(const double* y);
   void rhs(double t, const double* y, double* ydot) const;
   /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.
   void jacobian(double t, const double* y, double* values) const;
@@ -139,6 +144,7 @@ class ChainModel {
 
   // ---- contact candidates (refreshed between internal steps) --------------
   std::vector<std::vector<int>> candidates;  ///< [pulley] pieces (by centre node) near it
+  std::vector<double> candidate_state;       ///< node positions and arm angle at the last update
 
   // ---- error hand-over from the C callbacks --------------------------------
   mutable std::exception_ptr error;

@@ -1,13 +1,18 @@
 // Unit tests of the dynamics module's API: option validation, input checks,
-// the hysteresis loss factor, the hand-over to PowerLosses, and the exact
-// sparse Jacobian against central finite differences of the right-hand side.
+// the hysteresis loss factor, the hand-over to PowerLosses, the exact sparse
+// Jacobian against central finite differences of the right-hand side, and
+// the Newton system reduced to the velocities against a direct solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <string>
 
+#include <Eigen/SparseLU>
+
+#include "../../../src/dynamics/detail/reduced_newton.hpp"
 #include "../../../src/dynamics/detail/setup.hpp"
+#include "vbelt/io/yaml_input.hpp"
 #include "../../verification/dynamics/two_pulley.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -138,4 +143,67 @@ TEST(DynamicsJacobian, MatchesFiniteDifferences) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+// The reduced Newton solve (S x_U = b_U + γ K b_P, then x_P = b_P + γ x_U(P))
+// gives the solution of the full system (I − γ J) x = b, which Eigen's
+// SparseLU solves directly: 4LZ-6A drive (five pulleys, tensioner arm), 40
+// nodes, at a perturbed moving state, γ = 1e-5 s (a typical BDF2 step).
+TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
+  const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
+  auto o = vbelt::testing::quick_options(40);
+  dynamics::OperatingPoint op;
+  op.driving_speed = units::rpm(600);
+  op.load_torque["driven2"] = 30.0;
+  op.tension = 120.0;
+  dynamics::detail::Setup S;
+  dynamics::detail::setup_drive(d, op, o, S);
+  auto& m = S.model;
+  ASSERT_TRUE(m.has_arm);
+  std::vector<double> y = S.y0;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < m.num_nodes; ++i)
+    for (int c = 0; c < 2; ++c) y[static_cast<std::size_t>(m.iu(i) + c)] = 3.0 * u(gen);
+  y[static_cast<std::size_t>(m.itheta_dot())] = 0.2;
+  m.update_candidates(y.data());
+  const int n = m.size();
+  std::vector<double> J(static_cast<std::size_t>(m.nnz()));
+  m.jacobian(0.5, y.data(), J.data());
+  const double gamma = 1e-5;
+
+  // full system M = I − γ J (the energy-integral rows of J are zero)
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int c = 0; c < n; ++c)
+    for (long long k = m.col_ptr[static_cast<std::size_t>(c)]; k < m.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
+      trip.emplace_back(static_cast<int>(m.row_idx[static_cast<std::size_t>(k)]), c, -gamma * J[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < n; ++k) trip.emplace_back(k, k, 1.0);
+  Eigen::SparseMatrix<double> M(n, n);
+  M.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd b(n);
+  for (int k = 0; k < n; ++k) b[k] = u(gen);
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(M);
+  ASSERT_EQ(lu.info(), Eigen::Success);
+  const Eigen::VectorXd x_full = lu.solve(b);
+
+  dynamics::detail::ReducedNewton rn(m);
+  EXPECT_EQ(rn.size(), 2 * m.num_nodes + m.num_free + 1);  // node velocities, pulley speeds, arm rate
+  std::vector<double> sv(rn.row_idx.size());
+  rn.assemble(gamma, J.data(), sv.data());
+  std::vector<Eigen::Triplet<double>> st;
+  for (int c = 0; c < rn.size(); ++c)
+    for (long long k = rn.col_ptr[static_cast<std::size_t>(c)]; k < rn.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
+      st.emplace_back(static_cast<int>(rn.row_idx[static_cast<std::size_t>(k)]), c, sv[static_cast<std::size_t>(k)]);
+  Eigen::SparseMatrix<double> Sm(rn.size(), rn.size());
+  Sm.setFromTriplets(st.begin(), st.end());
+  Eigen::VectorXd r(rn.size());
+  rn.reduce(b.data(), r.data());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> slu(Sm);
+  ASSERT_EQ(slu.info(), Eigen::Success);
+  const Eigen::VectorXd xr = slu.solve(r);
+  Eigen::VectorXd x(n);
+  rn.expand(b.data(), xr.data(), x.data());
+
+  EXPECT_LT((M * x - b).norm(), 1e-10 * b.norm());
+  EXPECT_LT((x - x_full).norm(), 1e-9 * x_full.norm());
 }
