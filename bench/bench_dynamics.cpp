@@ -4,10 +4,17 @@
 // of data/table4.yaml (started at speed, contact on the wrap arcs).
 // Prints wall seconds per simulated second, step and Jacobian counts, the
 // linear-solve share, and the cycle-averaged results.
-//   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30]
+//   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30] [key=value ...]
+// Overrides for sensitivity studies (SI units): contact_damping=<N s/m>,
+// stiction_velocity=<m/s>, rtol=<->, atol_velocity=<m/s>,
+// max_revolutions=<n> (e.g. 3 for a short run that reports "not settled").
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -15,12 +22,32 @@
 
 int main(int argc, char** argv) {
   using namespace vbelt;
-  const int nodes = argc > 1 ? std::atoi(argv[1]) : 200;
-  const std::string file = argc > 2 ? argv[2] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
-  const double rpm = argc > 3 ? std::atof(argv[3]) : 600.0;
-  const double torque = argc > 4 ? std::atof(argv[4]) : 30.0;
+  std::vector<std::string> pos;
+  std::map<std::string, double> kv;
+  for (int i = 1; i < argc; ++i) {
+    const char* eq = std::strchr(argv[i], '=');
+    if (eq)
+      kv[std::string(argv[i], static_cast<std::size_t>(eq - argv[i]))] = std::atof(eq + 1);
+    else
+      pos.emplace_back(argv[i]);
+  }
+  const int nodes = pos.size() > 0 ? std::atoi(pos[0].c_str()) : 200;
+  const std::string file = pos.size() > 1 ? pos[1] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
+  const double rpm = pos.size() > 2 ? std::atof(pos[2].c_str()) : 600.0;
+  const double torque = pos.size() > 3 ? std::atof(pos[3].c_str()) : 30.0;
+  const char* known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions"};
+  for (const auto& [k, v] : kv) {
+    bool ok = false;
+    for (const char* name : known) ok = ok || k == name;
+    if (!ok) {
+      std::fprintf(stderr, "bench_dynamics: unknown override '%s' (known: contact_damping, stiction_velocity, rtol, "
+                   "atol_velocity, max_revolutions)\n", k.c_str());
+      return 2;
+    }
+  }
   try {
-    const Drive drive = io::load_drive(file);
+    Drive drive = io::load_drive(file);
+    if (kv.count("contact_damping")) drive.contact.damping = kv["contact_damping"];
     dynamics::OperatingPoint op;
     op.driving_speed = units::rpm(rpm);
     op.load_torque["driven2"] = torque;
@@ -31,10 +58,19 @@ int main(int argc, char** argv) {
     opt.record_histories = false;
     opt.initial_spin = true;
     opt.contact_on_wraps_only = true;
+    if (kv.count("stiction_velocity")) opt.stiction_velocity = kv["stiction_velocity"];
+    if (kv.count("rtol")) opt.rtol = kv["rtol"];
+    if (kv.count("atol_velocity")) opt.atol_velocity = kv["atol_velocity"];
+    if (kv.count("max_revolutions")) {
+      opt.max_revolutions = static_cast<int>(kv["max_revolutions"]);
+      opt.min_revolutions = std::min(opt.min_revolutions, opt.max_revolutions - 1);
+    }
     const auto r = dynamics::simulate(drive, op, opt);
     const auto& rep = r.report;
     const auto& a = r.average;
-    std::printf("4LZ-6A, %d nodes, %.0f rpm, %.1f N m on driven2, 120 N slack span\n", nodes, rpm, torque);
+    std::printf("4LZ-6A, %d nodes, %.0f rpm, %.1f N m on driven2, 120 N slack span, c_p %.3g N s/m, v_s %.3g m/s\n",
+                nodes, rpm, torque, drive.contact.damping,
+                opt.stiction_velocity > 0 ? opt.stiction_velocity : drive.contact.stiction_velocity);
     std::printf("status: %s (%s)\n", to_string(rep.status), rep.message.c_str());
     std::printf("simulated %.3f s in %.2f s wall: %.3f s wall per simulated second\n", rep.time_reached,
                 rep.wall_time, rep.wall_time / rep.time_reached);
