@@ -77,7 +77,7 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("arm_stiction_rate", &DynamicsOptions::arm_stiction_rate, "Pivot friction regularization [rad/s].")
       .def_readwrite("tensioner_friction_torque", &DynamicsOptions::tensioner_friction_torque,
                      "Pivot Coulomb torque [N m]; < 0: the drive's.")
-      .def_readwrite("contact_points", &DynamicsOptions::contact_points, "Gauss points per contact piece (B-spline belt surface) [-], 1..4.")
+      .def_readwrite("contact_points", &DynamicsOptions::contact_points, "Gauss points per contact piece (B-spline belt surface) [-], 1..6.")
       .def_readwrite("contact_margin", &DynamicsOptions::contact_margin, "Broad-phase contact margin [m].")
       .def_readwrite("stop_stiffness", &DynamicsOptions::stop_stiffness, "Travel-stop stiffness [N m/rad].")
       .def_readwrite("stop_damping", &DynamicsOptions::stop_damping, "Travel-stop damping [N m s/rad].")

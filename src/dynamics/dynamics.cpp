@@ -79,7 +79,7 @@ void DynamicsOptions::validate() const {
               "<= 0 (use the drive's) or (0, 1) m/s");
   check_range(arm_stiction_rate > 0 && arm_stiction_rate < 10, "arm_stiction_rate", arm_stiction_rate,
               "(0, 10) rad/s");
-  check_range(contact_points >= 1 && contact_points <= 4, "contact_points", contact_points, "[1, 4]");
+  check_range(contact_points >= 1 && contact_points <= 6, "contact_points", contact_points, "[1, 6]");
   check_range(contact_margin > 0 && contact_margin < 0.1, "contact_margin", contact_margin, "(0, 0.1) m");
   check_range(stop_stiffness > 0, "stop_stiffness", stop_stiffness, "> 0 N m/rad");
   check_range(stop_damping >= 0, "stop_damping", stop_damping, ">= 0 N m s/rad");

@@ -111,8 +111,12 @@ struct DynamicsOptions {
   double arm_stiction_rate = 0.1;
   double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
   /// Gauss points per contact piece (the B-spline piece of one node, see the
-  /// model notes above) [-], 1..4.
-  int contact_points = 2;
+  /// model notes above) [-], 1..6. The contact damper loss is the slowest to
+  /// converge: on the 4LZ-6A, case 7, 200 nodes, it is 8.3 / 13.3 / 15.4 /
+  /// 16.1 / 16.2 / 16.3 W with 1..6 points (friction 1.52–1.56 W from 2 on).
+  /// More points also smooth the contact force as a node passes, so CVODE
+  /// takes fewer steps (155 k with 2 points, 108 k with 6 over 2 s).
+  int contact_points = 6;
   double contact_margin = 2e-3;     ///< broad-phase margin: a contact piece is a candidate when one of its points comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
   /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
   /// (false: every piece with every pulley). On the reconstructed 4LZ-6A

@@ -72,7 +72,7 @@ class ChainModel {
     double s = 0.5, weight = 1.0, w0 = 0.125, w1 = 0.75, w2 = 0.125;
   };
   std::vector<ContactPoint> contact_quadrature{ContactPoint{}};
-  /// Gauss–Legendre rule with n points (1..4) per contact piece.
+  /// Gauss–Legendre rule with n points (1..6) per contact piece.
   void set_contact_points(int n);
   double wrap_margin = -1.0;       ///< < 0: contact anywhere; else only within the wrap arc ± this angle [rad]
   std::vector<PulleyModel> pulleys;
