@@ -141,7 +141,15 @@ TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
 // the creep velocity, the driven pulley's speed loss should equal
 // (T_t − T_s)/EA (equal radii, so the polygon and seating terms cancel).
 // Disabled: the model's speed loss is above (T_t − T_s)/EA. At 40 nodes
-// (this test) 2.29e-3 against 1.97e-3 (+16 %). On r = 200 mm pulleys
+// (this test) 2.22e-3 against 1.97e-3 (+12.5 %) with 6 contact points per
+// piece (2.29e-3, +16 %, with 2). It depends on the bending stiffness, not
+// monotonically (2 points: +40 % at EI = 0.001, +16 % at 0.08, +34 % at
+// 0.3 N m²; the stiffer belt also runs 150 N above the installed tension).
+// Splitting the speed ratio at the slack-span belt speed V_s (EI = 0.001):
+// the driver matches the polygon-corrected theory, V_s/(ω1 R) =
+// (ρ(l_t)/R)(1 + ε_s)/(1 + ε_t) with ρ(l) = l/(2 atan(l/2R)), to 1.5e-4;
+// the driven pulley turns 7e-4 slower than ω2 = V_s/ρ(l_s), as if its
+// adhesion arc ran at 146 N instead of the 218 N slack-span tension. On r = 200 mm pulleys
 // (C = 500 mm, 40 N m) the excess is +50 % at 100 and at 200 nodes and
 // +30 % at 150 rpm. It does not depend on v_s (1e-4 or 1e-3 m/s), on the
 // contact or axial damping, or on μ (0.15 or 0.3), and depends only weakly
@@ -171,10 +179,14 @@ TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
 
 // Node-count independence of the losses (N = 100 against 200 on the 4LZ-6A
 // belt; here 40 against 80 on the 0.91 m test belt, the same spacings).
-// Disabled: at 300 rpm, 10 N m with the B-spline contact surface, the
-// external loss per pulley goes from 5.21 / 4.75 W at 40 nodes to 4.25 /
-// 4.13 W at 80 (+22 % / +15 %) and the internal loss from 92.7 to 86.8 W
-// (+7 %). With the earlier segment contact the change was 1.02 → 0.30 W.
+// Disabled: at 300 rpm, 10 N m with the B-spline contact surface and 6
+// contact points per piece, the external loss per pulley goes from 6.24 /
+// 5.45 W at 40 nodes to 4.52 / 4.33 W at 80 (+38 % / +26 %; with 2 points
+// 5.21 / 4.75 → 4.25 / 4.13 W) and the internal loss from 91.0 to 88.1 W
+// (+3.4 %). The excess scales about as l0²: the chordal action of the node
+// chain (the span's end moves by ρ_node − R ≈ R φ²/8 at the node passing
+// frequency, φ = l0/R) excites radial motion that the contact damper
+// dissipates. With the earlier segment contact the change was 1.02 → 0.30 W.
 TEST(DynamicsPhysics, DISABLED_LossesIndependentOfNodeCount) {
   const Drive d = two_pulley_drive();
   const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(40)).average;
