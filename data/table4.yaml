@@ -9,10 +9,10 @@ drive: drive_4lz6a.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
 # override them). The loss source is the quasi-static belt theory (creep plus
 # the bending/tension hysteresis model, DESIGN §4-5): milliseconds per case.
-# `--losses dynamics` runs the SUNDIALS belt-chain model instead (80-150 s of
-# wall time per case at 200 nodes, about 12 min for the table with --jobs 2;
-# see bench_dynamics), with the options below; `--losses given` uses the
-# paper's Tables V/VI.
+# `--losses dynamics` runs the SUNDIALS belt-chain model instead (25-45 s of
+# wall time per case at 200 nodes, 100 s for the extreme case, about 4.5 min
+# for the table with --jobs 2; see bench_dynamics), with the options below;
+# `--losses given` uses the paper's Tables V/VI.
 settings:
   losses: quasi_static
   load_profile: physical
