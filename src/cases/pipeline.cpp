@@ -170,6 +170,12 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
   return r;
 }
 
+double case_cost_estimate(const Case& c) {
+  double torque = 0.0;
+  for (const auto& [name, m] : c.load_torque) torque += std::abs(m);
+  return std::abs(c.driving_speed) * (1.0 + torque / 50.0);
+}
+
 std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
                                   const Progress& progress) {
   options.validate();
@@ -182,9 +188,15 @@ std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions&
     progress(id, s, t);
   })
                               : Progress();
+  std::vector<std::size_t> order(table.cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (jobs > 1)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return case_cost_estimate(table.cases[a]) > case_cost_estimate(table.cases[b]);
+    });
   auto worker = [&] {
-    for (std::size_t i = next++; i < table.cases.size(); i = next++)
-      results[i] = run_case(table.cases[i], options, guarded);
+    for (std::size_t k = next++; k < order.size(); k = next++)
+      results[order[k]] = run_case(table.cases[order[k]], options, guarded);
   };
   const int n = std::min<int>(jobs, static_cast<int>(table.cases.size()));
   std::vector<std::thread> threads;

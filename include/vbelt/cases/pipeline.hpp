@@ -112,9 +112,15 @@ using Progress = std::function<void(const std::string&, const std::string&, doub
 CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {});
 
 /// Run all cases with `jobs` threads; results in table order, identical to a
-/// serial run.
+/// serial run. With jobs > 1 the cases start in descending order of
+/// case_cost_estimate(), so the longest ones do not start last.
 std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
                                   const Progress& progress = {});
+
+/// Relative cost of a case's dynamics run, for scheduling: its speed times
+/// (1 + total load torque / 50 N m) (the 4LZ-6A table: 24 s at 300 rpm
+/// without load, 44 s at 600 rpm and 90 N m, 100 s at 1480 rpm and 150 N m).
+double case_cost_estimate(const Case& c);
 
 /// Columns of summary.csv (one row per case).
 std::vector<std::string> summary_header(const CaseTable& table);

@@ -88,6 +88,22 @@ TEST(Pipeline, ParallelEqualsSerial) {
   }
 }
 
+// The scheduling estimate orders the 4LZ-6A table's cases like their
+// measured dynamics run times (extreme 100 s > case 10 44 s > case 5 39 s >
+// case 1 24 s wall at 200 nodes).
+TEST(Pipeline, CostEstimateRanksCasesLikeTheirDynamicsRunTimes) {
+  const auto table = io::load_case_table(std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml");
+  auto cost = [&](const std::string& id) {
+    for (const auto& c : table.cases)
+      if (c.id == id) return cases::case_cost_estimate(c);
+    ADD_FAILURE() << "no case " << id;
+    return 0.0;
+  };
+  EXPECT_GT(cost("extreme"), cost("10"));
+  EXPECT_GT(cost("10"), cost("5"));
+  EXPECT_GT(cost("5"), cost("1"));
+}
+
 TEST(Pipeline, BadCaseFailsAlone) {
   const auto table = io::load_case_table(data("bad_tension.yaml"));
   const auto opts = cases::read_settings(data("bad_tension.yaml"));
