@@ -171,7 +171,13 @@ TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
 // the driver matches the polygon-corrected theory, V_s/(ω1 R) =
 // (ρ(l_t)/R)(1 + ε_s)/(1 + ε_t) with ρ(l) = l/(2 atan(l/2R)), to 1.5e-4;
 // the driven pulley turns 7e-4 slower than ω2 = V_s/ρ(l_s), as if its
-// adhesion arc ran at 146 N instead of the 218 N slack-span tension. On r = 200 mm pulleys
+// adhesion arc ran at 146 N instead of the 218 N slack-span tension. Not
+// the polygon: with 2 points the excess is +16 / +26 / +18 / +13 % at 40 /
+// 80 / 160 / 320 nodes. The driven pulley keeps a torsional oscillation at
+// ~45 Hz (0.25–0.5 % speed ripple, present at 160 nodes too); 20× the axial
+// damping removes it but leaves +22 % (80 nodes, 6 points). It depends on
+// the driven pulley's inertia: +19.5 % at 1 kg m², −8 % at 0.001 (2 points,
+// 40 nodes). On r = 200 mm pulleys
 // (C = 500 mm, 40 N m) the excess is +50 % at 100 and at 200 nodes and
 // +30 % at 150 rpm. It does not depend on v_s (1e-4 or 1e-3 m/s), on the
 // contact or axial damping, or on μ (0.15 or 0.3), and depends only weakly
