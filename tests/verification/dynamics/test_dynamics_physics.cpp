@@ -117,6 +117,22 @@ TEST(DynamicsPhysics, CapstanLimitOfSlipOnset) {
       << "tight " << b.span_tension[1] << " N, slack " << b.span_tension[0] << " N";
 }
 
+namespace {
+// Both runs settled, and each pulley's external loss (friction + contact
+// damping) of the coarse run within `tol` (relative) of the fine run's.
+void expect_external_losses_within(const dynamics::DynamicsResult& coarse, const dynamics::DynamicsResult& fine,
+                                   double tol, const char* coarse_label, const char* fine_label) {
+  ASSERT_EQ(coarse.report.status, dynamics::SteadyStatus::Settled) << coarse.report.message;
+  ASSERT_EQ(fine.report.status, dynamics::SteadyStatus::Settled) << fine.report.message;
+  for (std::size_t j = 0; j < fine.average.pulleys.size(); ++j) {
+    const double a = coarse.average.pulleys[j].external_loss(), b = fine.average.pulleys[j].external_loss();
+    ASSERT_GT(b, 0.1) << "pulley " << j;
+    EXPECT_NEAR(a, b, tol * b) << "pulley " << j << ": " << a << " W with " << coarse_label << ", " << b << " W with "
+                               << fine_label;
+  }
+}
+}  // namespace
+
 // Friction regularization convergence (issue item 3; bench_friction_convergence
 // prints the longer sequence): halving the stiction velocity from 1 mm/s to
 // 0.5 mm/s changes each pulley's external loss (friction + contact damping)
@@ -128,13 +144,7 @@ TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
   const auto coarse = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
   o.stiction_velocity = 5e-4;
   const auto fine = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
-  ASSERT_EQ(coarse.report.status, dynamics::SteadyStatus::Settled) << coarse.report.message;
-  ASSERT_EQ(fine.report.status, dynamics::SteadyStatus::Settled) << fine.report.message;
-  for (std::size_t j = 0; j < 2; ++j) {
-    const double a = coarse.average.pulleys[j].external_loss(), b = fine.average.pulleys[j].external_loss();
-    ASSERT_GT(b, 0.1) << "pulley " << j;
-    EXPECT_NEAR(a, b, 0.02 * b) << "pulley " << j << ": " << a << " W at 1 mm/s, " << b << " W at 0.5 mm/s";
-  }
+  expect_external_losses_within(coarse, fine, 0.02, "1 mm/s", "0.5 mm/s");
 }
 
 // Contact quadrature convergence: the default 6 Gauss points per contact
@@ -149,13 +159,7 @@ TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
   const auto fine = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
   o.contact_points = 5;
   const auto coarse = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
-  ASSERT_EQ(fine.report.status, dynamics::SteadyStatus::Settled) << fine.report.message;
-  ASSERT_EQ(coarse.report.status, dynamics::SteadyStatus::Settled) << coarse.report.message;
-  for (std::size_t j = 0; j < 2; ++j) {
-    const double a = coarse.average.pulleys[j].external_loss(), b = fine.average.pulleys[j].external_loss();
-    ASSERT_GT(b, 0.1) << "pulley " << j;
-    EXPECT_NEAR(a, b, 0.02 * b) << "pulley " << j << ": " << a << " W with 5 points, " << b << " W with 6";
-  }
+  expect_external_losses_within(coarse, fine, 0.02, "5 points", "6 points");
   EXPECT_NEAR(coarse.average.internal_loss(), fine.average.internal_loss(), 0.01 * fine.average.internal_loss());
 }
 
