@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,15 +36,13 @@ int main(int argc, char** argv) {
   const std::string file = pos.size() > 1 ? pos[1] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
   const double rpm = pos.size() > 2 ? std::atof(pos[2].c_str()) : 600.0;
   const double torque = pos.size() > 3 ? std::atof(pos[3].c_str()) : 30.0;
-  const char* known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions"};
+  const std::string known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions"};
   for (const auto& [k, v] : kv) {
-    bool ok = false;
-    for (const char* name : known) ok = ok || k == name;
-    if (!ok) {
-      std::fprintf(stderr, "bench_dynamics: unknown override '%s' (known: contact_damping, stiction_velocity, rtol, "
-                   "atol_velocity, max_revolutions)\n", k.c_str());
-      return 2;
-    }
+    if (std::find(std::begin(known), std::end(known), k) != std::end(known)) continue;
+    std::string list;
+    for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
+    std::fprintf(stderr, "bench_dynamics: unknown override '%s' (known: %s)\n", k.c_str(), list.c_str());
+    return 2;
   }
   try {
     Drive drive = io::load_drive(file);

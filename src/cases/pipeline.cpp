@@ -189,11 +189,13 @@ std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions&
   })
                               : Progress();
   std::vector<std::size_t> order(table.cases.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<double> cost(table.cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    order[i] = i;
+    cost[i] = case_cost_estimate(table.cases[i]);
+  }
   if (jobs > 1)
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return case_cost_estimate(table.cases[a]) > case_cost_estimate(table.cases[b]);
-    });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   auto worker = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++)
       results[order[k]] = run_case(table.cases[order[k]], options, guarded);

@@ -33,7 +33,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -668,15 +667,15 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   // 200 nodes the two are equal (5.8 k non-zeros in L, 1.5e5 flops).
   if (SUNLinSol_KLUSetOrdering(klu.get(), 0) != 0)
     throw SolverError("SUNLinSol_KLUSetOrdering failed", 0.0, "check the SUNDIALS KLU installation");
-  ReducedSolverContent timed;
-  timed.klu = klu.get();
-  timed.S = Smat.get();
-  timed.xr = xr.get();
-  timed.br = br.get();
-  timed.reduced = &reduced;
+  ReducedSolverContent solver;
+  solver.klu = klu.get();
+  solver.S = Smat.get();
+  solver.xr = xr.get();
+  solver.br = br.get();
+  solver.reduced = &reduced;
   detail::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
   if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
-  LS->content = &timed;
+  LS->content = &solver;
   LS->ops->gettype = reduced_type;
   LS->ops->getid = reduced_id;
   LS->ops->initialize = reduced_init;
@@ -955,7 +954,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   rep.time_reached = t;
   rep.rhs_time = cb.rhs_time;
   rep.jacobian_time = cb.jac_time;
-  rep.linear_solve_time = timed.time;
+  rep.linear_solve_time = solver.time;
   bool partial = false;
   if (revs.empty()) {
     // Not even one whole revolution (belt stalled by gross slip, or a

@@ -285,11 +285,11 @@ void ChainModel::set_contact_points(int n) {
   if (n < 1 || n > 6) throw std::invalid_argument("contact points per piece must be 1..6");
   contact_quadrature.clear();
   for (int k = 0; k < n; ++k) {
+    const double sk = 0.5 * (1.0 + xs[n - 1][k]);  // Gauss–Legendre point on [0, 1]
     ContactPoint g;
-    g.s = 0.5 * (1.0 + xs[n - 1][k]);  // Gauss–Legendre on [0, 1]
     g.weight = 0.5 * ws[n - 1][k];
-    g.w0 = 0.5 * (1.0 - g.s) * (1.0 - g.s);
-    g.w2 = 0.5 * g.s * g.s;
+    g.w0 = 0.5 * (1.0 - sk) * (1.0 - sk);
+    g.w2 = 0.5 * sk * sk;
     g.w1 = 1.0 - g.w0 - g.w2;
     contact_quadrature.push_back(g);
   }
@@ -369,28 +369,23 @@ void ChainModel::finalize() {
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 8; ++k)
         axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = slot(arows[r], acols[k]);
+    // q and u of the three nodes (i−1, i, i+1): the columns of the bending
+    // element of node i and the first 12 inputs of its contact piece
     int idx[3];
     piece_nodes(*this, i, idx);
-    int bcols[12];
+    int ccols[kContactInputs];
+    int crows[kContactOutputs];
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 2; ++c) {
-        bcols[2 * a + c] = iq(idx[a]) + c;
-        bcols[6 + 2 * a + c] = iu(idx[a]) + c;
+        ccols[2 * a + c] = iq(idx[a]) + c;
+        ccols[6 + 2 * a + c] = iu(idx[a]) + c;
+        crows[2 * a + c] = iu(idx[a]) + c;
       }
-    for (int a = 0; a < 3; ++a)
-      for (int r = 0; r < 2; ++r)
-        for (int k = 0; k < 12; ++k)
-          bending_slots_[static_cast<std::size_t>(i * 72 + (2 * a + r) * 12 + k)] = slot(iu(idx[a]) + r, bcols[k]);
+    for (int r = 0; r < 6; ++r)
+      for (int k = 0; k < 12; ++k)
+        bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)] = slot(crows[r], ccols[k]);
     for (std::size_t j = 0; j < pulleys.size(); ++j) {
       const auto& p = pulleys[j];
-      int ccols[kContactInputs];
-      int crows[kContactOutputs];
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 2; ++c) {
-          ccols[2 * a + c] = iq(idx[a]) + c;
-          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
-          crows[2 * a + c] = iu(idx[a]) + c;
-        }
       ccols[12] = p.state;
       ccols[13] = p.on_arm ? itheta() : -1;
       ccols[14] = p.on_arm ? itheta_dot() : -1;
@@ -415,7 +410,7 @@ long long ChainModel::slot(int row, int col) const {
   return it - row_idx.begin();
 }
 
-bool ChainModel::refresh_candidates(const double* y) {
+void ChainModel::refresh_candidates(const double* y) {
   const double lim = 0.25 * contact_margin;
   bool moved = candidate_state.empty();
   for (int i = 0; i < num_nodes && !moved; ++i) {
@@ -425,7 +420,6 @@ bool ChainModel::refresh_candidates(const double* y) {
   }
   if (!moved && has_arm) moved = std::abs(y[itheta()] - candidate_state.back()) * arm_length > lim;
   if (moved) update_candidates(y);
-  return moved;
 }
 
 void ChainModel::update_candidates(const double* y) {
@@ -590,6 +584,10 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
+    double scale[kContactOutputs];  // outputs → rates: 1/m, 1/I_j, 1/I_arm
+    for (int r = 0; r < 6; ++r) scale[r] = inv_m;
+    scale[6] = 1.0 / p.inertia;
+    scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
     for (int i : candidates[j]) {
       int idx[3];
       piece_nodes(*this, i, idx);
@@ -598,10 +596,6 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
       DC in[kContactInputs];
       for (int k = 0; k < kContactInputs; ++k) in[k] = DC::variable(inv[k], k);
       if (p.state < 0) in[12] = DC(om);
-      double scale[kContactOutputs];
-      for (int r = 0; r < 6; ++r) scale[r] = inv_m;
-      scale[6] = 1.0 / p.inertia;
-      scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
       const long long* sl =
           &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
                           kContactInputs];

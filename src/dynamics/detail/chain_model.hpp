@@ -65,11 +65,11 @@ class ChainModel {
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
   double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
-  /// Contact points of a piece (see contact() in chain_model.cpp): Gauss
-  /// point s on [0, 1], its weight g (Σ g = 1) and the B-spline weights
-  /// w0, w1, w2 of the three nodes at s.
+  /// Contact points of a piece (see contact() in chain_model.cpp): the
+  /// Gauss weight g (Σ g = 1) of a Gauss point s on [0, 1] and the B-spline
+  /// weights w0, w1, w2 of the three nodes at s (default: the midpoint).
   struct ContactPoint {
-    double s = 0.5, weight = 1.0, w0 = 0.125, w1 = 0.75, w2 = 0.125;
+    double weight = 1.0, w0 = 0.125, w1 = 0.75, w2 = 0.125;
   };
   std::vector<ContactPoint> contact_quadrature{ContactPoint{}};
   /// Gauss–Legendre rule with n points (1..6) per contact piece.
@@ -120,8 +120,8 @@ class ChainModel {
   /// update_candidates() only if a node (or the tensioner pulley's centre)
   /// has moved more than a quarter of contact_margin since the last update:
   /// a piece left out then still has all its points beyond R + 3/4 margin,
-  /// where the force is negligible. Returns whether it updated.
-  bool refresh_candidates(const double* y);
+  /// where the force is negligible.
+  void refresh_candidates(const double* y);
   void rhs(double t, const double* y, double* ydot) const;
   /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.
   void jacobian(double t, const double* y, double* values) const;

@@ -10,16 +10,16 @@
 namespace vbelt::dynamics::detail {
 
 ReducedNewton::ReducedNewton(const ChainModel& m) {
-  n_ = m.size();
+  const int n = m.size();
   const int N = m.num_nodes;
   // classify: partner velocity of each position, quadratures, the rest U
-  std::vector<int> partner(static_cast<std::size_t>(n_), -1);
-  std::vector<char> is_q(static_cast<std::size_t>(n_), 0);
+  std::vector<int> partner(static_cast<std::size_t>(n), -1);
+  std::vector<char> is_q(static_cast<std::size_t>(n), 0);
   for (int k = 0; k < 2 * N; ++k) partner[static_cast<std::size_t>(k)] = 2 * N + k;
   if (m.has_arm) partner[static_cast<std::size_t>(m.itheta())] = m.itheta_dot();
-  for (int k = m.iquad(); k < n_; ++k) is_q[static_cast<std::size_t>(k)] = 1;
-  ured_.assign(static_cast<std::size_t>(n_), -1);
-  for (int k = 0; k < n_; ++k) {
+  for (int k = m.iquad(); k < n; ++k) is_q[static_cast<std::size_t>(k)] = 1;
+  std::vector<int> ured(static_cast<std::size_t>(n), -1);  // reduced index of a full index (−1: not in U)
+  for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     if (partner[ku] >= 0) {
       p_full_.push_back(k);
@@ -27,7 +27,7 @@ ReducedNewton::ReducedNewton(const ChainModel& m) {
     } else if (is_q[ku]) {
       q_full_.push_back(k);
     } else {
-      ured_[ku] = static_cast<int>(u_full_.size());
+      ured[ku] = static_cast<int>(u_full_.size());
       u_full_.push_back(k);
     }
   }
@@ -40,12 +40,12 @@ ReducedNewton::ReducedNewton(const ChainModel& m) {
     bool k_part;
   };
   std::vector<Pending> pend;
-  for (int c = 0; c < n_; ++c) {
+  for (int c = 0; c < n; ++c) {
     const auto cu = static_cast<std::size_t>(c);
     for (auto s = m.col_ptr[cu]; s < m.col_ptr[cu + 1]; ++s) {
       const int r = static_cast<int>(m.row_idx[static_cast<std::size_t>(s)]);
       const auto ru = static_cast<std::size_t>(r);
-      if (ured_[ru] < 0) {
+      if (ured[ru] < 0) {
         // a position or quadrature row: only its diagonal and (positions) its partner
         if (r != c && partner[ru] != c)
           throw std::logic_error("reduced Newton: position/quadrature row " + std::to_string(r) +
@@ -56,10 +56,10 @@ ReducedNewton::ReducedNewton(const ChainModel& m) {
         throw std::logic_error("reduced Newton: quadrature state " + std::to_string(c) + " feeds back into row " +
                                std::to_string(r));
       if (partner[cu] >= 0) {
-        pend.push_back({ured_[ru], ured_[static_cast<std::size_t>(partner[cu])], s, true});
-        k_rhs_.push_back({s, ured_[ru], c});
+        pend.push_back({ured[ru], ured[static_cast<std::size_t>(partner[cu])], s, true});
+        k_rhs_.push_back({s, ured[ru], c});
       } else {
-        pend.push_back({ured_[ru], ured_[cu], s, false});
+        pend.push_back({ured[ru], ured[cu], s, false});
       }
     }
   }

@@ -34,7 +34,8 @@ class ReducedNewton {
   int size() const { return static_cast<int>(col_ptr.size()) - 1; }  ///< dim S = |U|
   /// Values of S = I − γ C − γ² K E from the Jacobian values (model pattern).
   void assemble(double gamma, const double* jac, double* s_values);
-  /// Right-hand side of the reduced system: r = b_U + γ K b_P.
+  /// Right-hand side of the reduced system: r = b_U + γ K b_P (γ and K of
+  /// the last assemble()).
   void reduce(const double* b, double* r) const;
   /// Full solution from the reduced one: x_U = xr, x_P = b_P + γ x_U(P), x_Q = b_Q.
   void expand(const double* b, const double* xr, double* x) const;
@@ -59,9 +60,7 @@ class ReducedNewton {
   std::vector<int> u_full_;             ///< full index of reduced index
   std::vector<int> p_full_, p_partner_; ///< positions and their velocity (full indices)
   std::vector<int> q_full_;             ///< quadrature states
-  std::vector<int> ured_;               ///< reduced index of a full index (−1 if not in U)
-  double gamma_ = 0.0;
-  int n_ = 0;
+  double gamma_ = 0.0;                  ///< γ of the last assemble()
 };
 
 }  // namespace vbelt::dynamics::detail

@@ -172,14 +172,23 @@ TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
   m.jacobian(0.5, y.data(), J.data());
   const double gamma = 1e-5;
 
+  // CSC arrays (values scaled by `factor`, plus `shift` on the diagonal) as an Eigen matrix
+  auto to_eigen = [](const std::vector<long long>& col_ptr, const std::vector<long long>& row_idx,
+                     const std::vector<double>& values, double factor, double shift) {
+    const int dim = static_cast<int>(col_ptr.size()) - 1;
+    std::vector<Eigen::Triplet<double>> trip;
+    for (int c = 0; c < dim; ++c) {
+      for (long long k = col_ptr[static_cast<std::size_t>(c)]; k < col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
+        trip.emplace_back(static_cast<int>(row_idx[static_cast<std::size_t>(k)]), c,
+                          factor * values[static_cast<std::size_t>(k)]);
+      if (shift != 0.0) trip.emplace_back(c, c, shift);
+    }
+    Eigen::SparseMatrix<double> A(dim, dim);
+    A.setFromTriplets(trip.begin(), trip.end());
+    return A;
+  };
   // full system M = I − γ J (the energy-integral rows of J are zero)
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int c = 0; c < n; ++c)
-    for (long long k = m.col_ptr[static_cast<std::size_t>(c)]; k < m.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
-      trip.emplace_back(static_cast<int>(m.row_idx[static_cast<std::size_t>(k)]), c, -gamma * J[static_cast<std::size_t>(k)]);
-  for (int k = 0; k < n; ++k) trip.emplace_back(k, k, 1.0);
-  Eigen::SparseMatrix<double> M(n, n);
-  M.setFromTriplets(trip.begin(), trip.end());
+  const Eigen::SparseMatrix<double> M = to_eigen(m.col_ptr, m.row_idx, J, -gamma, 1.0);
   Eigen::VectorXd b(n);
   for (int k = 0; k < n; ++k) b[k] = u(gen);
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(M);
@@ -190,12 +199,7 @@ TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
   EXPECT_EQ(rn.size(), 2 * m.num_nodes + m.num_free + 1);  // node velocities, pulley speeds, arm rate
   std::vector<double> sv(rn.row_idx.size());
   rn.assemble(gamma, J.data(), sv.data());
-  std::vector<Eigen::Triplet<double>> st;
-  for (int c = 0; c < rn.size(); ++c)
-    for (long long k = rn.col_ptr[static_cast<std::size_t>(c)]; k < rn.col_ptr[static_cast<std::size_t>(c) + 1]; ++k)
-      st.emplace_back(static_cast<int>(rn.row_idx[static_cast<std::size_t>(k)]), c, sv[static_cast<std::size_t>(k)]);
-  Eigen::SparseMatrix<double> Sm(rn.size(), rn.size());
-  Sm.setFromTriplets(st.begin(), st.end());
+  const Eigen::SparseMatrix<double> Sm = to_eigen(rn.col_ptr, rn.row_idx, sv, 1.0, 0.0);
   Eigen::VectorXd r(rn.size());
   rn.reduce(b.data(), r.data());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> slu(Sm);

@@ -166,35 +166,30 @@ TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
 // Elastic creep: with a radially stiff (linear) contact and v_s far below
 // the creep velocity, the driven pulley's speed loss should equal
 // (T_t − T_s)/EA (equal radii, so the polygon and seating terms cancel).
-// Disabled: the model's speed loss is above (T_t − T_s)/EA. At 40 nodes
-// (this test) 2.22e-3 against 1.97e-3 (+12.5 %) with 6 contact points per
-// piece (2.29e-3, +16 %, with 2). It depends on the bending stiffness, not
-// monotonically (2 points: +40 % at EI = 0.001, +16 % at 0.08, +34 % at
-// 0.3 N m²; the stiffer belt also runs 150 N above the installed tension).
-// Splitting the speed ratio at the slack-span belt speed V_s (EI = 0.001):
-// the driver matches the polygon-corrected theory, V_s/(ω1 R) =
-// (ρ(l_t)/R)(1 + ε_s)/(1 + ε_t) with ρ(l) = l/(2 atan(l/2R)), to 1.5e-4;
-// the driven pulley turns 7e-4 slower than ω2 = V_s/ρ(l_s), as if its
-// adhesion arc ran at 146 N instead of the 218 N slack-span tension. Not
-// the polygon: with 2 points the excess is +16 / +26 / +18 / +13 % at 40 /
-// 80 / 160 / 320 nodes. The driven pulley keeps a torsional oscillation at
-// ~45 Hz (0.25–0.5 % speed ripple, present at 160 nodes too); 20× the axial
-// damping removes it but leaves +22 % (80 nodes, 6 points). It depends on
-// the driven pulley's inertia: +19.5 % at 1 kg m², −8 % at 0.001 (2 points,
-// 40 nodes). On r = 200 mm pulleys
-// (C = 500 mm, 40 N m) the excess is +50 % at 100 and at 200 nodes and
-// +30 % at 150 rpm. It does not depend on v_s (1e-4 or 1e-3 m/s), on the
-// contact or axial damping, or on μ (0.15 or 0.3), and depends only weakly
-// on EI. It is not a high-speed effect: on r = 100 mm pulleys (60 nodes,
-// 20 N m) the excess is +30 % at 120 rpm and +33 % at 480 rpm. The same
-// runs show a friction loss that does not depend on the load (3.2 W per
-// pulley at zero torque and zero slip, 600 rpm, r = 200 mm) and, at zero
-// load and 60 rpm, span tensions 46 N above the installed 300 N (the bending
-// stiffness lifts the belt off near the tangent points and lengthens its
-// path by ~0.6 mm). Candidates: the bending boundary layer at entry and exit
-// (sqrt(EI/T) ≈ 16 mm, one node spacing) changing where the belt adheres,
-// and polygon-driven micro-slip; under investigation. The test is kept as
-// the reference the model has to meet.
+// Disabled: the model's speed loss is above (T_t − T_s)/EA, and the cause
+// is not found. Figures (6 contact points unless noted):
+// - this test (40 nodes): 2.22e-3 against 1.97e-3 (+12.5 %; +16 % with 2
+//   points); with 2 points +16 / +26 / +18 / +13 % at 40 / 80 / 160 / 320
+//   nodes, so not the polygon; on r = 200 mm pulleys (C = 500 mm, 40 N m)
+//   +50 % at 100 and 200 nodes; on r = 100 mm (60 nodes, 20 N m) +30 % at
+//   120 rpm and +33 % at 480 rpm, so not a high-speed effect;
+// - it does not follow v_s (1e-4 or 1e-3 m/s), the contact damping or μ
+//   (0.15 or 0.3); it does follow the bending stiffness, not monotonically
+//   (2 points: +40 % at EI = 0.001, +16 % at 0.08, +34 % at 0.3 N m²), and
+//   the driven pulley's inertia (+19.5 % at 1 kg m², −8 % at 0.001);
+// - the driven pulley keeps a torsional oscillation at ~45 Hz (0.25–0.5 %
+//   speed ripple); 20× the axial damping removes it but leaves +22 % (80
+//   nodes);
+// - split at the slack-span belt speed V_s (EI = 0.001, 2 points): the
+//   driver matches the polygon-corrected theory V_s/(ω1 R) = (ρ(l_t)/R)
+//   (1 + ε_s)/(1 + ε_t), ρ(l) = l/(2 atan(l/2R)), to 1.5e-4; the driven
+//   pulley turns 7e-4 slower than V_s/ρ(l_s), as if its adhesion arc ran at
+//   146 N instead of the 218 N slack-span tension;
+// - zero-load runs show a friction loss of 3.2 W per pulley (600 rpm,
+//   r = 200 mm) and, at 60 rpm, span tensions 46 N above the installed
+//   300 N (the bending stiffness lifts the belt off near the tangent points
+//   and lengthens its path by ~0.6 mm).
+// The test is kept as the reference the model has to meet.
 TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
   Drive d = two_pulley_drive();
   d.belt.axial_stiffness = 1e5;
