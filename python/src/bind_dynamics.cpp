@@ -82,7 +82,7 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("stop_stiffness", &DynamicsOptions::stop_stiffness, "Travel-stop stiffness [N m/rad].")
       .def_readwrite("stop_damping", &DynamicsOptions::stop_damping, "Travel-stop damping [N m s/rad].")
       .def_readwrite("reference_spacing", &DynamicsOptions::reference_spacing,
-                     "Node spacing of k_c, c_p, c_b [m]; 0: the drive's, else L0/200.")
+                     "Node spacing of k_c and c_p [m]; 0: the drive's, else L0/200.")
       .def_readwrite("hysteresis_eta0", &DynamicsOptions::hysteresis_eta0, "Loss factor at f0 [-] (0 disables).")
       .def_readwrite("hysteresis_f0", &DynamicsOptions::hysteresis_f0, "Reference frequency [Hz].")
       .def_readwrite("hysteresis_n", &DynamicsOptions::hysteresis_n, "Frequency exponent [-].")

@@ -312,7 +312,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   m.rest_length = l0;
   m.node_mass = belt.linear_density * l0;
   m.bending_stiffness = belt.bending_stiffness / l0;
-  m.bending_damping = belt.bending_damping / l_ref;
+  m.bending_damping = belt.bending_damping / l0;
 
   // 4. tensioner arm
   if (arm) {

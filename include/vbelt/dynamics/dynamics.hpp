@@ -5,9 +5,10 @@
 //     Axial element between neighbours: T = EA ε + c_a ε̇, ε = l/l0 − 1 [-],
 //       c_a = belt.axial_damping [N s].
 //     Bending element at each node on the turning angle φ between its two
-//       segments: M = (EI/l0) φ + c_b' φ̇, c_b' = (c_b/l0)(l0/l_ref) [N m s]
-//       (the viscous bending damper is scaled with the node spacing like k_c,
-//       so its dissipation does not grow as the chain is refined).
+//       segments: M = (EI/l0) φ + (c_b/l0) φ̇ [N m], φ ≈ l0 κ, i.e. the
+//       discrete form of M = EI κ + c_b κ̇ with c_b = belt.bending_damping
+//       [N m² s]: the damper dissipates Σ (c_b/l0) φ̇² → ∫ c_b κ̇² ds, which
+//       converges as the chain is refined.
 //   Pulleys: rigid, one rotational DOF ω_j each (I_j ω̇_j = Σ contact torques
 //     + load torque). The driving pulley follows ω_d(t) = Ω s(t/t_r), s the
 //     quintic smooth step (from rest to Ω in the ramp time t_r, then held);
@@ -127,7 +128,7 @@ struct DynamicsOptions {
   double wrap_margin_angle = 0.35;  ///< [rad] (20°)
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
   double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
-  double reference_spacing = 0.0;   ///< node spacing the drive's k_c, c_p, c_b belong to [m]; 0: drive.contact.reference_spacing, else L0/200
+  double reference_spacing = 0.0;   ///< node spacing the drive's k_c and c_p belong to [m]; 0: drive.contact.reference_spacing, else L0/200
   // Hysteresis model (DESIGN §5): η = eta0 (f/f0)^n, f the belt revolution frequency.
   double hysteresis_eta0 = 0.179;   ///< loss factor at f0 [-] (0 disables the model)
   double hysteresis_f0 = 1.0;       ///< reference frequency [Hz]
