@@ -204,23 +204,41 @@ TEST(DynamicsPhysics, DISABLED_CreepSpeedLossMatchesElasticTheory) {
   EXPECT_NEAR(a.pulleys[1].slip, creep, 0.05 * creep);
 }
 
-// Node-count independence of the losses (N = 100 against 200 on the 4LZ-6A
-// belt; here 40 against 80 on the 0.91 m test belt, the same spacings).
-// Disabled: at 300 rpm, 10 N m with the B-spline contact surface and 6
-// contact points per piece, the external loss per pulley goes from 6.24 /
-// 5.45 W at 40 nodes to 4.52 / 4.33 W at 80 (+38 % / +26 %; with 2 points
-// 5.21 / 4.75 → 4.25 / 4.13 W) and the internal loss from 91.0 to 88.1 W
-// (+3.4 %). The excess scales about as l0²: the chordal action of the node
-// chain (the span's end moves by ρ_node − R ≈ R φ²/8 at the node passing
-// frequency, φ = l0/R) excites radial motion that the contact damper
-// dissipates. With the earlier segment contact the change was 1.02 → 0.30 W.
-TEST(DynamicsPhysics, DISABLED_LossesIndependentOfNodeCount) {
-  const Drive d = two_pulley_drive();
-  const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(40)).average;
-  const auto b = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(80)).average;
+// Node-count independence of the losses, N = 100 against 200, on a drive the
+// chain resolves (r = 100 mm pulleys, 1.23 m belt: l0 = 12.3 / 6.1 mm,
+// l0/r = 0.12 / 0.06), 300 rpm, 10 N m.
+//
+// Internal loss (bending-hysteresis model plus the belt dampers): 57.27 W at
+// 100 nodes against 57.46 W at 200 (0.3 %). The viscous bending damper acts
+// on the turning angle with c_b/l0, the discrete form of c_b κ̇; with the
+// earlier c_b/l_ref (fixed 200-node spacing of the 4LZ-6A) its loss fell as
+// 1/N and the two runs gave 54.6 and 51.5 W (6 %).
+TEST(DynamicsPhysics, InternalLossIndependentOfNodeCount) {
+  const Drive d = two_pulley_drive(0.1);
+  const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average;
+  const auto b = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average;
+  EXPECT_NEAR(a.internal_loss(), b.internal_loss(), 0.03 * b.internal_loss());
+}
+
+// External losses, same drive and runs. Disabled: the contact damper loss,
+// nearly all of the external loss here, converges only slowly with N. Per
+// pulley (driving / driven), in W:
+//   N     50           100          200          300          400          800
+//   ext   2.51 / 2.25  1.91 / 1.75  1.68 / 1.55  1.64 / 1.52  1.62 / 1.51  1.60 / 1.49
+// so 100 → 200 changes them by 14 % / 13 %, 200 → 400 by 3.6 % / 3.0 % and
+// 400 → 800 by 1.4 %. The excess
+// is the chain's chordal action (the span's end moves by ≈ l0²/(8r) at the
+// node-passing frequency) and the micro-slip of the polygon's
+// tension-dependent effective radius, both dissipated in the contact damper.
+// Removing it needs belt elements with continuous slope; strain and
+// curvature taken on the B-spline contact curve did not (worse at 100 nodes,
+// see docs/dynamics.md).
+TEST(DynamicsPhysics, DISABLED_ExternalLossesIndependentOfNodeCount) {
+  const Drive d = two_pulley_drive(0.1);
+  const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average;
+  const auto b = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average;
   for (std::size_t j = 0; j < 2; ++j)
     EXPECT_NEAR(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.03 * b.pulleys[j].external_loss());
-  EXPECT_NEAR(a.internal_loss(), b.internal_loss(), 0.03 * b.internal_loss());
 }
 
 // Thread safety: two simulations running at the same time in two threads
