@@ -40,6 +40,7 @@
 #include "dynamics/detail/reduced_newton.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/sundials_raii.hpp"
+#include "dynamics/detail/wrms_norm.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/layout/layout.hpp"
 
@@ -464,29 +465,6 @@ struct CycleCounter {
 };
 
 // ---------------------------------------------------------------------------
-// Weighted RMS norm √(Σ (x_i w_i)² / n) with four partial sums. The serial
-// N_Vector's loop carries one floating-point dependency chain and took 10 %
-// of the run time (CVODE calls it ~15 times per step, in the Newton
-// convergence and error tests and the step-size selection).
-sunrealtype wrms_norm(N_Vector x, N_Vector w) {
-  const sunindextype n = N_VGetLength_Serial(x);
-  const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
-  const sunrealtype* wd = N_VGetArrayPointer_Serial(w);
-  sunrealtype s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  sunindextype i = 0;
-  for (; i + 3 < n; i += 4) {
-    const sunrealtype a = xd[i] * wd[i], b = xd[i + 1] * wd[i + 1];
-    const sunrealtype c = xd[i + 2] * wd[i + 2], d = xd[i + 3] * wd[i + 3];
-    s0 += a * a;
-    s1 += b * b;
-    s2 += c * c;
-    s3 += d * d;
-  }
-  for (; i < n; ++i) s0 += (xd[i] * wd[i]) * (xd[i] * wd[i]);
-  return std::sqrt(((s0 + s1) + (s2 + s3)) / static_cast<sunrealtype>(n));
-}
-
-// ---------------------------------------------------------------------------
 // CVODE callbacks: never let an exception cross the C frames.
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -658,7 +636,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   detail::VectorPtr ysample(N_VNew_Serial(n, *ctx));
   if (!y || !atol || !ysample) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
   // CVODE's clones of y inherit this norm (N_VClone copies the operations).
-  y->ops->nvwrmsnorm = wrms_norm;
+  y->ops->nvwrmsnorm = detail::wrms_norm;
   std::copy(S.y0.begin(), S.y0.end(), N_VGetArrayPointer(y.get()));
   double* av = N_VGetArrayPointer(atol.get());
   for (int k = 0; k < n; ++k) av[k] = o.atol_velocity;

@@ -12,6 +12,8 @@
 
 #include "../../../src/dynamics/detail/reduced_newton.hpp"
 #include "../../../src/dynamics/detail/setup.hpp"
+#include "../../../src/dynamics/detail/sundials_raii.hpp"
+#include "../../../src/dynamics/detail/wrms_norm.hpp"
 #include "vbelt/io/yaml_input.hpp"
 #include "../../verification/dynamics/two_pulley.hpp"
 #include "vbelt/core/units.hpp"
@@ -210,4 +212,23 @@ TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
 
   EXPECT_LT((M * x - b).norm(), 1e-10 * b.norm());
   EXPECT_LT((x - x_full).norm(), 1e-9 * x_full.norm());
+}
+
+// The four-sum weighted RMS norm agrees with SUNDIALS' own for every length
+// (remainder loop included) to rounding.
+TEST(DynamicsWrmsNorm, MatchesTheSerialVectorNorm) {
+  auto ctx = vbelt::dynamics::detail::make_context();
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (sunindextype n = 1; n <= 13; ++n) {
+    N_Vector x = N_VNew_Serial(n, *ctx), w = N_VNew_Serial(n, *ctx);
+    for (sunindextype i = 0; i < n; ++i) {
+      NV_Ith_S(x, i) = u(gen);
+      NV_Ith_S(w, i) = std::abs(u(gen)) * 1e4;
+    }
+    const double ref = N_VWrmsNorm_Serial(x, w);
+    EXPECT_NEAR(vbelt::dynamics::detail::wrms_norm(x, w), ref, 1e-14 * ref) << "n = " << n;
+    N_VDestroy(x);
+    N_VDestroy(w);
+  }
 }
