@@ -171,10 +171,39 @@ void init_dynamics(py::module_& m) {
       .def("output_power", &CycleAverages::output_power, "[W].")
       .def("losses", &losses_dict, "All cycle-averaged powers [W] as a dict (external per pulley, internal parts).");
 
+  py::class_<BeltState>(m, "BeltState", "The belt at the last sample of a run, one entry per node.")
+      .def_readonly("time", &BeltState::time, "[s].")
+      .def_property_readonly("x", [](const BeltState& b) { return to_array(b.x); }, "float64 (N,) node x [m].")
+      .def_property_readonly("y", [](const BeltState& b) { return to_array(b.y); }, "float64 (N,) node y [m].")
+      .def_property_readonly("vx", [](const BeltState& b) { return to_array(b.vx); }, "float64 (N,) [m/s].")
+      .def_property_readonly("vy", [](const BeltState& b) { return to_array(b.vy); }, "float64 (N,) [m/s].")
+      .def_property_readonly("tension", [](const BeltState& b) { return to_array(b.tension); },
+                             "float64 (N,) axial force of element i (node i to i + 1) [N].")
+      .def_property_readonly("curvature", [](const BeltState& b) { return to_array(b.curvature); },
+                             "float64 (N,) discrete curvature at node i [1/m].")
+      .def_property_readonly(
+          "contact_pulley",
+          [](const BeltState& b) {
+            py::array_t<int> a(static_cast<py::ssize_t>(b.contact_pulley.size()));
+            std::copy(b.contact_pulley.begin(), b.contact_pulley.end(), a.mutable_data());
+            return a;
+          },
+          "int (N,) pulley pressing node i's contact piece most (-1: none).")
+      .def_property_readonly("normal_force", [](const BeltState& b) { return to_array(b.normal_force); },
+                             "float64 (N,) normal force on node i's piece [N].")
+      .def_property_readonly("friction_force", [](const BeltState& b) { return to_array(b.friction_force); },
+                             "float64 (N,) friction on the belt, positive along the pulley's rotation [N].")
+      .def_property_readonly("slip_velocity", [](const BeltState& b) { return to_array(b.slip_velocity); },
+                             "float64 (N,) belt speed relative to the rim, positive along the pulley's rotation [m/s].")
+      .def_property_readonly("pulley_speed", [](const BeltState& b) { return to_array(b.pulley_speed); },
+                             "float64 (num_pulleys,) |omega| [rad/s].")
+      .def_readonly("tensioner_angle", &BeltState::tensioner_angle, "[rad] (0 without tensioner).");
+
   py::class_<DynamicsResult>(m, "DynamicsResult", "Result of simulate().")
       .def_readonly("report", &DynamicsResult::report)
       .def_readonly("average", &DynamicsResult::average)
       .def_readonly("history", &DynamicsResult::history)
+      .def_readonly("final_state", &DynamicsResult::final_state, "The belt at the last sample (BeltState).")
       .def_readonly("span_names", &DynamicsResult::span_names)
       .def_readonly("belt_speed", &DynamicsResult::belt_speed, "[m/s].")
       .def_readonly("revolution_period", &DynamicsResult::revolution_period, "[s].")

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3104,6 +3104,14 @@ class DynamicsOptions:
     def contact_on_wraps_only(self, arg0: bool) -> None:
         ...
     @property
+    def contact_points(self) -> int:
+        """
+        Gauss points per contact piece (B-spline belt surface) [-], 1..6.
+        """
+    @contact_points.setter
+    def contact_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def curvature_threshold(self) -> float:
         """
         Curvature reversal threshold [1/m].
@@ -3250,7 +3258,7 @@ class DynamicsOptions:
     @property
     def reference_spacing(self) -> float:
         """
-        Node spacing of k_c, c_p, c_b [m]; 0: the drive's, else L0/200.
+        Node spacing of k_c and c_p [m]; 0: the drive's, else L0/200.
         """
     @reference_spacing.setter
     def reference_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3585,6 +3593,75 @@ class CycleAverages:
         """
         [N].
         """
+class BeltState:
+    """
+    The belt at the last sample of a run, one entry per node.
+    """
+    @property
+    def contact_pulley(self) -> numpy.typing.NDArray[numpy.int32]:
+        """
+        int (N,) pulley pressing node i's contact piece most (-1: none).
+        """
+    @property
+    def curvature(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) discrete curvature at node i [1/m].
+        """
+    @property
+    def friction_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) friction on the belt, positive along the pulley's rotation [N].
+        """
+    @property
+    def normal_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) normal force on node i's piece [N].
+        """
+    @property
+    def pulley_speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (num_pulleys,) |omega| [rad/s].
+        """
+    @property
+    def slip_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) belt speed relative to the rim, positive along the pulley's rotation [m/s].
+        """
+    @property
+    def tension(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) axial force of element i (node i to i + 1) [N].
+        """
+    @property
+    def tensioner_angle(self) -> float:
+        """
+        [rad] (0 without tensioner).
+        """
+    @property
+    def time(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def vx(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) [m/s].
+        """
+    @property
+    def vy(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) [m/s].
+        """
+    @property
+    def x(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) node x [m].
+        """
+    @property
+    def y(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N,) node y [m].
+        """
 class DynamicsResult:
     """
     Result of simulate().
@@ -3596,6 +3673,11 @@ class DynamicsResult:
     def belt_speed(self) -> float:
         """
         [m/s].
+        """
+    @property
+    def final_state(self) -> BeltState:
+        """
+        The belt at the last sample (BeltState).
         """
     @property
     def history(self) -> TimeHistory:

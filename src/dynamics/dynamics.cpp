@@ -974,6 +974,24 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     partial = true;
   }
   res.average = revs.back();
+  if (!last_sample.empty()) {
+    const double* ys_end = last_sample.data();
+    BeltState& b = res.final_state;
+    b.time = last_sample_time;
+    for (int i = 0; i < N; ++i) {
+      b.x.push_back(ys_end[m.iq(i)]);
+      b.y.push_back(ys_end[m.iq(i) + 1]);
+      b.vx.push_back(ys_end[m.iu(i)]);
+      b.vy.push_back(ys_end[m.iu(i) + 1]);
+      b.tension.push_back(m.element_tension(ys_end, i));
+      b.curvature.push_back(m.node_curvature(ys_end, i));
+    }
+    m.update_candidates(ys_end);
+    m.contact_state(last_sample_time, ys_end, b.contact_pulley, b.normal_force, b.friction_force, b.slip_velocity);
+    for (std::size_t j = 0; j < m.pulleys.size(); ++j)
+      b.pulley_speed.push_back(std::abs(m.omega(static_cast<int>(j), last_sample_time, ys_end)));
+    if (m.has_arm) b.tensioner_angle = ys_end[m.itheta()];
+  }
   std::ostringstream msg;
   if (partial) {
     rep.status = SteadyStatus::NotSettled;

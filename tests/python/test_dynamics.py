@@ -67,6 +67,30 @@ def test_histories_are_arrays(run):
     assert h.pulley_speed[0, -1] == pytest.approx(300 * 2 * math.pi / 60, rel=1e-6)
 
 
+def test_final_state_is_the_last_sample(run):
+    drive, r, _ = run
+    b, h = r.final_state, r.history
+    n = b.x.shape[0]
+    assert n == 40 and b.time == pytest.approx(h.time[-1])
+    for name in ("y", "vx", "vy", "tension", "curvature", "normal_force", "friction_force", "slip_velocity"):
+        assert getattr(b, name).shape == (n,) and getattr(b, name).dtype == np.float64, name
+    assert set(np.unique(b.contact_pulley)) <= {-1, 0, 1}
+    assert np.all(b.normal_force[b.contact_pulley >= 0] > 0) and np.all(b.normal_force[b.contact_pulley < 0] == 0)
+    # nodes pressed by a pulley lie on its rim (circumscribed polygon: within l0²/(8r) + seat)
+    for j, p in enumerate(drive.pulleys):
+        on = b.contact_pulley == j
+        assert on.sum() >= 3
+        dist = np.hypot(b.x[on] - p.centre[0], b.y[on] - p.centre[1])
+        assert np.all(np.abs(dist - p.radius) < r.node_spacing ** 2 / (8 * p.radius) + 1e-3)
+    # the element at mid-span carries the span tension of the last history
+    # sample (counter-clockwise travel: span 0 runs along y = -r, span 1 back along y = +r)
+    mx, r0 = 0.5 * drive.pulleys[1].centre[0], drive.pulleys[0].radius
+    for k, my in enumerate([-r0, r0]):
+        i = int(np.argmin(np.hypot(b.x - mx, b.y - my)))
+        assert b.tension[i] == pytest.approx(h.span_tension[k, -1], rel=0.02)
+    assert b.pulley_speed == pytest.approx(h.pulley_speed[:, -1])
+
+
 def test_losses_hand_over(run):
     drive, r, _ = run
     losses = r.average.losses()

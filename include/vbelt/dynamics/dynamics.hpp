@@ -22,8 +22,9 @@
 //     straight on a span, within O((l0/R)⁴ R) of the circle on a seated
 //     wrap), evaluated at contact_points Gauss points per piece. At a point:
 //     δ = R_j − |p − c_j|, F_N = g (k_c δ⁺^e + step(δ, 0, 0, δ_p, c_p) δ̇)
-//     (cubic step, g the Gauss weight), F_N ≥ 0 (smooth positive parts,
-//     width 5 µm / 10 % of the elastic force), with k_c and c_p scaled by
+//     (cubic step, g the Gauss weight; δ⁺ a C² positive part that is
+//     exactly 0 below δ = −5 µm and δ above +5 µm), F_N ≥ 0 (smooth
+//     maximum, width 10 % of the elastic force), with k_c and c_p scaled by
 //     l0/l_ref; the force is shared by the three nodes with the weights
 //     w_k. A belt point thus closes onto a pulley tangentially: no chordal
 //     impact at every node entry. In a V-groove of included angle β the
@@ -221,10 +222,28 @@ struct CycleAverages {
   }
 };
 
+/// The belt at the last sample of a run, one entry per node (plain arrays,
+/// for plots of the belt along its path and for checks of the contact
+/// mechanics). Element i runs from node i to node i + 1.
+struct BeltState {
+  double time = 0.0;                  ///< [s]
+  std::vector<double> x, y;           ///< node positions [m]
+  std::vector<double> vx, vy;         ///< node velocities [m/s]
+  std::vector<double> tension;        ///< axial force of element i [N]
+  std::vector<double> curvature;      ///< discrete curvature at node i [1/m]
+  std::vector<int> contact_pulley;    ///< pulley pressing node i's contact piece most (−1: none)
+  std::vector<double> normal_force;   ///< its normal force on the piece [N]
+  std::vector<double> friction_force; ///< its friction force on the belt, positive along the pulley's rotation [N]
+  std::vector<double> slip_velocity;  ///< belt speed relative to the rim, positive along the pulley's rotation [m/s]
+  std::vector<double> pulley_speed;   ///< |ω_j| [rad/s]
+  double tensioner_angle = 0.0;       ///< arm angle [rad] (0 without tensioner)
+};
+
 struct DynamicsResult {
   DynamicsReport report;
   CycleAverages average;
   TimeHistory history;
+  BeltState final_state;                 ///< the belt at the last sample
   std::vector<std::string> span_names;   ///< "driving->tensioner", ...
   double belt_speed = 0.0;               ///< nominal pitch-line speed Ω r_d [m/s]
   double revolution_period = 0.0;        ///< L/V [s]

@@ -97,6 +97,7 @@ constexpr int kContactInputs = 15;
 constexpr int kContactOutputs = 8;
 struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
+  double normal = 0.0, tangential = 0.0, slip = 0.0;  ///< F_N, F_t along t, v_t
 };
 template <class S>
 bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const ChainModel::ContactPoint& g, S out[8],
@@ -120,13 +121,23 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
   const S rx = px - cx, ry = py - cy;
   const S dist = sqrt(rx * rx + ry * ry);
   const S delta = p.radius - dist;
-  // Smooth positive part of δ (width δ_s): the force law and its derivative
-  // are smooth across contact onset, so the Newton iteration sees a contact
-  // before it closes; at δ = −margin the force is negligible (< 1e-6 of the
-  // seating force).
-  const double ds = m.onset_width;
-  if (!(value(delta) > -m.contact_margin)) return false;
-  const S delta_pos = 0.5 * (delta + sqrt(delta * delta + ds * ds));
+  // Smooth positive part of δ with compact support (half-width w): δ⁺ = 0
+  // for δ ≤ −w, δ⁺ = δ for δ ≥ w, and in between δ⁺ = 2w (x³ − x⁴/2),
+  // x = (δ + w)/(2w), whose slope is the cubic smooth step: C² across the
+  // onset, so the force law and its Jacobian are continuous. (The earlier
+  // 0.5 (δ + √(δ² + w²)) has an algebraic tail w²/(4|δ|): with a stiff
+  // linear law it pressed nodes still millimetres off a rim, and the
+  // saturated friction of those phantom contacts, at the rim speed of their
+  // radius, pulled the entering span by ~20 N on the creep test drive.)
+  const double w = m.onset_width;
+  if (!(value(delta) > -w)) return false;
+  S delta_pos;
+  if (value(delta) >= w) {
+    delta_pos = delta;
+  } else {
+    const S x = (delta + w) / (2.0 * w);
+    delta_pos = (2.0 * w) * x * x * x * (1.0 - 0.5 * x);
+  }
   const S nx = rx / dist, ny = ry / dist;
   const S tx = -ny, ty = nx;
   const S vx = w0 * in[6] + w1 * in[8] + w2 * in[10] - cdx;
@@ -166,6 +177,9 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
   }
   if (pw) {
     pw->friction = -value(tangential) * value(vt);
+    pw->normal = value(normal);
+    pw->tangential = value(tangential);
+    pw->slip = value(vt);
     pw->damping = (value(normal) - value(elastic)) * value(delta_dot);
     // potential of the elastic law in δ⁺ (dδ⁺/dδ ≈ 1 where the force
     // matters): ∫ g k δ^e dδ = elastic δ⁺/(e + 1)
@@ -719,6 +733,34 @@ double ChainModel::node_curvature(const double* y, int i) const {
   const double d2x = y[iq(b)] - y[iq(i)], d2y = y[iq(b) + 1] - y[iq(i) + 1];
   const double phi = std::atan2(d1x * d2y - d1y * d2x, d1x * d2x + d1y * d2y);
   return 2.0 * phi / (std::hypot(d1x, d1y) + std::hypot(d2x, d2y));
+}
+
+void ChainModel::contact_state(double t, const double* y, std::vector<int>& pulley, std::vector<double>& normal,
+                               std::vector<double>& friction, std::vector<double>& slip) const {
+  const auto nn = static_cast<std::size_t>(num_nodes);
+  pulley.assign(nn, -1);
+  normal.assign(nn, 0.0);
+  friction.assign(nn, 0.0);
+  slip.assign(nn, 0.0);
+  std::vector<double> best(nn, 0.0);
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const double sense = pulleys[j].sense;
+    std::vector<double> fn(nn, 0.0), ft(nn, 0.0), sv(nn, 0.0);
+    for_each_contact(*this, j, t, y, [&](const int idx[3], const double*, const ContactPower& cp) {
+      const auto i = static_cast<std::size_t>(idx[1]);
+      fn[i] += cp.normal;
+      ft[i] += sense * cp.tangential;
+      sv[i] += cp.normal * sense * cp.slip;
+    });
+    for (std::size_t i = 0; i < nn; ++i)
+      if (fn[i] > best[i]) {
+        best[i] = fn[i];
+        pulley[i] = static_cast<int>(j);
+        normal[i] = fn[i];
+        friction[i] = ft[i];
+        slip[i] = sv[i] / fn[i];
+      }
+  }
 }
 
 Vec2 ChainModel::pulley_force(const double* y, int j, double t) const {

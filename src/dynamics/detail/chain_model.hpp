@@ -64,7 +64,7 @@ class ChainModel {
   double damping_depth = 1e-4;     ///< δ_p [m]
   double stiction_velocity = 1e-3; ///< v_s [m/s]
   double contact_margin = 2e-3;    ///< [m]
-  double onset_width = 5e-6;       ///< δ_s of the smooth onset [m]
+  double onset_width = 5e-6;       ///< half-width w of the smooth onset of δ⁺ [m]
   /// Contact points of a piece (see contact() in chain_model.cpp): the
   /// Gauss weight g (Σ g = 1) of a Gauss point s on [0, 1] and the B-spline
   /// weights w0, w1, w2 of the three nodes at s (default: the midpoint).
@@ -133,6 +133,13 @@ class ChainModel {
   double node_curvature(const double* y, int i) const;
   /// Element strain ε [-].
   double element_strain(const double* y, int i) const;
+  /// Contact of every node's piece with the pulley that presses it most:
+  /// pulley index (−1: none), normal force [N], friction force on the belt
+  /// and slip velocity of the belt relative to the rim (force-weighted mean
+  /// over the piece's points), both positive along the pulley's rotation
+  /// [N], [m/s].
+  void contact_state(double t, const double* y, std::vector<int>& pulley, std::vector<double>& normal,
+                     std::vector<double>& friction, std::vector<double>& slip) const;
   /// Belt force on pulley j [N] (sum over its contacts).
   Vec2 pulley_force(const double* y, int j, double t) const;
   Vec2 centre(int j, const double* y) const;
