@@ -9,8 +9,8 @@ drive: drive_4lz6a.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
 # override them). The loss source is the quasi-static belt theory (creep plus
 # the bending/tension hysteresis model, DESIGN §4-5): milliseconds per case.
-# `--losses dynamics` runs the SUNDIALS belt-chain model instead (25-45 s of
-# wall time per case at 200 nodes, 100 s for the extreme case, about 4.5 min
+# `--losses dynamics` runs the SUNDIALS belt-chain model instead (19-31 s of
+# wall time per case at 200 nodes, 86 s for the extreme case, about 3 min
 # for the table with --jobs 2; see bench_dynamics), with the options below;
 # `--losses given` uses the paper's Tables V/VI.
 settings:
