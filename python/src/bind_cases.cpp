@@ -139,6 +139,8 @@ void bind_pipeline(py::module_& m) {
       .def_readonly("life_factor", &CaseResult::life_factor, "L(T_steady)/L_ref [-].")
       .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient, "Miner damage of the transient [-].")
       .def_readonly("timings", &CaseResult::timings, "List of StageTiming.")
+      .def_readonly("belt_state", &CaseResult::belt_state, "The belt at the end of the dynamics run (BeltState; empty otherwise).")
+      .def_readonly("belt_state_pulleys", &CaseResult::belt_state_pulleys, "Pulley names belt_state.contact_pulley indexes.")
       .def_readonly("dynamics_report", &CaseResult::dynamics_report,
                     "Status, revolutions, steps and energy residual of the dynamics (dynamics loss source).")
       .def("__repr__", [](const CaseResult& r) {

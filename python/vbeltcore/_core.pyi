@@ -4242,6 +4242,16 @@ class CaseResult:
         Pitch-line speed [m/s].
         """
     @property
+    def belt_state(self) -> BeltState:
+        """
+        The belt at the end of the dynamics run (BeltState; empty otherwise).
+        """
+    @property
+    def belt_state_pulleys(self) -> list[str]:
+        """
+        Pulley names belt_state.contact_pulley indexes.
+        """
+    @property
     def consumed_life_transient(self) -> float:
         """
         Miner damage of the transient [-].

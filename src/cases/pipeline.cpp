@@ -140,7 +140,9 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
 
     stage = "losses";
     t0 = Clock::now();
-    r.losses = detail::compute_losses(c, st, options, r.dynamics_report);
+    r.losses = detail::compute_losses(c, st, options, r.dynamics_report, &r.belt_state);
+    if (!r.belt_state.x.empty())
+      for (const auto& p : c.drive.pulleys) r.belt_state_pulleys.push_back(p.name);
     mark(stage, t0);
 
     stage = "loads";
@@ -310,6 +312,19 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
       lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
     lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
     io::write_file_atomic(cdir + "/losses.csv", lt.str());
+    if (const auto& b = r.belt_state; !b.x.empty()) {
+      io::CsvTable bt;
+      bt.header = {"node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m", "contact_pulley",
+                   "normal_force_N", "friction_force_N", "slip_velocity_m_s"};
+      for (std::size_t i = 0; i < b.x.size(); ++i) {
+        const int on = b.contact_pulley[i];
+        bt.add_row({std::to_string(i), io::number(b.x[i]), io::number(b.y[i]), io::number(b.vx[i]), io::number(b.vy[i]),
+                    io::number(b.tension[i]), io::number(b.curvature[i]),
+                    on >= 0 ? r.belt_state_pulleys[static_cast<std::size_t>(on)] : std::string(),
+                    io::number(b.normal_force[i]), io::number(b.friction_force[i]), io::number(b.slip_velocity[i])});
+      }
+      io::write_file_atomic(cdir + "/belt_state.csv", bt.str());
+    }
     detail::write_field(cdir + "/field.vtu", r);
   }
   io::write_file_atomic((fs::path(dir) / "summary.csv").string(), summary.str());

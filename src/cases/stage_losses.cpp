@@ -7,7 +7,7 @@
 namespace vbelt::cases::detail {
 
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report) {
+                                   std::string& report, dynamics::BeltState* state) {
   if (o.loss_source == LossSource::Given) {
     if (!c.given_losses)
       throw InvalidInput(c.where, "losses",
@@ -40,6 +40,7 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
                 rep.num_steps, rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
                 result.average.input_power);
   report = buf;
+  if (state) *state = result.final_state;
   if (result.report.status != dynamics::SteadyStatus::Settled)
     throw SolverError("the belt-chain dynamics did not settle: " + result.report.message, result.report.time_reached,
                       "more settings.dynamics.max_revolutions, or --losses quasi_static for an estimate");

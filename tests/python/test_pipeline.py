@@ -160,3 +160,13 @@ cases:
     with open(out / "summary.csv", newline="") as f:
         rows = list(csv.reader(f))
     assert rows[1:] == [vb.summary_row(table, x) for x in results]
+    # the belt at the end of the dynamics run, one row per node
+    b = r.belt_state
+    assert b.x.shape == (40,) and r.belt_state_pulleys == ["driving", "driven"]
+    state = np.genfromtxt(out / "case_a" / "belt_state.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
+    assert state.dtype.names == ("node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m",
+                                 "contact_pulley", "normal_force_N", "friction_force_N", "slip_velocity_m_s")
+    assert len(state) == 40 and np.all(state["node"] == np.arange(40))
+    assert np.allclose(state["x_m"], b.x) and np.allclose(state["tension_N"], b.tension)
+    names = np.array([r.belt_state_pulleys[j] if j >= 0 else "" for j in b.contact_pulley])
+    assert list(np.char.strip(state["contact_pulley"].astype(str))) == list(names)

@@ -102,6 +102,10 @@ struct CaseResult {
   double consumed_life_transient = 0.0;      ///< Miner damage of the transient history [-]
   std::vector<StageTiming> timings;
   std::string dynamics_report;               ///< status, revolutions, steps, residual (dynamics source)
+  /// The belt at the end of the dynamics run (empty for the other loss
+  /// sources); its contact_pulley indexes belt_state_pulleys.
+  dynamics::BeltState belt_state;
+  std::vector<std::string> belt_state_pulleys;
 };
 
 /// Progress callback: (case id, stage, elapsed seconds since the case started).

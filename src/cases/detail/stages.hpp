@@ -10,9 +10,10 @@
 namespace vbelt::cases::detail {
 
 /// Power losses from the dynamics, the quasi-static theory or the case's
-/// given values; `report` receives the dynamics' run summary (if run).
+/// given values; `report` receives the dynamics' run summary and `state` (if
+/// given) the belt at its end (if run).
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report);
+                                   std::string& report, dynamics::BeltState* state = nullptr);
 /// Equivalent thermal loads (fills r.alpha, Pf_bar, Ph_bar, h_b, belt_speed, T_steady_lumped_C).
 void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
 /// Transient + steady FEM, with or without pulley coupling (fills the thermal fields of r).
