@@ -12,6 +12,8 @@ used, so the functions work on servers and in tests; save with
   (like the paper's Fig. 7 and 8).
 - :func:`plot_section_field` — a temperature field on the belt cross-section.
 - :func:`plot_span_tensions` — span tension histories of a dynamics run.
+- :func:`plot_belt_state` — the belt at the end of a dynamics run, its nodes
+  coloured by tension, contact force or slip.
 """
 from __future__ import annotations
 
@@ -214,4 +216,46 @@ def plot_span_tensions(result: Any, ax: Any = None, *, spans: Sequence[int] | No
     ax.set_ylabel("span tension [N]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
+    return ax
+
+
+_BELT_STATE_QUANTITIES = {
+    "tension": ("tension", "element tension [N]", 1.0),
+    "normal_force": ("normal_force", "contact normal force [N]", 1.0),
+    "friction_force": ("friction_force", "friction force on the belt [N]", 1.0),
+    "slip_velocity": ("slip_velocity", "slip velocity [mm/s]", 1e3),
+    "curvature": ("curvature", "curvature [1/m]", 1.0),
+}
+
+
+def plot_belt_state(state: Any, ax: Any = None, *, quantity: str = "tension", units: str = "mm",
+                    layout: Any = None):
+    """Draw the belt at the end of a dynamics run: its nodes, coloured by
+    ``quantity`` (one of "tension", "normal_force", "friction_force",
+    "slip_velocity", "curvature"), joined by the chain.
+
+    ``state`` is a :class:`vbeltcore.BeltState` (or a ``DynamicsResult`` /
+    ``CaseResult``, whose ``final_state`` / ``belt_state`` is used);
+    ``layout`` (optional) draws the pulleys underneath with :func:`plot_layout`.
+    """
+    state = getattr(state, "final_state", getattr(state, "belt_state", state))
+    if quantity not in _BELT_STATE_QUANTITIES:
+        raise ValueError(f"quantity must be one of {sorted(_BELT_STATE_QUANTITIES)}, got {quantity!r}")
+    attr, label, factor = _BELT_STATE_QUANTITIES[quantity]
+    scale = {"mm": 1e3, "m": 1.0}[units]
+    x = np.asarray(state.x, dtype=float) * scale
+    y = np.asarray(state.y, dtype=float) * scale
+    if x.size == 0:
+        raise ValueError("the belt state is empty (no dynamics run)")
+    values = np.asarray(getattr(state, attr), dtype=float) * factor
+    ax = _axes(ax, figsize=(9, 5))
+    if layout is not None:
+        plot_layout(layout, ax=ax, units=units, annotate=False)
+    ax.plot(np.append(x, x[0]), np.append(y, y[0]), color="0.6", lw=0.6)
+    points = ax.scatter(x, y, c=values, s=12, cmap="viridis", zorder=3)
+    ax.figure.colorbar(points, ax=ax, label=label)
+    ax.set_aspect("equal")
+    ax.set_xlabel(f"x [{units}]")
+    ax.set_ylabel(f"y [{units}]")
+    ax.set_title(f"belt at t = {state.time:.3f} s")
     return ax

@@ -80,3 +80,18 @@ def test_span_tension_plot(tmp_path):
     ax = plots.plot_span_tensions(result)
     assert len(ax.lines) == 4  # two histories, two averages
     save(ax, tmp_path / "spans.png")
+
+
+def test_belt_state(tmp_path):
+    n = 24
+    a = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    state = types.SimpleNamespace(time=1.5, x=0.1 * np.cos(a), y=0.1 * np.sin(a), tension=300 + 10 * np.sin(a),
+                                  normal_force=np.abs(np.cos(a)), friction_force=np.sin(a),
+                                  slip_velocity=1e-3 * np.cos(a), curvature=np.full(n, 10.0))
+    ax = plots.plot_belt_state(types.SimpleNamespace(final_state=state), quantity="slip_velocity")
+    offsets = ax.collections[0].get_offsets()
+    assert offsets.shape == (n, 2) and np.allclose(offsets[:, 0], 100 * np.cos(a))
+    assert np.allclose(ax.collections[0].get_array(), np.cos(a))  # mm/s
+    save(ax, tmp_path / "belt.png")
+    with pytest.raises(ValueError, match="quantity must be one of"):
+        plots.plot_belt_state(state, quantity="colour")
