@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   const std::string file = pos.size() > 1 ? pos[1] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
   const double rpm = pos.size() > 2 ? std::atof(pos[2].c_str()) : 600.0;
   const double torque = pos.size() > 3 ? std::atof(pos[3].c_str()) : 30.0;
-  const std::string known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions"};
+  const std::string known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions",
+                               "loaded"};
   for (const auto& [k, v] : kv) {
     if (std::find(std::begin(known), std::end(known), k) != std::end(known)) continue;
     std::string list;
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
     opt.contact_on_wraps_only = true;
     if (kv.count("stiction_velocity")) opt.stiction_velocity = kv["stiction_velocity"];
     if (kv.count("rtol")) opt.rtol = kv["rtol"];
+    if (kv.count("loaded")) opt.initial_loaded = kv["loaded"] != 0.0;
     if (kv.count("atol_velocity")) opt.atol_velocity = kv["atol_velocity"];
     if (kv.count("max_revolutions")) {
       opt.max_revolutions = static_cast<int>(kv["max_revolutions"]);

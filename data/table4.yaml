@@ -9,8 +9,8 @@ drive: drive_4lz6a.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
 # override them). The loss source is the quasi-static belt theory (creep plus
 # the bending/tension hysteresis model, DESIGN §4-5): milliseconds per case.
-# `--losses dynamics` runs the SUNDIALS belt-chain model instead (18-35 s of
-# wall time per case at 200 nodes, 71 s for the extreme case, about 3 min
+# `--losses dynamics` runs the SUNDIALS belt-chain model instead (18-31 s of
+# wall time per case at 200 nodes, 38 s for the extreme case, about 2.5 min
 # for the table with --jobs 2; see bench_dynamics), with the options below;
 # `--losses given` uses the paper's Tables V/VI.
 settings:
@@ -22,10 +22,11 @@ settings:
     # wrap arcs so that span does not ride on driven1.
     contact_on_wraps_only: true
     initial_spin: true
-    # The belt starts at speed; only the load torques ramp. 0.1 s instead of
-    # the default 0.3 s: the same losses to 0.1 %, 170 s instead of 181 s
-    # for the table with --jobs 2.
-    ramp_time: 0.1 s
+    # The belt starts at speed from the loaded running state (torque-balance
+    # span tensions, creep-theory wrap profiles), loads acting from t = 0:
+    # no start-up slip to wait out (the extreme case settles in 4
+    # revolutions instead of 9).
+    initial_loaded: true
 defaults:
   tension: 120 N
   tension_meaning: slack_span

@@ -93,6 +93,9 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("contact_on_wraps_only", &DynamicsOptions::contact_on_wraps_only,
                      "Restrict contact to each pulley's static wrap arc +- wrap_margin_angle.")
       .def_readwrite("wrap_margin_angle", &DynamicsOptions::wrap_margin_angle, "[rad].")
+      .def_readwrite("initial_loaded", &DynamicsOptions::initial_loaded,
+                     "With initial_spin: start from the loaded running state (torque-balance span tensions, "
+                     "creep-theory wrap profiles), loads from t = 0.")
       .def_readwrite("initial_spin", &DynamicsOptions::initial_spin,
                      "Start with belt and pulleys at the nominal speeds; only the load torques ramp.")
       .def_readwrite("record_histories", &DynamicsOptions::record_histories, "Keep the time histories.")

@@ -3152,6 +3152,14 @@ class DynamicsOptions:
     def hysteresis_tension_eta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def initial_loaded(self) -> bool:
+        """
+        With initial_spin: start from the loaded running state (torque-balance span tensions, creep-theory wrap profiles), loads from t = 0.
+        """
+    @initial_loaded.setter
+    def initial_loaded(self, arg0: bool) -> None:
+        ...
+    @property
     def initial_spin(self) -> bool:
         """
         Start with belt and pulleys at the nominal speeds; only the load torques ramp.

@@ -71,6 +71,7 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
     d.hysteresis_f0 = dr.quantity_or("hysteresis_f0", "Hz", d.hysteresis_f0);
     d.hysteresis_n = dr.quantity_or("hysteresis_n", "1", d.hysteresis_n);
     if (auto v = dr.opt_bool("initial_spin")) d.initial_spin = *v;
+    if (auto v = dr.opt_bool("initial_loaded")) d.initial_loaded = *v;
     if (auto v = dr.opt_bool("contact_on_wraps_only")) d.contact_on_wraps_only = *v;
     d.wrap_margin_angle = dr.quantity_or("wrap_margin_angle", "rad", d.wrap_margin_angle);
     if (auto v = dr.opt_integer("contact_points")) d.contact_points = *v;

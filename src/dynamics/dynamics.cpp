@@ -69,6 +69,9 @@ void DynamicsOptions::validate() const {
   check_range(lsetup_frequency >= 1, "lsetup_frequency", lsetup_frequency, ">= 1");
   check_range(jac_eval_frequency >= lsetup_frequency, "jac_eval_frequency", jac_eval_frequency, ">= lsetup_frequency");
   check_range(ramp_time > 0 && ramp_time <= 100, "ramp_time", ramp_time, "(0, 100] s");
+  if (initial_loaded && !initial_spin)
+    throw InvalidInput("dynamics options: initial_loaded = true needs initial_spin = true (the loaded "
+                       "tension distribution is that of the running belt)");
   check_range(settle_time >= 0 && settle_time <= 10, "settle_time", settle_time, "[0, 10] s");
   check_range(max_revolutions >= 2 && max_revolutions <= 10000, "max_revolutions", max_revolutions,
               "[2, 10000]");
@@ -263,10 +266,48 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   // that of T − ρ_l V² (without it the belt would start too deep in the
   // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
   // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed).
-  const double T_seat =
-      o.initial_spin ? std::max(T_inst - belt.linear_density * V * V, 0.05 * T_inst) : T_inst;
-  auto seated_radius = [&](double R, double l) {
-    return R - std::pow(T_seat * l / R / m.contact_stiffness, 1.0 / m.contact_exponent);
+  auto seat_tension = [&](double T_local) {
+    return o.initial_spin ? std::max(T_local - belt.linear_density * V * V, 0.05 * T_local) : T_local;
+  };
+  // Tension of the initial state at path position s: T_inst everywhere, or
+  // with initial_loaded the loaded span tensions of the torque balance and,
+  // on each wrap, the creep-theory profile: the incoming span's tension over
+  // the adhesion arc, then a capstan change e^(μ'θ) over the slip arc
+  // θ_s = ln(T_out/T_in)/μ' before the exit.
+  const bool loaded = o.initial_spin && o.initial_loaded;
+  double offset = 0.0;  // shifts the profile so that its mean is T_inst (the belt's length)
+  auto tension_at = [&](double s) {
+    if (!loaded) return T_inst;
+    const auto pt = layout::point_at(lay, s);
+    if (!pt.on_pulley) return spans_loaded[pt.index] + offset;
+    const std::size_t j = pt.index;
+    const double Tin = spans_loaded[(j + np - 1) % np], Tout = spans_loaded[j];
+    if (Tin == Tout) return Tin + offset;
+    const auto& w = lay.path.wraps[j];
+    const Vec2 r = pt.position - lay.centres[j];
+    const double two_pi = 2.0 * units::pi;
+    double a = w.sense * (std::atan2(r.y, r.x) - w.entry_polar_angle);
+    a -= two_pi * std::floor(a / two_pi);
+    const double slip = std::min(w.angle, std::abs(std::log(Tout / Tin)) / m.pulleys[j].friction);
+    const double start = w.angle - slip;
+    if (a <= start) return Tin + offset;
+    return Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip)) + offset;
+  };
+  if (loaded) {
+    // The installed tension fixes the belt's length: the profile's mean over
+    // the path must be T_inst (for a slack-span tension T_inst is already the
+    // mean of the loaded spans, up to the wraps' creep profiles).
+    const int samples = 4000;
+    double mean = 0.0;
+    for (int k = 0; k < samples; ++k) mean += tension_at((k + 0.5) * lay.path.length / samples);
+    offset = T_inst - mean / samples;
+  }
+  // chord at s for the chord l of the installed tension
+  auto chord_at = [&](double s, double l) {
+    return l * (1.0 + tension_at(s) / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
+  };
+  auto seated_radius = [&](double R, double l, double T_local) {
+    return R - std::pow(seat_tension(T_local) * l / R / m.contact_stiffness, 1.0 / m.contact_exponent);
   };
   auto place = [&](double s, double l) {
     const auto pt = layout::point_at(lay, s);
@@ -274,8 +315,9 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = drive.pulleys[j].radius;
-    const double rho = seated_radius(R, l);
-    const double half = std::atan(0.5 * l / rho);
+    const double lc = chord_at(s, l);
+    const double rho = seated_radius(R, lc, tension_at(s));
+    const double half = std::atan(0.5 * lc / rho);
     return c + (rho / std::cos(half) / R) * (pt.position - c);
   };
   std::vector<double> arc(static_cast<std::size_t>(N) + 1);
@@ -287,7 +329,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
       double lo = s0, hi = s0 + 2.0 * l;
       for (int it = 0; it < 50; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (norm(place(mid, l) - x0) < l ? lo : hi) = mid;
+        (norm(place(mid, l) - x0) < chord_at(mid, l) ? lo : hi) = mid;
       }
       arc[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
     }
@@ -363,16 +405,23 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     // wrap rotate rigidly with their pulley. (Nodes moving at the
     // pitch-line speed instead slide on the wraps by ≈ V φ²/8 and launch
     // tension waves of ~100 N on the stiff belt.)
+    // With initial_loaded each pulley runs with the belt of its adhesion
+    // arc (the incoming span's chord), span nodes at ν times their chord,
+    // and the load torques act from t = 0.
     m.settle_time = 0.0;
     m.spin_start = true;
+    if (loaded) m.ramp_time = 0.0;
     std::vector<double> pitch(np);
-    for (std::size_t j = 0; j < np; ++j)
-      pitch[j] = 2.0 * std::atan(0.5 * chord / seated_radius(drive.pulleys[j].radius, chord));
+    for (std::size_t j = 0; j < np; ++j) {
+      const double T_in = loaded ? spans_loaded[(j + np - 1) % np] : T_inst;
+      const double l_in = chord * (1.0 + T_in / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
+      pitch[j] = 2.0 * std::atan(0.5 * l_in / seated_radius(drive.pulleys[j].radius, l_in, T_in));
+    }
     const double nu = op.driving_speed / pitch[d];
     for (int i = 0; i < N; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const auto& pt = path_at[k];
-      Vec2 v = (nu * chord) * pt.tangent;
+      Vec2 v = (nu * chord_at(arc[k], chord)) * pt.tangent;
       if (pt.on_pulley) {
         const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
         const Vec2 r = pos[k] - lay.centres[pt.index];
@@ -710,7 +759,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double T_rev = res.revolution_period;
   const int per_rev = std::max(4, static_cast<int>(std::ceil(T_rev / o.output_interval)));
   const double dt = T_rev / per_rev;
-  const double t_ramped = o.initial_spin ? o.ramp_time : o.settle_time + o.ramp_time;
+  const double t_ramped = o.initial_spin ? (o.initial_loaded ? 0.0 : o.ramp_time) : o.settle_time + o.ramp_time;
   const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
   // generous end: the belt's actual speed differs from the nominal one
   const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;

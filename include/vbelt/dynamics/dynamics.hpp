@@ -142,6 +142,18 @@ struct DynamicsOptions {
   /// ramp_time). Skips the slow friction spin-up of heavy idlers (the 4LZ-6A
   /// idler, 0.7 kg m² on a back-side wrap, needs seconds to follow a ramp).
   bool initial_spin = false;
+  /// With initial_spin: start from the loaded running state instead of the
+  /// uniform installed tension. Span chords carry the torque-balance span
+  /// tensions (slack span at the tensioner's tension, + M_j/r_j across each
+  /// driven pulley), each wrap the creep-theory profile (adhesion arc at the
+  /// incoming tension, capstan slip arc before the exit), shifted so that
+  /// their mean over the path is the installed tension (the belt's length);
+  /// each pulley runs with its adhesion arc, and the load torques act from
+  /// t = 0 (no ramp).
+  /// Spares the start-up slip of heavily loaded cases (extreme case: the
+  /// driven pulleys lose up to 3/4 of their speed over the first
+  /// revolutions from the uniform state).
+  bool initial_loaded = false;
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
 
   void validate() const;

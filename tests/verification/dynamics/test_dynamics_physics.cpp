@@ -243,6 +243,30 @@ TEST(DynamicsPhysics, DISABLED_ExternalLossesIndependentOfNodeCount) {
     EXPECT_NEAR(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.03 * b.pulleys[j].external_loss());
 }
 
+// Start from the loaded running state (initial_loaded): the first sample
+// already carries the torque balance (tight − slack = M/r within 5 %), and
+// the steady state is that of the start from the uniform installed tension
+// (span tensions within 1 %, losses within 2 %). Two-pulley drive, 40 nodes,
+// 300 rpm, 10 N m.
+TEST(DynamicsPhysics, LoadedStartReachesTheSameSteadyState) {
+  const Drive d = two_pulley_drive();
+  auto o = quick_options(40);
+  o.initial_spin = true;
+  const auto cold = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
+  o.initial_loaded = true;
+  o.record_histories = true;
+  const auto warm = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
+  ASSERT_EQ(cold.report.status, dynamics::SteadyStatus::Settled) << cold.report.message;
+  ASSERT_EQ(warm.report.status, dynamics::SteadyStatus::Settled) << warm.report.message;
+  const auto& h = warm.history;
+  ASSERT_FALSE(h.time.empty());
+  EXPECT_NEAR(h.span_tension[1][0] - h.span_tension[0][0], 10.0 / 0.05, 0.05 * 10.0 / 0.05);
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_NEAR(warm.average.span_tension[k], cold.average.span_tension[k], 0.01 * cold.average.span_tension[k]);
+  expect_external_losses_within(warm, cold, 0.02, "loaded start", "uniform start");
+  EXPECT_NEAR(warm.average.internal_loss(), cold.average.internal_loss(), 0.02 * cold.average.internal_loss());
+}
+
 // Thread safety: two simulations running at the same time in two threads
 // (one SUNDIALS context each, no shared state) give bit-identical results.
 TEST(DynamicsPhysics, ParallelRunsAreIndependent) {
