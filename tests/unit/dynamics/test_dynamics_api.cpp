@@ -41,6 +41,11 @@ TEST(DynamicsOptions, ValidateNamesFieldValueAndRange) {
   o = {};
   o.min_revolutions = o.max_revolutions;
   EXPECT_THROW(o.validate(), InvalidInput);
+  o = {};
+  o.initial_loaded = true;  // needs initial_spin
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o.initial_spin = true;
+  EXPECT_NO_THROW(o.validate());
 }
 
 TEST(DynamicsSimulate, RejectsBadOperatingPoints) {
