@@ -7,7 +7,8 @@
 //   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30] [key=value ...]
 // Overrides for sensitivity studies (SI units): contact_damping=<N s/m>,
 // stiction_velocity=<m/s>, rtol=<->, atol_velocity=<m/s>,
-// max_revolutions=<n> (e.g. 3 for a short run that reports "not settled").
+// max_revolutions=<n> (e.g. 3 for a short run that reports "not settled"),
+// loaded=1 (start from the loaded running state, DynamicsOptions::initial_loaded).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>

@@ -276,9 +276,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   // θ_s = ln(T_out/T_in)/μ' before the exit.
   const bool loaded = o.initial_spin && o.initial_loaded;
   double offset = 0.0;  // shifts the profile so that its mean is T_inst (the belt's length)
-  auto tension_at = [&](double s) {
+  auto tension_at = [&](const layout::PathPoint& pt) {
     if (!loaded) return T_inst;
-    const auto pt = layout::point_at(lay, s);
     if (!pt.on_pulley) return spans_loaded[pt.index] + offset;
     const std::size_t j = pt.index;
     const double Tin = spans_loaded[(j + np - 1) % np], Tout = spans_loaded[j];
@@ -299,37 +298,46 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     // mean of the loaded spans, up to the wraps' creep profiles).
     const int samples = 4000;
     double mean = 0.0;
-    for (int k = 0; k < samples; ++k) mean += tension_at((k + 0.5) * lay.path.length / samples);
+    for (int k = 0; k < samples; ++k) mean += tension_at(layout::point_at(lay, (k + 0.5) * lay.path.length / samples));
     offset = T_inst - mean / samples;
   }
-  // chord at s for the chord l of the installed tension
-  auto chord_at = [&](double s, double l) {
-    return l * (1.0 + tension_at(s) / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
+  // chord under the local tension T for the chord l of the installed tension
+  auto chord_for = [&](double T_local, double l) {
+    return l * (1.0 + T_local / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
   };
   auto seated_radius = [&](double R, double l, double T_local) {
     return R - std::pow(seat_tension(T_local) * l / R / m.contact_stiffness, 1.0 / m.contact_exponent);
   };
-  auto place = [&](double s, double l) {
+  // A node at path coordinate s and its chord to the previous node (for the
+  // chord l of the installed tension); on a wrap the node sits at the vertex
+  // of the seated polygon.
+  struct NodeAt {
+    Vec2 position;
+    double chord;
+  };
+  auto node_at = [&](double s, double l) {
     const auto pt = layout::point_at(lay, s);
-    if (!pt.on_pulley) return pt.position;
+    const double T_local = tension_at(pt);
+    const double lc = chord_for(T_local, l);
+    if (!pt.on_pulley) return NodeAt{pt.position, lc};
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = drive.pulleys[j].radius;
-    const double lc = chord_at(s, l);
-    const double rho = seated_radius(R, lc, tension_at(s));
+    const double rho = seated_radius(R, lc, T_local);
     const double half = std::atan(0.5 * lc / rho);
-    return c + (rho / std::cos(half) / R) * (pt.position - c);
+    return NodeAt{c + (rho / std::cos(half) / R) * (pt.position - c), lc};
   };
   std::vector<double> arc(static_cast<std::size_t>(N) + 1);
   auto march = [&](double l) {
     arc[0] = 0.5 * guess;
     for (int i = 1; i <= N; ++i) {
       const double s0 = arc[static_cast<std::size_t>(i) - 1];
-      const Vec2 x0 = place(s0, l);
+      const Vec2 x0 = node_at(s0, l).position;
       double lo = s0, hi = s0 + 2.0 * l;
       for (int it = 0; it < 50; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (norm(place(mid, l) - x0) < chord_at(mid, l) ? lo : hi) = mid;
+        const NodeAt nd = node_at(mid, l);
+        (norm(nd.position - x0) < nd.chord ? lo : hi) = mid;
       }
       arc[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
     }
@@ -343,7 +351,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   const double chord = 0.5 * (lo_l + hi_l);
   march(chord);
   std::vector<Vec2> pos(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = place(arc[static_cast<std::size_t>(i)], chord);
+  for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;
   std::vector<layout::PathPoint> path_at(static_cast<std::size_t>(N));  // path point of each node
   for (int i = 0; i < N; ++i) path_at[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]);
   double l0 = chord / (1.0 + T_inst / belt.axial_stiffness);
@@ -414,14 +422,14 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     std::vector<double> pitch(np);
     for (std::size_t j = 0; j < np; ++j) {
       const double T_in = loaded ? spans_loaded[(j + np - 1) % np] : T_inst;
-      const double l_in = chord * (1.0 + T_in / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
+      const double l_in = chord_for(T_in, chord);
       pitch[j] = 2.0 * std::atan(0.5 * l_in / seated_radius(drive.pulleys[j].radius, l_in, T_in));
     }
     const double nu = op.driving_speed / pitch[d];
     for (int i = 0; i < N; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const auto& pt = path_at[k];
-      Vec2 v = (nu * chord_at(arc[k], chord)) * pt.tangent;
+      Vec2 v = (nu * chord_for(tension_at(pt), chord)) * pt.tangent;
       if (pt.on_pulley) {
         const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
         const Vec2 r = pos[k] - lay.centres[pt.index];
@@ -759,7 +767,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double T_rev = res.revolution_period;
   const int per_rev = std::max(4, static_cast<int>(std::ceil(T_rev / o.output_interval)));
   const double dt = T_rev / per_rev;
-  const double t_ramped = o.initial_spin ? (o.initial_loaded ? 0.0 : o.ramp_time) : o.settle_time + o.ramp_time;
+  const double t_ramped = m.settle_time + m.ramp_time;  // (the setup zeroes what the start skips)
   const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
   // generous end: the belt's actual speed differs from the nominal one
   const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;

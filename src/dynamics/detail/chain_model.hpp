@@ -120,7 +120,7 @@ class ChainModel {
   /// update_candidates() only if a node (or the tensioner pulley's centre)
   /// has moved more than a quarter of contact_margin since the last update:
   /// a piece left out then still has all its points beyond R + 3/4 margin,
-  /// where the force is negligible.
+  /// where the contact force is zero (its onset starts at δ = −onset_width).
   void refresh_candidates(const double* y);
   void rhs(double t, const double* y, double* ydot) const;
   /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include "two_pulley.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -215,10 +216,20 @@ TEST(DynamicsPhysics, CreepSpeedLossMatchesElasticTheory) {
 // on the turning angle with c_b/l0, the discrete form of c_b κ̇; with the
 // earlier c_b/l_ref (fixed 200-node spacing of the 4LZ-6A) its loss fell as
 // 1/N and the two runs gave 54.6 and 51.5 W (6 %).
+namespace {
+// The two runs both node-count tests compare (run once, on first use).
+const std::pair<dynamics::CycleAverages, dynamics::CycleAverages>& runs_at_100_and_200_nodes() {
+  static const auto runs = [] {
+    const Drive d = two_pulley_drive(0.1);
+    return std::make_pair(dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average,
+                          dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average);
+  }();
+  return runs;
+}
+}  // namespace
+
 TEST(DynamicsPhysics, InternalLossIndependentOfNodeCount) {
-  const Drive d = two_pulley_drive(0.1);
-  const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average;
-  const auto b = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average;
+  const auto& [a, b] = runs_at_100_and_200_nodes();
   EXPECT_NEAR(a.internal_loss(), b.internal_loss(), 0.03 * b.internal_loss());
 }
 
@@ -228,17 +239,15 @@ TEST(DynamicsPhysics, InternalLossIndependentOfNodeCount) {
 //   N     50           100          200          300          400          800
 //   ext   2.51 / 2.25  1.91 / 1.75  1.68 / 1.55  1.64 / 1.52  1.62 / 1.51  1.60 / 1.49
 // so 100 → 200 changes them by 14 % / 13 %, 200 → 400 by 3.6 % / 3.0 % and
-// 400 → 800 by 1.4 %. The excess
-// is the chain's chordal action (the span's end moves by ≈ l0²/(8r) at the
-// node-passing frequency) and the micro-slip of the polygon's
-// tension-dependent effective radius, both dissipated in the contact damper.
+// 400 → 800 by 1.4 %. The excess is the chain's chordal action (the span's
+// end moves by ≈ l0²/(8r) at the node-passing frequency) and the micro-slip
+// of the polygon's tension-dependent effective radius, both dissipated in
+// the contact damper.
 // Removing it needs belt elements with continuous slope; strain and
 // curvature taken on the B-spline contact curve did not (worse at 100 nodes,
 // see docs/dynamics.md).
 TEST(DynamicsPhysics, DISABLED_ExternalLossesIndependentOfNodeCount) {
-  const Drive d = two_pulley_drive(0.1);
-  const auto a = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average;
-  const auto b = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average;
+  const auto& [a, b] = runs_at_100_and_200_nodes();
   for (std::size_t j = 0; j < 2; ++j)
     EXPECT_NEAR(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.03 * b.pulleys[j].external_loss());
 }
