@@ -7,16 +7,20 @@
 title: 4LZ-6A single-factor study (paper Table IV) and extreme case
 drive: drive_4lz6a.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
-# override them). The loss source is the quasi-static belt theory (creep plus
-# the bending/tension hysteresis model, DESIGN §4-5): milliseconds per case.
-# `--losses dynamics` runs the SUNDIALS belt-chain model instead (18-31 s of
-# wall time per case at 200 nodes, 38 s for the extreme case, about 2.5 min
-# for the table with --jobs 2; see bench_dynamics), with the options below;
-# `--losses given` uses the paper's Tables V/VI.
+# override them). The loss source is the belt-chain model (DESIGN §3, §5),
+# solved for its steady running state directly (method: steady, KINSOL
+# Newton on the Eulerian chain at 3 mm node spacing, 1178 nodes: about a
+# second per case). `--dynamics-method transient` time-steps the same model
+# to steady state instead (200 nodes, 18-38 s per case, about 2.5 min for the
+# table with --jobs 2; see bench_dynamics); `--losses quasi_static` uses the
+# quasi-static belt theory (creep plus the hysteresis model, DESIGN §4-5,
+# milliseconds per case) and `--losses given` the paper's Tables V/VI.
 settings:
-  losses: quasi_static
+  losses: dynamics
   load_profile: physical
   dynamics:
+    method: steady
+    steady_node_spacing: 3 mm
     # In the reconstructed layout the span tensioner -> driven2 passes inside
     # driven1's pitch circle (layout warning); contact is restricted to the
     # wrap arcs so that span does not ride on driven1.

@@ -38,10 +38,10 @@ void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt
 
 int main(int argc, char** argv) {
   CLI::App app{"belt_sim: V-belt drive layout, power losses, temperature field and life for a case table"};
-  std::string case_file, out_dir = "results", losses, profile, compare_file;
+  std::string case_file, out_dir = "results", losses, profile, compare_file, dyn_method;
   int jobs = 1;
   bool quiet = false, layout_only = false, no_coupling = false;
-  std::optional<double> duration, time_step, mesh_size_mm;
+  std::optional<double> duration, time_step, mesh_size_mm, spacing_mm;
   std::optional<int> order, nodes, max_revolutions;
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
@@ -62,7 +62,17 @@ int main(int argc, char** argv) {
   app.add_option("--mesh-size", mesh_size_mm, "section mesh element size [mm] (default 0.5)")
       ->check(CLI::Range(0.01, 5.0));
   app.add_option("--order", order, "finite element order 1 or 2 (default 1)")->check(CLI::IsMember({1, 2}));
-  app.add_option("--nodes", nodes, "belt nodes of the dynamics model (default 200)")->check(CLI::Range(20, 5000));
+  app.add_option("--dynamics-method", dyn_method,
+                 "with --losses dynamics: steady (the steady running state solved directly, about a second per "
+                 "case) or transient (time stepping to steady state, tens of seconds per case)")
+      ->check(CLI::IsMember({"steady", "transient"}));
+  app.add_option("--nodes", nodes,
+                 "belt nodes of the dynamics model (transient: default 200; steady: lower bound, see "
+                 "--node-spacing)")
+      ->check(CLI::Range(20, 20000));
+  app.add_option("--node-spacing", spacing_mm,
+                 "steady dynamics: largest node spacing [mm] (default 2; N = max(nodes, L/spacing))")
+      ->check(CLI::Range(0.1, 100.0));
   app.add_option("--max-revolutions", max_revolutions,
                  "dynamics: give up settling after this many belt revolutions (default 12)")
       ->check(CLI::Range(1, 1000));
@@ -96,6 +106,8 @@ int main(int argc, char** argv) {
     if (mesh_size_mm) opts.element_size = *mesh_size_mm * 1e-3;
     if (order) opts.element_order = *order;
     if (nodes) opts.dynamics.num_nodes = *nodes;
+    if (!dyn_method.empty()) opts.dynamics.method = dynamics::parse_dynamics_method(dyn_method);
+    if (spacing_mm) opts.dynamics.steady_node_spacing = *spacing_mm * 1e-3;
     if (max_revolutions) opts.dynamics.max_revolutions = *max_revolutions;
     if (no_coupling) opts.pulley_coupling = false;
     opts.validate();

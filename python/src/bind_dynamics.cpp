@@ -55,6 +55,11 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("tension", &OperatingPoint::tension, "[N], meaning given by tension_meaning.")
       .def_readwrite("tension_meaning", &OperatingPoint::tension_meaning, "TensionMeaning.");
 
+  py::native_enum<DynamicsMethod>(m, "DynamicsMethod", "enum.Enum", "How the steady state is reached.")
+      .value("TRANSIENT", DynamicsMethod::Transient)
+      .value("STEADY", DynamicsMethod::Steady)
+      .finalize();
+
   py::class_<DynamicsOptions> o(m, "DynamicsOptions", "Options of the dynamic simulation (SI).");
   def_kwargs_init<DynamicsOptions>(o);
   o.def_readwrite("num_nodes", &DynamicsOptions::num_nodes, "Belt nodes N [-], >= 20.")
@@ -99,6 +104,12 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("initial_spin", &DynamicsOptions::initial_spin,
                      "Start with belt and pulleys at the nominal speeds; only the load torques ramp.")
       .def_readwrite("record_histories", &DynamicsOptions::record_histories, "Keep the time histories.")
+      .def_readwrite("method", &DynamicsOptions::method,
+                     "How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).")
+      .def_readwrite("steady_node_spacing", &DynamicsOptions::steady_node_spacing,
+                     "solve_steady: largest node spacing [m]; N = max(num_nodes, L/spacing) (0: num_nodes).")
+      .def_readwrite("steady_max_iterations", &DynamicsOptions::steady_max_iterations,
+                     "solve_steady: Newton iterations allowed in all.")
       .def("validate", &DynamicsOptions::validate, "InvalidInputError naming the field, value and range.");
 
   py::native_enum<SteadyStatus>(m, "SteadyStatus", "enum.Enum", "Whether the run reached steady state.")
@@ -219,6 +230,17 @@ void init_dynamics(py::module_& m) {
         "Run the drive from rest to steady state (SolverError if the integrator fails).");
   m.def("simulate", py::overload_cast<const cases::Case&, const DynamicsOptions&>(&simulate), "case"_a,
         py::arg_v("options", DynamicsOptions{}, "DynamicsOptions()"), release(), "Same, for a case.");
+  m.def("solve_steady_running",
+        py::overload_cast<const Drive&, const OperatingPoint&, const DynamicsOptions&>(&solve_steady), "drive"_a,
+        "operating_point"_a, py::arg_v("options", DynamicsOptions{}, "DynamicsOptions()"), release(),
+        "Steady running state solved directly (Eulerian chain, Newton/KINSOL): same force laws as simulate(), "
+        "no time stepping and no history (SolverError if Newton fails).");
+  m.def("solve_steady_running", py::overload_cast<const cases::Case&, const DynamicsOptions&>(&solve_steady),
+        "case"_a,
+        py::arg_v("options", DynamicsOptions{}, "DynamicsOptions()"), release(), "Same, for a case.");
+  m.def("run_dynamics", py::overload_cast<const Drive&, const OperatingPoint&, const DynamicsOptions&>(&run),
+        "drive"_a, "operating_point"_a, py::arg_v("options", DynamicsOptions{}, "DynamicsOptions()"), release(),
+        "simulate() or solve_steady() by options.method.");
   m.def("operating_point", &operating_point, "case"_a, "OperatingPoint of a case.");
   m.def("to_power_losses", &to_power_losses, "drive"_a, "result"_a,
         "PowerLosses hand-over: external = friction + contact damping per pulley, internal = dampers + hysteresis.");

@@ -47,8 +47,8 @@ from ._core import (  # noqa: F401
     write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
     PaperCaseOptions, PaperCaseResult, run_paper_case,
     # dynamics
-    OperatingPoint, DynamicsOptions, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
-    BeltState, DynamicsResult, simulate, operating_point, to_power_losses, hysteresis_loss_factor,
+    OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
+    BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
     LossSource, PipelineOptions, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
     summary_row, write_results, compare_report,

@@ -59,6 +59,9 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
     io::detail::MapReader dr(*dn, case_file, "settings.dynamics");
     auto& d = o.dynamics;
     if (auto v = dr.opt_integer("num_nodes")) d.num_nodes = *v;
+    if (auto v = dr.opt_choice("method", {"transient", "steady"})) d.method = dynamics::parse_dynamics_method(*v);
+    d.steady_node_spacing = dr.quantity_or("steady_node_spacing", "m", d.steady_node_spacing);
+    if (auto v = dr.opt_integer("steady_max_iterations")) d.steady_max_iterations = *v;
     d.rtol = dr.quantity_or("rtol", "1", d.rtol);
     d.max_step = dr.quantity_or("max_step", "s", d.max_step);
     d.output_interval = dr.quantity_or("output_interval", "s", d.output_interval);

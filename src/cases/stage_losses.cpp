@@ -30,15 +30,20 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
     if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
     return q.losses;
   }
-  const auto result = dynamics::simulate(c, o.dynamics);
+  const auto result = dynamics::run(c, o.dynamics);
   const auto& rep = result.report;
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "%s after %d revolutions (t = %.3f s, last change %.3g); %ld steps, %ld Jacobians, %.1f s wall; "
-                "energy residual %.3g W of %.3g W input",
-                dynamics::to_string(rep.status), rep.revolutions, rep.time_reached, rep.max_relative_change,
-                rep.num_steps, rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
-                result.average.input_power);
+  char buf[400];
+  if (o.dynamics.method == dynamics::DynamicsMethod::Steady)
+    std::snprintf(buf, sizeof buf, "%s; %d nodes, %ld Jacobians, %.2f s wall; energy residual %.3g W of %.3g W input",
+                  rep.message.c_str(), static_cast<int>(result.final_state.x.size()), rep.num_jac_evals,
+                  rep.wall_time, result.average.energy_residual, result.average.input_power);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "%s after %d revolutions (t = %.3f s, last change %.3g); %ld steps, %ld Jacobians, %.1f s wall; "
+                  "energy residual %.3g W of %.3g W input",
+                  dynamics::to_string(rep.status), rep.revolutions, rep.time_reached, rep.max_relative_change,
+                  rep.num_steps, rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
+                  result.average.input_power);
   report = buf;
   if (state) *state = result.final_state;
   if (result.report.status != dynamics::SteadyStatus::Settled)

@@ -37,6 +37,7 @@
 #include <sstream>
 
 #include "dynamics/detail/chain_model.hpp"
+#include "dynamics/detail/cycle_counter.hpp"
 #include "dynamics/detail/reduced_newton.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/sundials_raii.hpp"
@@ -47,6 +48,12 @@
 namespace vbelt::dynamics {
 
 const char* to_string(SteadyStatus s) { return s == SteadyStatus::Settled ? "settled" : "not_settled"; }
+const char* to_string(DynamicsMethod m) { return m == DynamicsMethod::Steady ? "steady" : "transient"; }
+DynamicsMethod parse_dynamics_method(const std::string& s) {
+  if (s == "transient") return DynamicsMethod::Transient;
+  if (s == "steady") return DynamicsMethod::Steady;
+  throw InvalidInput("dynamics method: got '" + s + "', allowed transient, steady");
+}
 
 namespace {
 
@@ -95,6 +102,10 @@ void DynamicsOptions::validate() const {
   check_range(hysteresis_tension_eta < 2, "hysteresis_tension_eta", hysteresis_tension_eta, "< 2");
   check_range(curvature_threshold > 0, "curvature_threshold", curvature_threshold, "> 0 1/m");
   check_range(strain_threshold > 0, "strain_threshold", strain_threshold, "> 0");
+  check_range(steady_max_iterations >= 1 && steady_max_iterations <= 100000, "steady_max_iterations",
+              steady_max_iterations, "[1, 100000]");
+  check_range(steady_node_spacing == 0 || (steady_node_spacing >= 1e-4 && steady_node_spacing <= 0.1),
+              "steady_node_spacing", steady_node_spacing, "0 (use num_nodes) or [1e-4, 0.1] m");
 }
 
 double hysteresis_loss_factor(const DynamicsOptions& o, double belt_speed, double belt_length) {
@@ -114,6 +125,13 @@ OperatingPoint operating_point(const cases::Case& c) {
 
 DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options) {
   return simulate(c.drive, operating_point(c), options);
+}
+
+DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
+  return options.method == DynamicsMethod::Steady ? solve_steady(drive, op, options) : simulate(drive, op, options);
+}
+DynamicsResult run(const cases::Case& c, const DynamicsOptions& options) {
+  return run(c.drive, operating_point(c), options);
 }
 
 losses::PowerLosses to_power_losses(const Drive& drive, const DynamicsResult& r) {
@@ -458,68 +476,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
 }  // namespace detail
 
 namespace {
+using detail::CycleCounter;
 using detail::Setup;
-
-// ---------------------------------------------------------------------------
-// Half-cycle counter (DESIGN §5): reversals of a signal larger than a
-// threshold close a half-cycle of range Δ = |peak − previous reversal|.
-struct CycleCounter {
-  std::vector<double> last_reversal, extreme;
-  std::vector<int> direction;
-  double threshold = 0.0;
-  void init(std::size_t n, double thr) {
-    last_reversal.assign(n, 0.0);
-    extreme.assign(n, 0.0);
-    direction.assign(n, 0);
-    threshold = thr;
-    started = false;
-  }
-  bool started = false;
-  /// Feed one sample per point; returns Σ Δ² of the half-cycles closed.
-  template <class F>
-  double update(std::size_t n, F&& value) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v = value(i);
-      if (!started) {
-        last_reversal[i] = extreme[i] = v;
-        continue;
-      }
-      int& dir = direction[i];
-      double& r = last_reversal[i];
-      double& e = extreme[i];
-      if (dir == 0) {
-        if (v - r > threshold) {
-          dir = 1;
-          e = v;
-        } else if (r - v > threshold) {
-          dir = -1;
-          e = v;
-        }
-      } else if (dir == 1) {
-        if (v > e) {
-          e = v;
-        } else if (e - v > threshold) {
-          sum += (e - r) * (e - r);
-          r = e;
-          e = v;
-          dir = -1;
-        }
-      } else {
-        if (v < e) {
-          e = v;
-        } else if (v - e > threshold) {
-          sum += (r - e) * (r - e);
-          r = e;
-          e = v;
-          dir = 1;
-        }
-      }
-    }
-    started = true;
-    return sum;
-  }
-};
 
 // ---------------------------------------------------------------------------
 // CVODE callbacks: never let an exception cross the C frames.
@@ -652,10 +610,8 @@ double rel_change(double a, double b, double floor) {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------
-DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
-  const auto wall0 = Clock::now();
-  o.validate();
+namespace detail {
+void check_operating_point(const Drive& drive, const OperatingPoint& op) {
   drive.validate();
   require(op.driving_speed > 0 && std::isfinite(op.driving_speed),
           "driving speed must be > 0: got " + format_number(op.driving_speed) + " rad/s");
@@ -667,6 +623,67 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     require(torque == 0 || p.role == PulleyRole::Driven,
             "load torque on '" + name + "': only driven pulleys carry a load (role " + to_string(p.role) + ")");
   }
+}
+
+// span tension: mean axial force of the elements that lie along the middle
+// half of the span (midpoint within 5 mm of its line, direction within 10°
+// of its direction: a span that passes close to another, as tensioner →
+// driven2 past driven1 → driving on the 4LZ-6A, must not mix in the other's
+// elements), else the element nearest to its middle
+double span_tension(const Setup& S, const double* yv, std::size_t k) {
+  const ChainModel& m = S.model;
+  const int N = m.num_nodes;
+  const Vec2 a0 = S.span_start[k], dir = S.span_dir[k];
+  const double len = S.span_len[k];
+  double sum = 0.0;
+  int cnt = 0;
+  int best = 0;
+  double bd = std::numeric_limits<double>::max();
+  for (int i = 0; i < N; ++i) {
+    const int b = (i + 1) % N;
+    const Vec2 mid{0.5 * (yv[m.iq(i)] + yv[m.iq(b)]), 0.5 * (yv[m.iq(i) + 1] + yv[m.iq(b) + 1])};
+    const Vec2 rel = mid - a0;
+    const double along = dot(rel, dir), off = std::abs(cross(dir, rel));
+    const Vec2 d{yv[m.iq(b)] - yv[m.iq(i)], yv[m.iq(b) + 1] - yv[m.iq(i) + 1]};
+    const bool aligned = dot(d, dir) > 0.985 * norm(d);  // cos 10°
+    if (aligned && off < 5e-3 && along > 0.25 * len && along < 0.75 * len) {
+      sum += m.element_tension(yv, i);
+      ++cnt;
+    }
+    const double dd = std::abs(along - 0.5 * len) + off;
+    if (dd < bd) {
+      bd = dd;
+      best = i;
+    }
+  }
+  return cnt > 0 ? sum / cnt : m.element_tension(yv, best);
+}
+
+void fill_belt_state(ChainModel& m, double t, const double* ys, BeltState& b) {
+  const int N = m.num_nodes;
+  b = BeltState{};
+  b.time = t;
+  for (int i = 0; i < N; ++i) {
+    b.x.push_back(ys[m.iq(i)]);
+    b.y.push_back(ys[m.iq(i) + 1]);
+    b.vx.push_back(ys[m.iu(i)]);
+    b.vy.push_back(ys[m.iu(i) + 1]);
+    b.tension.push_back(m.element_tension(ys, i));
+    b.curvature.push_back(m.node_curvature(ys, i));
+  }
+  m.update_candidates(ys);
+  m.contact_state(t, ys, b.contact_pulley, b.normal_force, b.friction_force, b.slip_velocity);
+  for (std::size_t j = 0; j < m.pulleys.size(); ++j)
+    b.pulley_speed.push_back(std::abs(m.omega(static_cast<int>(j), t, ys)));
+  if (m.has_arm) b.tensioner_angle = ys[m.itheta()];
+}
+}  // namespace detail
+
+// ---------------------------------------------------------------------------
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+  const auto wall0 = Clock::now();
+  o.validate();
+  detail::check_operating_point(drive, op);
 
   Setup S;
   detail::setup_drive(drive, op, o, S);
@@ -795,32 +812,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     }
     return best;
   };
-  // span tension: mean axial force of the elements whose midpoints lie in
-  // the middle half of the span (within 5 mm of its line)
-  auto span_tension = [&](const double* yv, std::size_t k) {
-    const Vec2 a0 = S.span_start[k], dir = S.span_dir[k];
-    const double len = S.span_len[k];
-    double sum = 0.0;
-    int cnt = 0;
-    int best = 0;
-    double bd = std::numeric_limits<double>::max();
-    for (int i = 0; i < N; ++i) {
-      const int b = (i + 1) % N;
-      const Vec2 mid{0.5 * (yv[m.iq(i)] + yv[m.iq(b)]), 0.5 * (yv[m.iq(i) + 1] + yv[m.iq(b) + 1])};
-      const Vec2 rel = mid - a0;
-      const double along = dot(rel, dir), off = std::abs(cross(dir, rel));
-      if (off < 5e-3 && along > 0.25 * len && along < 0.75 * len) {
-        sum += m.element_tension(yv, i);
-        ++cnt;
-      }
-      const double dd = std::abs(along - 0.5 * len) + off;
-      if (dd < bd) {
-        bd = dd;
-        best = i;
-      }
-    }
-    return cnt > 0 ? sum / cnt : m.element_tension(yv, best);
-  };
+  auto span_tension = [&](const double* yv, std::size_t k) { return detail::span_tension(S, yv, k); };
 
   TimeHistory& H = res.history;
   if (o.record_histories) {
@@ -1032,22 +1024,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   }
   res.average = revs.back();
   if (!last_sample.empty()) {
-    const double* ys_end = last_sample.data();
-    BeltState& b = res.final_state;
-    b.time = last_sample_time;
-    for (int i = 0; i < N; ++i) {
-      b.x.push_back(ys_end[m.iq(i)]);
-      b.y.push_back(ys_end[m.iq(i) + 1]);
-      b.vx.push_back(ys_end[m.iu(i)]);
-      b.vy.push_back(ys_end[m.iu(i) + 1]);
-      b.tension.push_back(m.element_tension(ys_end, i));
-      b.curvature.push_back(m.node_curvature(ys_end, i));
-    }
-    m.update_candidates(ys_end);
-    m.contact_state(last_sample_time, ys_end, b.contact_pulley, b.normal_force, b.friction_force, b.slip_velocity);
-    for (std::size_t j = 0; j < m.pulleys.size(); ++j)
-      b.pulley_speed.push_back(std::abs(m.omega(static_cast<int>(j), last_sample_time, ys_end)));
-    if (m.has_arm) b.tensioner_angle = ys_end[m.itheta()];
+    detail::fill_belt_state(m, last_sample_time, last_sample.data(), res.final_state);
   }
   std::ostringstream msg;
   if (partial) {

@@ -73,6 +73,12 @@ struct OperatingPoint {
   cases::TensionMeaning tension_meaning = cases::TensionMeaning::SlackSpan;
 };
 
+/// Solution method for the steady state (see DynamicsOptions::method).
+enum class DynamicsMethod { Transient, Steady };
+const char* to_string(DynamicsMethod m);
+/// "transient" or "steady"; throws InvalidInput naming the allowed values.
+DynamicsMethod parse_dynamics_method(const std::string& s);
+
 /// Options of the dynamic simulation. Every field has a default; validate()
 /// throws vbelt::InvalidInput naming the field, its value and the allowed range.
 struct DynamicsOptions {
@@ -155,6 +161,16 @@ struct DynamicsOptions {
   /// revolutions from the uniform state).
   bool initial_loaded = false;
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
+  /// How the pipeline (cases) reaches the steady state: Transient runs
+  /// simulate() (time stepping from the start state, revolution averages),
+  /// Steady runs solve_steady() (the steady state solved directly).
+  DynamicsMethod method = DynamicsMethod::Transient;
+  /// solve_steady: largest node spacing along the belt [m]; the chain gets
+  /// max(num_nodes, L/steady_node_spacing) nodes (0: num_nodes exactly).
+  double steady_node_spacing = 3e-3;
+  /// solve_steady: Newton iterations allowed in all (direct attempt and
+  /// pseudo-transient continuation) [-].
+  int steady_max_iterations = 2000;
 
   void validate() const;
 };
@@ -270,6 +286,26 @@ struct DynamicsResult {
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 /// Same, for a case (its drive, speed, torques and tension).
 DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {});
+
+/// Steady running state solved directly, without time stepping: the same
+/// chain, elements, contact and friction laws in an Eulerian description
+/// (nodes fixed on the path, the material flowing through them at the
+/// reference rate v; see src/dynamics/steady.cpp for the equations), solved
+/// by Newton's method (KINSOL, sparse KLU) from the loaded running state.
+/// There is no node-passing (chordal) excitation, so the losses converge
+/// smoothly with N. Uses num_nodes, the contact, friction, tensioner and
+/// hysteresis options and steady_max_iterations; the integrator options do
+/// not apply. Returns the averages of the steady state (period: one pass of
+/// the material around the loop), the belt state, no time history; report
+/// .num_steps counts Newton iterations. Throws SolverError naming the
+/// Newton failure if it does not converge.
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
+/// Same, for a case.
+DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options = {});
+
+/// simulate() or solve_steady() by options.method.
+DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
+DynamicsResult run(const cases::Case& c, const DynamicsOptions& options = {});
 
 /// Operating point of a case.
 OperatingPoint operating_point(const cases::Case& c);

@@ -25,4 +25,11 @@ struct Setup {
 /// Build the chain model and its initial state (belt at rest on the layout).
 void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S);
 
+/// Throw InvalidInput unless the drive and the operating point are usable.
+void check_operating_point(const Drive& drive, const OperatingPoint& op);
+/// Mid-span tension of span k in state y [N].
+double span_tension(const Setup& S, const double* y, std::size_t k);
+/// The belt state at time t (positions, velocities, element forces, contacts).
+void fill_belt_state(ChainModel& m, double t, const double* y, BeltState& b);
+
 }  // namespace vbelt::dynamics::detail

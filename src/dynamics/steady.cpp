@@ -1,0 +1,572 @@
+// vbeltcore — steady running state of the belt chain, solved directly in an
+// Eulerian (ALE) description of the same chain (dynamics::solve_steady).
+//
+// Description. In steady running every material point of the belt follows
+// the same path and the path does not change: the belt is stationary in
+// space while the material flows through it. The nodes of the chain are
+// therefore taken as fixed points of the path (not as material particles)
+// at equal spacing l0 of the *unstretched* material coordinate ξ, and the
+// material flows through them at the reference rate v = dξ/dt [m/s] (a
+// material point moves at the spatial speed v (1 + ε)). With ∂/∂t = 0 the
+// material velocity and acceleration at node i are
+//   u_i = v ∂r/∂ξ      ≈ v (q_{i+1} − q_{i−1}) / (2 l0),
+//   a_i = v² ∂²r/∂ξ²   ≈ v² (q_{i+1} − 2 q_i + q_{i−1}) / l0²,
+// and the node equations of the chain model become algebraic:
+//   m a_i = F_i(q, u)   (axial and bending elements with their dampers at
+//                        the material rates, contact with its damper and
+//                        friction at the material velocities),
+//   0 = Σ contact torques − M_load,j        (every pulley with a speed state),
+//   0 = belt moment + spring moment(θ)      (tensioner arm, θ̇ = 0; the
+//                                            regularized pivot friction is
+//                                            zero at rest),
+// with the driving pulley at its prescribed speed. The forces are those of
+// the time-domain model (ChainModel::rhs, evaluated at y = (q, u(q, v), ω,
+// θ, 0)), so both descriptions share one force law. Unknowns
+// z = (q_0 … q_{N−1}, v, ω_free, θ): one more than the equations. The
+// steady state is invariant under a shift of the mesh along the path (a
+// change of which material point sits at which node), so the extra
+// equation fixes the mesh: Σ_i t_i⁰ · (q_i − q_i⁰) = 0, the mean tangential
+// displacement from the initial placement (t_i⁰ the path tangents) is zero.
+// In this description no node passes a pulley: there is no chordal
+// excitation at the node-passing frequency, and the remaining error is that
+// of the spatial discretization, which converges smoothly with N.
+// Energy: Σ_i m a_i·u_i telescopes to zero over the closed loop (a_i·u_i ∝
+// |d_i|² − |d_{i−1}|², d_i = q_{i+1} − q_i), so input = outputs + losses
+// holds up to the O(l0²) consistency of the central differences in the
+// element power; the residual is reported.
+// Solver: KINSOL (Newton with line search) on the sparse Jacobian, chain
+// rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z, factored by KLU.
+// Initial guess: the loaded running state of the time-domain start
+// (initial_loaded: torque-balance span tensions, creep-theory wraps). If
+// Newton stalls from there, pseudo-transient continuation (see below).
+// Resolution: the chain has max(num_nodes, L/steady_node_spacing) nodes. A
+// fixed mesh must resolve the entry and exit of every wrap, where the
+// contact force rises and falls over a few millimetres (the foundation
+// length (EI/k')^(1/4) and √(T/k')), so it needs a finer chain than the
+// time-domain model, whose nodes sample every position as they pass: on the
+// 4LZ-6A, case 7, the external loss is 24.2 / 15.1 / 13.8 / 13.5 / 13.4 W at
+// 400 / 800 / 1178 / 1600 / 1766 nodes (about third order), the internal one
+// 276 / 267 / 266 / 266 / 266 W. The default 3 mm spacing (1178 nodes there)
+// costs ~0.5 s per case.
+#include <kinsol/kinsol.h>
+#include <kinsol/kinsol_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "dynamics/detail/chain_model.hpp"
+#include "dynamics/detail/cycle_counter.hpp"
+#include "dynamics/detail/setup.hpp"
+#include "dynamics/detail/sundials_raii.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/layout/layout.hpp"
+
+namespace vbelt::dynamics {
+namespace {
+
+using detail::ChainModel;
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, long long>;
+using Triplet = Eigen::Triplet<double, long long>;
+
+struct KinsolDeleter {
+  void operator()(void* mem) const {
+    if (mem) KINFree(&mem);
+  }
+};
+using KinsolPtr = std::unique_ptr<void, KinsolDeleter>;
+
+// KINSOL reports errors through its return flags, which the solver turns
+// into SolverError messages; its own printing to stderr is switched off.
+void silent_error_handler(int, const char*, const char*, char*, void*) {}
+
+std::string kinsol_flag_name(int flag) {
+  char* s = KINGetReturnFlagName(flag);
+  std::string name = s ? s : "unknown flag";
+  std::free(s);
+  return name;
+}
+
+// The steady problem on z = (q, v, ω_free, θ).
+struct SteadyProblem {
+  ChainModel* m = nullptr;
+  int N = 0, nf = 0, nz = 0;
+  double l0 = 0.0;
+  int iv() const { return 2 * N; }
+  int iw(int k) const { return 2 * N + 1 + k; }
+  int ith() const { return 2 * N + 1 + nf; }
+  std::vector<double> q0, t0;  ///< initial node positions and path tangents (gauge)
+  std::vector<double> y, ydot, jac;
+  long num_residuals = 0, num_jacobians = 0;
+  // pseudo-transient term −D (z − z_k)/Δτ (inv_dtau = 0: plain steady problem)
+  double inv_dtau = 0.0;
+  std::vector<double> zk, dscale;
+
+  void to_state(const double* z) {
+    const int n = m->size();
+    y.assign(static_cast<std::size_t>(n), 0.0);
+    const double v = z[iv()];
+    for (int i = 0; i < N; ++i) {
+      const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
+      for (int c = 0; c < 2; ++c) {
+        y[static_cast<std::size_t>(m->iq(i) + c)] = z[2 * i + c];
+        y[static_cast<std::size_t>(m->iu(i) + c)] = v * (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0);
+      }
+    }
+    for (int k = 0; k < nf; ++k) y[static_cast<std::size_t>(4 * N + k)] = z[iw(k)];
+    if (m->has_arm) y[static_cast<std::size_t>(m->itheta())] = z[ith()];
+  }
+
+  void residual(const double* z, double* F) {
+    ++num_residuals;
+    to_state(z);
+    m->update_candidates(y.data());
+    ydot.assign(y.size(), 0.0);
+    m->rhs(0.0, y.data(), ydot.data());
+    const double v = z[iv()], mass = m->node_mass, c2 = v * v / (l0 * l0);
+    double gauge = 0.0;
+    for (int i = 0; i < N; ++i) {
+      const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
+      for (int c = 0; c < 2; ++c) {
+        const double d2 = z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c];
+        F[2 * i + c] = mass * (ydot[static_cast<std::size_t>(m->iu(i) + c)] - c2 * d2);
+        gauge += t0[static_cast<std::size_t>(2 * i + c)] * (z[2 * i + c] - q0[static_cast<std::size_t>(2 * i + c)]);
+      }
+    }
+    F[iv()] = gauge / N;
+    for (std::size_t j = 0; j < m->pulleys.size(); ++j) {
+      const auto& p = m->pulleys[j];
+      if (p.state >= 0) F[iw(p.state - 4 * N)] = p.inertia * ydot[static_cast<std::size_t>(p.state)];
+    }
+    if (m->has_arm) F[ith()] = m->arm_inertia * ydot[static_cast<std::size_t>(m->itheta_dot())];
+    if (inv_dtau > 0)
+      for (int k = 0; k < nz; ++k)
+        F[k] -= dscale[static_cast<std::size_t>(k)] * (z[k] - zk[static_cast<std::size_t>(k)]) * inv_dtau;
+  }
+
+  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective terms, as a compressed CSC.
+  SpMat jacobian(const double* z) {
+    ++num_jacobians;
+    to_state(z);
+    m->update_candidates(y.data());
+    const int n = m->size();
+    jac.assign(static_cast<std::size_t>(m->nnz()), 0.0);
+    m->jacobian(0.0, y.data(), jac.data());
+    const Eigen::Map<const SpMat> Jy(n, n, m->nnz(), m->col_ptr.data(), m->row_idx.data(), jac.data());
+    const double v = z[iv()];
+    std::vector<Triplet> t;
+    t.reserve(static_cast<std::size_t>(10 * N + 4));
+    for (int i = 0; i < N; ++i) {
+      const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
+      for (int c = 0; c < 2; ++c) {
+        t.emplace_back(m->iq(i) + c, 2 * i + c, 1.0);
+        t.emplace_back(m->iu(i) + c, 2 * b + c, v / (2.0 * l0));
+        t.emplace_back(m->iu(i) + c, 2 * a + c, -v / (2.0 * l0));
+        t.emplace_back(m->iu(i) + c, iv(), (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0));
+      }
+    }
+    for (int k = 0; k < nf; ++k) t.emplace_back(4 * N + k, iw(k), 1.0);
+    if (m->has_arm) t.emplace_back(m->itheta(), ith(), 1.0);
+    SpMat Dyz(n, nz);
+    Dyz.setFromTriplets(t.begin(), t.end());
+    // row selection and scaling of the residual rows
+    t.clear();
+    const double mass = m->node_mass;
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < 2; ++c) t.emplace_back(2 * i + c, m->iu(i) + c, mass);
+    for (const auto& p : m->pulleys)
+      if (p.state >= 0) t.emplace_back(iw(p.state - 4 * N), p.state, p.inertia);
+    if (m->has_arm) t.emplace_back(ith(), m->itheta_dot(), m->arm_inertia);
+    SpMat Sel(nz, n);
+    Sel.setFromTriplets(t.begin(), t.end());
+    SpMat Jz = Sel * (Jy * Dyz);
+    // advective acceleration −m v² D2 q / l0² and the gauge row
+    t.clear();
+    const double c2 = mass * v * v / (l0 * l0);
+    for (int i = 0; i < N; ++i) {
+      const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
+      for (int c = 0; c < 2; ++c) {
+        t.emplace_back(2 * i + c, 2 * b + c, -c2);
+        t.emplace_back(2 * i + c, 2 * i + c, 2.0 * c2);
+        t.emplace_back(2 * i + c, 2 * a + c, -c2);
+        const double d2 = z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c];
+        t.emplace_back(2 * i + c, iv(), -2.0 * mass * v * d2 / (l0 * l0));
+        t.emplace_back(iv(), 2 * i + c, t0[static_cast<std::size_t>(2 * i + c)] / N);
+      }
+    }
+    for (int k = 0; k < nz; ++k) t.emplace_back(k, k, -dscale[static_cast<std::size_t>(k)] * inv_dtau);
+    SpMat extra(nz, nz);
+    extra.setFromTriplets(t.begin(), t.end());
+    SpMat J = Jz + extra;
+    J.makeCompressed();
+    return J;
+  }
+};
+
+struct KinsolData {
+  SteadyProblem* problem = nullptr;
+  SUNLinearSolver ls = nullptr;
+  sunindextype last_nnz = -1;
+  std::exception_ptr error;
+};
+
+int residual_cb(N_Vector z, N_Vector F, void* user) {
+  auto* d = static_cast<KinsolData*>(user);
+  try {
+    const double* zv = N_VGetArrayPointer(z);
+    for (int k = 0; k < d->problem->nz; ++k)
+      if (!std::isfinite(zv[k])) return 1;  // recoverable: the line search backs off
+    d->problem->residual(zv, N_VGetArrayPointer(F));
+    if (d->problem->m->error) return -1;
+    const double* fv = N_VGetArrayPointer(F);
+    for (int k = 0; k < d->problem->nz; ++k)
+      if (!std::isfinite(fv[k])) return 1;
+  } catch (...) {
+    d->error = std::current_exception();
+    return -1;
+  }
+  return 0;
+}
+
+int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
+  auto* d = static_cast<KinsolData*>(user);
+  try {
+    const SpMat A = d->problem->jacobian(N_VGetArrayPointer(z));
+    const auto nnz = static_cast<sunindextype>(A.nonZeros());
+    if (SUNSparseMatrix_NNZ(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
+    sunindextype* cp = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* ri = SUNSparseMatrix_IndexValues(J);
+    double* val = SUNSparseMatrix_Data(J);
+    for (Eigen::Index c = 0; c <= A.cols(); ++c) cp[c] = static_cast<sunindextype>(A.outerIndexPtr()[c]);
+    for (sunindextype k = 0; k < nnz; ++k) {
+      ri[k] = static_cast<sunindextype>(A.innerIndexPtr()[k]);
+      val[k] = A.valuePtr()[k];
+    }
+    // a changed pattern needs a new symbolic factorization
+    if (d->last_nnz >= 0 && nnz != d->last_nnz &&
+        SUNLinSol_KLUReInit(d->ls, J, SUNSparseMatrix_NNZ(J), SUNKLU_REINIT_FULL) != 0)
+      return -1;
+    d->last_nnz = nnz;
+  } catch (...) {
+    d->error = std::current_exception();
+    return -1;
+  }
+  return 0;
+}
+
+
+// One chain resolution: its setup, the steady problem and its solution.
+struct Level {
+  detail::Setup S;
+  SteadyProblem P;
+  std::vector<double> z;
+  long iterations = 0;
+  int ptc_steps = 0;
+};
+
+// Set up the N-node chain and its initial guess, the loaded running state.
+void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o, int N, Level& L) {
+  o.num_nodes = N;
+  o.initial_spin = true;
+  o.initial_loaded = true;
+  detail::setup_drive(drive, op, o, L.S);
+  ChainModel& m = L.S.model;
+  SteadyProblem& P = L.P;
+  P.m = &m;
+  P.N = N;
+  P.nf = m.num_free;
+  P.nz = 2 * N + 1 + m.num_free + (m.has_arm ? 1 : 0);
+  P.l0 = m.rest_length;
+  const auto& y0 = L.S.y0;
+  P.q0.resize(static_cast<std::size_t>(2 * N));
+  P.t0.resize(static_cast<std::size_t>(2 * N));
+  L.z.assign(static_cast<std::size_t>(P.nz), 0.0);
+  double speed_sum = 0.0, chord_sum = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
+    const double tx = y0[static_cast<std::size_t>(m.iq(b))] - y0[static_cast<std::size_t>(m.iq(a))];
+    const double ty = y0[static_cast<std::size_t>(m.iq(b) + 1)] - y0[static_cast<std::size_t>(m.iq(a) + 1)];
+    const double tl = std::hypot(tx, ty);
+    for (int c = 0; c < 2; ++c) {
+      P.q0[static_cast<std::size_t>(2 * i + c)] = y0[static_cast<std::size_t>(m.iq(i) + c)];
+      L.z[static_cast<std::size_t>(2 * i + c)] = y0[static_cast<std::size_t>(m.iq(i) + c)];
+    }
+    P.t0[static_cast<std::size_t>(2 * i)] = tx / tl;
+    P.t0[static_cast<std::size_t>(2 * i + 1)] = ty / tl;
+    speed_sum += std::hypot(y0[static_cast<std::size_t>(m.iu(i))], y0[static_cast<std::size_t>(m.iu(i) + 1)]);
+    chord_sum += std::hypot(y0[static_cast<std::size_t>(m.iq(b))] - y0[static_cast<std::size_t>(m.iq(i))],
+                            y0[static_cast<std::size_t>(m.iq(b) + 1)] - y0[static_cast<std::size_t>(m.iq(i) + 1)]);
+  }
+  L.z[static_cast<std::size_t>(P.iv())] = speed_sum * P.l0 / chord_sum;
+  for (int k = 0; k < P.nf; ++k) L.z[static_cast<std::size_t>(P.iw(k))] = y0[static_cast<std::size_t>(4 * N + k)];
+  if (m.has_arm) L.z[static_cast<std::size_t>(P.ith())] = y0[static_cast<std::size_t>(m.itheta())];
+}
+
+// Solve one level: Newton (KINSOL), and pseudo-transient continuation if
+// Newton stalls. Throws SolverError if neither converges within the budget.
+void solve_level(Level& L, long max_iters) {
+  ChainModel& m = L.S.model;
+  SteadyProblem& P = L.P;
+  const int N = P.N;
+  std::vector<double>& z = L.z;
+  const std::vector<double> z_start = z;
+  auto ctx = detail::make_context();
+  detail::VectorPtr zv(N_VNew_Serial(P.nz, *ctx)), us(N_VNew_Serial(P.nz, *ctx)), fs(N_VNew_Serial(P.nz, *ctx));
+  if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
+  {
+    // scales: positions by l0, v by its guess, speeds by theirs; node forces
+    // by the installed tension, torques by tension × radius
+    double* u = N_VGetArrayPointer(us.get());
+    double* f = N_VGetArrayPointer(fs.get());
+    const double T = L.S.installed_tension;
+    for (int k = 0; k < 2 * N; ++k) {
+      u[k] = 1.0 / P.l0;
+      f[k] = 1.0 / T;
+    }
+    u[P.iv()] = 1.0 / z[static_cast<std::size_t>(P.iv())];
+    f[P.iv()] = 1.0 / P.l0;
+    for (const auto& p : m.pulleys)
+      if (p.state >= 0) {
+        const int k = P.iw(p.state - 4 * N);
+        u[k] = 1.0 / std::max(std::abs(z[static_cast<std::size_t>(k)]), 1.0);
+        f[k] = 1.0 / (T * p.radius);
+      }
+    if (m.has_arm) {
+      u[P.ith()] = 1.0;
+      f[P.ith()] = 1.0 / (T * m.arm_length);
+    }
+  }
+  detail::MatrixPtr J(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
+  if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
+  detail::SolverPtr LS(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
+  if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+  KinsolData data;
+  data.problem = &P;
+  data.ls = LS.get();
+
+  const double fnorm_tol = 1e-9;
+  std::string failure;
+  auto attempt = [&](long iters) {
+    std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
+    KinsolPtr kin(KINCreate(*ctx));
+    if (!kin) throw SolverError("KINCreate failed", 0.0, "out of memory?");
+    void* mem = kin.get();
+    auto check = [&](int flag, const char* call) {
+      if (flag < 0) throw SolverError(std::string(call) + " failed with " + kinsol_flag_name(flag), 0.0);
+    };
+    check(KINInit(mem, residual_cb, zv.get()), "KINInit");
+    check(KINSetUserData(mem, &data), "KINSetUserData");
+    check(KINSetLinearSolver(mem, LS.get(), J.get()), "KINSetLinearSolver");
+    check(KINSetJacFn(mem, jacobian_cb), "KINSetJacFn");
+    check(KINSetFuncNormTol(mem, fnorm_tol), "KINSetFuncNormTol");
+    check(KINSetScaledStepTol(mem, 1e-13), "KINSetScaledStepTol");
+    check(KINSetNumMaxIters(mem, std::max(1L, iters)), "KINSetNumMaxIters");
+    check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
+    check(KINSetErrHandlerFn(mem, silent_error_handler, nullptr), "KINSetErrHandlerFn");
+    const int flag = KINSol(mem, zv.get(), KIN_LINESEARCH, us.get(), fs.get());
+    if (data.error) std::rethrow_exception(data.error);
+    if (m.error) std::rethrow_exception(m.error);
+    long it = 0;
+    KINGetNumNonlinSolvIters(mem, &it);
+    L.iterations += it;
+    double fnorm = 0.0;
+    KINGetFuncNorm(mem, &fnorm);
+    // a line search that cannot improve on an iterate that already meets a
+    // slightly looser tolerance has converged (round-off floor)
+    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL) && fnorm < 100.0 * fnorm_tol)) {
+      const double* r = N_VGetArrayPointer(zv.get());
+      std::copy(r, r + P.nz, z.begin());
+      return true;
+    }
+    std::ostringstream os;
+    os << "KINSOL " << kinsol_flag_name(flag) << " after " << it << " Newton iterations (scaled residual "
+       << fnorm << ")";
+    failure = os.str();
+    return false;
+  };
+  // Globalization. Newton from a good guess converges in 10–30 iterations.
+  // Where it stalls (the statically seated placement can be far from the
+  // steady state: Table II's c_p is ~200× the critical damping of a seated
+  // node, so in steady running the damper carries much of the entry's
+  // contact force and the belt seats over a long arc), pseudo-transient
+  // continuation: backward-Euler steps of the relaxation D ż = F(z) in a
+  // pseudo-time τ (D the residual scale over the unknown scale, so that Δτ
+  // is dimensionless; none on the gauge row), each solved by KINSOL, Δτ
+  // grown by at least 2× per step (4× after an easy step, or by the
+  // residual ratio if larger) until a plain Newton solve succeeds. No time
+  // accuracy is needed, only a path along which every step is well posed.
+  P.dscale.assign(static_cast<std::size_t>(P.nz), 0.0);
+  {
+    const double* u = N_VGetArrayPointer(us.get());
+    const double* f = N_VGetArrayPointer(fs.get());
+    for (int k = 0; k < P.nz; ++k) P.dscale[static_cast<std::size_t>(k)] = k == P.iv() ? 0.0 : u[k] / f[k];
+  }
+  auto scaled_norm = [&](const std::vector<double>& zz) {
+    std::vector<double> F(static_cast<std::size_t>(P.nz));
+    const double save = P.inv_dtau;
+    P.inv_dtau = 0.0;
+    P.residual(zz.data(), F.data());
+    P.inv_dtau = save;
+    const double* f = N_VGetArrayPointer(fs.get());
+    double s2 = 0.0;
+    for (int k = 0; k < P.nz; ++k) s2 += F[static_cast<std::size_t>(k)] * f[k] * F[static_cast<std::size_t>(k)] * f[k];
+    return std::sqrt(s2);
+  };
+  bool ok = attempt(std::min<long>(max_iters, 40));
+  if (!ok) {
+    z = z_start;
+    double dtau = 0.3, norm_prev = scaled_norm(z);
+    while (!ok && L.iterations < max_iters) {
+      P.zk = z;
+      P.inv_dtau = 1.0 / dtau;
+      const long before = L.iterations;
+      const bool step_ok = attempt(std::min<long>(20, max_iters - L.iterations));
+      ++L.ptc_steps;
+      if (!step_ok) {
+        z = P.zk;
+        dtau *= 0.25;
+        if (dtau < 1e-8) break;
+        continue;
+      }
+      const double nrm = scaled_norm(z);
+      const long used = L.iterations - before;
+      dtau *= std::max(used <= 6 ? 4.0 : 2.0, norm_prev / std::max(nrm, 1e-300));
+      norm_prev = nrm;
+      if (dtau > 1e3 || nrm < 1e-4) {
+        P.inv_dtau = 0.0;
+        const std::vector<double> keep = z;
+        ok = attempt(std::min<long>(30, std::max(1L, max_iters - L.iterations)));
+        if (!ok) z = keep;
+        P.inv_dtau = 1.0 / dtau;
+      }
+    }
+    P.inv_dtau = 0.0;
+  }
+  if (!ok)
+    throw SolverError("steady belt-chain solve failed on the " + std::to_string(N) + "-node chain: " + failure +
+                          " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps, " +
+                          std::to_string(L.iterations) + " Newton iterations in all)",
+                      0.0,
+                      "raise steady_max_iterations, refine the chain (smaller steady_node_spacing), a larger "
+                      "stiction_velocity, or the time-domain model (dynamics method: transient)");
+}
+
+}  // namespace
+
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  options.validate();
+  detail::check_operating_point(drive, op);
+  int N = options.num_nodes;
+  if (options.steady_node_spacing > 0) {
+    const double L = drive.belt.pitch_length > 0 ? drive.belt.pitch_length : layout::compute_layout(drive).path.length;
+    N = std::max(N, static_cast<int>(std::ceil(L / options.steady_node_spacing)));
+  }
+  auto level = std::make_unique<Level>();
+  init_level(drive, op, options, N, *level);
+  solve_level(*level, options.steady_max_iterations);
+  const long iterations = level->iterations, jacobians = level->P.num_jacobians, residuals = level->P.num_residuals;
+  const int ptc_steps = level->ptc_steps;
+  Level& Lv = *level;
+  detail::Setup& S = Lv.S;
+  ChainModel& m = S.model;
+  SteadyProblem& P = Lv.P;
+  const std::vector<double>& z = Lv.z;
+
+  // ---- results ---------------------------------------------------------------
+  P.to_state(z.data());
+  const double* y = P.y.data();
+  m.update_candidates(y);
+  DynamicsResult res;
+  res.span_names = S.span_names;
+  res.installed_tension = S.installed_tension;
+  res.node_spacing = m.rest_length;
+  const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
+  res.belt_speed = op.driving_speed * pd.radius;
+  const double v = z[static_cast<std::size_t>(P.iv())];
+  res.revolution_period = S.belt_length / res.belt_speed;
+  const double eta = hysteresis_loss_factor(options, res.belt_speed, S.belt_length);
+  const double eta_t = options.hysteresis_tension_eta >= 0 ? options.hysteresis_tension_eta : eta;
+
+  detail::PowerTerms pw;
+  m.powers(0.0, y, pw);
+  CycleAverages& a = res.average;
+  const std::size_t np = m.pulleys.size();
+  a.period = N * P.l0 / v;  // one pass of the material around the loop
+  a.input_power = pw.input;
+  a.pulleys.resize(np);
+  const double wd = std::abs(m.driving_omega(0.0));
+  for (std::size_t j = 0; j < np; ++j) {
+    auto& p = a.pulleys[j];
+    p.name = m.pulleys[j].name;
+    p.friction_loss = pw.friction[j];
+    p.contact_damping_loss = pw.contact_damping[j];
+    p.output_power = pw.output[j];
+    p.torque = pw.belt_torque[j];
+    p.speed = std::abs(m.omega(static_cast<int>(j), 0.0, y));
+    p.slip = 1.0 - p.speed * m.pulleys[j].radius / (wd * pd.radius);
+  }
+  a.axial_damper_loss = pw.axial_damper;
+  a.bending_damper_loss = pw.bending_damper;
+  a.arm_loss = pw.arm;
+  // Hysteresis (DESIGN §5): every material point sees the curvature and
+  // strain sequence of the nodes along the loop once per pass; the counters
+  // run two passes and the second one counts. Energy per pass of the whole
+  // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).
+  {
+    detail::CycleCounter ck, ce;
+    ck.init(1, options.curvature_threshold);
+    ce.init(1, options.strain_threshold);
+    double sk = 0.0, se = 0.0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < N; ++i) {
+        const double dk = ck.update(1, [&](std::size_t) { return m.node_curvature(y, i); });
+        const double de = ce.update(1, [&](std::size_t) { return m.element_strain(y, i); });
+        if (pass == 1) {
+          sk += dk;
+          se += de;
+        }
+      }
+    a.bending_hysteresis_loss = 0.5 * units::pi * eta * drive.belt.bending_stiffness * sk * v;
+    a.tension_hysteresis_loss = 0.5 * units::pi * eta_t * drive.belt.axial_stiffness * se * v;
+  }
+  a.energy_rate = 0.0;
+  a.energy_start = a.energy_end = m.energy(0.0, y);
+  a.span_tension.resize(S.span_mid.size());
+  for (std::size_t k = 0; k < S.span_mid.size(); ++k) a.span_tension[k] = detail::span_tension(S, y, k);
+  if (m.has_arm) {
+    a.tensioner_angle = y[m.itheta()];
+    a.tensioner_force = norm(m.pulley_force(y, m.arm_pulley, 0.0));
+  }
+  a.loss_factor = eta;
+  double mech = a.output_power() + a.axial_damper_loss + a.bending_damper_loss + a.arm_loss;
+  for (const auto& p : a.pulleys) mech += p.external_loss();
+  a.energy_residual = a.input_power - mech;
+  detail::fill_belt_state(m, 0.0, y, res.final_state);
+
+  DynamicsReport& rep = res.report;
+  rep.status = SteadyStatus::Settled;
+  rep.num_steps = iterations;
+  rep.num_rhs_evals = residuals;
+  rep.num_jac_evals = jacobians;
+  std::ostringstream msg;
+  msg << "steady state solved (Eulerian chain, " << N << " nodes): " << iterations << " Newton iterations";
+  if (ptc_steps > 0) msg << " (" << ptc_steps << " pseudo-transient steps)";
+  rep.message = msg.str();
+  rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options) {
+  return solve_steady(c.drive, operating_point(c), options);
+}
+
+}  // namespace vbelt::dynamics

@@ -1,0 +1,167 @@
+// Physics checks of the steady (Eulerian) belt-chain solver,
+// dynamics::solve_steady: torque balance, energy balance, elastic creep,
+// convergence under refinement, agreement with the time-domain model, and
+// the loaded 4LZ-6A cases with the tensioner.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "two_pulley.hpp"
+#include "vbelt/cases/case_table.hpp"
+#include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/io/yaml_input.hpp"
+
+using namespace vbelt;
+using namespace vbelt::testing;
+
+namespace {
+
+dynamics::DynamicsOptions steady_options(double spacing = 3e-3) {
+  dynamics::DynamicsOptions o;
+  o.num_nodes = 20;  // the spacing sets N
+  o.steady_node_spacing = spacing;
+  return o;
+}
+
+}  // namespace
+
+// Torque balance and energy balance of the steady state (two pulleys,
+// r = 100 mm, 300 rpm, 10 N m, 300 N installed): the contact torque on the
+// driven pulley equals its load (its speed equation is the residual), the
+// driving torque times its speed is the input, T_tight − T_slack = M/r
+// within 3 % (the centrifugal part ρ_l V² is common to both spans; the
+// excess is the damper dissipation in the driven wrap over the belt speed,
+// ~2 %), and input = outputs + losses within 0.5 % of the input
+// (Σ m a_i·u_i telescopes to zero over the loop; what remains is the
+// O(l0²) consistency of the central differences: 0.2 W of 329 W at 3 mm
+// spacing, 6 W at 12 mm).
+TEST(SteadyPhysics, TorqueAndEnergyBalance) {
+  const Drive d = two_pulley_drive(0.1);
+  const auto r = dynamics::solve_steady(d, loaded_point(300, 10.0, 300.0), steady_options());
+  ASSERT_EQ(r.report.status, dynamics::SteadyStatus::Settled) << r.report.message;
+  const auto& a = r.average;
+  EXPECT_NEAR(a.pulleys[1].torque, 10.0, 1e-6);
+  EXPECT_NEAR(-a.pulleys[0].torque * units::rpm(300), a.input_power, 1e-6 * a.input_power);
+  EXPECT_NEAR(a.span_tension[1] - a.span_tension[0], 10.0 / 0.1, 0.03 * 10.0 / 0.1);
+  EXPECT_LT(std::abs(a.energy_residual), 0.005 * a.input_power) << "residual " << a.energy_residual;
+  EXPECT_GT(a.external_loss(), 0.0);
+  EXPECT_GT(a.internal_loss(), 0.0);
+  EXPECT_EQ(r.final_state.x.size(), static_cast<std::size_t>(std::ceil(d.belt.pitch_length / 3e-3)));
+}
+
+// Elastic creep, the drive and theory of CreepSpeedLossMatchesElasticTheory
+// (string limit EI = 0.001 N m², EA = 1e5 N, 10× Table II's k_c, v_s =
+// 1e-4 m/s, 600 rpm, 10 N m): slip = (T_t − T_s)/EA + (δ(T_t) − δ(T_s))/r
+// within 5 %. Without node passing there is no braking of entering nodes,
+// so the steady solver meets it at every resolution that resolves the
+// wraps.
+TEST(SteadyPhysics, CreepMatchesElasticTheory) {
+  Drive d = two_pulley_drive();
+  d.belt.axial_stiffness = 1e5;
+  d.belt.bending_stiffness = 0.001;
+  d.belt.bending_damping = 1e-6;
+  d.contact.stiffness = 10 * 4000.0 * std::pow(1000.0, 1.5);
+  auto o = steady_options();
+  o.stiction_velocity = 1e-4;
+  const auto r = dynamics::solve_steady(d, loaded_point(600, 10.0, 300.0), o);
+  const auto& a = r.average;
+  const double R = d.pulleys[0].radius, EA = d.belt.axial_stiffness, e = d.contact.exponent;
+  const double V = units::rpm(600) * R, l0 = r.node_spacing;
+  const double k_node = d.contact.stiffness * l0 / d.contact.reference_spacing;
+  auto seat = [&](double T) {
+    const double force = (T - d.belt.linear_density * V * V) * l0 * (1.0 + T / EA) / R;
+    return std::pow(force / k_node, 1.0 / e);
+  };
+  const double Tt = a.span_tension[1], Ts = a.span_tension[0];
+  const double expected = (Tt - Ts) / EA + (seat(Tt) - seat(Ts)) / R;
+  EXPECT_NEAR(a.pulleys[1].slip, expected, 0.05 * expected);
+}
+
+// Convergence under refinement (two pulleys, r = 100 mm): halving the node
+// spacing from 4 to 2 to 1 mm, the change of each pulley's external loss
+// shrinks at least 3× per halving (observed order ≥ 1.6; ~2.2 measured), and
+// the internal loss changes by < 1 % from 2 to 1 mm.
+TEST(SteadyPhysics, LossesConvergeUnderRefinement) {
+  const Drive d = two_pulley_drive(0.1);
+  const auto op = loaded_point(300, 10.0, 300.0);
+  const auto h4 = dynamics::solve_steady(d, op, steady_options(4e-3)).average;
+  const auto h2 = dynamics::solve_steady(d, op, steady_options(2e-3)).average;
+  const auto h1 = dynamics::solve_steady(d, op, steady_options(1e-3)).average;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double d42 = std::abs(h4.pulleys[j].external_loss() - h2.pulleys[j].external_loss());
+    const double d21 = std::abs(h2.pulleys[j].external_loss() - h1.pulleys[j].external_loss());
+    EXPECT_LT(d21, d42 / 3.0) << "pulley " << j << ": " << h4.pulleys[j].external_loss() << " / "
+                               << h2.pulleys[j].external_loss() << " / " << h1.pulleys[j].external_loss() << " W";
+  }
+  EXPECT_NEAR(h2.internal_loss(), h1.internal_loss(), 0.01 * h1.internal_loss());
+}
+
+// The same steady state as the time-domain model. Two pulleys, r = 100 mm,
+// 300 rpm, 10 N m: transient at 200 nodes (revolution averages) against the
+// steady solver at 3 mm (410 nodes). Span tensions within 1 %, driven-pulley
+// slip within 3 %, internal loss within 2 %, external loss per pulley within
+// 10 % (its node-count dependence: the transient's external loss falls by
+// 3–4 % from 200 to 400 nodes, the steady solver's by 7 % from 3 to 1.5 mm,
+// toward each other).
+TEST(SteadyPhysics, AgreesWithTheTimeDomainModel) {
+  const Drive d = two_pulley_drive(0.1);
+  const auto op = loaded_point(300, 10.0, 300.0);
+  const auto t = dynamics::simulate(d, op, quick_options(200));
+  ASSERT_EQ(t.report.status, dynamics::SteadyStatus::Settled) << t.report.message;
+  const auto s = dynamics::solve_steady(d, op, steady_options());
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_NEAR(s.average.span_tension[k], t.average.span_tension[k], 0.01 * t.average.span_tension[k]);
+  EXPECT_NEAR(s.average.pulleys[1].slip, t.average.pulleys[1].slip, 0.03 * t.average.pulleys[1].slip);
+  EXPECT_NEAR(s.average.internal_loss(), t.average.internal_loss(), 0.02 * t.average.internal_loss());
+  for (std::size_t j = 0; j < 2; ++j)
+    EXPECT_NEAR(s.average.pulleys[j].external_loss(), t.average.pulleys[j].external_loss(),
+                0.10 * t.average.pulleys[j].external_loss())
+        << d.pulleys[j].name;
+}
+
+// The 4LZ-6A with its tensioner, Table IV case 10 (600 rpm, 90 N m on
+// driven2) and the extreme case (1480 rpm, 150 N m): steady without gross
+// slip (driven speeds within 1 % of kinematic), the tensioner holds the
+// slack span (driving → tensioner) at 120 N + ρ_l V² within 3 %, driven2's
+// spans differ by M/r within 2 % (plus its wrap's dissipation over V), and
+// the energy balance closes within
+// 0.5 % of the input.
+TEST(SteadyPhysics, LoadedFourPulleyDriveWithTensioner) {
+  const auto table = io::load_case_table(std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml");
+  auto o = steady_options();
+  o.contact_on_wraps_only = true;
+  for (const auto& c : table.cases) {
+    if (c.id != "10" && c.id != "extreme") continue;
+    const auto r = dynamics::solve_steady(c, o);
+    const auto& a = r.average;
+    const std::size_t j2 = c.drive.pulley_index("driven2");
+    const double M = c.load_torque.at("driven2"), rj = c.drive.pulleys[j2].radius;
+    const double V = c.driving_speed * c.drive.pulleys[c.drive.pulley_index("driving")].radius;
+    const double slack = c.tension + c.drive.belt.linear_density * V * V;
+    EXPECT_NEAR(a.span_tension[0], slack, 0.03 * slack) << c.id;
+    EXPECT_NEAR(a.span_tension[j2] - a.span_tension[j2 - 1], M / rj, 0.02 * M / rj) << c.id;
+    for (const auto& p : a.pulleys) EXPECT_LT(std::abs(p.slip), 0.01) << c.id << " " << p.name;
+    EXPECT_LT(std::abs(a.energy_residual), 0.005 * a.input_power) << c.id << " residual " << a.energy_residual;
+  }
+}
+
+// Bad options and a Newton failure: one clear error each.
+TEST(SteadyPhysics, ErrorsNameWhatAndWhatToTry) {
+  const Drive d = two_pulley_drive(0.1);
+  auto o = steady_options();
+  o.steady_node_spacing = -1.0;
+  EXPECT_THROW(dynamics::solve_steady(d, loaded_point(300, 10.0, 300.0), o), InvalidInput);
+  o = steady_options();
+  o.steady_max_iterations = 1;
+  try {
+    dynamics::solve_steady(d, loaded_point(300, 10.0, 300.0), o);
+    FAIL() << "one Newton iteration cannot converge";
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("KINSOL"), std::string::npos) << m;
+    EXPECT_NE(m.find("steady_max_iterations"), std::string::npos) << m;
+  }
+}
