@@ -8,7 +8,10 @@
 // Overrides for sensitivity studies (SI units): contact_damping=<N s/m>,
 // stiction_velocity=<m/s>, rtol=<->, atol_velocity=<m/s>,
 // max_revolutions=<n> (e.g. 3 for a short run that reports "not settled"),
-// loaded=1 (start from the loaded running state, DynamicsOptions::initial_loaded).
+// loaded=1 (start from the loaded running state, DynamicsOptions::initial_loaded),
+// steady=1 (the steady solver, dynamics::solve_steady, instead of time
+// stepping; spacing=<m> its node spacing, default 3e-3; the node count
+// argument is then a lower bound).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -38,7 +41,7 @@ int main(int argc, char** argv) {
   const double rpm = pos.size() > 2 ? std::atof(pos[2].c_str()) : 600.0;
   const double torque = pos.size() > 3 ? std::atof(pos[3].c_str()) : 30.0;
   const std::string known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions",
-                               "loaded"};
+                               "loaded", "steady", "spacing"};
   for (const auto& [k, v] : kv) {
     if (std::find(std::begin(known), std::end(known), k) != std::end(known)) continue;
     std::string list;
@@ -67,22 +70,32 @@ int main(int argc, char** argv) {
       opt.max_revolutions = static_cast<int>(kv["max_revolutions"]);
       opt.min_revolutions = std::min(opt.min_revolutions, opt.max_revolutions - 1);
     }
-    const auto r = dynamics::simulate(drive, op, opt);
+    const bool steady = kv.count("steady") && kv["steady"] != 0.0;
+    if (steady) {
+      opt.method = dynamics::DynamicsMethod::Steady;
+      if (kv.count("spacing")) opt.steady_node_spacing = kv["spacing"];
+    }
+    const auto r = dynamics::run(drive, op, opt);
     const auto& rep = r.report;
     const auto& a = r.average;
     std::printf("4LZ-6A, %d nodes, %.0f rpm, %.1f N m on driven2, 120 N slack span, c_p %.3g N s/m, v_s %.3g m/s\n",
                 nodes, rpm, torque, drive.contact.damping,
                 opt.stiction_velocity > 0 ? opt.stiction_velocity : drive.contact.stiction_velocity);
     std::printf("status: %s (%s)\n", to_string(rep.status), rep.message.c_str());
-    std::printf("simulated %.3f s in %.2f s wall: %.3f s wall per simulated second\n", rep.time_reached,
-                rep.wall_time, rep.wall_time / rep.time_reached);
-    std::printf("steps %ld, rhs evals %ld, Jacobian evals %ld, linear setups %ld, Newton iters %ld, "
-                "conv fails %ld, err-test fails %ld\n",
-                rep.num_steps, rep.num_rhs_evals, rep.num_jac_evals, rep.num_lin_setups, rep.num_nonlin_iters,
-                rep.num_nonlin_conv_fails, rep.num_err_test_fails);
-    std::printf("time shares: rhs %.1f %%, Jacobian %.1f %%, linear solve (KLU) %.1f %%\n",
-                100 * rep.rhs_time / rep.wall_time, 100 * rep.jacobian_time / rep.wall_time,
-                100 * rep.linear_solve_time / rep.wall_time);
+    if (steady) {
+      std::printf("steady solver: %zu nodes, %.3f s wall, %ld Newton iterations, %ld residuals, %ld Jacobians\n",
+                  r.final_state.x.size(), rep.wall_time, rep.num_steps, rep.num_rhs_evals, rep.num_jac_evals);
+    } else {
+      std::printf("simulated %.3f s in %.2f s wall: %.3f s wall per simulated second\n", rep.time_reached,
+                  rep.wall_time, rep.wall_time / rep.time_reached);
+      std::printf("steps %ld, rhs evals %ld, Jacobian evals %ld, linear setups %ld, Newton iters %ld, "
+                  "conv fails %ld, err-test fails %ld\n",
+                  rep.num_steps, rep.num_rhs_evals, rep.num_jac_evals, rep.num_lin_setups, rep.num_nonlin_iters,
+                  rep.num_nonlin_conv_fails, rep.num_err_test_fails);
+      std::printf("time shares: rhs %.1f %%, Jacobian %.1f %%, linear solve (KLU) %.1f %%\n",
+                  100 * rep.rhs_time / rep.wall_time, 100 * rep.jacobian_time / rep.wall_time,
+                  100 * rep.linear_solve_time / rep.wall_time);
+    }
     std::printf("belt speed %.3f m/s, revolution %.3f s, installed tension %.1f N, l0 %.2f mm\n", r.belt_speed,
                 r.revolution_period, r.installed_tension, 1e3 * r.node_spacing);
     for (std::size_t k = 0; k < a.span_tension.size(); ++k)

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3037,6 +3037,15 @@ class OperatingPoint:
     @tension_meaning.setter
     def tension_meaning(self, arg0: ...) -> None:
         ...
+class DynamicsMethod(enum.Enum):
+    """
+    How the steady state is reached.
+    """
+    STEADY: typing.ClassVar[DynamicsMethod]
+    TRANSIENT: typing.ClassVar[DynamicsMethod]
+    @classmethod
+    def __new__(cls, value):
+        ...
 class DynamicsOptions:
     """
     Options of the dynamic simulation (SI).
@@ -3216,6 +3225,14 @@ class DynamicsOptions:
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def method(self) -> DynamicsMethod:
+        """
+        How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).
+        """
+    @method.setter
+    def method(self, arg0: DynamicsMethod) -> None:
+        ...
+    @property
     def min_revolutions(self) -> int:
         """
         Revolutions before settling is tested.
@@ -3286,6 +3303,22 @@ class DynamicsOptions:
         """
     @settle_time.setter
     def settle_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady_max_iterations(self) -> int:
+        """
+        solve_steady: Newton iterations allowed in all.
+        """
+    @steady_max_iterations.setter
+    def steady_max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady_node_spacing(self) -> float:
+        """
+        solve_steady: largest node spacing [m]; N = max(num_nodes, L/spacing) (0: num_nodes).
+        """
+    @steady_node_spacing.setter
+    def steady_node_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def steady_tolerance(self) -> float:
@@ -4491,6 +4524,10 @@ def run_case(case: Case, options: PipelineOptions = ..., progress: collections.a
     """
     Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).
     """
+def run_dynamics(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
+    """
+    simulate() or solve_steady() by options.method.
+    """
 def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -> PaperCaseResult:
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
@@ -4528,6 +4565,16 @@ def simulate(case: ..., options: DynamicsOptions = ...) -> DynamicsResult:
 def solve_steady(mesh: Mesh, loads: HeatLoads, options: SolverOptions = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     Direct steady field, float64 (n,) [K]; FactorizationError if singular (no h > 0).
+    """
+@typing.overload
+def solve_steady_running(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
+    """
+    Steady running state solved directly (Eulerian chain, Newton/KINSOL): same force laws as simulate(), no time stepping and no history (SolverError if Newton fails).
+    """
+@typing.overload
+def solve_steady_running(case: ..., options: DynamicsOptions = ...) -> DynamicsResult:
+    """
+    Same, for a case.
     """
 def solve_tensioner(drive: Drive, target_length: typing.SupportsFloat | typing.SupportsIndex) -> TensionerSolution:
     """

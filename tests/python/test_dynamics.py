@@ -109,3 +109,28 @@ def test_options_validation():
         vb.DynamicsOptions(num_nodes=5).validate()
     d = vb.DynamicsOptions()
     assert vb.DynamicsOptions.from_dict(d.to_dict()) == d
+
+
+def test_solve_steady_running():
+    """The steady solver from Python: same drive as the time-domain run, its steady state directly."""
+    drive = two_pulley(radius=0.1)
+    point = vb.OperatingPoint(driving_speed=300 * 2 * math.pi / 60, load_torque={"driven": 10.0}, tension=300.0)
+    options = vb.DynamicsOptions(method=vb.DynamicsMethod.STEADY, steady_node_spacing=3e-3)
+    assert options.method == vb.DynamicsMethod.STEADY
+    r = vb.solve_steady_running(drive, point, options)
+    assert r.report.status == vb.SteadyStatus.SETTLED
+    assert "Newton" in r.report.message
+    n = math.ceil(drive.belt.pitch_length / 3e-3)
+    assert r.final_state.x.shape == (n,) and r.final_state.tension.shape == (n,)
+    a = r.average
+    assert a.pulleys[1].torque == pytest.approx(10.0, rel=1e-6)          # torque balance of the driven pulley
+    assert abs(a.energy_residual) < 0.005 * a.input_power                 # input = outputs + losses
+    assert a.span_tension[1] - a.span_tension[0] == pytest.approx(100.0, rel=0.03)
+    assert len(r.history.time) == 0                                       # no time history
+    # run_dynamics dispatches on the method
+    r2 = vb.run_dynamics(drive, point, options)
+    assert r2.average.input_power == pytest.approx(a.input_power, rel=1e-12)
+    d = options.to_dict()
+    assert d["method"] == "steady" and vb.DynamicsOptions.from_dict(d) == options
+    with pytest.raises(vb.InvalidInputError, match="steady_node_spacing"):
+        vb.DynamicsOptions(steady_node_spacing=-1.0).validate()

@@ -162,3 +162,50 @@ TEST(Pipeline, SettingsErrorsNameTheKey) {
   std::ofstream(path) << "drive: x.yaml\nsettings:\n  time_stepp: 1 s\ncases: []\n";
   EXPECT_THROW(cases::read_settings(path), InvalidInput);
 }
+
+// The dynamics loss source with the steady solver, end to end on the
+// 4LZ-6A (two cases of the regression table, its reduced thermal settings):
+// both cases run, the losses come from the dynamics, the loaded case has
+// the larger external loss and the hotter belt, and the run log line says
+// how the steady state was reached.
+TEST(Pipeline, SteadyDynamicsEndToEnd) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  opts.loss_source = cases::LossSource::Dynamics;
+  opts.dynamics.method = dynamics::DynamicsMethod::Steady;
+  opts.dynamics.contact_on_wraps_only = true;
+  opts.duration = 100.0;
+  const auto results = cases::run_table(table, opts, 2);
+  ASSERT_EQ(results.size(), 2u);
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.losses.source, "dynamics");
+    for (double p : r.losses.external) EXPECT_TRUE(std::isfinite(p) && p > 0.0) << r.id;
+    EXPECT_GT(r.losses.internal, 0.0);
+    EXPECT_NE(r.dynamics_report.find("steady state solved"), std::string::npos) << r.dynamics_report;
+    EXPECT_EQ(r.belt_state.x.size(), static_cast<std::size_t>(std::ceil(3.532 / 3e-3)));
+  }
+  EXPECT_GT(results[1].losses.external_total(), 2.0 * results[0].losses.external_total());
+  EXPECT_GT(results[1].T_steady_C, results[0].T_steady_C);
+}
+
+// settings.dynamics.method and steady_node_spacing from the case file; a
+// misspelt method names the key and the allowed values.
+TEST(Pipeline, DynamicsMethodSetting) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = (dir / "vbelt_method_settings.yaml").string();
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  dynamics: {method: steady, steady_node_spacing: 4 mm}\n"
+                         "cases: []\n";
+  const auto o = cases::read_settings(path);
+  EXPECT_EQ(o.dynamics.method, dynamics::DynamicsMethod::Steady);
+  EXPECT_DOUBLE_EQ(o.dynamics.steady_node_spacing, 4e-3);
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  dynamics: {method: stedy}\ncases: []\n";
+  try {
+    cases::read_settings(path);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("settings.dynamics.method"), std::string::npos) << m;
+    EXPECT_NE(m.find("steady"), std::string::npos) << m;
+  }
+}
