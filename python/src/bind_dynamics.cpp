@@ -222,7 +222,9 @@ void init_dynamics(py::module_& m) {
       .def_readonly("belt_speed", &DynamicsResult::belt_speed, "[m/s].")
       .def_readonly("revolution_period", &DynamicsResult::revolution_period, "[s].")
       .def_readonly("installed_tension", &DynamicsResult::installed_tension, "[N].")
-      .def_readonly("node_spacing", &DynamicsResult::node_spacing, "[m].");
+      .def_readonly("node_spacing", &DynamicsResult::node_spacing, "[m].")
+      .def_readonly("contact_decay_length", &DynamicsResult::contact_decay_length,
+                    "Length over which the contact force rises and falls at a wrap entry or exit [m].");
 
   using release = py::call_guard<py::gil_scoped_release>;
   m.def("simulate", py::overload_cast<const Drive&, const OperatingPoint&, const DynamicsOptions&>(&simulate),
@@ -241,6 +243,8 @@ void init_dynamics(py::module_& m) {
   m.def("run_dynamics", py::overload_cast<const Drive&, const OperatingPoint&, const DynamicsOptions&>(&run),
         "drive"_a, "operating_point"_a, py::arg_v("options", DynamicsOptions{}, "DynamicsOptions()"), release(),
         "simulate() or solve_steady() by options.method.");
+  m.def("contact_decay_length", &contact_decay_length, "drive"_a, "tension"_a,
+        "Contact decay length of a drive at a tension [m] (see DynamicsResult.contact_decay_length).");
   m.def("operating_point", &operating_point, "case"_a, "OperatingPoint of a case.");
   m.def("to_power_losses", &to_power_losses, "drive"_a, "result"_a,
         "PowerLosses hand-over: external = friction + contact damping per pulley, internal = dampers + hysteresis.");

@@ -48,7 +48,7 @@ from ._core import (  # noqa: F401
     PaperCaseOptions, PaperCaseResult, run_paper_case,
     # dynamics
     OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
-    BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, operating_point, to_power_losses, hysteresis_loss_factor,
+    BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, contact_decay_length, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
     LossSource, PipelineOptions, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
     summary_row, write_results, compare_report,

@@ -127,6 +127,35 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options) {
   return simulate(c.drive, operating_point(c), options);
 }
 
+double contact_decay_length(const Drive& drive, double T) {
+  const auto& c = drive.contact;
+  const double EI = drive.belt.bending_stiffness, e = c.exponent;
+  const double l_ref = c.reference_spacing > 0 ? c.reference_spacing : drive.belt.pitch_length / 200.0;
+  if (!(T > 0) || !(EI > 0) || !(c.stiffness > 0) || !(l_ref > 0)) return 0.0;
+  double shortest = std::numeric_limits<double>::max();
+  for (const auto& p : drive.pulleys) {
+    const double k = c.stiffness / l_ref;  // per unit length [N/m^(1+e)]
+    const double delta = std::pow(T / p.radius / k, 1.0 / e);
+    const double kf = e * k * std::pow(delta, e - 1.0);  // foundation modulus [N/m²]
+    const double lambda2 = (T + std::sqrt(T * T + 4.0 * EI * kf)) / (2.0 * EI);
+    shortest = std::min(shortest, 1.0 / std::sqrt(lambda2));
+  }
+  return shortest;
+}
+
+namespace detail {
+std::string resolution_note(const DynamicsResult& r) {
+  if (!(r.contact_decay_length > 0) || r.node_spacing <= 2.0 * r.contact_decay_length) return "";
+  std::ostringstream os;
+  os.precision(3);
+  os << "; note: the node spacing " << 1e3 * r.node_spacing << " mm exceeds twice the contact decay length "
+     << 1e3 * r.contact_decay_length
+     << " mm, so the wrap entries and exits are under-resolved and the external losses depend on N (more "
+        "nodes, or method steady at a spacing of about the decay length)";
+  return os.str();
+}
+}  // namespace detail
+
 DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
   return options.method == DynamicsMethod::Steady ? solve_steady(drive, op, options) : simulate(drive, op, options);
 }
@@ -697,6 +726,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   res.span_names = S.span_names;
   res.installed_tension = S.installed_tension;
   res.node_spacing = m.rest_length;
+  res.contact_decay_length = contact_decay_length(drive, S.installed_tension);
   const double r_d = m.pulleys[static_cast<std::size_t>(m.driving)].radius;
   res.belt_speed = op.driving_speed * r_d;
   res.revolution_period = S.belt_length / res.belt_speed;
@@ -1051,7 +1081,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       msg << "; a belt revolution takes " << period << " s against the nominal " << T_rev
           << " s: the belt slips grossly on the driving pulley (load above the friction capacity)";
   }
-  rep.message = msg.str();
+  rep.message = msg.str() + detail::resolution_note(res);
   rep.wall_time = seconds_since(wall0);
   return res;
 }

@@ -489,6 +489,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   res.span_names = S.span_names;
   res.installed_tension = S.installed_tension;
   res.node_spacing = m.rest_length;
+  res.contact_decay_length = contact_decay_length(drive, S.installed_tension);
   const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
   res.belt_speed = op.driving_speed * pd.radius;
   const double v = z[static_cast<std::size_t>(P.iv())];
@@ -560,7 +561,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   std::ostringstream msg;
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << iterations << " Newton iterations";
   if (ptc_steps > 0) msg << " (" << ptc_steps << " pseudo-transient steps)";
-  rep.message = msg.str();
+  rep.message = msg.str() + detail::resolution_note(res);
   rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

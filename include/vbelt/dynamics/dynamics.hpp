@@ -277,7 +277,17 @@ struct DynamicsResult {
   double revolution_period = 0.0;        ///< L/V [s]
   double installed_tension = 0.0;        ///< uniform tension of the initial state [N]
   double node_spacing = 0.0;             ///< rest length l0 [m]
+  /// Length over which the contact force rises and falls at a wrap entry or
+  /// exit [m]: 1/λ of a beam under the installed tension T on the
+  /// linearized contact foundation, EI λ⁴ − T λ² − k' = 0, k' = e k_c
+  /// δ^(e−1)/l_ref at the seat depth δ of the wrap pressure T/R, smallest
+  /// over the pulleys. The losses converge with N once node_spacing ≲ this
+  /// length; the report message says when the chain is coarser than twice it.
+  double contact_decay_length = 0.0;
 };
+
+/// contact_decay_length (see DynamicsResult) of a drive at tension T [N].
+double contact_decay_length(const Drive& drive, double tension);
 
 /// Run the drive from rest at the operating point to steady state.
 /// Throws InvalidInput for bad options or inputs, SolverError when the

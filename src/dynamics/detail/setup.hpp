@@ -29,6 +29,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
 void check_operating_point(const Drive& drive, const OperatingPoint& op);
 /// Mid-span tension of span k in state y [N].
 double span_tension(const Setup& S, const double* y, std::size_t k);
+/// "; note: ..." when the chain is coarser than twice the contact decay length, else "".
+std::string resolution_note(const DynamicsResult& r);
 /// The belt state at time t (positions, velocities, element forces, contacts).
 void fill_belt_state(ChainModel& m, double t, const double* y, BeltState& b);
 

@@ -237,3 +237,31 @@ TEST(DynamicsWrmsNorm, MatchesTheSerialVectorNorm) {
     N_VDestroy(w);
   }
 }
+
+// Contact decay length 1/λ, EI λ⁴ − T λ² − k' = 0, in its two limits: a
+// string (EI → 0: 1/λ → √(EI/T)) and a beam on a stiff foundation with no
+// tension effect (T → 0: 1/λ → (EI/k')^(1/4)), k' = e k δ^(e−1) at the seat
+// depth δ = (T l_ref/(R k_c))^(1/e) of the smallest pulley.
+TEST(ContactDecayLength, StringAndBeamLimits) {
+  Drive d = vbelt::testing::two_pulley_drive(0.05);
+  const double T = 300.0, R = 0.05, e = d.contact.exponent;
+  const double k = d.contact.stiffness / d.contact.reference_spacing;
+  const double delta = std::pow(T / R / k, 1.0 / e);
+  const double kf = e * k * std::pow(delta, e - 1.0);
+  d.belt.bending_stiffness = 1e-7;
+  EXPECT_NEAR(dynamics::contact_decay_length(d, T), std::sqrt(1e-7 / T), 0.01 * std::sqrt(1e-7 / T));
+  d.belt.bending_stiffness = 1e3;
+  EXPECT_NEAR(dynamics::contact_decay_length(d, T), std::pow(1e3 / kf, 0.25), 0.01 * std::pow(1e3 / kf, 0.25));
+}
+
+// A chain much coarser than the decay length says so in its report.
+TEST(ContactDecayLength, CoarseChainIsReported) {
+  const Drive d = vbelt::testing::two_pulley_drive(0.1);
+  auto o = vbelt::testing::quick_options(30);
+  o.initial_spin = true;
+  o.max_revolutions = 2;
+  o.min_revolutions = 1;
+  const auto r = dynamics::simulate(d, vbelt::testing::loaded_point(300, 0.0, 300.0), o);
+  EXPECT_GT(r.node_spacing, 2.0 * r.contact_decay_length);
+  EXPECT_NE(r.report.message.find("under-resolved"), std::string::npos) << r.report.message;
+}

@@ -207,20 +207,35 @@ TEST(DynamicsPhysics, CreepSpeedLossMatchesElasticTheory) {
   EXPECT_NEAR(a.pulleys[1].slip, expected, 0.05 * expected);
 }
 
-// Node-count independence of the losses, N = 100 against 200, on a drive the
-// chain resolves (r = 100 mm pulleys, 1.23 m belt: l0 = 12.3 / 6.1 mm,
-// l0/r = 0.12 / 0.06), 300 rpm, 10 N m.
-//
-// Internal loss (bending-hysteresis model plus the belt dampers): 57.27 W at
-// 100 nodes against 57.46 W at 200 (0.3 %). The viscous bending damper acts
-// on the turning angle with c_b/l0, the discrete form of c_b κ̇; with the
-// earlier c_b/l_ref (fixed 200-node spacing of the 4LZ-6A) its loss fell as
-// 1/N and the two runs gave 54.6 and 51.5 W (6 %).
+// Node-count independence of the losses, N = 100 against 200, 300 rpm,
+// 10 N m, 300 N installed, on a drive the chain resolves at 100 nodes:
+// r = 40 mm pulleys, 120 mm apart, a 0.49 m belt, so l0 = 4.9 / 2.5 mm.
+// What "resolves" means: the contact force rises and falls over the decay
+// length 1/λ of a tensioned beam on the contact foundation,
+// EI λ⁴ − T λ² − k' = 0, k' = 1.5 k_c δ^(1/2)/l_ref the linearized Hertz
+// foundation; here δ ≈ 0.1 mm and 1/λ ≈ 5 mm, about one l0 at N = 100. The
+// wrap entries and exits are where the contact damper, which carries
+// nearly all of the external loss, dissipates, so the external loss
+// converges once l0 ≲ 1/λ, whatever the belt length. Per pulley (driving /
+// driven), W:
+//   N = 100: external 6.092 / 6.087, internal 134.73
+//   N = 200: external 5.945 / 5.933, internal 133.88
+// (2.5 % / 2.6 %, 0.6 %). On the r = 100 mm drive with a 1.23 m belt (l0 =
+// 12.3 / 6.1 mm, 2.5 / 1.2 decay lengths) the external losses were 1.91 /
+// 1.75 W at 100 against 1.68 / 1.55 W at 200 nodes (14 % / 13 %), on the
+// 4LZ-6A (3.53 m, l0 = 35 mm at N = 100) no chain of 100 nodes resolves a
+// wrap entry: there the steady solver at 3 mm spacing gives the converged
+// losses (SteadyPhysics tests, docs/dynamics.md).
+// Internal loss (bending-hysteresis model plus the belt dampers): the
+// viscous bending damper acts on the turning angle with c_b/l0, the
+// discrete form of c_b κ̇; with the earlier c_b/l_ref (fixed 200-node
+// spacing of the 4LZ-6A) its loss fell as 1/N (6 % between 100 and 200
+// nodes on the r = 100 mm drive).
 namespace {
 // The two runs both node-count tests compare (run once, on first use).
 const std::pair<dynamics::CycleAverages, dynamics::CycleAverages>& runs_at_100_and_200_nodes() {
   static const auto runs = [] {
-    const Drive d = two_pulley_drive(0.1);
+    const Drive d = two_pulley_drive(0.04, 0.12);
     return std::make_pair(dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(100)).average,
                           dynamics::simulate(d, loaded_point(300, 10.0, 300.0), quick_options(200)).average);
   }();
@@ -233,20 +248,7 @@ TEST(DynamicsPhysics, InternalLossIndependentOfNodeCount) {
   EXPECT_NEAR(a.internal_loss(), b.internal_loss(), 0.03 * b.internal_loss());
 }
 
-// External losses, same drive and runs. Disabled: the contact damper loss,
-// nearly all of the external loss here, converges only slowly with N. Per
-// pulley (driving / driven), in W:
-//   N     50           100          200          300          400          800
-//   ext   2.51 / 2.25  1.91 / 1.75  1.68 / 1.55  1.64 / 1.52  1.62 / 1.51  1.60 / 1.49
-// so 100 → 200 changes them by 14 % / 13 %, 200 → 400 by 3.6 % / 3.0 % and
-// 400 → 800 by 1.4 %. The excess is the chain's chordal action (the span's
-// end moves by ≈ l0²/(8r) at the node-passing frequency) and the micro-slip
-// of the polygon's tension-dependent effective radius, both dissipated in
-// the contact damper.
-// Removing it needs belt elements with continuous slope; strain and
-// curvature taken on the B-spline contact curve did not (worse at 100 nodes,
-// see docs/dynamics.md).
-TEST(DynamicsPhysics, DISABLED_ExternalLossesIndependentOfNodeCount) {
+TEST(DynamicsPhysics, ExternalLossesIndependentOfNodeCount) {
   const auto& [a, b] = runs_at_100_and_200_nodes();
   for (std::size_t j = 0; j < 2; ++j)
     EXPECT_NEAR(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.03 * b.pulleys[j].external_loss());
