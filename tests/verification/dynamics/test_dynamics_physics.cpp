@@ -18,6 +18,8 @@ using namespace vbelt;
 using vbelt::testing::loaded_point;
 using vbelt::testing::quick_options;
 using vbelt::testing::two_pulley_drive;
+using vbelt::testing::creep_test_drive;
+using vbelt::testing::creep_theory_slip;
 
 namespace {
 
@@ -185,26 +187,13 @@ TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
 // saturated friction of those phantom contacts pulled the entering span:
 // +36 % at 40 and at 320 nodes (EI = 0.001, linear contact).
 TEST(DynamicsPhysics, CreepSpeedLossMatchesElasticTheory) {
-  Drive d = two_pulley_drive();
-  d.belt.axial_stiffness = 1e5;
-  d.belt.bending_stiffness = 0.001;
-  d.belt.bending_damping = 1e-6;
-  d.contact.stiffness = 10 * 4000.0 * std::pow(1000.0, 1.5);  // 40000 N/mm^1.5
+  const Drive d = creep_test_drive();
   auto o = quick_options(240);
   o.stiction_velocity = 1e-4;
   const auto r = dynamics::simulate(d, loaded_point(600, 10.0, 300.0), o);
   ASSERT_EQ(r.report.status, dynamics::SteadyStatus::Settled) << r.report.message;
-  const auto& a = r.average;
-  const double R = d.pulleys[0].radius, EA = d.belt.axial_stiffness, e = d.contact.exponent;
-  const double V = units::rpm(600) * R, l0 = r.node_spacing;
-  const double k_node = d.contact.stiffness * l0 / d.contact.reference_spacing;
-  auto seat = [&](double T) {
-    const double force = (T - d.belt.linear_density * V * V) * l0 * (1.0 + T / EA) / R;
-    return std::pow(force / k_node, 1.0 / e);
-  };
-  const double Tt = a.span_tension[1], Ts = a.span_tension[0];
-  const double expected = (Tt - Ts) / EA + (seat(Tt) - seat(Ts)) / R;
-  EXPECT_NEAR(a.pulleys[1].slip, expected, 0.05 * expected);
+  const double expected = creep_theory_slip(d, r, 600);
+  EXPECT_NEAR(r.average.pulleys[1].slip, expected, 0.05 * expected);
 }
 
 // Node-count independence of the losses, N = 100 against 200, 300 rpm,

@@ -66,4 +66,33 @@ inline dynamics::OperatingPoint loaded_point(double rpm, double torque, double t
   return op;
 }
 
+/// The creep test drive: two_pulley_drive() in the string limit (EI =
+/// 0.001 N m², EA = 1e5 N) with 10× Table II's contact stiffness.
+inline Drive creep_test_drive() {
+  Drive d = two_pulley_drive();
+  d.belt.axial_stiffness = 1e5;
+  d.belt.bending_stiffness = 0.001;
+  d.belt.bending_damping = 1e-6;
+  d.contact.stiffness = 10 * 4000.0 * std::pow(1000.0, 1.5);  // 40000 N/mm^1.5
+  return d;
+}
+
+/// Driven-pulley slip of the elastic creep theory with the seat-depth term,
+/// from a run's span tensions (span 0 slack, span 1 tight) at the driving
+/// speed rpm: (T_t − T_s)/EA + (δ(T_t) − δ(T_s))/r, δ(T) = ((T − ρ_l V²) l
+/// (1 + T/EA)/(r k_node))^(1/e), the seat depth of a node under its share
+/// of the wrap pressure.
+inline double creep_theory_slip(const Drive& d, const dynamics::DynamicsResult& r, double rpm) {
+  const auto& a = r.average;
+  const double R = d.pulleys[0].radius, EA = d.belt.axial_stiffness, e = d.contact.exponent;
+  const double V = units::rpm(rpm) * R, l0 = r.node_spacing;
+  const double k_node = d.contact.stiffness * l0 / d.contact.reference_spacing;
+  auto seat = [&](double T) {
+    const double force = (T - d.belt.linear_density * V * V) * l0 * (1.0 + T / EA) / R;
+    return std::pow(force / k_node, 1.0 / e);
+  };
+  const double Tt = a.span_tension[1], Ts = a.span_tension[0];
+  return (Tt - Ts) / EA + (seat(Tt) - seat(Ts)) / R;
+}
+
 }  // namespace vbelt::testing
