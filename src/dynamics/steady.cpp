@@ -401,8 +401,10 @@ void solve_level(Level& L, long max_iters) {
   // pseudo-time τ (D the residual scale over the unknown scale, so that Δτ
   // is dimensionless; none on the gauge row), each solved by KINSOL, Δτ
   // grown by at least 2× per step (4× after an easy step, or by the
-  // residual ratio if larger) until a plain Newton solve succeeds. No time
-  // accuracy is needed, only a path along which every step is well posed.
+  // residual ratio if larger); once the scaled residual is below 1e-3 a
+  // plain Newton solve is tried after every step (12 iterations), until one
+  // succeeds. No time accuracy is needed, only a path along which every step
+  // is well posed.
   P.dscale.assign(static_cast<std::size_t>(P.nz), 0.0);
   {
     const double* u = N_VGetArrayPointer(us.get());
@@ -440,10 +442,11 @@ void solve_level(Level& L, long max_iters) {
       const long used = L.iterations - before;
       dtau *= std::max(used <= 6 ? 4.0 : 2.0, norm_prev / std::max(nrm, 1e-300));
       norm_prev = nrm;
-      if (dtau > 1e3 || nrm < 1e-4) {
+      if (nrm < 1e-3) {
+        // close enough for Newton's quadratic convergence, or back to PTC
         P.inv_dtau = 0.0;
         const std::vector<double> keep = z;
-        ok = attempt(std::min<long>(30, std::max(1L, max_iters - L.iterations)));
+        ok = attempt(std::min<long>(12, std::max(1L, max_iters - L.iterations)));
         if (!ok) z = keep;
         P.inv_dtau = 1.0 / dtau;
       }
