@@ -40,3 +40,16 @@ def test_parameter_study(tmp_path, case):
     rises = [T - Ta for Ta, T in ambient]
     assert max(rises) - min(rises) < 1.0
     assert all(b[1] > a[1] for a, b in zip(ambient, ambient[1:]))
+
+
+def test_operating_map(tmp_path):
+    proc = run_example("operating_map.py", "--quick", "--out", str(tmp_path))
+    assert proc.returncode == 0, proc.stderr
+    lines = (tmp_path / "operating_map.csv").read_text().splitlines()
+    assert len(lines) == 1 + 4
+    rows = [dict(zip(lines[0].split(","), line.split(","))) for line in lines[1:]]
+    assert all(r["status"] == "ok" for r in rows)
+    T = {(float(r["speed_rpm"]), float(r["torque_driven2_Nm"])): float(r["T_steady_C"]) for r in rows}
+    # Faster and more loaded: hotter.
+    assert T[(800.0, 0.0)] > T[(400.0, 0.0)] and T[(400.0, 60.0)] > T[(400.0, 0.0)]
+    assert (tmp_path / "operating_map.png").stat().st_size > 0
