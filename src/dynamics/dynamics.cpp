@@ -323,12 +323,17 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   // θ_s = ln(T_out/T_in)/μ' before the exit.
   const bool loaded = o.initial_spin && o.initial_loaded;
   double offset = 0.0;  // shifts the profile so that its mean is T_inst (the belt's length)
+  // On a drive without tensioner the shift can make the slack span's start
+  // tension negative under a large load (T_inst − ΔT/2 < 0; the running belt
+  // is then held taut by its bending lift-off at the tangent points, which
+  // the start does not know): the start tension is kept at ≥ 5 % of T_inst.
   auto tension_at = [&](const layout::PathPoint& pt) {
     if (!loaded) return T_inst;
-    if (!pt.on_pulley) return spans_loaded[pt.index] + offset;
+    const double floor_T = 0.05 * T_inst;
+    if (!pt.on_pulley) return std::max(spans_loaded[pt.index] + offset, floor_T);
     const std::size_t j = pt.index;
     const double Tin = spans_loaded[(j + np - 1) % np], Tout = spans_loaded[j];
-    if (Tin == Tout) return Tin + offset;
+    if (Tin == Tout) return std::max(Tin + offset, floor_T);
     const auto& w = lay.path.wraps[j];
     const Vec2 r = pt.position - lay.centres[j];
     const double two_pi = 2.0 * units::pi;
@@ -336,8 +341,8 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     a -= two_pi * std::floor(a / two_pi);
     const double slip = std::min(w.angle, std::abs(std::log(Tout / Tin)) / m.pulleys[j].friction);
     const double start = w.angle - slip;
-    if (a <= start) return Tin + offset;
-    return Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip)) + offset;
+    if (a <= start) return std::max(Tin + offset, floor_T);
+    return std::max(Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip)) + offset, floor_T);
   };
   if (loaded) {
     // The installed tension fixes the belt's length: the profile's mean over
@@ -396,9 +401,14 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     (march(mid) > 0 ? hi_l : lo_l) = mid;
   }
   const double chord = 0.5 * (lo_l + hi_l);
-  march(chord);
+  const double gap = march(chord);
   std::vector<Vec2> pos(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;
+  // the N-th node must close the loop on the first one
+  if (!(std::abs(gap) < 0.05 * chord))
+    throw SolverError("initial placement: " + std::to_string(N) + " nodes do not close the loop of the belt path (gap " +
+                          format_number(gap) + " m against a chord of " + format_number(chord) + " m)",
+                      0.0, "check the tension and the load torques of the case, or start without initial_loaded");
   std::vector<layout::PathPoint> path_at(static_cast<std::size_t>(N));  // path point of each node
   for (int i = 0; i < N; ++i) path_at[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]);
   double l0 = chord / (1.0 + T_inst / belt.axial_stiffness);

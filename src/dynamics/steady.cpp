@@ -308,6 +308,11 @@ void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o,
   L.z[static_cast<std::size_t>(P.iv())] = speed_sum * P.l0 / chord_sum;
   for (int k = 0; k < P.nf; ++k) L.z[static_cast<std::size_t>(P.iw(k))] = y0[static_cast<std::size_t>(4 * N + k)];
   if (m.has_arm) L.z[static_cast<std::size_t>(P.ith())] = y0[static_cast<std::size_t>(m.itheta())];
+  for (double v : L.z)
+    if (!std::isfinite(v))
+      throw SolverError("the loaded running state used as the start is not finite (the loads leave no positive "
+                        "slack-span tension?)",
+                        0.0, "lower the load torque or raise the tension");
 }
 
 // Solve one level: Newton (KINSOL), and pseudo-transient continuation if
@@ -387,7 +392,7 @@ void solve_level(Level& L, long max_iters) {
       return true;
     }
     std::ostringstream os;
-    os << "KINSOL " << kinsol_flag_name(flag) << " after " << it << " Newton iterations (scaled residual "
+    os << "KINSOL " << kinsol_flag_name(flag) << " (" << flag << ") after " << it << " Newton iterations (scaled residual "
        << fnorm << ")";
     failure = os.str();
     return false;
@@ -462,6 +467,43 @@ void solve_level(Level& L, long max_iters) {
                       "stiction_velocity, or the time-domain model (dynamics method: transient)");
 }
 
+// Capstan check of the loads (Euler–Eytelwein with the effective tensions):
+// the belt can pass at most T_tight/T_slack = e^(μ'θ) over a wrap of angle
+// θ, with the slack span at the case's tension held by the tensioner; ""
+// if every
+// loaded pulley is within its capacity.
+std::string gross_slip_estimate(const detail::Setup& S, const OperatingPoint& op) {
+  const ChainModel& m = S.model;
+  double total = 0.0, worst = 0.0;
+  std::string name;
+  double ratio_at_worst = 0.0, capacity_at_worst = 0.0;
+  for (const auto& p : m.pulleys) total += p.load_torque / p.radius;
+  // Only where a tensioner holds the slack span is its tension known in
+  // advance; a fixed-length belt runs tauter than installed (bending lift-off
+  // at the tangent points), so no estimate is made there.
+  if (!(m.has_arm && op.tension_meaning == cases::TensionMeaning::SlackSpan)) return "";
+  const double slack = op.tension;
+  for (std::size_t j = 0; j < m.pulleys.size(); ++j) {
+    const auto& p = m.pulleys[j];
+    const double dT = static_cast<int>(j) == m.driving ? total : p.load_torque / p.radius;
+    if (dT <= 0) continue;
+    const double capacity = std::exp(p.friction * p.wrap_angle);
+    const double ratio = slack > 0 ? (slack + dT) / slack : std::numeric_limits<double>::infinity();
+    if (ratio / capacity > worst) {
+      worst = ratio / capacity;
+      name = p.name;
+      ratio_at_worst = ratio;
+      capacity_at_worst = capacity;
+    }
+  }
+  if (worst <= 1.0) return "";
+  std::ostringstream os;
+  os.precision(3);
+  os << "the loads exceed the friction capacity (gross slip): on '" << name
+     << "' they need T_tight/T_slack ≈ " << ratio_at_worst << " against e^(μ'θ) = " << capacity_at_worst;
+  return os.str();
+}
+
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
@@ -474,8 +516,18 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
     N = std::max(N, static_cast<int>(std::ceil(L / options.steady_node_spacing)));
   }
   auto level = std::make_unique<Level>();
-  init_level(drive, op, options, N, *level);
-  solve_level(*level, options.steady_max_iterations);
+  try {
+    init_level(drive, op, options, N, *level);
+    solve_level(*level, options.steady_max_iterations);
+  } catch (const SolverError& e) {
+    // No steady state exists beyond the friction capacity: say so if the
+    // loads ask for more than the capstan ratio of a wrap.
+    const std::string gross = level->S.model.pulleys.empty() ? "" : gross_slip_estimate(level->S, op);
+    if (gross.empty()) throw;
+    throw SolverError("no steady running state: " + gross, 0.0,
+                      "lower the load torque or raise the tension; the time-domain model (method transient) "
+                      "shows the slipping drive");
+  }
   const long iterations = level->iterations, jacobians = level->P.num_jacobians, residuals = level->P.num_residuals;
   const int ptc_steps = level->ptc_steps;
   Level& Lv = *level;

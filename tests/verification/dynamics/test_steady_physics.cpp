@@ -135,6 +135,29 @@ TEST(SteadyPhysics, LoadedFourPulleyDriveWithTensioner) {
   }
 }
 
+// Beyond the capstan limit there is no steady state: the error says gross
+// slip and names the pulley. 4LZ-6A, case 10 with 400 N m on driven2: the
+// tensioner holds the slack span at 120 N, so the driving pulley would need
+// T_tight/T_slack = (120 + 400/0.084)/120 = 41 against e^(μ'θ) ≈ 27 on its
+// 181° wrap (μ' = μ/sin(β/2) of the drive's V-groove).
+TEST(SteadyPhysics, GrossSlipIsReported) {
+  const auto table = io::load_case_table(std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml");
+  auto c = table.cases[9];
+  ASSERT_EQ(c.id, "10");
+  c.load_torque["driven2"] = 400.0;
+  auto o = steady_options(6e-3);
+  o.contact_on_wraps_only = true;
+  o.steady_max_iterations = 60;
+  try {
+    dynamics::solve_steady(c, o);
+    FAIL() << "400 N m cannot be transmitted";
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("gross slip"), std::string::npos) << m;
+    EXPECT_NE(m.find("'driving'"), std::string::npos) << m;
+  }
+}
+
 // Bad options and a Newton failure: one clear error each.
 TEST(SteadyPhysics, ErrorsNameWhatAndWhatToTry) {
   const Drive d = two_pulley_drive(0.1);
