@@ -21,6 +21,11 @@ if(VBELT_BUILD_APPS)
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad -q)
   add_test(NAME cli/layout_table COMMAND ${expect} 0 "total pitch length 3532\\.50 mm"
     $<TARGET_FILE:belt_sim> --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --layout-only)
+  add_test(NAME cli/steady_dynamics COMMAND ${expect} 0 "2 cases \\(0 failed\\)"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases_steady.yaml --dynamics-method steady
+    --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady -q)
+  add_test(NAME cli/bad_dynamics_method COMMAND ${expect} 2 "dynamics-method"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --dynamics-method fast)
   set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
-    PROPERTIES LABELS regression)
+    cli/steady_dynamics cli/bad_dynamics_method PROPERTIES LABELS regression)
 endif()

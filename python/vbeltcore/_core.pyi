@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3716,6 +3716,11 @@ class DynamicsResult:
         [m/s].
         """
     @property
+    def contact_decay_length(self) -> float:
+        """
+        Length over which the contact force rises and falls at a wrap entry or exit [m].
+        """
+    @property
     def final_state(self) -> BeltState:
         """
         The belt at the last sample (BeltState).
@@ -4407,6 +4412,10 @@ def compare_report(reference_file: os.PathLike | str | bytes, table: CaseTable, 
 def compute_layout(drive: Drive, tensioner_angle: typing.SupportsFloat | typing.SupportsIndex | None = None) -> Layout:
     """
     Layout of `drive` with the centres as given (the tensioner pulley at `tensioner_angle` [rad] when given, else at its stated centre).
+    """
+def contact_decay_length(drive: Drive, tension: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Contact decay length of a drive at a tension [m] (see DynamicsResult.contact_decay_length).
     """
 def convection_coefficient(speed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], poly: ConvectionPolynomial = ...) -> typing.Any:
     """
