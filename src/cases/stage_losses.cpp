@@ -34,9 +34,9 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
   const auto& rep = result.report;
   char buf[400];
   if (o.dynamics.method == dynamics::DynamicsMethod::Steady)
-    std::snprintf(buf, sizeof buf, "%s; %d nodes, %ld Jacobians, %.2f s wall; energy residual %.3g W of %.3g W input",
-                  rep.message.c_str(), static_cast<int>(result.final_state.x.size()), rep.num_jac_evals,
-                  rep.wall_time, result.average.energy_residual, result.average.input_power);
+    std::snprintf(buf, sizeof buf, "%s; %ld Jacobians, %.2f s wall; energy residual %.3g W of %.3g W input",
+                  rep.message.c_str(), rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
+                  result.average.input_power);
   else
     std::snprintf(buf, sizeof buf,
                   "%s after %d revolutions (t = %.3f s, last change %.3g); %ld steps, %ld Jacobians, %.1f s wall; "

@@ -132,9 +132,9 @@ double contact_decay_length(const Drive& drive, double T) {
   const double EI = drive.belt.bending_stiffness, e = c.exponent;
   const double l_ref = c.reference_spacing > 0 ? c.reference_spacing : drive.belt.pitch_length / 200.0;
   if (!(T > 0) || !(EI > 0) || !(c.stiffness > 0) || !(l_ref > 0)) return 0.0;
+  const double k = c.stiffness / l_ref;  // per unit length [N/m^(1+e)]
   double shortest = std::numeric_limits<double>::max();
   for (const auto& p : drive.pulleys) {
-    const double k = c.stiffness / l_ref;  // per unit length [N/m^(1+e)]
     const double delta = std::pow(T / p.radius / k, 1.0 / e);
     const double kf = e * k * std::pow(delta, e - 1.0);  // foundation modulus [N/m²]
     const double lambda2 = (T + std::sqrt(T * T + 4.0 * EI * kf)) / (2.0 * EI);
@@ -327,13 +327,11 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   // tension negative under a large load (T_inst − ΔT/2 < 0; the running belt
   // is then held taut by its bending lift-off at the tangent points, which
   // the start does not know): the start tension is kept at ≥ 5 % of T_inst.
-  auto tension_at = [&](const layout::PathPoint& pt) {
-    if (!loaded) return T_inst;
-    const double floor_T = 0.05 * T_inst;
-    if (!pt.on_pulley) return std::max(spans_loaded[pt.index] + offset, floor_T);
+  auto profile = [&](const layout::PathPoint& pt) {  // the loaded profile before the shift
+    if (!pt.on_pulley) return spans_loaded[pt.index];
     const std::size_t j = pt.index;
     const double Tin = spans_loaded[(j + np - 1) % np], Tout = spans_loaded[j];
-    if (Tin == Tout) return std::max(Tin + offset, floor_T);
+    if (Tin == Tout) return Tin;
     const auto& w = lay.path.wraps[j];
     const Vec2 r = pt.position - lay.centres[j];
     const double two_pi = 2.0 * units::pi;
@@ -341,8 +339,11 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     a -= two_pi * std::floor(a / two_pi);
     const double slip = std::min(w.angle, std::abs(std::log(Tout / Tin)) / m.pulleys[j].friction);
     const double start = w.angle - slip;
-    if (a <= start) return std::max(Tin + offset, floor_T);
-    return std::max(Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip)) + offset, floor_T);
+    if (a <= start) return Tin;
+    return Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip));
+  };
+  auto tension_at = [&](const layout::PathPoint& pt) {
+    return loaded ? std::max(profile(pt) + offset, 0.05 * T_inst) : T_inst;
   };
   if (loaded) {
     // The installed tension fixes the belt's length: the profile's mean over
@@ -698,6 +699,12 @@ double span_tension(const Setup& S, const double* yv, std::size_t k) {
   return cnt > 0 ? sum / cnt : m.element_tension(yv, best);
 }
 
+double energy_residual(const CycleAverages& a) {
+  double mech = a.output_power() + a.axial_damper_loss + a.bending_damper_loss + a.arm_loss + a.energy_rate;
+  for (const auto& p : a.pulleys) mech += p.external_loss();
+  return a.input_power - mech;
+}
+
 void fill_belt_state(ChainModel& m, double t, const double* ys, BeltState& b) {
   const int N = m.num_nodes;
   b = BeltState{};
@@ -852,8 +859,6 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     }
     return best;
   };
-  auto span_tension = [&](const double* yv, std::size_t k) { return detail::span_tension(S, yv, k); };
-
   TimeHistory& H = res.history;
   if (o.record_histories) {
     H.span_tension.assign(ns, {});
@@ -899,9 +904,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     a.tensioner_angle = rs.arm_angle / rs.samples;
     a.tensioner_force = rs.arm_force / rs.samples;
     a.loss_factor = eta;
-    double mech = a.output_power() + a.axial_damper_loss + a.bending_damper_loss + a.arm_loss + a.energy_rate;
-    for (const auto& p : a.pulleys) mech += p.external_loss();
-    a.energy_residual = a.input_power - mech;
+    a.energy_residual = detail::energy_residual(a);
     return a;
   };
   auto change = [&](const CycleAverages& a, const CycleAverages& b) {
@@ -933,7 +936,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     // sampled quantities
     const double wd = std::abs(m.driving_omega(t));
     std::vector<double> tens(ns), speed(np), slip(np);
-    for (std::size_t k = 0; k < ns; ++k) tens[k] = span_tension(yv, k);
+    for (std::size_t k = 0; k < ns; ++k) tens[k] = detail::span_tension(S, yv, k);
     for (std::size_t j = 0; j < np; ++j) {
       speed[j] = std::abs(m.omega(static_cast<int>(j), t, yv));
       slip[j] = wd > 0 ? 1.0 - speed[j] * m.pulleys[j].radius / (wd * r_d) : 0.0;

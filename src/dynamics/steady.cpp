@@ -109,6 +109,7 @@ struct SteadyProblem {
   // pseudo-transient term −D (z − z_k)/Δτ (inv_dtau = 0: plain steady problem)
   double inv_dtau = 0.0;
   std::vector<double> zk, dscale;
+  SpMat select;  ///< picks and scales the residual rows of ẏ (built on first use)
 
   void to_state(const double* z) {
     const int n = m->size();
@@ -129,7 +130,7 @@ struct SteadyProblem {
     ++num_residuals;
     to_state(z);
     m->update_candidates(y.data());
-    ydot.assign(y.size(), 0.0);
+    ydot.resize(y.size());  // rhs() fills all of it
     m->rhs(0.0, y.data(), ydot.data());
     const double v = z[iv()], mass = m->node_mass, c2 = v * v / (l0 * l0);
     double gauge = 0.0;
@@ -177,17 +178,19 @@ struct SteadyProblem {
     if (m->has_arm) t.emplace_back(m->itheta(), ith(), 1.0);
     SpMat Dyz(n, nz);
     Dyz.setFromTriplets(t.begin(), t.end());
-    // row selection and scaling of the residual rows
-    t.clear();
+    if (select.rows() == 0) {
+      // row selection and scaling of the residual rows (constant)
+      t.clear();
+      for (int i = 0; i < N; ++i)
+        for (int c = 0; c < 2; ++c) t.emplace_back(2 * i + c, m->iu(i) + c, m->node_mass);
+      for (const auto& p : m->pulleys)
+        if (p.state >= 0) t.emplace_back(iw(p.state - 4 * N), p.state, p.inertia);
+      if (m->has_arm) t.emplace_back(ith(), m->itheta_dot(), m->arm_inertia);
+      select.resize(nz, n);
+      select.setFromTriplets(t.begin(), t.end());
+    }
     const double mass = m->node_mass;
-    for (int i = 0; i < N; ++i)
-      for (int c = 0; c < 2; ++c) t.emplace_back(2 * i + c, m->iu(i) + c, mass);
-    for (const auto& p : m->pulleys)
-      if (p.state >= 0) t.emplace_back(iw(p.state - 4 * N), p.state, p.inertia);
-    if (m->has_arm) t.emplace_back(ith(), m->itheta_dot(), m->arm_inertia);
-    SpMat Sel(nz, n);
-    Sel.setFromTriplets(t.begin(), t.end());
-    SpMat Jz = Sel * (Jy * Dyz);
+    SpMat Jz = select * (Jy * Dyz);
     // advective acceleration −m v² D2 q / l0² and the gauge row
     t.clear();
     const double c2 = mass * v * v / (l0 * l0);
@@ -603,9 +606,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
     a.tensioner_force = norm(m.pulley_force(y, m.arm_pulley, 0.0));
   }
   a.loss_factor = eta;
-  double mech = a.output_power() + a.axial_damper_loss + a.bending_damper_loss + a.arm_loss;
-  for (const auto& p : a.pulleys) mech += p.external_loss();
-  a.energy_residual = a.input_power - mech;
+  a.energy_residual = detail::energy_residual(a);
   detail::fill_belt_state(m, 0.0, y, res.final_state);
 
   DynamicsReport& rep = res.report;

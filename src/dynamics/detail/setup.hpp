@@ -31,6 +31,9 @@ void check_operating_point(const Drive& drive, const OperatingPoint& op);
 double span_tension(const Setup& S, const double* y, std::size_t k);
 /// "; note: ..." when the chain is coarser than twice the contact decay length, else "".
 std::string resolution_note(const DynamicsResult& r);
+/// P_in − (ΣP_out + the losses in the equations + dE/dt) of averages a [W]
+/// (the hysteresis model is post-processed, not a force, so it is not in it).
+double energy_residual(const CycleAverages& a);
 /// The belt state at time t (positions, velocities, element forces, contacts).
 void fill_belt_state(ChainModel& m, double t, const double* y, BeltState& b);
 
