@@ -1,12 +1,25 @@
 #!/usr/bin/env bash
-# Install what is missing (Debian 12 packages, Python packages), then
-# configure and build vbeltcore into build/. Safe to run again: it only
-# installs what `dpkg -s` / `pip` report missing, and rebuilds incrementally.
+# Install what is missing, then configure and build vbeltcore into build/.
+#
+#  1. Debian 12 packages (compilers, CMake, Ninja, Eigen, SuiteSparse,
+#     SUNDIALS, yaml-cpp, GoogleTest, CLI11, nlohmann-json, Python's venv,
+#     pip and headers) — only those `dpkg -s` reports missing.
+#  2. A project virtual environment .venv/ (Debian's Python is "externally
+#     managed": pip refuses to install into it) with the Python packages the
+#     module and its tests need — only when one of them does not import.
+#  3. Configure build/ against .venv/bin/python and build everything.
+#
+# Safe to run again: a second run installs nothing and rebuilds incrementally
+# (a few seconds). Environment: VBELT_VENV=<dir> uses another venv location,
+# VBELT_BUILD_TYPE=<type> another CMake build type (default Release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+t0=$(date +%s)
 
 APT_PACKAGES=(build-essential cmake ninja-build ccache pkg-config libeigen3-dev libsuitesparse-dev
-              libsundials-dev libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev)
+              libsundials-dev libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+              python3 python3-venv python3-pip python3-dev)
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -18,15 +31,28 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-PY=$(command -v python3)
-if ! "$PY" -c "import numpy, pytest, matplotlib, pybind11, scikit_build_core" >/dev/null 2>&1; then
-  echo "setup: installing Python packages (numpy pytest matplotlib pybind11 scikit-build-core)"
-  "$PY" -m pip install -q --disable-pip-version-check "numpy" "pytest" "matplotlib" "pybind11>=2.12" "scikit-build-core>=0.10"
+# Debian's own interpreter, whatever else is on PATH: the venv is built on it.
+BASE_PY=/usr/bin/python3
+[ -x "$BASE_PY" ] || BASE_PY=$(command -v python3)
+VENV=${VBELT_VENV:-$ROOT/.venv}
+PY="$VENV/bin/python"
+if [ ! -x "$PY" ] || ! "$PY" -c "import sys" >/dev/null 2>&1; then
+  echo "setup: creating the Python virtual environment $VENV"
+  rm -rf "$VENV"
+  "$BASE_PY" -m venv "$VENV"
 fi
-PY_EXE=$("$PY" -c 'import sys; print(sys.executable)')
+PY_PACKAGES=("numpy>=1.22" "pytest>=7" "matplotlib>=3.5" "pybind11>=2.12" "scikit-build-core>=0.10")
+if ! "$PY" -c "import numpy, pytest, matplotlib, pybind11, scikit_build_core" >/dev/null 2>&1; then
+  echo "setup: installing Python packages into $VENV: ${PY_PACKAGES[*]}"
+  "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
+fi
 PYBIND11_DIR=$("$PY" -m pybind11 --cmakedir)
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-  -DPython_EXECUTABLE="$PY_EXE" -Dpybind11_DIR="$PYBIND11_DIR" >/dev/null
+# Paths relative to the checkout in the cache key: other clones of the tree hit the same cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
+LAUNCHER=()
+command -v ccache >/dev/null 2>&1 && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${VBELT_BUILD_TYPE:-Release}" "${LAUNCHER[@]}" \
+  -DPython_EXECUTABLE="$PY" -Dpybind11_DIR="$PYBIND11_DIR" >/dev/null
 cmake --build build -j2
-echo "setup: build complete (build/)"
+echo "setup: build complete (build/, Python environment $VENV) in $(( $(date +%s) - t0 )) s"
