@@ -37,9 +37,10 @@ find_package(Threads REQUIRED)
 file(GLOB_RECURSE VBELT_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.cpp")
 add_library(vbelt ${VBELT_SOURCES})
 add_library(vbelt::vbelt ALIAS vbelt)
+include(GNUInstallDirs)
 target_include_directories(vbelt
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(vbelt
   PUBLIC Eigen3::Eigen
   PRIVATE CHOLMOD::CHOLMOD SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial
@@ -47,6 +48,16 @@ target_link_libraries(vbelt
           Threads::Threads)
 target_compile_definitions(vbelt PUBLIC VBELT_VERSION="${PROJECT_VERSION}")
 vbelt_project_warnings(vbelt)
+
+# Provenance: generated/vbelt_git_revision.h holds the git revision of the
+# sources, refreshed on every build and rewritten only when it changes.
+set(VBELT_GIT_REVISION_HEADER "${PROJECT_BINARY_DIR}/generated/vbelt_git_revision.h")
+set(_vbelt_git_revision_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${VBELT_GIT_REVISION_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake)
+execute_process(COMMAND ${_vbelt_git_revision_cmd})
+add_custom_target(vbelt_git_revision COMMAND ${_vbelt_git_revision_cmd} BYPRODUCTS ${VBELT_GIT_REVISION_HEADER}
+                  COMMENT "vbeltcore: git revision" VERBATIM)
+add_dependencies(vbelt vbelt_git_revision)
 
 if(VBELT_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
@@ -64,4 +75,31 @@ if(VBELT_BUILD_TESTS)
 endif()
 if(VBELT_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+
+# ---- install: headers, library, apps and a CMake package -------------------
+# A C++ user links the installed library with
+#   find_package(vbelt 0.1 REQUIRED)   target_link_libraries(app PRIVATE vbelt::vbelt)
+# (tests/install/ builds such a consumer against an install tree). Not part of
+# a Python wheel, which carries only the module.
+if(NOT SKBUILD)
+  include(CMakePackageConfigHelpers)
+  set(VBELT_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/vbelt")
+  install(TARGETS vbelt EXPORT vbeltTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/vbelt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT vbeltTargets NAMESPACE vbelt:: DESTINATION ${VBELT_CMAKE_DIR})
+  configure_package_config_file(cmake/vbeltConfig.cmake.in "${PROJECT_BINARY_DIR}/vbeltConfig.cmake"
+                                INSTALL_DESTINATION ${VBELT_CMAKE_DIR})
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/vbeltConfigVersion.cmake"
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/vbeltConfig.cmake" "${PROJECT_BINARY_DIR}/vbeltConfigVersion.cmake"
+                cmake/FindCHOLMOD.cmake
+          DESTINATION ${VBELT_CMAKE_DIR})
+  if(VBELT_BUILD_APPS)
+    install(TARGETS belt_sim thermal_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/vbeltcore)
 endif()

@@ -10,7 +10,8 @@ function(vbelt_add_gtest_dir label dir)
   add_executable(${target} ${sources})
   # Tests may call the third-party libraries directly (smoke tests, bare-solve references).
   target_link_libraries(${target} PRIVATE vbelt::vbelt GTest::gtest_main CHOLMOD::CHOLMOD
-    SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu yaml-cpp)
+    SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu yaml-cpp
+    nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE
     VBELT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VBELT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   vbelt_project_warnings(${target})

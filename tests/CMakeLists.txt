@@ -29,3 +29,11 @@ if(VBELT_BUILD_APPS)
   set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
     cli/steady_dynamics cli/bad_dynamics_method PROPERTIES LABELS regression)
 endif()
+
+# The installed CMake package: a consumer project finds and links vbelt::vbelt.
+if(NOT SKBUILD)
+  add_test(NAME install/find_package_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
+  set_tests_properties(install/find_package_consumer PROPERTIES LABELS regression TIMEOUT 300)
+endif()

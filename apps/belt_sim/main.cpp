@@ -12,6 +12,7 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   bool quiet = false, layout_only = false, no_coupling = false;
   std::optional<double> duration, time_step, mesh_size_mm, spacing_mm;
   std::optional<int> order, nodes, max_revolutions;
+  app.set_version_flag("--version", vbelt::version_string(), "print the version (and git revision) and exit");
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);

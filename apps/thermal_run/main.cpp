@@ -16,6 +16,7 @@
 
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
+#include "vbelt/core/version.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/thermal/belt_thermal.hpp"
 #include "vbelt/thermal/vtk.hpp"
@@ -28,6 +29,7 @@ using namespace vbelt;
 
 int main(int argc, char** argv) {
   CLI::App app{"Cross-section thermal model of the V-belt on one of the paper's cases (Tables V/VI)."};
+  app.set_version_flag("--version", vbelt::version_string(), "print the version (and git revision) and exit");
   int case_id = 5;
   std::string profile = "paper";
   std::string out = "results/thermal_case5";

@@ -100,6 +100,7 @@ void bind_pipeline(py::module_& m) {
       .def_readonly("ok", &CaseResult::ok, "False if a stage failed (see error, failed_stage).")
       .def_readonly("error", &CaseResult::error, "Message when not ok (stage named).")
       .def_readonly("failed_stage", &CaseResult::failed_stage)
+      .def_readonly("options", &CaseResult::options, "The settings the case ran with (PipelineOptions).")
       .def_readonly("speed_rpm", &CaseResult::speed_rpm, "Driving speed [rpm].")
       .def_readonly("torque_Nm", &CaseResult::torque_Nm, "Load torque per driven pulley [N m].")
       .def_readonly("tension_N", &CaseResult::tension_N, "[N].")

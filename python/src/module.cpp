@@ -2,11 +2,14 @@
 // Thin bindings over the vbelt library; one init_<area>() per library area.
 #include "bindings.hpp"
 
+#include "vbelt/core/version.hpp"
+
 PYBIND11_MODULE(_core, m) {
   m.doc() =
       "vbeltcore._core: compiled bindings of the vbelt C++ library (V-belt temperature "
       "and life). Use the public package `vbeltcore`; all quantities are SI.";
   m.attr("__version__") = VBELTCORE_VERSION;
+  m.attr("__git_revision__") = vbelt::git_revision();  // "" when not built from a git checkout
   // Order matters where a binding uses another area's types as default arguments.
   vbelt::python::init_core(m);
   vbelt::python::init_layout(m);

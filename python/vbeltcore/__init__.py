@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from . import _core, _dicts
 from ._core import (  # noqa: F401
-    __version__,
+    __version__, __git_revision__,
     units,
     # errors
     VbeltError, InvalidInputError, SolverError, FactorizationError, IoError,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "detail/stages.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/units.hpp"
+#include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
 
 namespace vbelt::cases {
@@ -126,6 +128,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
   options.validate();
   CaseResult r;
   r.id = c.id;
+  r.options = options;
   r.speed_rpm = c.driving_speed * 60.0 / (2.0 * units::pi);
   r.tension_N = c.tension;
   for (const auto& p : c.drive.pulleys)
@@ -229,6 +232,63 @@ std::vector<std::string> pulley_names(const CaseTable& table) {
   return names;
 }
 
+/// The effective settings as a `settings:` block would give them: quantities
+/// as "<value> <SI unit>" strings (readable back by read_settings), choices as
+/// their names, counts and flags plain.
+nlohmann::json settings_json(const PipelineOptions& o) {
+  auto q = [](double v, const char* unit) {
+    char buf[64];
+    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that reads back exactly
+    return std::string(buf, end) + " " + unit;
+  };
+  const auto& d = o.dynamics;
+  nlohmann::json dj = {
+      {"method", dynamics::to_string(d.method)},
+      {"num_nodes", d.num_nodes},
+      {"steady_node_spacing", q(d.steady_node_spacing, "m")},
+      {"steady_max_iterations", d.steady_max_iterations},
+      {"rtol", d.rtol},
+      {"max_step", q(d.max_step, "s")},
+      {"output_interval", q(d.output_interval, "s")},
+      {"ramp_time", q(d.ramp_time, "s")},
+      {"max_revolutions", d.max_revolutions},
+      {"min_revolutions", d.min_revolutions},
+      {"steady_tolerance", d.steady_tolerance},
+      {"hysteresis_eta0", d.hysteresis_eta0},
+      {"hysteresis_f0", q(d.hysteresis_f0, "Hz")},
+      {"hysteresis_n", d.hysteresis_n},
+      {"initial_spin", d.initial_spin},
+      {"initial_loaded", d.initial_loaded},
+      {"contact_on_wraps_only", d.contact_on_wraps_only},
+      {"wrap_margin_angle", q(d.wrap_margin_angle, "rad")},
+      {"contact_points", d.contact_points},
+      {"max_order", d.max_order},
+      {"atol_velocity", q(d.atol_velocity, "m/s")},
+      {"arm_stiction_rate", q(d.arm_stiction_rate, "rad/s")}};
+  // <= 0: the drive's contact.stiction_velocity is used (not a settings value).
+  if (d.stiction_velocity > 0) dj["stiction_velocity"] = q(d.stiction_velocity, "m/s");
+  const auto& l = o.life;
+  return {{"losses", to_string(o.loss_source)},
+          {"load_profile", o.load_profile},
+          {"dynamics", dj},
+          {"duration", q(o.duration, "s")},
+          {"settle", o.settle},
+          {"max_duration", q(o.max_duration, "s")},
+          {"time_step", q(o.time_step, "s")},
+          {"element_size", q(o.element_size, "m")},
+          {"element_order", o.element_order},
+          {"pulley_coupling", o.pulley_coupling},
+          {"contact_conductance", q(o.contact_conductance, "W/(m^2 K)")},
+          {"default_face_width", q(o.default_face_width, "m")},
+          {"early_window", q(o.early_window, "s")},
+          {"life",
+           {{"model", l.model == life::LifeModel::Arrhenius ? "arrhenius" : "halving_rule"},
+            {"reference_temperature", q(l.reference_temperature, "K")},
+            {"reference_life", q(l.reference_life, "s")},
+            {"halving_interval", q(l.halving_interval, "K")},
+            {"activation_energy", q(l.activation_energy, "J/mol")}}}};
+}
+
 }  // namespace
 
 std::vector<std::string> summary_header(const CaseTable& table) {
@@ -279,6 +339,8 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
   j["case_file"] = table.source_file;
   j["drive_file"] = table.drive_file;
   j["title"] = table.title;
+  j["vbeltcore_version"] = version();
+  j["git_revision"] = *git_revision() != '\0' ? nlohmann::json(git_revision()) : nlohmann::json(nullptr);
   j["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
     auto row = summary_row(table, r);
@@ -299,6 +361,7 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
     for (const auto& t : r.timings) timings[t.stage] = t.seconds;
     jr["stage_seconds"] = timings;
     if (!r.dynamics_report.empty()) jr["dynamics_report"] = r.dynamics_report;
+    jr["settings"] = settings_json(r.options);
     j["cases"].push_back(jr);
     summary.add_row(std::move(row));
     if (!r.ok) continue;

@@ -11,10 +11,10 @@
 namespace vbelt::units {
 namespace {
 
-// Base dimension order: L, M, T, Theta, angle.
-Dimension dim(double L, double M, double T, double K = 0, double A = 0) {
+// Base dimension order: L, M, T, Theta, angle, amount of substance.
+Dimension dim(double L, double M, double T, double K = 0, double A = 0, double N = 0) {
   Dimension d;
-  d.exponent = {L, M, T, K, A};
+  d.exponent = {L, M, T, K, A, N};
   return d;
 }
 
@@ -59,6 +59,7 @@ const std::map<std::string, Symbol>& symbols() {
     t["kPa"] = {1e3, Pa};
     t["MPa"] = {1e6, Pa};
     t["GPa"] = {1e9, Pa};
+    t["mol"] = {1.0, dim(0, 0, 0, 0, 0, 1)};  // activation energies: J/mol
     t["%"] = {0.01, none};
     t["1"] = {1.0, none};
     return t;
@@ -158,7 +159,7 @@ class Parser {
       if (it == symbols().end())
         throw std::invalid_argument("unknown unit '" + sym + "' in '" + s_ +
                                     "' (known: m mm cm um km kg g t s ms min h Hz K rad deg rev rpm "
-                                    "N kN J kJ mJ W kW mW Pa kPa MPa GPa %; degC alone)");
+                                    "N kN J kJ mJ W kW mW Pa kPa MPa GPa mol %; degC alone)");
       base.scale = it->second.scale;
       base.dim = it->second.dim;
     }
@@ -197,9 +198,9 @@ bool Dimension::operator==(const Dimension& o) const {
 }
 
 std::string Dimension::str() const {
-  static const char* names[5] = {"m", "kg", "s", "K", "rad"};
+  static const char* names[6] = {"m", "kg", "s", "K", "rad", "mol"};
   std::string s;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 6; ++i) {
     if (exponent[i] == 0) continue;
     if (!s.empty()) s += " ";
     s += names[i];

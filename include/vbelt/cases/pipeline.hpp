@@ -78,6 +78,7 @@ struct CaseResult {
   bool ok = false;
   std::string error;                         ///< message when !ok (stage named)
   std::string failed_stage;
+  PipelineOptions options;                   ///< the settings the case ran with (summary.json records them)
   // inputs
   double speed_rpm = 0.0;
   std::map<std::string, double> torque_Nm;   ///< per driven pulley

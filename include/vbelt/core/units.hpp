@@ -18,9 +18,10 @@
 
 namespace vbelt::units {
 
-/// Exponents of the base dimensions: length, mass, time, temperature, angle.
+/// Exponents of the base dimensions: length, mass, time, temperature, angle,
+/// amount of substance.
 struct Dimension {
-  std::array<double, 5> exponent{0, 0, 0, 0, 0};  ///< may be fractional (N/m^1.5)
+  std::array<double, 6> exponent{0, 0, 0, 0, 0, 0};  ///< may be fractional (N/m^1.5)
   bool operator==(const Dimension& o) const;
   bool operator!=(const Dimension& o) const { return !(*this == o); }
   /// Canonical SI spelling, e.g. "kg m^2", "N"-like quantities as base units.

@@ -10,7 +10,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "vbelt/cases/pipeline.hpp"
+#include "vbelt/core/version.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 using namespace vbelt;
@@ -207,5 +210,59 @@ TEST(Pipeline, DynamicsMethodSetting) {
     const std::string m = e.what();
     EXPECT_NE(m.find("settings.dynamics.method"), std::string::npos) << m;
     EXPECT_NE(m.find("steady"), std::string::npos) << m;
+  }
+}
+
+// summary.json records the library version, the git revision (or null) and,
+// per case, the effective settings in the `settings:` input format: read back
+// as a case table's settings they give the same options.
+TEST(Pipeline, SummaryJsonRecordsVersionRevisionAndSettings) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  opts.duration = 20.0;
+  opts.time_step = 2.0;
+  opts.settle = false;
+  opts.element_size = 0.8e-3;
+  opts.dynamics.steady_node_spacing = 2.5e-3;
+  opts.life.halving_interval = 8.0;
+  opts.life.model = life::LifeModel::Arrhenius;
+  const auto results = cases::run_table(table, opts, 1);
+  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_provenance";
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  const auto j = nlohmann::json::parse(read((dir / "summary.json").string()));
+  EXPECT_EQ(j.at("vbeltcore_version").get<std::string>(), std::string(vbelt::version()));
+  if (*vbelt::git_revision() != '\0')
+    EXPECT_EQ(j.at("git_revision").get<std::string>(), std::string(vbelt::git_revision()));
+  else
+    EXPECT_TRUE(j.at("git_revision").is_null());
+  ASSERT_EQ(j.at("cases").size(), 2u);
+  for (const auto& c : j.at("cases")) {
+    const auto& s = c.at("settings");
+    EXPECT_EQ(s.at("losses"), "given");
+    EXPECT_EQ(s.at("life").at("model"), "arrhenius");
+    // JSON is YAML: the recorded block is a valid `settings:` of a case table.
+    const auto file = dir / ("settings_" + c.at("case").get<std::string>() + ".yaml");
+    std::ofstream(file) << nlohmann::json{{"settings", s}}.dump(2) << "\n";
+    const auto back = cases::read_settings(file.string());
+    EXPECT_EQ(back.loss_source, opts.loss_source);
+    EXPECT_EQ(back.load_profile, opts.load_profile);
+    EXPECT_EQ(back.duration, opts.duration);
+    EXPECT_EQ(back.time_step, opts.time_step);
+    EXPECT_EQ(back.settle, opts.settle);
+    EXPECT_EQ(back.max_duration, opts.max_duration);
+    EXPECT_EQ(back.element_size, opts.element_size);
+    EXPECT_EQ(back.element_order, opts.element_order);
+    EXPECT_EQ(back.pulley_coupling, opts.pulley_coupling);
+    EXPECT_EQ(back.contact_conductance, opts.contact_conductance);
+    EXPECT_EQ(back.dynamics.method, opts.dynamics.method);
+    EXPECT_EQ(back.dynamics.steady_node_spacing, opts.dynamics.steady_node_spacing);
+    EXPECT_EQ(back.dynamics.num_nodes, opts.dynamics.num_nodes);
+    EXPECT_EQ(back.dynamics.wrap_margin_angle, opts.dynamics.wrap_margin_angle);
+    EXPECT_EQ(back.dynamics.hysteresis_eta0, opts.dynamics.hysteresis_eta0);
+    EXPECT_EQ(back.life.model, opts.life.model);
+    EXPECT_EQ(back.life.halving_interval, opts.life.halving_interval);
+    EXPECT_EQ(back.life.reference_temperature, opts.life.reference_temperature);
+    EXPECT_EQ(back.life.reference_life, opts.life.reference_life);
   }
 }

@@ -48,3 +48,9 @@ TEST(Units, ErrorsNameTheProblem) {
   EXPECT_THROW(to_si("nan mm", "m"), std::invalid_argument);
   EXPECT_THROW(to_si("abc", "m"), std::invalid_argument);
 }
+
+// Activation energies (settings.life.activation_energy) are per mole.
+TEST(Units, AmountOfSubstance) {
+  EXPECT_NEAR(to_si("80 kJ/mol", "J/mol"), 80e3, 1e-9);
+  EXPECT_THROW(to_si("80 kJ", "J/mol"), std::invalid_argument);
+}
