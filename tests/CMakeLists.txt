@@ -37,3 +37,10 @@ if(NOT SKBUILD)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
   set_tests_properties(install/find_package_consumer PROPERTIES LABELS regression TIMEOUT 300)
 endif()
+
+if(VBELT_BUILD_APPS)
+  add_test(NAME cli/version COMMAND ${expect} 0 "^vbeltcore [0-9]+\\.[0-9]+\\.[0-9]+" $<TARGET_FILE:belt_sim> --version)
+  add_test(NAME cli/thermal_run_version COMMAND ${expect} 0 "^vbeltcore [0-9]+\\.[0-9]+\\.[0-9]+"
+    $<TARGET_FILE:thermal_run> --version)
+  set_tests_properties(cli/version cli/thermal_run_version PROPERTIES LABELS regression)
+endif()

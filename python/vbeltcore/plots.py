@@ -25,7 +25,12 @@ import numpy as np
 
 
 def _pyplot():
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError as e:  # matplotlib is the optional extra "plots"
+        raise ImportError(
+            "vbeltcore.plots needs matplotlib, an optional dependency: "
+            "pip install 'vbeltcore[plots]' (or pip install matplotlib)") from e
 
     if not os.environ.get("DISPLAY") and not os.environ.get("MPLBACKEND") and not os.environ.get("WAYLAND_DISPLAY"):
         matplotlib.use("Agg")

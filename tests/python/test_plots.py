@@ -95,3 +95,15 @@ def test_belt_state(tmp_path):
     save(ax, tmp_path / "belt.png")
     with pytest.raises(ValueError, match="quantity must be one of"):
         plots.plot_belt_state(state, quantity="colour")
+
+
+def test_without_matplotlib_the_error_names_the_extra():
+    # The package imports without matplotlib (an optional extra); a plot then
+    # says what to install.
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['matplotlib'] = None; import vbeltcore as vb; from vbeltcore import plots\n"
+            "try:\n    plots._pyplot()\nexcept ImportError as e:\n    print(e)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert "vbeltcore[plots]" in out
