@@ -16,6 +16,17 @@ option(VBELT_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(VBELT_BUILD_APPS "Build belt_sim" ON)
 option(VBELT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# ccache when available, keyed on paths relative to the source tree, so
+# build/, a pip build (build-pip/) and other clones share compiled objects.
+option(VBELT_CCACHE "Compile through ccache when it is installed" ON)
+if(VBELT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(VBELT_CCACHE_PROGRAM ccache)
+  if(VBELT_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+        ${VBELT_CCACHE_PROGRAM})
+  endif()
+endif()
+
 if(VBELT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -48,11 +48,8 @@ if ! "$PY" -c "import numpy, pytest, matplotlib, pybind11, scikit_build_core" >/
 fi
 PYBIND11_DIR=$("$PY" -m pybind11 --cmakedir)
 
-# Paths relative to the checkout in the cache key: other clones of the tree hit the same cache.
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
-LAUNCHER=()
-command -v ccache >/dev/null 2>&1 && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${VBELT_BUILD_TYPE:-Release}" "${LAUNCHER[@]}" \
+# CMakeLists.txt compiles through ccache (when installed) keyed on paths relative to the checkout.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="${VBELT_BUILD_TYPE:-Release}" \
   -DPython_EXECUTABLE="$PY" -Dpybind11_DIR="$PYBIND11_DIR" >/dev/null
 cmake --build build -j2
 echo "setup: build complete (build/, Python environment $VENV) in $(( $(date +%s) - t0 )) s"
