@@ -1,4 +1,4 @@
-// Convergence study of the friction regularization (DESIGN §3): the
+// Convergence study of the friction regularization (docs/model/dynamics.md): the
 // two-pulley drive of the verification tests (r = 50 mm, C = 300 mm, 38°
 // grooves, Table II belt, 40 nodes) at 300 rpm, 10 N m, 300 N installed,
 // run to steady state for a sequence of stiction velocities v_s halving each

@@ -1,10 +1,10 @@
 # 4LZ-6A combine harvester main V-belt drive, reconstructed from the seed paper
 # "Advanced Calculation Model of V-Belt Temperature Field", Tables I-III and
 # section III. Every value carries its unit. Assumptions are marked ASSUMED and
-# explained next to the value (see also DESIGN.md §2 and §10).
+# explained next to the value (see also docs/model/layout.md).
 name: 4LZ-6A main drive (B-section V-belt)
 
-# Direction of travel (ASSUMED, DESIGN §2): the tensioner sits on the slack
+# Direction of travel (ASSUMED, docs/model/layout.md): the tensioner sits on the slack
 # span, the span leaving the driving pulley, so the belt travels
 #   driving -> tensioner -> driven2 -> idler -> driven1 -> driving.
 # Only then can the tensioner hold the slack-span tension while the tight side
@@ -52,7 +52,7 @@ pulleys:
     wrap: inner
   - name: tensioner
     # Table I prints the centre (4355, 200) mm, which cannot belong to a 3.5 m
-    # belt loop (DESIGN §10). The centre here follows from the arm (below).
+    # belt loop (docs/model/layout.md). The centre here follows from the arm (below).
     role: tensioner
     pitch_diameter: 132.0 mm
     inertia: 0.05 kg m^2

@@ -1,19 +1,19 @@
 # Table IV of the seed paper (single-factor test conditions) plus the extreme
 # case of Fig. 17 (1480 rpm, 150 N m). Tension: Table IV's 120 N "tension
-# force", read as the slack-span tension the tensioner maintains (DESIGN §2).
+# force", read as the slack-span tension the tensioner maintains (docs/model/layout.md).
 # `losses` carries the paper's Tables V/VI heat sources (computed there with a
 # commercial timing-drive code) so that the thermal stage can also be run on
 # them (belt_sim --losses given); the extreme case has no published losses.
 title: 4LZ-6A single-factor study (paper Table IV) and extreme case
 drive: drive_4lz6a.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
-# override them). The loss source is the belt-chain model (DESIGN §3, §5),
+# override them). The loss source is the belt-chain model (docs/model/dynamics.md),
 # solved for its steady running state directly (method: steady, KINSOL
 # Newton on the Eulerian chain at 3 mm node spacing, 1178 nodes: about a
 # second per case). `--dynamics-method transient` time-steps the same model
 # to steady state instead (200 nodes, 18-38 s per case, about 2.5 min for the
 # table with --jobs 2; see bench_dynamics); `--losses quasi_static` uses the
-# quasi-static belt theory (creep plus the hysteresis model, DESIGN §4-5,
+# quasi-static belt theory (creep plus the hysteresis model, docs/model/losses.md,
 # milliseconds per case) and `--losses given` the paper's Tables V/VI.
 settings:
   losses: dynamics

@@ -65,7 +65,7 @@ void bind_pipeline(py::module_& m) {
                                 "Options of the whole study (the `settings:` of a case table; belt_sim's options).");
   def_kwargs_init<PipelineOptions>(options_cls);
   options_cls.def_readwrite("loss_source", &PipelineOptions::loss_source, "LossSource.")
-      .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (DESIGN §6).")
+      .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (docs/model/loads.md).")
       .def_readwrite("dynamics", &PipelineOptions::dynamics, "DynamicsOptions of the belt-chain model.")
       .def_readwrite("duration", &PipelineOptions::duration, "Transient from ambient, at least [s].")
       .def_readwrite("settle", &PipelineOptions::settle, "Go on after `duration` until the steady band is reached.")
@@ -73,7 +73,7 @@ void bind_pipeline(py::module_& m) {
       .def_readwrite("time_step", &PipelineOptions::time_step, "Transient time step [s].")
       .def_readwrite("element_size", &PipelineOptions::element_size, "Section mesh size [m].")
       .def_readwrite("element_order", &PipelineOptions::element_order, "1 or 2.")
-      .def_readwrite("pulley_coupling", &PipelineOptions::pulley_coupling, "Lumped pulley thermal coupling (DESIGN §8).")
+      .def_readwrite("pulley_coupling", &PipelineOptions::pulley_coupling, "Lumped pulley thermal coupling (docs/model/thermal.md).")
       .def_readwrite("contact_conductance", &PipelineOptions::contact_conductance, "h_c belt-groove [W/(m^2 K)].")
       .def_readwrite("default_face_width", &PipelineOptions::default_face_width, "Pulley width when not given [m].")
       .def_readwrite("early_window", &PipelineOptions::early_window, "Unsteady phase for the coupling report [s].")
@@ -202,7 +202,7 @@ void init_cases(py::module_& m) {
   using namespace pybind11::literals;
 
   py::native_enum<TensionMeaning>(m, "TensionMeaning", "enum.Enum",
-                                  "What a case's tension means (DESIGN §2).")
+                                  "What a case's tension means (docs/model/layout.md#what-a-cases-tension-means).")
       .value("SLACK_SPAN", TensionMeaning::SlackSpan,
              "Tension of the span leaving the driving pulley, held by the tensioner.")
       .value("INSTALLED", TensionMeaning::Installed, "Uniform static span tension at rest.")

@@ -1,5 +1,5 @@
 // Bindings of vbelt/dynamics: the belt-chain dynamics (the heat-source model,
-// DESIGN §3, §5). Histories are numpy arrays: time (k,), per-span or
+// docs/model/dynamics.md, docs/model/losses.md). Histories are numpy arrays: time (k,), per-span or
 // per-pulley quantities (num_spans | num_pulleys, k); cycle averages as
 // plain numbers, per-pulley results and a dict of losses [W].
 #include "bindings.hpp"

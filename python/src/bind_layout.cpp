@@ -62,7 +62,7 @@ void bind_drive(py::module_& m) {
       .def("__str__", &SourceLocation::str)
       .def("__repr__", [](const SourceLocation& s) { return "SourceLocation('" + s.str() + "')"; });
 
-  py::class_<Pulley> pulley(m, "Pulley", "A pulley of the drive (DESIGN §2). SI units.");
+  py::class_<Pulley> pulley(m, "Pulley", "A pulley of the drive (docs/model/layout.md). SI units.");
   def_kwargs_init<Pulley>(pulley);
   pulley.def_readwrite("name", &Pulley::name, "Pulley name (unique in the drive).")
       .def_readwrite("role", &Pulley::role, "PulleyRole.")
@@ -94,7 +94,7 @@ void bind_drive(py::module_& m) {
   py::implicitly_convertible<py::list, std::vector<BeltLayer>>();
   py::implicitly_convertible<py::tuple, std::vector<BeltLayer>>();
 
-  py::class_<BeltSection> section(m, "BeltSection", "Belt cross-section geometry (DESIGN §7).");
+  py::class_<BeltSection> section(m, "BeltSection", "Belt cross-section geometry (docs/model/thermal.md).");
   def_kwargs_init<BeltSection>(section);
   section.def_readwrite("shape", &BeltSection::shape, "SectionShape.")
       .def_readwrite("top_width", &BeltSection::top_width, "Top width [m].")

@@ -1,4 +1,4 @@
-// Bindings of vbelt/life: belt life from temperature (DESIGN §9).
+// Bindings of vbelt/life: belt life from temperature (docs/model/life.md).
 #include "bindings.hpp"
 #include "vbelt/life/life.hpp"
 

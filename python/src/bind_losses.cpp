@@ -133,7 +133,7 @@ void init_losses(py::module_& m) {
       .def("find_case", &PaperReference::find_case, "id"_a, py::return_value_policy::copy)
       .def("find_table_viii", &PaperReference::find_table_viii, "id"_a, py::return_value_policy::copy)
       .def("pitch_line_speed", &PaperReference::pitch_line_speed, "id"_a, "Driving pitch-line speed [m/s].");
-  py::class_<QuasiStaticOptions> qo(m, "QuasiStaticOptions", "Options of the quasi-static belt theory (DESIGN §4-5).");
+  py::class_<QuasiStaticOptions> qo(m, "QuasiStaticOptions", "Options of the quasi-static belt theory (docs/model/losses.md).");
   def_kwargs_init<QuasiStaticOptions>(qo);
   qo.def_readwrite("eta0", &QuasiStaticOptions::eta0, "Loss factor at f0 [-].")
       .def_readwrite("f0", &QuasiStaticOptions::f0, "Reference frequency [Hz].")

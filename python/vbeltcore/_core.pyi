@@ -106,7 +106,7 @@ class SourceLocation:
         ...
 class Pulley:
     """
-    A pulley of the drive (DESIGN §2). SI units.
+    A pulley of the drive (docs/model/layout.md). SI units.
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -456,7 +456,7 @@ class BeltLayerList:
         """
 class BeltSection:
     """
-    Belt cross-section geometry (DESIGN §7).
+    Belt cross-section geometry (docs/model/thermal.md).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -1760,7 +1760,7 @@ class PaperReference:
         """
 class QuasiStaticOptions:
     """
-    Options of the quasi-static belt theory (DESIGN §4-5).
+    Options of the quasi-static belt theory (docs/model/losses.md).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -3751,7 +3751,7 @@ class DynamicsResult:
         ...
 class TensionMeaning(enum.Enum):
     """
-    What a case's tension means (DESIGN §2).
+    What a case's tension means (docs/model/layout.md#what-a-cases-tension-means).
     """
     HUB_FORCE: typing.ClassVar[TensionMeaning]
     INSTALLED: typing.ClassVar[TensionMeaning]
@@ -4172,7 +4172,7 @@ class PipelineOptions:
     @property
     def load_profile(self) -> str:
         """
-        'physical' or 'paper' (DESIGN §6).
+        'physical' or 'paper' (docs/model/loads.md).
         """
     @load_profile.setter
     def load_profile(self, arg0: str) -> None:
@@ -4196,7 +4196,7 @@ class PipelineOptions:
     @property
     def pulley_coupling(self) -> bool:
         """
-        Lumped pulley thermal coupling (DESIGN §8).
+        Lumped pulley thermal coupling (docs/model/thermal.md).
         """
     @pulley_coupling.setter
     def pulley_coupling(self, arg0: bool) -> None:

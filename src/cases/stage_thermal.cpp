@@ -187,7 +187,7 @@ class CoupledSection {
   thermal::PointLocation loc_;
 };
 
-// Steady band of DESIGN §7: within max(0.5 K, 1 % of the rise) of the steady value.
+// Steady band (docs/model/thermal.md): within max(0.5 K, 1 % of the rise) of the steady value.
 constexpr double band_abs = 0.5, band_rel = 0.01;
 
 // Run from ambient: at least `min_duration`; if `settle`, go on until the
@@ -219,7 +219,7 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   const auto loads = section_loads(mesh, r, Ta);
   const double L = st.layout.length();
 
-  // Lumped pulleys (DESIGN §8).
+  // Lumped pulleys (docs/model/thermal.md#pulley-thermal-coupling).
   const PulleyMaterial& steel = c.drive.pulley_material;
   std::vector<PulleyLump> pulleys;
   for (std::size_t j = 0; j < c.drive.pulleys.size(); ++j) {

@@ -1,7 +1,7 @@
 // vbeltcore — belt-chain dynamics driver: setup from the drive and the
 // operating point, CVODE (BDF + Newton + KLU with the exact sparse Jacobian)
 // in one-step mode with contact-candidate refresh between internal steps,
-// sampling, the hysteresis cycle counters (DESIGN §5), revolution averages
+// sampling, the hysteresis cycle counters (docs/model/losses.md), revolution averages
 // and the steady-state test. Model equations: include/vbelt/dynamics/dynamics.hpp.
 //
 // Initial state: the static layout under the installed tension T_inst,

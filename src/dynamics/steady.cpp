@@ -576,7 +576,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   a.axial_damper_loss = pw.axial_damper;
   a.bending_damper_loss = pw.bending_damper;
   a.arm_loss = pw.arm;
-  // Hysteresis (DESIGN §5): every material point sees the curvature and
+  // Hysteresis (docs/model/losses.md): every material point sees the curvature and
   // strain sequence of the nodes along the loop once per pass; the counters
   // run two passes and the second one counts. Energy per pass of the whole
   // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).

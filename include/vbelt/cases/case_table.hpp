@@ -16,7 +16,7 @@
 
 namespace vbelt::cases {
 
-/// What the case's tension value means (DESIGN §2).
+/// What the case's tension value means (docs/model/layout.md).
 enum class TensionMeaning {
   SlackSpan,  ///< tension of the span leaving the driving pulley, held by the tensioner
   Installed,  ///< uniform static span tension at rest (belt stretched to L0 (1 + T/EA))

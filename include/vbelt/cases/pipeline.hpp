@@ -2,11 +2,11 @@
 //
 // Per case: layout at rest → power losses (dynamics to steady state, or the
 // loss values given in the case file) → equivalent thermal loads (profile
-// physical or paper, DESIGN §6) → transient cross-section FEM from ambient
-// (optionally coupled to lumped pulley temperatures, DESIGN §8) plus a
-// direct steady solve → life (DESIGN §9).
+// physical or paper, docs/model/loads.md) → transient cross-section FEM from ambient
+// (optionally coupled to lumped pulley temperatures, docs/model/thermal.md) plus a
+// direct steady solve → life (docs/model/life.md).
 //
-// Pulley thermal coupling (DESIGN §8), per pulley j (lumped, uniform T_j):
+// Pulley thermal coupling (docs/model/thermal.md), per pulley j (lumped, uniform T_j):
 //   C_j dT_j/dt = (1 − α) P_f,j − h_p A_p,j (T_j − T_a) − Q_j,
 //   Q_j = h_c φ_j L_b ∮_flanks (T_j − T) ds     (heat from pulley j into the belt),
 // with C_j = m_j c_steel, φ_j = r_j θ_j / L_b the fraction of the belt in
@@ -45,7 +45,7 @@ const char* to_string(LossSource s);
 
 struct PipelineOptions {
   LossSource loss_source = LossSource::Dynamics;
-  std::string load_profile = "physical";   ///< "physical" or "paper" (DESIGN §6)
+  std::string load_profile = "physical";   ///< "physical" or "paper" (docs/model/loads.md)
   dynamics::DynamicsOptions dynamics;      ///< belt-chain model settings (num_nodes, tolerances, ...)
   // thermal
   double duration = 900.0;                 ///< transient from ambient, at least [s]
@@ -54,7 +54,7 @@ struct PipelineOptions {
   double time_step = 1.0;                  ///< [s]
   double element_size = 0.5e-3;            ///< section mesh size [m]
   int element_order = 1;                   ///< 1 or 2
-  bool pulley_coupling = true;             ///< DESIGN §8
+  bool pulley_coupling = true;             ///< docs/model/thermal.md#pulley-thermal-coupling
   double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
   double default_face_width = 0.025;       ///< pulley width when not given [m]
   double early_window = 475.0;             ///< unsteady phase for the coupling report [s]

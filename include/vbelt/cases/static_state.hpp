@@ -2,7 +2,7 @@
 //
 // At rest every span carries the same tension T (no load, no friction
 // losses). The tensioner arm angle is solved so that the path length equals
-// the belt stretched under T: L(θ) = L0 (1 + T/EA) (DESIGN §2). The case's
+// the belt stretched under T: L(θ) = L0 (1 + T/EA) (docs/model/layout.md). The case's
 // tension value is read according to its meaning:
 //   slack_span, installed:  T = value (at rest the slack span carries the
 //                           installed tension the tensioner maintains);

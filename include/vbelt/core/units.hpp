@@ -1,6 +1,6 @@
 // vbeltcore — physical units at the input edge.
 //
-// Every input value carries its unit (DESIGN §1). This module parses
+// Every input value carries its unit (docs/model/README.md#conventions-and-units). This module parses
 // "number unit" strings such as "133.5 mm", "0.09 kg m^2", "1 N m/deg",
 // "0.26 W/(m K)", "16.2 degC" and converts them to SI. Inside the library
 // everything is SI: m, kg, s, K, N, W, J, Pa; angles in rad.

@@ -1,4 +1,4 @@
-// vbeltcore — belt-chain dynamics: the heat-source model (DESIGN §3, §5).
+// vbeltcore — belt-chain dynamics: the heat-source model (docs/model/dynamics.md).
 //
 // Model (SI units throughout):
 //   Belt: closed planar chain of N nodes, lumped mass m = ρ_l L0 / N [kg].
@@ -32,7 +32,7 @@
 //     capacity μ' F_N with μ' = μ/sin(β/2); on a flat (back-side) pulley μ.
 //     Friction: F_t = −μ' F_N v_t/√(v_t² + v_s²) (regularized Coulomb),
 //     v_t the tangential velocity of the belt point relative to the rim.
-//   Bending/tension hysteresis (DESIGN §5), post-processed from every node's
+//   Bending/tension hysteresis (docs/model/losses.md), post-processed from every node's
 //     curvature and every element's strain history: each half-cycle of range
 //     Δκ dissipates (π/2) η EI Δκ² l0 (a pass 0 → 1/R → 0 gives π η EI l0/R²),
 //     each strain half-cycle (π/2) η EA Δε² l0; η = η0 (f/f0)^n with f the
@@ -136,7 +136,7 @@ struct DynamicsOptions {
   double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
   double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
   double reference_spacing = 0.0;   ///< node spacing the drive's k_c and c_p belong to [m]; 0: drive.contact.reference_spacing, else L0/200
-  // Hysteresis model (DESIGN §5): η = eta0 (f/f0)^n, f the belt revolution frequency.
+  // Hysteresis model (docs/model/losses.md): η = eta0 (f/f0)^n, f the belt revolution frequency.
   double hysteresis_eta0 = 0.179;   ///< loss factor at f0 [-] (0 disables the model)
   double hysteresis_f0 = 1.0;       ///< reference frequency [Hz]
   double hysteresis_n = 0.476;      ///< frequency exponent [-]
@@ -226,8 +226,8 @@ struct CycleAverages {
   double axial_damper_loss = 0.0;       ///< [W]
   double bending_damper_loss = 0.0;     ///< [W]
   double arm_loss = 0.0;                ///< pivot friction and stop damping of the tensioner arm [W]
-  double bending_hysteresis_loss = 0.0; ///< DESIGN §5 model from the curvature histories [W]
-  double tension_hysteresis_loss = 0.0; ///< DESIGN §5 model from the strain histories [W]
+  double bending_hysteresis_loss = 0.0; ///< hysteresis model from the curvature histories [W]
+  double tension_hysteresis_loss = 0.0; ///< hysteresis model from the strain histories [W]
   double energy_rate = 0.0;             ///< dE/dt averaged [W]
   double energy_start = 0.0, energy_end = 0.0; ///< mechanical energy E at the ends of the period [J]
   double energy_residual = 0.0;         ///< P_in − ΣP_out − losses in the equations − dE/dt [W]

@@ -2,7 +2,7 @@
 // ambient. Plain data, SI units everywhere ([unit] on every field).
 //
 // A drive is an ordered route of pulleys in the belt's direction of travel
-// (DESIGN §2). A pulley wrapped on its inner face sits inside the belt loop
+// (docs/model/layout.md). A pulley wrapped on its inner face sits inside the belt loop
 // and runs in a groove; a pulley on the belt's back face sits outside the
 // loop (reverse bending), usually flat.
 #pragma once
@@ -38,7 +38,7 @@ struct Pulley {
   SourceLocation where;      ///< where it was defined (for messages)
 };
 
-/// Belt cross-section layer (DESIGN §7, paper Fig. 1), from the top down.
+/// Belt cross-section layer (docs/model/thermal.md, paper Fig. 1), from the top down.
 struct BeltLayer {
   std::string name;           ///< e.g. "top_fabric", "tensile_cords"
   double thickness = 0.0;     ///< [m]

@@ -1,4 +1,4 @@
-// vbeltcore — drive layout geometry (DESIGN §2).
+// vbeltcore — drive layout geometry (docs/model/layout.md).
 //
 // Each pulley i is a circle with centre c_i and signed radius ρ_i = σ_i r_i,
 // σ_i = +1 if the belt runs counter-clockwise around it, −1 if clockwise.

@@ -1,4 +1,4 @@
-// vbeltcore — belt service life from temperature (DESIGN §9).
+// vbeltcore — belt service life from temperature (docs/model/life.md).
 //
 // Life at temperature T relative to the life at a reference temperature:
 //   rule of 10 K (refs. [34], [35] of the seed paper; 18 °F):

@@ -1,5 +1,5 @@
 // vbeltcore — from power losses to the 2D thermal loads of the cross-section
-// model (DESIGN §6; paper section III, corrected).
+// model (docs/model/loads.md; paper section III, corrected).
 //
 // Equations (SI):
 //   effusivity             e = sqrt(λ ρ c)                     [W s^½/(m^2 K)]

@@ -1,6 +1,6 @@
 // vbeltcore — cycle-averaged power losses of a belt drive: the hand-over
 // between the loss source (dynamics, or given tables such as the paper's
-// Tables V/VI) and the thermal loads model (DESIGN §6).
+// Tables V/VI) and the thermal loads model (docs/model/loads.md).
 #pragma once
 
 #include <string>

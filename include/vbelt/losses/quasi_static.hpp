@@ -1,5 +1,5 @@
 // vbeltcore — quasi-static belt theory: span tensions, creep and hysteresis
-// losses in milliseconds per operating point (DESIGN §4, §5). A fast path for
+// losses in milliseconds per operating point (docs/model/losses.md). A fast path for
 // operating maps and an independent cross-check of the dynamics.
 //
 // Span tensions (travel order, span k runs from pulley k to k+1). The slack
@@ -14,7 +14,7 @@
 // Creep (Grashof): the belt speed in a span is V_k = V_0 (1 + T_k/EA), the
 // pulley runs with its entry span, the creep speed loss is ΔT/EA and the
 // sliding loss on the creep arc is P_creep = V ΔT² / (2 EA).
-// Hysteresis (DESIGN §5): a belt point passing pulley j runs the curvature
+// Hysteresis (docs/model/losses.md): a belt point passing pulley j runs the curvature
 // cycle 0 → ±1/R_j → 0, dissipating π η EI / R_j² per unit length; a tension
 // step ΔT is a strain half-cycle dissipating (π/2) η ΔT²/EA per unit length.
 // With V the belt speed, P_h = η V (π EI Σ_j 1/R_j² + (π/2) Σ_j ΔT_j²/EA),

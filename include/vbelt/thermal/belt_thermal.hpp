@@ -1,7 +1,7 @@
 // vbeltcore — the belt's thermal model on its own: equivalent loads
 // (losses/loads.hpp) applied to the section FEM (heat_solver.hpp).
 //
-// Boundary conditions of the section (paper Fig. 10, DESIGN §6–7): the
+// Boundary conditions of the section (paper Fig. 10, docs/model/thermal.md): the
 // flanks carry the friction flux P̄_f; the body carries P̄_h; convection with
 // h_b to air at T_a acts on the top and bottom faces and, by default, on the
 // flanks too (the belt runs most of its length in free spans, and h_b is a

@@ -1,6 +1,6 @@
 // vbeltcore — transient and steady heat conduction in a belt cross-section.
 //
-// Model (DESIGN §7, paper section III): in the section Ω (per metre of belt)
+// Model (docs/model/thermal.md, paper section III): in the section Ω (per metre of belt)
 //   ρ c ∂T/∂t = ∇·(λ ∇T) + q_v                       in Ω,
 //   λ ∂T/∂n = q_tag + h_tag (T_ref,tag − T) + h_c,tag (T_c,tag − T)  on each tag,
 // i.e. a boundary tag may carry an imposed heat flux into the body q [W/m^2]

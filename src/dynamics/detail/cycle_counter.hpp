@@ -7,7 +7,7 @@
 
 namespace vbelt::dynamics::detail {
 
-// Half-cycle counter (DESIGN §5): reversals of a signal larger than a
+// Half-cycle counter (docs/model/losses.md): reversals of a signal larger than a
 // threshold close a half-cycle of range Δ = |peak − previous reversal|.
 struct CycleCounter {
   std::vector<double> last_reversal, extreme;

@@ -63,7 +63,7 @@ TEST(DynamicsSimulate, RejectsBadOperatingPoints) {
 }
 
 // η = η0 (f/f0)^n with f = V/L reproduces the loss factors that match the
-// paper's Table V internal friction on the 4LZ-6A drive (DESIGN §5):
+// paper's Table V internal friction on the 4LZ-6A drive (docs/model/losses.md):
 // η ≈ 0.14 at 300 rpm and ≈ 0.26 at 1100 rpm (r_d = 66.75 mm, L = 3.532 m).
 TEST(DynamicsHysteresis, LossFactorMatchesCalibrationPoints) {
   const dynamics::DynamicsOptions o;

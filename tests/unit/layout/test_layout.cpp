@@ -1,4 +1,4 @@
-// Layout geometry against closed forms and invariants (DESIGN §2).
+// Layout geometry against closed forms and invariants (docs/model/layout.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -179,7 +179,7 @@ TEST(Layout, ImpossibleLayoutsNameThePulleys) {
 
 TEST(Layout, PaperDrive4LZ6A) {
   Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
-  // The four fixed pulleys alone (DESIGN §2: 3486.5 mm).
+  // The four fixed pulleys alone (docs/model/layout.md: 3486.5 mm).
   Drive fixed = d;
   fixed.tensioner.reset();
   fixed.pulleys.erase(fixed.pulleys.begin() + static_cast<long>(fixed.pulley_index("tensioner")));

@@ -39,7 +39,7 @@ TEST(SectionMesh, VBeltAreaAndBoundaryLengthsAreExact) {
   const auto g = section_geometry(b.section);
   EXPECT_NEAR(g.area, m.area(), 1e-15);
   EXPECT_NEAR(g.perimeter, m.boundary_length(), 1e-14);
-  EXPECT_NEAR(g.area * 1e6, 159.5, 0.5);  // the ≈ 160 mm^2 of DESIGN §6
+  EXPECT_NEAR(g.area * 1e6, 159.5, 0.5);  // the ≈ 160 mm^2 of docs/model/loads.md
 }
 
 TEST(SectionMesh, HexagonalAreaAndFourFlanks) {

@@ -3,7 +3,7 @@
 // with provenance). P̄_f and P̄_h must agree to 0.1 %; h_b is printed with 3
 // significant digits, so it must round to the printed value (agree within half
 // a unit of the last printed digit). Also: the heat partition of Tables I/II
-// equals the printed 6.6 %, and the physical profile differs as DESIGN §6 says.
+// equals the printed 6.6 %, and the physical profile differs as docs/model/loads.md says.
 #include <gtest/gtest.h>
 
 #include <cmath>
