@@ -29,3 +29,17 @@ if(VBELT_BUILD_APPS)
   set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
     cli/steady_dynamics cli/bad_dynamics_method PROPERTIES LABELS regression)
 endif()
+
+# Documentation references: no file cites design notes kept outside the
+# repository, every docs/model/<page>.md named anywhere exists (with its
+# #anchor), every relative markdown link resolves; plus the checker's own
+# self-test on planted errors.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(check_refs ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py)
+  add_test(NAME docs/references COMMAND ${Python3_EXECUTABLE} ${check_refs} ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs/references_self_test COMMAND ${Python3_EXECUTABLE} ${check_refs} --self-test)
+  set_tests_properties(docs/references docs/references_self_test PROPERTIES LABELS regression)
+else()
+  message(WARNING "no Python 3 interpreter: the documentation reference tests are not registered")
+endif()
