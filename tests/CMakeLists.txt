@@ -26,6 +26,14 @@ if(VBELT_BUILD_APPS)
     --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady -q)
   add_test(NAME cli/bad_dynamics_method COMMAND ${expect} 2 "dynamics-method"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --dynamics-method fast)
+  # thermal_run: the series of 10 intervals (11 snapshots) and belt_sim's column names in history.csv.
+  set(thermal_run_short --case 5 --duration 20 --dt 2 --mesh-size 1)
+  add_test(NAME cli/thermal_run_series COMMAND ${expect} 0 "field\\.pvd \\(11 snapshots\\)"
+    $<TARGET_FILE:thermal_run> ${thermal_run_short} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_series)
+  add_test(NAME cli/thermal_run_history_columns COMMAND ${expect} 0 "^time_s,T_max_C,T_mean_C,T_sensor_C,T_max_K,T_mean_K,T_sensor_K$"
+    sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_columns/history.csv"
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_short} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_columns)
   set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
-    cli/steady_dynamics cli/bad_dynamics_method PROPERTIES LABELS regression)
+    cli/steady_dynamics cli/bad_dynamics_method cli/thermal_run_series cli/thermal_run_history_columns
+    PROPERTIES LABELS regression)
 endif()

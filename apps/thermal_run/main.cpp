@@ -2,7 +2,12 @@
 // paper's cases (heat sources of Tables V/VI turned into 2D loads by the
 // "paper" or "physical" profile). Writes into the output directory:
 //   history.csv  T(t) of the maximum, the mean and the top-midpoint sensor
-//   field.vtu    final temperature field (ParaView)
+//                (time_s, T_max_C, T_mean_C, T_sensor_C, then the same in K:
+//                belt_sim's temperature.csv names)
+//   field.vtu    final temperature field (ParaView, binary VTK XML)
+//   field.pvd    the transient as a ParaView time series: --snapshots + 1
+//                evenly spaced snapshots field_NNNN.vtu from t = 0 to the end,
+//                each timestep with the steady field field_steady.vtu as part 1
 //   field.csv    final temperature field, one row per node
 //   loads.txt    both load profiles side by side and a summary
 // Example: thermal_run --case 5 --profile paper --out results/thermal_case5
@@ -34,6 +39,7 @@ int main(int argc, char** argv) {
   std::string reference = std::string(VBELT_SOURCE_DIR) + "/data/paper_reference.yaml";
   double duration = 900.0, dt = 1.0, mesh_size_mm = 0.15;
   int order = 1;
+  int snapshots = 10;
   std::string scheme = "bdf2", mass = "consistent";
   bool no_flank_convection = false;
   app.add_option("--case", case_id, "case of the paper's Tables IV-VI (1..10)")->capture_default_str();
@@ -50,6 +56,9 @@ int main(int argc, char** argv) {
   app.add_option("--mass", mass, "mass matrix")->check(CLI::IsMember({"consistent", "lumped"}))->capture_default_str();
   app.add_option("--mesh-size", mesh_size_mm, "element size [mm]")->capture_default_str();
   app.add_option("--order", order, "element order (1 = P1, 2 = P2)")->check(CLI::IsMember({1, 2}))->capture_default_str();
+  app.add_option("--snapshots", snapshots, "intervals between the field snapshots of field.pvd")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   app.add_flag("--no-flank-convection", no_flank_convection, "no convection on the flanks (flux only)");
   CLI11_PARSE(app, argc, argv);
 
@@ -67,6 +76,7 @@ int main(int argc, char** argv) {
                                                  : thermal::TimeScheme::BDF2;
     o.transient.solver.mass = mass == "lumped" ? thermal::MassType::Lumped : thermal::MassType::Consistent;
     o.boundary.convect_flanks = !no_flank_convection;
+    o.transient.snapshot_intervals = snapshots;
     const auto r = thermal::run_paper_case(ref, o);
     const auto& t = r.transient;
 
@@ -74,6 +84,7 @@ int main(int argc, char** argv) {
     thermal::write_history_csv(out + "/history.csv", t);
     thermal::write_vtu(out + "/field.vtu", r.mesh, t.final_field);
     thermal::write_field_csv(out + "/field.csv", r.mesh, t.final_field);
+    thermal::write_vtu_series(out, "field", r.mesh, t.snapshot_times, t.snapshot_fields, t.steady_field);
 
     char buf[512];
     std::string text = "case " + std::to_string(case_id) + ", FEM loads: " + profile + " profile\n\n";
@@ -100,7 +111,8 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof buf, "solver: %d factorizations, %.1f ms factorizing, %.1f ms stepping\n",
                   t.stats.num_factorizations, 1e3 * t.stats.factorization_seconds, 1e3 * t.stats.step_seconds);
     text += buf;
-    text += "outputs: " + out + "/history.csv, " + out + "/field.vtu, " + out + "/field.csv, " + out + "/loads.txt\n";
+    text += "outputs: " + out + "/history.csv, " + out + "/field.vtu, " + out + "/field.pvd (" +
+            std::to_string(t.snapshot_times.size()) + " snapshots), " + out + "/field.csv, " + out + "/loads.txt\n";
     thermal::write_file_atomically(out + "/loads.txt", text);
     std::fputs(text.c_str(), stdout);
   } catch (const Error& e) {

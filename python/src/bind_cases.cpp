@@ -77,6 +77,8 @@ void bind_pipeline(py::module_& m) {
       .def_readwrite("contact_conductance", &PipelineOptions::contact_conductance, "h_c belt-groove [W/(m^2 K)].")
       .def_readwrite("default_face_width", &PipelineOptions::default_face_width, "Pulley width when not given [m].")
       .def_readwrite("early_window", &PipelineOptions::early_window, "Unsteady phase for the coupling report [s].")
+      .def_readwrite("snapshot_intervals", &PipelineOptions::snapshot_intervals,
+                     "Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].")
       .def_readwrite("life", &PipelineOptions::life, "LifeOptions.")
       .def("validate", &PipelineOptions::validate, "InvalidInputError naming the field, value and range.")
       .def("copy", [](const PipelineOptions& x) { return PipelineOptions(x); });
@@ -133,6 +135,8 @@ void bind_pipeline(py::module_& m) {
           "Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).")
       .def_property_readonly("final_field_K", arr(&CaseResult::final_field_K), "Field at the end, float64 (n,) [K].")
       .def_property_readonly("steady_field_K", arr(&CaseResult::steady_field_K), "Steady field, float64 (n,) [K].")
+      .def_property_readonly("snapshot_time_s", arr(&CaseResult::snapshot_time_s),
+                             "Times of the field snapshots written to field.pvd, float64 (s,) [s].")
       .def_property_readonly(
           "mesh", [](const CaseResult& r) { return std::const_pointer_cast<thermal::Mesh>(r.mesh); },
           "The section Mesh the fields live on (None if the thermal stage did not run).")
@@ -186,7 +190,8 @@ void bind_pipeline(py::module_& m) {
           write_results(dir.string(), t, r);
         },
         "dir"_a, "table"_a, "results"_a, release(),
-        "Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, field.vtu} (atomically).");
+        "Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, "
+        "field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).");
   m.def("compare_report",
         [](const std::filesystem::path& ref, const CaseTable& t, const std::vector<CaseResult>& r) {
           return compare_report(ref.string(), t, r);

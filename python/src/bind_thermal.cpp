@@ -370,12 +370,13 @@ void bind_solver(py::module_& m) {
 
   m.def("write_vtu", [](const path& p, const Mesh& x, const py::array_t<double, py::array::forcecast>& T) {
           write_vtu(p.string(), x, to_vector(T));
-        }, "path"_a, "mesh"_a, "temperature"_a, "Write a nodal field [K] as VTK .vtu (atomically).");
+        }, "path"_a, "mesh"_a, "temperature"_a, "Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).");
   m.def("write_field_csv", [](const path& p, const Mesh& x, const py::array_t<double, py::array::forcecast>& T) {
           write_field_csv(p.string(), x, to_vector(T));
         }, "path"_a, "mesh"_a, "temperature"_a, "Write x_m,y_m,temperature_K,temperature_C per node.");
   m.def("write_history_csv", [](const path& p, const TransientResult& r) { write_history_csv(p.string(), r); },
-        "path"_a, "result"_a, "Write the histories of a transient run as CSV.");
+        "path"_a, "result"_a, "Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, "
+        "T_mean_K, T_sensor_K).");
 }
 
 void bind_belt_thermal(py::module_& m) {

@@ -4210,6 +4210,14 @@ class PipelineOptions:
     def settle(self, arg0: bool) -> None:
         ...
     @property
+    def snapshot_intervals(self) -> int:
+        """
+        Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].
+        """
+    @snapshot_intervals.setter
+    def snapshot_intervals(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def time_step(self) -> float:
         """
         Transient time step [s].
@@ -4361,6 +4369,11 @@ class CaseResult:
     @property
     def pulley_names(self) -> list[str]:
         ...
+    @property
+    def snapshot_time_s(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Times of the field snapshots written to field.pvd, float64 (s,) [s].
+        """
     @property
     def speed_rpm(self) -> float:
         """
@@ -4647,15 +4660,15 @@ def write_field_csv(path: os.PathLike | str | bytes, mesh: Mesh, temperature: ty
     """
 def write_history_csv(path: os.PathLike | str | bytes, result: TransientResult) -> None:
     """
-    Write the histories of a transient run as CSV.
+    Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, T_mean_K, T_sensor_K).
     """
 def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseResult]) -> None:
     """
-    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, field.vtu} (atomically).
+    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).
     """
 def write_vtu(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
     """
-    Write a nodal field [K] as VTK .vtu (atomically).
+    Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).
     """
 __version__: str = '0.1.0'
 

@@ -45,6 +45,8 @@ void PipelineOptions::validate() const {
   require(early_window > 0, "settings.early_window must be > 0 s");
   require(max_duration >= duration && max_duration <= 1e7,
           "settings.max_duration must be in [duration, 1e7] s, got " + std::to_string(max_duration));
+  require(snapshot_intervals >= 1 && snapshot_intervals <= 1000,
+          "snapshot_intervals must be in [1, 1000], got " + std::to_string(snapshot_intervals));
   life.validate();
 }
 
@@ -329,7 +331,7 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
       }
       io::write_file_atomic(cdir + "/belt_state.csv", bt.str());
     }
-    detail::write_field(cdir + "/field.vtu", r);
+    detail::write_field(cdir, r);
   }
   io::write_file_atomic((fs::path(dir) / "summary.csv").string(), summary.str());
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "detail/stages.hpp"
 #include "vbelt/core/units.hpp"
@@ -80,6 +81,8 @@ struct ThermalRun {
   std::vector<double> t, tmax, tmean, tsens;
   std::vector<std::vector<double>> pulley_T;  // [K]
   std::vector<double> final_field, steady_field;
+  std::vector<double> snapshot_t;                  // [s]
+  std::vector<std::vector<double>> snapshot_field; // [K]
   double steady_sensor = 0.0;
   double time_to_steady = std::nan("");
 };
@@ -191,9 +194,10 @@ class CoupledSection {
 constexpr double band_abs = 0.5, band_rel = 0.01;
 
 // Run from ambient: at least `min_duration`; if `settle`, go on until the
-// sensor is within the steady band (at most `max_duration`).
+// sensor is within the steady band (at most `max_duration`). With
+// snapshot_intervals > 0, field snapshots as thermal::SnapshotRecorder keeps them.
 ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_duration, bool settle,
-                       double max_duration) {
+                       double max_duration, int snapshot_intervals = 0) {
   ThermalRun run;
   run.steady_field = sec.steady();
   run.steady_sensor = sec.sensor(run.steady_field);
@@ -201,13 +205,25 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
   sec.record(run);
   const int min_steps = static_cast<int>(std::ceil(min_duration / dt - 1e-9));
   const int max_steps = static_cast<int>(std::ceil(std::max(min_duration, max_duration) / dt - 1e-9));
-  for (int n = 1; n <= max_steps; ++n) {
+  std::optional<thermal::SnapshotRecorder> snapshots;
+  if (snapshot_intervals > 0) {
+    snapshots.emplace(snapshot_intervals, min_steps);
+    snapshots->offer(0, run.t.back(), sec.field());
+  }
+  int n = 1;
+  for (; n <= max_steps; ++n) {
     sec.step(dt);
     sec.record(run);
+    if (snapshots) snapshots->offer(n, run.t.back(), sec.field());
     if (n >= min_steps && (!settle || std::abs(run.tsens.back() - run.steady_sensor) <= band)) break;
   }
   run.time_to_steady = thermal::time_to_steady(run.t, run.tsens, run.steady_sensor, band_abs, band_rel);
   run.final_field = sec.field();
+  if (snapshots) {
+    snapshots->finish(std::min(n, max_steps), run.t.back(), run.final_field);
+    run.snapshot_t = std::move(snapshots->times);
+    run.snapshot_field = std::move(snapshots->fields);
+  }
   return run;
 }
 
@@ -240,7 +256,7 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   ThermalRun run;
   if (o.pulley_coupling) {
     CoupledSection coupled(mesh, loads, pulleys, o.contact_conductance, L, Ta, o.time_step);
-    run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, o.snapshot_intervals);
     // The uncoupled paper model over the unsteady phase, for the report.
     const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0);
     double d = 0.0;
@@ -255,7 +271,7 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
       for (double v : series) r.pulley_T_C.back().push_back(to_C(v));
     }
   } else {
-    run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, o.snapshot_intervals);
     r.coupling_dT_early_C = 0.0;
   }
   r.time_s = run.t;
@@ -268,6 +284,8 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   r.T_max_transient_C = *std::max_element(r.T_max_C.begin(), r.T_max_C.end());
   r.final_field_K = run.final_field;
   r.steady_field_K = run.steady_field;
+  r.snapshot_time_s = std::move(run.snapshot_t);
+  r.snapshot_field_K = std::move(run.snapshot_field);
   r.T_steady_C = to_C(run.steady_sensor);
   r.t_steady_s = run.time_to_steady;
   if (o.settle && !std::isfinite(r.t_steady_s))
@@ -276,9 +294,11 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
                       r.time_s.back(), "a longer settings.max_duration");
 }
 
-void write_field(const std::string& path, const CaseResult& r) {
+void write_field(const std::string& case_dir, const CaseResult& r) {
   if (!r.mesh || r.final_field_K.empty()) return;
-  thermal::write_vtu(path, *r.mesh, r.final_field_K);
+  thermal::write_vtu(case_dir + "/field.vtu", *r.mesh, r.final_field_K);
+  if (!r.snapshot_field_K.empty())
+    thermal::write_vtu_series(case_dir, "field", *r.mesh, r.snapshot_time_s, r.snapshot_field_K, r.steady_field_K);
 }
 
 }  // namespace vbelt::cases::detail

@@ -93,6 +93,42 @@ void TransientOptions::validate() const {
   if (!(steady_band_abs >= 0) || !(steady_band_rel >= 0) || steady_band_abs + steady_band_rel <= 0)
     throw InvalidInput("TransientOptions.steady_band_abs/rel: got " + std::to_string(steady_band_abs) + " K, " +
                        std::to_string(steady_band_rel) + ", allowed >= 0 and not both 0");
+  if (snapshot_intervals < 0 || snapshot_intervals > 1000)
+    throw InvalidInput("TransientOptions.snapshot_intervals: got " + std::to_string(snapshot_intervals) +
+                       ", allowed [0, 1000]");
+}
+
+SnapshotRecorder::SnapshotRecorder(int intervals, long expected_steps)
+    : intervals_(std::max(1, intervals)),
+      stride_(std::max(1L, (std::max(0L, expected_steps) + intervals_ - 1) / intervals_)) {}
+
+void SnapshotRecorder::push(long step, double time, const std::vector<double>& field) {
+  steps_.push_back(step);
+  times.push_back(time);
+  fields.push_back(field);
+}
+
+void SnapshotRecorder::offer(long step, double time, const std::vector<double>& field) {
+  if (step % stride_ != 0) return;
+  push(step, time, field);
+  if (steps_.size() <= static_cast<std::size_t>(2 * intervals_ + 1)) return;
+  // Too many: keep the even multiples of the stride and double it.
+  stride_ *= 2;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    if (steps_[i] % stride_ != 0) continue;
+    steps_[kept] = steps_[i];
+    times[kept] = times[i];
+    if (kept != i) fields[kept] = std::move(fields[i]);
+    ++kept;
+  }
+  steps_.resize(kept);
+  times.resize(kept);
+  fields.resize(kept);
+}
+
+void SnapshotRecorder::finish(long step, double time, const std::vector<double>& field) {
+  if (steps_.empty() || steps_.back() != step) push(step, time, field);
 }
 
 // ---------------------------------------------------------------------------
@@ -493,11 +529,22 @@ TransientResult run_transient(const Mesh& mesh, const HeatLoads& loads, const Tr
     r.sensor_temperature.push_back(evaluate(solver.mesh(), solver.temperature(), loc));
   };
   record();
+  std::optional<SnapshotRecorder> snapshots;
+  if (options.snapshot_intervals > 0) {
+    snapshots.emplace(options.snapshot_intervals, nsteps);
+    snapshots->offer(0, solver.time(), solver.temperature());
+  }
   for (int k = 0; k < nsteps; ++k) {
     solver.step();
     record();
+    if (snapshots) snapshots->offer(k + 1, solver.time(), solver.temperature());
   }
   r.final_field = solver.temperature();
+  if (snapshots) {
+    snapshots->finish(nsteps, solver.time(), r.final_field);
+    r.snapshot_times = std::move(snapshots->times);
+    r.snapshot_fields = std::move(snapshots->fields);
+  }
   r.steady_field = solver.solve_steady();
   r.steady_max = *std::max_element(r.steady_field.begin(), r.steady_field.end());
   r.steady_mean = solver.mean_temperature(r.steady_field);

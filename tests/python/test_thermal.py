@@ -135,8 +135,10 @@ def test_read_gmsh(tmp_path):
 def test_write_vtu(tmp_path, drive):
     mesh = vb.make_section_mesh(drive.belt.section, drive.belt, vb.MeshOptions(element_size=2e-3))
     vb.write_vtu(tmp_path / "f.vtu", mesh, np.full(mesh.num_nodes, 300.0))
-    text = (tmp_path / "f.vtu").read_text()
-    assert "UnstructuredGrid" in text and "temperature_C" in text
+    data = (tmp_path / "f.vtu").read_bytes()
+    head = data[: data.index(b"<AppendedData")].decode("ascii")
+    assert 'type="UnstructuredGrid"' in head and 'Name="temperature_C"' in head
+    assert data.rstrip().endswith(b"</VTKFile>")
 
 
 def test_loads_reproduce_table_viii(data_dir):

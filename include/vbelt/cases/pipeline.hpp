@@ -58,6 +58,11 @@ struct PipelineOptions {
   double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
   double default_face_width = 0.025;       ///< pulley width when not given [m]
   double early_window = 475.0;             ///< unsteady phase for the coupling report [s]
+  /// Snapshots of the transient field for case_<id>/field.pvd: every
+  /// ceil(steps/10)-th step of the `duration` run from t = 0 (11 snapshots),
+  /// the stride doubling if settling runs longer (11 to 21), plus the final
+  /// step (thermal::SnapshotRecorder). [1, 1000]
+  int snapshot_intervals = 10;
   // life
   life::LifeOptions life;
   /// Throws InvalidInput naming the field, value and allowed range.
@@ -96,6 +101,8 @@ struct CaseResult {
   std::vector<std::vector<double>> pulley_T_C;  ///< per pulley, when coupled
   std::vector<double> final_field_K;         ///< nodal field at the end of the transient [K]
   std::vector<double> steady_field_K;        ///< direct steady field [K]
+  std::vector<double> snapshot_time_s;       ///< times of the field snapshots [s], increasing
+  std::vector<std::vector<double>> snapshot_field_K;  ///< field at each snapshot time [K]; last = final_field_K
   std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
   // life
   double life_factor = 0.0;                  ///< L(T_steady)/L_ref
@@ -131,7 +138,10 @@ std::vector<std::string> summary_header(const CaseTable& table);
 std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r);
 
 /// Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv,
-/// field.vtu} into `dir` (each file atomically). Failed cases get no case files.
+/// belt_state.csv, field.vtu (final field), field_steady.vtu, field_NNNN.vtu +
+/// field.pvd (the transient's snapshots as a ParaView time series)} into `dir`
+/// (each file atomically; field.pvd after the files it lists). Failed cases
+/// get no case files.
 void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseResult>& results);
 
 }  // namespace vbelt::cases

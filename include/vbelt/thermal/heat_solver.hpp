@@ -177,6 +177,10 @@ struct TransientOptions {
   Monitor steady_monitor = Monitor::Sensor;  ///< quantity for t_steady
   double steady_band_abs = 0.5;      ///< steady when within max(abs, rel·|rise|) of the steady value [K]
   double steady_band_rel = 0.01;     ///< ... relative to the final rise [-]
+  /// Nodal-field snapshots kept for output (SnapshotRecorder): 0 = none, else
+  /// every ceil(steps / snapshot_intervals)-th step from t = 0 plus the final
+  /// step, i.e. snapshot_intervals + 1 fields when the step count divides. [0, 1000]
+  int snapshot_intervals = 0;
   void validate() const;
 };
 
@@ -194,6 +198,34 @@ struct TransientResult {
   /// its steady value [s]; NaN if not reached within the duration.
   double time_to_steady = std::numeric_limits<double>::quiet_NaN();
   SolverStats stats;  ///< includes the steady solve's factorization
+  std::vector<double> snapshot_times;               ///< [s], increasing (see snapshot_intervals)
+  std::vector<std::vector<double>> snapshot_fields; ///< nodal field at each snapshot time [K]
+};
+
+/// Evenly spaced snapshots of a transient's nodal field, for output, keeping
+/// only the snapshot fields (never every step). A step n is kept when n is a
+/// multiple of the stride, initially ceil(expected_steps / intervals) (≥ 1),
+/// so a run of exactly expected_steps keeps intervals + 1 snapshots (t = 0 to
+/// the end). A run that goes on longer (settling) doubles the stride and drops
+/// every other snapshot whenever more than 2 intervals + 1 are kept, so the
+/// snapshots stay evenly spaced and number between intervals + 1 and
+/// 2 intervals + 1; finish() adds the final step if it is not already kept.
+class SnapshotRecorder {
+ public:
+  SnapshotRecorder(int intervals, long expected_steps);
+  /// Offer the field after step `step` (0 = initial state) at `time` [s].
+  void offer(long step, double time, const std::vector<double>& field);
+  /// The final step (kept whatever the stride).
+  void finish(long step, double time, const std::vector<double>& field);
+  long stride() const { return stride_; }
+  std::vector<double> times;                ///< [s]
+  std::vector<std::vector<double>> fields;  ///< [K]
+
+ private:
+  void push(long step, double time, const std::vector<double>& field);
+  int intervals_;
+  long stride_;
+  std::vector<long> steps_;
 };
 
 /// First time after which `series` stays within max(band_abs [K],

@@ -18,7 +18,8 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
 void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
 /// Transient + steady FEM, with or without pulley coupling (fills the thermal fields of r).
 void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
-/// Final and steady fields of the case as .vtu (atomically).
-void write_field(const std::string& path, const CaseResult& r);
+/// The case's fields in `case_dir` (each atomically): field.vtu (final),
+/// field_steady.vtu, field_NNNN.vtu per snapshot and field.pvd listing them.
+void write_field(const std::string& case_dir, const CaseResult& r);
 
 }  // namespace vbelt::cases::detail

@@ -2,7 +2,8 @@
 // thermal settings): every summary column present and finite, parallel runs
 // identical to serial ones, a bad case failing alone with a clear message,
 // outputs complete, and the pulley coupling reducing to the paper's
-// uncoupled model when the contact conductance is zero.
+// uncoupled model when the contact conductance is zero; field.pvd a valid
+// time series of the transient ending on the final field.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +11,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "../../support/vtu_reader.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/io/yaml_input.hpp"
+#include "vbelt/thermal/mesh.hpp"
 
 using namespace vbelt;
 
@@ -24,6 +27,47 @@ std::string read(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// case_<id>/field.pvd: every file it lists exists and reads back; the
+// transient part's timesteps increase from 0 to the run's end; the last
+// snapshot is the final field (and field.vtu); the steady part is the steady
+// field at every timestep. Returns the number of snapshots.
+std::size_t check_field_series(const std::filesystem::path& cdir, const cases::CaseResult& r) {
+  const auto entries = vtu_test::read_pvd((cdir / "field.pvd").string());
+  std::vector<double> times;
+  std::string last_file;
+  for (const auto& e : entries) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(cdir / e.file)) << e.file;
+    if (e.part == "1") {
+      EXPECT_EQ(e.file, "field_steady.vtu");
+      EXPECT_EQ(e.timestep_text, entries[&e - &entries[0] - 1].timestep_text);
+      continue;
+    }
+    EXPECT_EQ(e.part, "0");
+    if (!times.empty()) {
+      EXPECT_GT(e.timestep, times.back()) << e.file;
+    }
+    times.push_back(e.timestep);
+    last_file = e.file;
+    // Every snapshot decodes to a field of the mesh's size.
+    const auto T = vtu_test::values<double>(vtu_test::read_vtu((cdir / e.file).string()).arrays.at("temperature_K"));
+    EXPECT_EQ(T.size(), r.mesh->num_nodes());
+  }
+  if (times.empty()) {
+    ADD_FAILURE() << "no transient entries in " << cdir / "field.pvd";
+    return 0;
+  }
+  EXPECT_EQ(entries.size(), 2 * times.size());
+  EXPECT_EQ(times.front(), 0.0);
+  EXPECT_EQ(times.back(), r.time_s.back());
+  const auto last = vtu_test::read_vtu((cdir / last_file).string());
+  EXPECT_EQ(vtu_test::values<double>(last.arrays.at("temperature_K")), r.final_field_K);
+  const auto final_vtu = vtu_test::read_vtu((cdir / "field.vtu").string());
+  EXPECT_EQ(vtu_test::values<double>(final_vtu.arrays.at("temperature_K")), r.final_field_K);
+  const auto steady = vtu_test::read_vtu((cdir / "field_steady.vtu").string());
+  EXPECT_EQ(vtu_test::values<double>(steady.arrays.at("temperature_K")), r.steady_field_K);
+  return times.size();
 }
 
 }  // namespace
@@ -67,9 +111,36 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
   const std::string csv = read((dir / "summary.csv").string());
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(read((dir / "summary.json").string()).find("\"T_steady_C\""), std::string::npos);
-  for (const char* f : {"temperature.csv", "losses.csv", "field.vtu"})
+  for (const char* f : {"temperature.csv", "losses.csv", "field.vtu", "field.pvd", "field_steady.vtu"})
     EXPECT_TRUE(std::filesystem::exists(dir / "case_10" / f)) << f;
   EXPECT_NE(read((dir / "case_10" / "field.vtu").string()).find("</VTKFile>"), std::string::npos);
+  // Settling runs: 11 to 21 evenly spaced snapshots plus the final one.
+  for (const auto& r : results) {
+    const std::size_t n = check_field_series(dir / ("case_" + r.id), r);
+    EXPECT_GE(n, 11u) << r.id;
+    EXPECT_LE(n, 22u) << r.id;
+  }
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  opts.duration = 60.0;
+  opts.time_step = 2.0;
+  opts.settle = false;
+  const auto results = cases::run_table(table, opts, 1);
+  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_pvd_test";
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  for (const auto& r : results) {
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.time_s.size(), 31u);
+    // 30 steps, 10 intervals: every 3rd step, t = 0, 6, ..., 60 s.
+    EXPECT_EQ(check_field_series(dir / ("case_" + r.id), r), 11u);
+    EXPECT_EQ(r.snapshot_time_s, (std::vector<double>{0, 6, 12, 18, 24, 30, 36, 42, 48, 54, 60}));
+  }
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
