@@ -99,7 +99,7 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
       o.life.model = *m == "arrhenius" ? life::LifeModel::Arrhenius : life::LifeModel::HalvingRule;
     o.life.reference_temperature = lr.quantity_or("reference_temperature", "K", o.life.reference_temperature);
     o.life.reference_life = lr.quantity_or("reference_life", "s", o.life.reference_life);
-    o.life.halving_interval = lr.quantity_or("halving_interval", "K", o.life.halving_interval);
+    o.life.halving_interval = lr.quantity_difference_or("halving_interval", "K", o.life.halving_interval);
     o.life.activation_energy = lr.quantity_or("activation_energy", "J/mol", o.life.activation_energy);
     lr.finish();
   }

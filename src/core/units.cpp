@@ -1,12 +1,15 @@
 // Unit parsing; see include/vbelt/core/units.hpp for the grammar.
 #include "vbelt/core/units.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace vbelt::units {
 namespace {
@@ -23,46 +26,52 @@ struct Symbol {
   Dimension dim;
 };
 
-const std::map<std::string, Symbol>& symbols() {
-  static const std::map<std::string, Symbol> table = [] {
-    std::map<std::string, Symbol> t;
+// The symbols in the order error messages list them.
+const std::vector<std::pair<std::string, Symbol>>& symbol_list() {
+  static const std::vector<std::pair<std::string, Symbol>> list = [] {
+    std::vector<std::pair<std::string, Symbol>> t;
     const Dimension L = dim(1, 0, 0), M = dim(0, 1, 0), T = dim(0, 0, 1), K = dim(0, 0, 0, 1),
                     A = dim(0, 0, 0, 0, 1), F = dim(1, 1, -2), E = dim(2, 1, -2),
                     P = dim(2, 1, -3), Pa = dim(-1, 1, -2), none = dim(0, 0, 0);
-    t["m"] = {1.0, L};
-    t["mm"] = {1e-3, L};
-    t["cm"] = {1e-2, L};
-    t["um"] = {1e-6, L};
-    t["km"] = {1e3, L};
-    t["kg"] = {1.0, M};
-    t["g"] = {1e-3, M};
-    t["t"] = {1e3, M};
-    t["s"] = {1.0, T};
-    t["ms"] = {1e-3, T};
-    t["min"] = {60.0, T};
-    t["h"] = {3600.0, T};
-    t["Hz"] = {1.0, dim(0, 0, -1)};
-    t["K"] = {1.0, K};
-    t["rad"] = {1.0, A};
-    t["deg"] = {pi / 180.0, A};
-    t["rev"] = {2.0 * pi, A};
-    t["rpm"] = {2.0 * pi / 60.0, dim(0, 0, -1, 0, 1)};
-    t["N"] = {1.0, F};
-    t["kN"] = {1e3, F};
-    t["J"] = {1.0, E};
-    t["kJ"] = {1e3, E};
-    t["mJ"] = {1e-3, E};
-    t["W"] = {1.0, P};
-    t["kW"] = {1e3, P};
-    t["mW"] = {1e-3, P};
-    t["Pa"] = {1.0, Pa};
-    t["kPa"] = {1e3, Pa};
-    t["MPa"] = {1e6, Pa};
-    t["GPa"] = {1e9, Pa};
-    t["%"] = {0.01, none};
-    t["1"] = {1.0, none};
+    t.push_back({"m", {1.0, L}});
+    t.push_back({"mm", {1e-3, L}});
+    t.push_back({"cm", {1e-2, L}});
+    t.push_back({"um", {1e-6, L}});
+    t.push_back({"km", {1e3, L}});
+    t.push_back({"kg", {1.0, M}});
+    t.push_back({"g", {1e-3, M}});
+    t.push_back({"t", {1e3, M}});
+    t.push_back({"s", {1.0, T}});
+    t.push_back({"ms", {1e-3, T}});
+    t.push_back({"min", {60.0, T}});
+    t.push_back({"h", {3600.0, T}});
+    t.push_back({"Hz", {1.0, dim(0, 0, -1)}});
+    t.push_back({"K", {1.0, K}});
+    t.push_back({"rad", {1.0, A}});
+    t.push_back({"deg", {pi / 180.0, A}});
+    t.push_back({"rev", {2.0 * pi, A}});
+    t.push_back({"rpm", {2.0 * pi / 60.0, dim(0, 0, -1, 0, 1)}});
+    t.push_back({"N", {1.0, F}});
+    t.push_back({"kN", {1e3, F}});
+    t.push_back({"J", {1.0, E}});
+    t.push_back({"kJ", {1e3, E}});
+    t.push_back({"mJ", {1e-3, E}});
+    t.push_back({"W", {1.0, P}});
+    t.push_back({"kW", {1e3, P}});
+    t.push_back({"mW", {1e-3, P}});
+    t.push_back({"Pa", {1.0, Pa}});
+    t.push_back({"kPa", {1e3, Pa}});
+    t.push_back({"MPa", {1e6, Pa}});
+    t.push_back({"GPa", {1e9, Pa}});
+    t.push_back({"%", {0.01, none}});
+    t.push_back({"1", {1.0, none}});
     return t;
   }();
+  return list;
+}
+
+const std::map<std::string, Symbol>& symbols() {
+  static const std::map<std::string, Symbol> table(symbol_list().begin(), symbol_list().end());
   return table;
 }
 
@@ -222,7 +231,49 @@ Unit parse_unit(const std::string& expr_in) {
   return Parser(expr).parse_all();
 }
 
-double to_si(const std::string& text_in, const std::string& expected_si_unit) {
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Name of a common dimension for messages ("length"), empty for the others.
+std::string dimension_name(const Dimension& d) {
+  static const std::vector<std::pair<Dimension, const char*>> names = {
+      {dim(1, 0, 0), "length"},        {dim(0, 1, 0), "mass"},          {dim(0, 0, 1), "time"},
+      {dim(0, 0, 0, 1), "temperature"}, {dim(0, 0, 0, 0, 1), "angle"},   {dim(0, 0, -1), "frequency"},
+      {dim(0, 0, -1, 0, 1), "angular speed"}, {dim(1, 1, -2), "force"}, {dim(2, 1, -2), "energy"},
+      {dim(2, 1, -3), "power"},         {dim(-1, 1, -2), "pressure"}};
+  for (const auto& [dd, name] : names)
+    if (dd == d) return name;
+  return "";
+}
+
+// The hint of the missing-unit message: the units a value of this dimension
+// can be written in, with no number (the value's scale is not known, so no
+// "133.5 m" for what is likely 133.5 mm).
+std::string unit_hint(const Dimension& d, const std::string& expected_si_unit, bool difference) {
+  std::vector<std::string> names;
+  for (const auto& [sym, s] : symbol_list())
+    if (s.dim == d && d != Dimension{}) names.push_back(sym);
+  if (d == dim(0, 0, 0, 1) && !difference) {
+    names.push_back("degC");
+    names.push_back("degF");
+  }
+  const std::string what = dimension_name(d);
+  if (names.empty() || what.empty())
+    return "write the value with a unit of " + expected_si_unit + " or an equivalent unit expression";
+  if (std::find(names.begin(), names.end(), expected_si_unit) == names.end())
+    names.insert(names.begin(), expected_si_unit);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return "write the value with a " + what + (difference ? " difference" : "") + " unit (" +
+         (names.size() == 1 ? list : "one of " + list) + ")";
+}
+
+double convert(const std::string& text_in, const std::string& expected_si_unit, bool difference) {
   const std::string text = trim(text_in);
   const Unit expected = parse_unit(expected_si_unit);
   const char* begin = text.c_str();
@@ -236,16 +287,36 @@ double to_si(const std::string& text_in, const std::string& expected_si_unit) {
   const std::string unit_text = trim(std::string(end));
   if (unit_text.empty()) {
     if (expected.dim == Dimension{} && expected.scale == 1.0) return value;
-    throw std::invalid_argument("missing unit in '" + text + "': write it with a unit of " +
-                                expected_si_unit + ", e.g. '" + text + " " + expected_si_unit +
-                                "'");
+    throw std::invalid_argument("missing unit in '" + text + "': " +
+                                unit_hint(expected.dim, expected_si_unit, difference));
   }
   const Unit u = parse_unit(unit_text);
   if (u.dim != expected.dim)
     throw std::invalid_argument("unit '" + unit_text + "' has dimension " + u.dim.str() +
                                 ", expected that of " + expected_si_unit + " (" +
                                 expected.dim.str() + ")");
+  if (difference) {
+    // A difference converts by the scale alone; an offset unit names a point
+    // of its scale, so "10 degC" here is a user's mistake, not 10 K.
+    if (u.offset != 0.0)
+      throw std::invalid_argument("a temperature difference must be given in K (" + text +
+                                  " is an absolute temperature; write " + fmt(value * u.scale) + " K)");
+    return value * u.scale / expected.scale;
+  }
   return (value * u.scale + u.offset - expected.offset) / expected.scale;
+}
+
+}  // namespace
+
+double to_si(const std::string& text, const std::string& expected_si_unit) {
+  return convert(text, expected_si_unit, false);
+}
+
+double difference_to_si(const std::string& text, const std::string& expected_si_unit) {
+  const Unit expected = parse_unit(expected_si_unit);
+  if (expected.offset != 0.0)
+    throw std::invalid_argument("the unit of a difference must not be an offset unit, got '" + expected_si_unit + "'");
+  return convert(text, expected_si_unit, true);
 }
 
 double from_si(double value_si, const std::string& unit) {

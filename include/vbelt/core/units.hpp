@@ -10,7 +10,9 @@
 // following factor (or a parenthesised group) in the denominator. Angles are
 // tracked as their own dimension so that "30 mm" is rejected where an angle
 // is expected. Temperatures: "K" is absolute; "degC"/"°C" (and "degF") are
-// accepted only alone, for absolute temperatures.
+// accepted only alone, for absolute temperatures. A temperature difference
+// (a halving interval, a rise) is read with difference_to_si(), which takes
+// K only: "10 degC" names the point 283.15 K, not an interval of 10 K.
 #pragma once
 
 #include <array>
@@ -41,8 +43,15 @@ Unit parse_unit(const std::string& expr);
 /// Parse "<number> <unit>" and convert to SI, checking that its dimension
 /// equals that of `expected_si_unit` (e.g. "m", "kg m^2", "N m/rad").
 /// A bare number is accepted only when the expected unit is dimensionless
-/// ("1"). Throws std::invalid_argument with a user-facing message.
+/// ("1"). Throws std::invalid_argument with a user-facing message; a
+/// missing unit's message lists the units of the expected dimension
+/// (it never guesses the value's scale).
 double to_si(const std::string& text, const std::string& expected_si_unit);
+
+/// As to_si() for a difference of two values (ΔT [K]): converted by the
+/// unit's scale alone, and units with an offset (degC, degF: points of
+/// their scales) are rejected with a message giving the value in K.
+double difference_to_si(const std::string& text, const std::string& expected_si_unit);
 
 /// Convert an SI value to the unit `unit` (e.g. from K to "degC").
 double from_si(double value_si, const std::string& unit);

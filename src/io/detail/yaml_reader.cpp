@@ -90,15 +90,27 @@ std::optional<YAML::Node> MapReader::opt_node(const std::string& key) {
   return n;
 }
 
-double quantity_of(const YAML::Node& n, const std::string& file, const std::string& key,
-                   const std::string& si_unit) {
+namespace {
+double convert(const YAML::Node& n, const std::string& file, const std::string& key, const std::string& si_unit,
+               bool difference) {
   if (!n.IsScalar())
     throw InvalidInput(location(n, file), key, "expected a value with a unit of " + si_unit);
   try {
-    return units::to_si(n.Scalar(), si_unit);
+    return difference ? units::difference_to_si(n.Scalar(), si_unit) : units::to_si(n.Scalar(), si_unit);
   } catch (const std::invalid_argument& e) {
     throw InvalidInput(location(n, file), key, e.what());
   }
+}
+}  // namespace
+
+double quantity_of(const YAML::Node& n, const std::string& file, const std::string& key,
+                   const std::string& si_unit) {
+  return convert(n, file, key, si_unit, false);
+}
+
+double quantity_difference_of(const YAML::Node& n, const std::string& file, const std::string& key,
+                              const std::string& si_unit) {
+  return convert(n, file, key, si_unit, true);
 }
 
 double MapReader::quantity(const std::string& key, const std::string& si_unit) {
@@ -113,6 +125,17 @@ std::optional<double> MapReader::opt_quantity(const std::string& key, const std:
 
 double MapReader::quantity_or(const std::string& key, const std::string& si_unit, double fallback) {
   auto v = opt_quantity(key, si_unit);
+  return v ? *v : fallback;
+}
+
+std::optional<double> MapReader::opt_quantity_difference(const std::string& key, const std::string& si_unit) {
+  auto n = opt_node(key);
+  if (!n) return std::nullopt;
+  return quantity_difference_of(*n, file_, key_path(key), si_unit);
+}
+
+double MapReader::quantity_difference_or(const std::string& key, const std::string& si_unit, double fallback) {
+  auto v = opt_quantity_difference(key, si_unit);
   return v ? *v : fallback;
 }
 

@@ -43,6 +43,11 @@ class MapReader {
   double quantity(const std::string& key, const std::string& si_unit);
   std::optional<double> opt_quantity(const std::string& key, const std::string& si_unit);
   double quantity_or(const std::string& key, const std::string& si_unit, double fallback);
+  /// A temperature DIFFERENCE (halving interval, rise) converted to SI:
+  /// K only, since degC/degF name points of their scales ("10 degC" is
+  /// 283.15 K); such a value is an error suggesting K.
+  std::optional<double> opt_quantity_difference(const std::string& key, const std::string& si_unit);
+  double quantity_difference_or(const std::string& key, const std::string& si_unit, double fallback);
   /// A sequence of quantities, e.g. centre: [0 mm, 0 mm]; `size` 0 = any length.
   std::vector<double> quantity_list(const std::string& key, const std::string& si_unit,
                                     std::size_t size = 0);
@@ -76,6 +81,10 @@ class MapReader {
 /// Quantity from a scalar node (used for list items); `key` for messages.
 double quantity_of(const YAML::Node& n, const std::string& file, const std::string& key,
                    const std::string& si_unit);
+
+/// As quantity_of() for a difference (see MapReader::opt_quantity_difference).
+double quantity_difference_of(const YAML::Node& n, const std::string& file, const std::string& key,
+                              const std::string& si_unit);
 
 /// Parse YAML text, converting parser errors to InvalidInput with the place.
 YAML::Node load_yaml_text(const std::string& text, const std::string& file);

@@ -136,3 +136,14 @@ TEST(YamlInput, CaseErrorsAndOverrides) {
   EXPECT_NEAR(t.cases[0].drive.ambient.temperature, 303.15, 1e-9);
   EXPECT_NEAR(t.cases[0].drive.pulleys[t.cases[0].drive.pulley_index("driven2")].radius, 0.085, 1e-12);
 }
+
+// A diameter without its unit: the message names the place and the key and
+// lists the length units; it never suggests "133.5 m" (a 133.5 m pulley).
+TEST(YamlInput, MissingUnitHintDoesNotGuessTheScale) {
+  const std::string m = error_of(replace(kDrive, "pitch_diameter: 100 mm", "pitch_diameter: 133.5"));
+  EXPECT_NE(m.find("drive.yaml:6:21: key 'pulleys[0].pitch_diameter': missing unit in '133.5'"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("mm"), std::string::npos) << m;
+  EXPECT_EQ(m.find("133.5 m "), std::string::npos) << m;
+  EXPECT_EQ(m.find("133.5 m'"), std::string::npos) << m;
+}
