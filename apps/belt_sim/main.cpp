@@ -18,8 +18,10 @@
 namespace {
 
 void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseResult>& results) {
-  std::printf("%-8s %6s %9s %9s %9s %9s %8s %9s %9s %10s %8s\n", "case", "rpm", "M_Nm", "P_ext_W", "P_int_W",
-              "Pf_W/m2", "h_b", "T_st_C", "t_st_s", "T_lump_C", "life");
+  // T_sens/T_hot: steady temperature at the sensor point and at the hottest node.
+  std::printf("%-8s %6s %9s %9s %9s %9s %8s %9s %9s %9s %10s %8s\n", "case", "rpm", "M_Nm", "P_ext_W", "P_int_W",
+              "Pf_W/m2", "h_b", "T_sens_C", "T_hot_C", "t_st_s", "T_lump_C", "life");
+  std::string life_at;
   for (const auto& r : results) {
     double torque = 0;
     for (const auto& [n, m] : r.torque_Nm) torque += m;
@@ -27,10 +29,12 @@ void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt
       std::printf("%-8s %6.0f %9.1f  FAILED: %s\n", r.id.c_str(), r.speed_rpm, torque, r.error.c_str());
       continue;
     }
-    std::printf("%-8s %6.0f %9.1f %9.2f %9.2f %9.1f %8.2f %9.2f %9.0f %10.2f %8.3f\n", r.id.c_str(), r.speed_rpm,
-                torque, r.losses.external_total(), r.losses.internal, r.Pf_bar, r.h_b, r.T_steady_C, r.t_steady_s,
-                r.T_steady_lumped_C, r.life_factor);
+    std::printf("%-8s %6.0f %9.1f %9.2f %9.2f %9.1f %8.2f %9.2f %9.2f %9.0f %10.2f %8.3f\n", r.id.c_str(),
+                r.speed_rpm, torque, r.losses.external_total(), r.losses.internal, r.Pf_bar, r.h_b, r.T_steady_C,
+                r.T_hotspot_C, r.t_steady_s, r.T_steady_lumped_C, r.life_factor);
+    life_at = r.life_temperature;
   }
+  if (!life_at.empty()) std::printf("life: L(T)/L_ref at the steady %s temperature (settings.life.temperature)\n", life_at.c_str());
   (void)table;
 }
 
@@ -82,7 +86,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.footer(
       "Settings: a case table may hold `settings:` (losses, load_profile, duration, time_step, element_size,\n"
-      "element_order, pulley_coupling, contact_conductance, dynamics: {...}, life: {...});\n"
+      "element_order, pulley_coupling, contact_conductance, dynamics: {...}, life: {..., temperature});\n"
       "command-line options override them. Every value in input files carries its unit (e.g. '133.5 mm').\n"
       "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
   try {

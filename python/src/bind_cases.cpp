@@ -110,7 +110,10 @@ void bind_pipeline(py::module_& m) {
       .def_readonly("Ph_bar", &CaseResult::Ph_bar, "Volumetric source [W/m^3].")
       .def_readonly("h_b", &CaseResult::h_b, "Convection coefficient [W/(m^2 K)].")
       .def_readonly("belt_speed", &CaseResult::belt_speed, "Pitch-line speed [m/s].")
-      .def_readonly("T_steady_C", &CaseResult::T_steady_C, "Steady belt temperature [degC].")
+      .def_readonly("T_steady_C", &CaseResult::T_steady_C,
+                    "Steady temperature at the sensor point (top-surface midpoint) [degC].")
+      .def_readonly("T_hotspot_C", &CaseResult::T_hotspot_C, "Steady hot spot: hottest node of the section [degC].")
+      .def_readonly("T_mean_steady_C", &CaseResult::T_mean_steady_C, "Steady area-mean temperature [degC].")
       .def_readonly("t_steady_s", &CaseResult::t_steady_s, "Time to steady state [s].")
       .def_readonly("T_max_transient_C", &CaseResult::T_max_transient_C, "[degC].")
       .def_readonly("T_steady_lumped_C", &CaseResult::T_steady_lumped_C, "Steady lumped balance, eq. 2 [degC].")
@@ -136,8 +139,12 @@ void bind_pipeline(py::module_& m) {
       .def_property_readonly(
           "mesh", [](const CaseResult& r) { return std::const_pointer_cast<thermal::Mesh>(r.mesh); },
           "The section Mesh the fields live on (None if the thermal stage did not run).")
-      .def_readonly("life_factor", &CaseResult::life_factor, "L(T_steady)/L_ref [-].")
-      .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient, "Miner damage of the transient [-].")
+      .def_readonly("life_temperature", &CaseResult::life_temperature,
+                    "Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.")
+      .def_readonly("T_life_C", &CaseResult::T_life_C, "The steady temperature the life rates (see life_temperature) [degC].")
+      .def_readonly("life_factor", &CaseResult::life_factor, "L(T_life)/L_ref [-].")
+      .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient,
+                    "Miner damage of the transient history of the same temperature [-].")
       .def_readonly("timings", &CaseResult::timings, "List of StageTiming.")
       .def_readonly("belt_state", &CaseResult::belt_state, "The belt at the end of the dynamics run (BeltState; empty otherwise).")
       .def_readonly("belt_state_pulleys", &CaseResult::belt_state_pulleys, "Pulley names belt_state.contact_pulley indexes.")

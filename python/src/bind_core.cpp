@@ -84,6 +84,9 @@ void init_core(py::module_& m) {
         "Parse '<number> <unit>' (e.g. '133.5 mm') and convert it to SI, checking that its "
         "dimension equals that of `expected_si_unit` (e.g. 'm', 'kg m^2', 'N m/rad'). "
         "Raises ValueError naming the bad symbol or dimension.");
+  u.def("difference_to_si", &units::difference_to_si, py::arg("text"), py::arg("expected_si_unit"),
+        "As to_si, for a difference of two values (a temperature difference in K): converted by the scale "
+        "alone; degC/degF (points of their scales) raise ValueError suggesting K.");
   u.def("from_si", &units::from_si, py::arg("value_si"), py::arg("unit"),
         "Convert an SI value to `unit` (e.g. 300.0 K to 'degC').");
   u.def("si_scale", [](const std::string& expr) {

@@ -13,6 +13,13 @@ void init_life(py::module_& m) {
       .value("ARRHENIUS", LifeModel::Arrhenius, "L = L_ref exp((E_a/R)(1/T - 1/T_ref)).")
       .finalize();
 
+  py::native_enum<LifeTemperature>(m, "LifeTemperature", "enum.Enum",
+                                   "Which steady temperature of the section the case pipeline rates.")
+      .value("HOT_SPOT", LifeTemperature::HotSpot, "The hottest node of the section (default).")
+      .value("SENSOR", LifeTemperature::Sensor, "The top-surface point the rig's infrared sensor reads.")
+      .value("MEAN", LifeTemperature::Mean, "The area mean over the section.")
+      .finalize();
+
   py::class_<LifeOptions> o(m, "LifeOptions", "Options of the life model.");
   def_kwargs_init<LifeOptions>(o);
   o.def_readwrite("model", &LifeOptions::model, "LifeModel.")
@@ -20,6 +27,8 @@ void init_life(py::module_& m) {
       .def_readwrite("reference_life", &LifeOptions::reference_life, "L_ref at T_ref [s].")
       .def_readwrite("halving_interval", &LifeOptions::halving_interval, "dT_h [K] (halving rule).")
       .def_readwrite("activation_energy", &LifeOptions::activation_energy, "E_a [J/mol] (Arrhenius).")
+      .def_readwrite("temperature", &LifeOptions::temperature,
+                     "LifeTemperature the case pipeline rates (steady value and transient history).")
       .def("validate", &LifeOptions::validate, "Raise InvalidInputError naming a bad field.");
 
   auto vectorize = [](double (*f)(double, const LifeOptions&)) {

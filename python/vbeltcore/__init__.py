@@ -37,7 +37,7 @@ from ._core import (  # noqa: F401
     PaperCase, PaperTableVIIIRow, PaperReference, load_paper_reference,
     QuasiStaticOptions, QuasiStaticResult, quasi_static,
     # life
-    LifeModel, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
+    LifeModel, LifeTemperature, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
     # thermal
     Material, Mesh, MeshOptions, SectionGeometry, GmshReadOptions, make_section_mesh, make_rectangle_mesh,
     make_quadratic, fig1_layers, section_geometry, top_midpoint, read_gmsh, evaluate,
@@ -65,7 +65,7 @@ def summary_records(table: CaseTable, results: list) -> list[dict]:
     for r in results:
         rec = {}
         for key, text in zip(header, summary_row(table, r)):
-            if key in ("case", "status", "error") or text == "":
+            if key in ("case", "status", "life_temperature", "error") or text == "":
                 rec[key] = text if text != "" else None
             else:
                 rec[key] = float(text)

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -1890,6 +1890,16 @@ class LifeModel(enum.Enum):
     @classmethod
     def __new__(cls, value):
         ...
+class LifeTemperature(enum.Enum):
+    """
+    Which steady temperature of the section the case pipeline rates.
+    """
+    HOT_SPOT: typing.ClassVar[LifeTemperature]
+    MEAN: typing.ClassVar[LifeTemperature]
+    SENSOR: typing.ClassVar[LifeTemperature]
+    @classmethod
+    def __new__(cls, value):
+        ...
 class LifeOptions:
     """
     Options of the life model.
@@ -1955,6 +1965,14 @@ class LifeOptions:
         """
     @reference_temperature.setter
     def reference_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def temperature(self) -> LifeTemperature:
+        """
+        LifeTemperature the case pipeline rates (steady value and transient history).
+        """
+    @temperature.setter
+    def temperature(self, arg0: LifeTemperature) -> None:
         ...
 class DutyPoint:
     """
@@ -4248,6 +4266,16 @@ class CaseResult:
         Volumetric source [W/m^3].
         """
     @property
+    def T_hotspot_C(self) -> float:
+        """
+        Steady hot spot: hottest node of the section [degC].
+        """
+    @property
+    def T_life_C(self) -> float:
+        """
+        The steady temperature the life rates (see life_temperature) [degC].
+        """
+    @property
     def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4263,6 +4291,11 @@ class CaseResult:
         float64 (k,) [degC].
         """
     @property
+    def T_mean_steady_C(self) -> float:
+        """
+        Steady area-mean temperature [degC].
+        """
+    @property
     def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4270,7 +4303,7 @@ class CaseResult:
     @property
     def T_steady_C(self) -> float:
         """
-        Steady belt temperature [degC].
+        Steady temperature at the sensor point (top-surface midpoint) [degC].
         """
     @property
     def T_steady_lumped_C(self) -> float:
@@ -4300,7 +4333,7 @@ class CaseResult:
     @property
     def consumed_life_transient(self) -> float:
         """
-        Miner damage of the transient [-].
+        Miner damage of the transient history of the same temperature [-].
         """
     @property
     def coupling_dT_early_C(self) -> float:
@@ -4336,7 +4369,12 @@ class CaseResult:
     @property
     def life_factor(self) -> float:
         """
-        L(T_steady)/L_ref [-].
+        L(T_life)/L_ref [-].
+        """
+    @property
+    def life_temperature(self) -> str:
+        """
+        Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.
         """
     @property
     def losses(self) -> PowerLosses:
@@ -4661,6 +4699,11 @@ __version__: str = '0.1.0'
 
 class units:
     """Unit conversion at the input edge (vbelt/core/units.hpp)."""
+    @staticmethod
+    def difference_to_si(text: str, expected_si_unit: str) -> float:
+        """
+        As to_si, for a difference of two values (a temperature difference in K): converted by the scale alone; degC/degF (points of their scales) raise ValueError suggesting K.
+        """
     @staticmethod
     def from_si(value_si: typing.SupportsFloat | typing.SupportsIndex, unit: str) -> float:
         """

@@ -101,6 +101,10 @@ PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
     o.life.reference_life = lr.quantity_or("reference_life", "s", o.life.reference_life);
     o.life.halving_interval = lr.quantity_difference_or("halving_interval", "K", o.life.halving_interval);
     o.life.activation_energy = lr.quantity_or("activation_energy", "J/mol", o.life.activation_energy);
+    if (auto t = lr.opt_choice("temperature", {"hot_spot", "sensor", "mean"}))
+      o.life.temperature = *t == "sensor" ? life::LifeTemperature::Sensor
+                           : *t == "mean" ? life::LifeTemperature::Mean
+                                          : life::LifeTemperature::HotSpot;
     lr.finish();
   }
   r.finish();
@@ -161,9 +165,18 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
 
     stage = "life";
     t0 = Clock::now();
-    r.life_factor = life::life_factor(units::celsius(r.T_steady_C), options.life);
-    std::vector<double> TK(r.T_max_C.size());
-    std::transform(r.T_max_C.begin(), r.T_max_C.end(), TK.begin(), [](double v) { return units::celsius(v); });
+    // The temperature settings.life.temperature names, steady and as history.
+    const auto which = options.life.temperature;
+    r.life_temperature = life::to_string(which);
+    r.T_life_C = which == life::LifeTemperature::Sensor ? r.T_steady_C
+                 : which == life::LifeTemperature::Mean ? r.T_mean_steady_C
+                                                        : r.T_hotspot_C;
+    const auto& history = which == life::LifeTemperature::Sensor ? r.T_sensor_C
+                          : which == life::LifeTemperature::Mean ? r.T_mean_C
+                                                                 : r.T_max_C;
+    r.life_factor = life::life_factor(units::celsius(r.T_life_C), options.life);
+    std::vector<double> TK(history.size());
+    std::transform(history.begin(), history.end(), TK.begin(), [](double v) { return units::celsius(v); });
     r.consumed_life_transient = life::miner_damage(r.time_s, TK, options.life);
     mark(stage, t0);
     r.ok = true;
@@ -238,9 +251,10 @@ std::vector<std::string> summary_header(const CaseTable& table) {
   h.push_back("tensioner_angle_deg");
   for (const auto& n : pulley_names(table)) h.push_back("P_ext_" + n + "_W");
   for (const char* k : {"P_ext_total_W", "P_int_W", "alpha", "belt_speed_m_s", "Pf_bar_W_m2", "Ph_bar_W_m3",
-                        "h_b_W_m2K", "T_steady_C", "T_steady_lumped_C", "t_steady_s", "T_max_transient_C",
-                        "coupling_dT_early_C", "life_factor", "consumed_life_transient"})
+                        "h_b_W_m2K", "T_steady_C", "T_hotspot_C", "T_mean_steady_C", "T_steady_lumped_C", "t_steady_s",
+                        "T_max_transient_C", "coupling_dT_early_C", "life_factor", "consumed_life_transient"})
     h.push_back(k);
+  h.push_back("life_temperature");
   h.push_back("error");
   return h;
 }
@@ -264,9 +278,10 @@ std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r
     row.push_back(number(v));
   }
   for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
-                   r.T_steady_C, r.T_steady_lumped_C, r.t_steady_s, r.T_max_transient_C, r.coupling_dT_early_C,
-                   r.life_factor, r.consumed_life_transient})
+                   r.T_steady_C, r.T_hotspot_C, r.T_mean_steady_C, r.T_steady_lumped_C, r.t_steady_s,
+                   r.T_max_transient_C, r.coupling_dT_early_C, r.life_factor, r.consumed_life_transient})
     row.push_back(number(v));
+  row.push_back(r.life_temperature);
   row.push_back("");
   return row;
 }

@@ -80,7 +80,7 @@ struct ThermalRun {
   std::vector<double> t, tmax, tmean, tsens;
   std::vector<std::vector<double>> pulley_T;  // [K]
   std::vector<double> final_field, steady_field;
-  double steady_sensor = 0.0;
+  double steady_sensor = 0.0, steady_max = 0.0, steady_mean = 0.0;  // [K]
   double time_to_steady = std::nan("");
 };
 
@@ -175,6 +175,7 @@ class CoupledSection {
   }
 
   double sensor(const std::vector<double>& field) const { return thermal::evaluate(mesh_, field, loc_); }
+  double mean(const std::vector<double>& field) const { return solver_->mean_temperature(field); }
   const std::vector<double>& field() const { return solver_->temperature(); }
 
  private:
@@ -197,6 +198,8 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
   ThermalRun run;
   run.steady_field = sec.steady();
   run.steady_sensor = sec.sensor(run.steady_field);
+  run.steady_max = *std::max_element(run.steady_field.begin(), run.steady_field.end());
+  run.steady_mean = sec.mean(run.steady_field);
   const double band = std::max(band_abs, band_rel * std::abs(run.steady_sensor - Ta));
   sec.record(run);
   const int min_steps = static_cast<int>(std::ceil(min_duration / dt - 1e-9));
@@ -269,6 +272,8 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   r.final_field_K = run.final_field;
   r.steady_field_K = run.steady_field;
   r.T_steady_C = to_C(run.steady_sensor);
+  r.T_hotspot_C = to_C(run.steady_max);
+  r.T_mean_steady_C = to_C(run.steady_mean);
   r.t_steady_s = run.time_to_steady;
   if (o.settle && !std::isfinite(r.t_steady_s))
     throw SolverError("the section did not reach its steady temperature within " +

@@ -10,6 +10,15 @@ namespace {
 constexpr double gas_constant = 8.314462618;  // [J/(mol K)]
 }
 
+const char* to_string(LifeTemperature t) {
+  switch (t) {
+    case LifeTemperature::HotSpot: return "hot_spot";
+    case LifeTemperature::Sensor: return "sensor";
+    case LifeTemperature::Mean: return "mean";
+  }
+  return "?";
+}
+
 void LifeOptions::validate() const {
   require(reference_temperature > 0.0,
           "life.reference_temperature must be > 0 K, got " + std::to_string(reference_temperature));

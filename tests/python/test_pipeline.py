@@ -106,6 +106,41 @@ def test_write_results_and_plots(small, tmp_path):
         assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
 
 
+def test_life_temperature_choice(small, tmp_path):
+    """Life at the steady hot spot by default, at the sensor with LifeTemperature.SENSOR (halving rule by hand)."""
+    table, results = small
+    r = results[1]
+    factor = lambda T_C: 2.0 ** (-(T_C - 40.0) / 10.0)  # noqa: E731  L/L_ref, T_ref 40 degC, dT_h 10 K
+    assert r.T_hotspot_C == pytest.approx(r.steady_field_K.max() - 273.15, abs=1e-9)
+    assert r.T_hotspot_C >= r.T_steady_C and r.T_hotspot_C > r.T_mean_steady_C
+    assert r.life_temperature == "hot_spot" and r.T_life_C == r.T_hotspot_C
+    assert r.life_factor == pytest.approx(factor(r.T_hotspot_C), rel=1e-12)
+    rec = vb.summary_records(table, results)[1]
+    assert rec["life_temperature"] == "hot_spot" and rec["T_hotspot_C"] == pytest.approx(r.T_hotspot_C, rel=1e-9)
+
+    (tmp_path / "s.yaml").write_text("drive: x.yaml\nsettings:\n  losses: given\n  life: {temperature: sensor}\ncases: []\n")
+    opts = vb.read_settings(tmp_path / "s.yaml")
+    assert opts.life.temperature == vb.LifeTemperature.SENSOR
+    assert opts.life.to_dict()["temperature"] == "sensor"
+    assert vb.LifeOptions.from_dict({"temperature": "mean"}).temperature == vb.LifeTemperature.MEAN
+    base = vb.read_settings(table.source_file)
+    base.life.temperature = vb.LifeTemperature.SENSOR
+    s = vb.run_case(table.case("10"), base)
+    assert s.life_temperature == "sensor"
+    assert s.life_factor == pytest.approx(factor(s.T_steady_C), rel=1e-12)
+    assert s.life_factor > r.life_factor
+
+    (tmp_path / "s.yaml").write_text("drive: x.yaml\nsettings:\n  life: {temperature: top}\ncases: []\n")
+    with pytest.raises(vb.InvalidInputError, match=r"settings\.life\.temperature.*hot_spot, sensor, mean"):
+        vb.read_settings(tmp_path / "s.yaml")
+
+
+def test_temperature_difference_units():
+    assert vb.units.difference_to_si("10 K", "K") == 10.0
+    with pytest.raises(ValueError, match="write 10 K"):
+        vb.units.difference_to_si("10 degC", "K")
+
+
 def test_bad_options_raise():
     table = vb.load_case_table(SMALL_TABLE)
     with pytest.raises(vb.InvalidInputError, match="element_order"):

@@ -4,7 +4,8 @@
 // loss values given in the case file) → equivalent thermal loads (profile
 // physical or paper, DESIGN §6) → transient cross-section FEM from ambient
 // (optionally coupled to lumped pulley temperatures, DESIGN §8) plus a
-// direct steady solve → life (DESIGN §9).
+// direct steady solve → life (DESIGN §9) at the temperature
+// settings.life.temperature names (the steady hot spot by default).
 //
 // Pulley thermal coupling (DESIGN §8), per pulley j (lumped, uniform T_j):
 //   C_j dT_j/dt = (1 − α) P_f,j − h_p A_p,j (T_j − T_a) − Q_j,
@@ -87,8 +88,13 @@ struct CaseResult {
   losses::PowerLosses losses;
   // loads
   double alpha = 0.0, Pf_bar = 0.0, Ph_bar = 0.0, h_b = 0.0, belt_speed = 0.0;
-  // thermal (°C for temperatures)
-  double T_steady_C = 0.0, t_steady_s = 0.0, T_max_transient_C = 0.0;
+  // thermal (°C for temperatures). Three steady temperatures of the direct
+  // steady field: at the sensor (the top-surface point the rig's infrared
+  // sensor reads), the hot spot (hottest node) and the area mean.
+  double T_steady_C = 0.0;                   ///< steady temperature at the sensor point
+  double T_hotspot_C = 0.0;                  ///< steady hot spot: max over the nodes
+  double T_mean_steady_C = 0.0;              ///< steady area mean ∫T dA / A
+  double t_steady_s = 0.0, T_max_transient_C = 0.0;
   double T_steady_lumped_C = 0.0;            ///< steady lumped balance (eq. 2)
   double coupling_dT_early_C = 0.0;          ///< max |T_coupled − T_uncoupled| over 0..early_window
   std::vector<double> time_s, T_max_C, T_mean_C, T_sensor_C;
@@ -98,8 +104,10 @@ struct CaseResult {
   std::vector<double> steady_field_K;        ///< direct steady field [K]
   std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
   // life
-  double life_factor = 0.0;                  ///< L(T_steady)/L_ref
-  double consumed_life_transient = 0.0;      ///< Miner damage of the transient history [-]
+  std::string life_temperature;              ///< which temperature life rates: hot_spot, sensor or mean
+  double T_life_C = 0.0;                     ///< the steady temperature the life rates
+  double life_factor = 0.0;                  ///< L(T_life)/L_ref
+  double consumed_life_transient = 0.0;      ///< Miner damage of the same temperature's history [-]
   std::vector<StageTiming> timings;
   std::string dynamics_report;               ///< status, revolutions, steps, residual (dynamics source)
   /// The belt at the end of the dynamics run (empty for the other loss

@@ -17,12 +17,23 @@ namespace vbelt::life {
 
 enum class LifeModel { HalvingRule, Arrhenius };
 
+/// Which temperature of the belt section the case pipeline rates (the
+/// functions below take the temperature they are given):
+///   HotSpot — the hottest node of the section (default: the rubber ages
+///             fastest there, so it limits the belt's life);
+///   Sensor  — the top-surface point the rig's infrared sensor reads;
+///   Mean    — the area mean over the section.
+enum class LifeTemperature { HotSpot, Sensor, Mean };
+/// "hot_spot", "sensor", "mean" (the spelling of settings.life.temperature).
+const char* to_string(LifeTemperature t);
+
 struct LifeOptions {
   LifeModel model = LifeModel::HalvingRule;
   double reference_temperature = 273.15 + 40.0;  ///< T_ref [K]
   double reference_life = 3600.0 * 5000.0;       ///< L_ref at T_ref [s] (5000 h)
   double halving_interval = 10.0;                ///< ΔT_h [K]
   double activation_energy = 80e3;               ///< E_a [J/mol] (Arrhenius only)
+  LifeTemperature temperature = LifeTemperature::HotSpot;  ///< rated by the case pipeline
   /// Throws InvalidInput naming the bad field and value.
   void validate() const;
 };

@@ -5,6 +5,7 @@
 // uncoupled model when the contact conductance is zero.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -207,5 +208,84 @@ TEST(Pipeline, DynamicsMethodSetting) {
     const std::string m = e.what();
     EXPECT_NE(m.find("settings.dynamics.method"), std::string::npos) << m;
     EXPECT_NE(m.find("steady"), std::string::npos) << m;
+  }
+}
+
+// Which temperature the life rates (settings.life.temperature): the steady
+// hot spot (hottest node) by default, or the sensor point / the area mean.
+// The life factor is checked against the halving rule written out here,
+// L/L_ref = 2^(−(T − T_ref)/ΔT_h), T_ref = 40 °C, ΔT_h = 10 K (the defaults),
+// and the transient Miner damage against D = ∫ dt / L(T(t)) (trapezoids in
+// 1/L) over the history of the same temperature.
+TEST(Pipeline, LifeRatesTheChosenTemperature) {
+  const auto table = io::load_case_table(data("two_cases.yaml"));
+  auto opts = cases::read_settings(data("two_cases.yaml"));
+  ASSERT_EQ(opts.loss_source, cases::LossSource::Given);
+  EXPECT_EQ(opts.life.temperature, life::LifeTemperature::HotSpot);
+  opts.duration = 60.0;
+  opts.settle = false;
+  const auto& c = table.cases[1];  // 600 rpm, 90 N m
+  auto factor = [](double T_C) { return std::pow(2.0, -(T_C - 40.0) / 10.0); };
+  auto damage = [](const std::vector<double>& t, const std::vector<double>& T_C) {
+    const double L_ref = 5000.0 * 3600.0;
+    double d = 0.0;
+    for (std::size_t i = 1; i < t.size(); ++i)
+      d += 0.5 * (t[i] - t[i - 1]) * (1.0 / (L_ref * std::pow(2.0, -(T_C[i] - 40.0) / 10.0)) +
+                                      1.0 / (L_ref * std::pow(2.0, -(T_C[i - 1] - 40.0) / 10.0)));
+    return d;
+  };
+
+  const auto hot = cases::run_case(c, opts);
+  ASSERT_TRUE(hot.ok) << hot.error;
+  const double field_max = *std::max_element(hot.steady_field_K.begin(), hot.steady_field_K.end()) - 273.15;
+  const double field_min = *std::min_element(hot.steady_field_K.begin(), hot.steady_field_K.end()) - 273.15;
+  EXPECT_NEAR(hot.T_hotspot_C, field_max, 1e-9);
+  EXPECT_GE(hot.T_hotspot_C, hot.T_steady_C);
+  EXPECT_GT(hot.T_hotspot_C, hot.T_mean_steady_C);
+  EXPECT_GT(hot.T_mean_steady_C, field_min);
+  EXPECT_EQ(hot.life_temperature, "hot_spot");
+  EXPECT_NEAR(hot.life_factor, factor(hot.T_hotspot_C), 1e-12 * factor(hot.T_hotspot_C));
+  EXPECT_NEAR(hot.consumed_life_transient, damage(hot.time_s, hot.T_max_C), 1e-9 * hot.consumed_life_transient);
+
+  // From the case file: temperature: sensor.
+  const auto path = (std::filesystem::temp_directory_path() / "vbelt_life_temperature.yaml").string();
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  life: {temperature: sensor}\ncases: []\n";
+  opts.life.temperature = cases::read_settings(path).life.temperature;
+  ASSERT_EQ(opts.life.temperature, life::LifeTemperature::Sensor);
+  const auto sensor = cases::run_case(c, opts);
+  ASSERT_TRUE(sensor.ok) << sensor.error;
+  EXPECT_EQ(sensor.life_temperature, "sensor");
+  EXPECT_NEAR(sensor.T_steady_C, hot.T_steady_C, 1e-12);
+  EXPECT_NEAR(sensor.life_factor, factor(sensor.T_steady_C), 1e-12 * factor(sensor.T_steady_C));
+  EXPECT_NEAR(sensor.consumed_life_transient, damage(sensor.time_s, sensor.T_sensor_C),
+              1e-9 * sensor.consumed_life_transient);
+  EXPECT_GT(sensor.life_factor, hot.life_factor);  // the sensor is cooler than the hot spot
+
+  opts.life.temperature = life::LifeTemperature::Mean;
+  const auto mean = cases::run_case(c, opts);
+  ASSERT_TRUE(mean.ok) << mean.error;
+  EXPECT_NEAR(mean.life_factor, factor(mean.T_mean_steady_C), 1e-12 * factor(mean.T_mean_steady_C));
+  EXPECT_NEAR(mean.consumed_life_transient, damage(mean.time_s, mean.T_mean_C), 1e-9 * mean.consumed_life_transient);
+
+  // The summary names the temperature the life rated.
+  const auto header = cases::summary_header(table);
+  const auto row = cases::summary_row(table, sensor);
+  for (const char* col : {"T_steady_C", "T_hotspot_C", "T_mean_steady_C", "life_temperature"})
+    ASSERT_NE(std::find(header.begin(), header.end(), col), header.end()) << col;
+  auto at = [&](const std::string& col) { return row[std::find(header.begin(), header.end(), col) - header.begin()]; };
+  EXPECT_EQ(at("life_temperature"), "sensor");
+  EXPECT_NEAR(std::stod(at("T_hotspot_C")), hot.T_hotspot_C, 1e-6 * hot.T_hotspot_C);
+
+  // A misspelt choice names the place, the key and the allowed values.
+  std::ofstream(path) << "drive: x.yaml\nsettings:\n  life: {temperature: hotspot}\ncases: []\n";
+  try {
+    cases::read_settings(path);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path + ":3:23: key 'settings.life.temperature': value 'hotspot' is not one of: hot_spot, "
+                            "sensor, mean"),
+              std::string::npos)
+        << m;
   }
 }
