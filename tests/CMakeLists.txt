@@ -26,6 +26,26 @@ if(VBELT_BUILD_APPS)
     --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady -q)
   add_test(NAME cli/bad_dynamics_method COMMAND ${expect} 2 "dynamics-method"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --dynamics-method fast)
+  # Progress from inside the long stages: plain lines on stderr when it is not
+  # a terminal; none with -q.
+  set(progress_args --case ${CMAKE_CURRENT_SOURCE_DIR}/data/progress_transient.yaml)
+  add_test(NAME cli/progress_dynamics COMMAND ${expect} 0
+    "^\\[ *[0-9.]+ s\\] case a +dynamics +[0-9]+%: t = [0-9.]+ s simulated \\(at most [0-9.]+ s\\), [0-9]+ revolutions"
+    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_dyn)
+  add_test(NAME cli/progress_thermal COMMAND ${expect} 0
+    "^\\[ *[0-9.]+ s\\] case a +thermal +[0-9]+%: coupled section: t = [0-9]+ s simulated"
+    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_th)
+  add_test(NAME cli/quiet_no_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_absent.sh 0
+    "simulated|done|\\[ *[0-9.]+ s\\]" $<TARGET_FILE:belt_sim> ${progress_args} -q
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_q)
+  # Beyond the friction capacity a case fails at once, naming the pulley.
+  add_test(NAME cli/capacity_fails_fast COMMAND ${expect} 1
+    "case 'heavy' failed in stage capacity: .*on pulley '[a-z0-9]+'.*e\\^\\(mu' theta\\)"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/overload.yaml
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload -q)
+  set_tests_properties(cli/capacity_fails_fast PROPERTIES TIMEOUT 20)
   set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
-    cli/steady_dynamics cli/bad_dynamics_method PROPERTIES LABELS regression)
+    cli/steady_dynamics cli/bad_dynamics_method cli/progress_dynamics cli/progress_thermal
+    cli/quiet_no_progress
+    cli/capacity_fails_fast PROPERTIES LABELS regression)
 endif()

@@ -3,9 +3,14 @@
 // Thin client: parse arguments (CLI11), call the library, report.
 #include <CLI/CLI.hpp>
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <string>
 
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
@@ -33,6 +38,59 @@ void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt
   }
   (void)table;
 }
+
+// The self-updating status line on a terminal (stderr): the running cases
+// and their last in-stage report, rewritten in place with '\r' and cleared
+// before any other output. Inactive (all calls no-ops but print) off-terminal.
+class StatusLine {
+ public:
+  explicit StatusLine(bool active) : active_(active) {
+#ifdef TIOCGWINSZ
+    winsize w{};
+    if (active_ && ioctl(fileno(stderr), TIOCGWINSZ, &w) == 0 && w.ws_col > 20) width_ = w.ws_col;
+#endif
+  }
+  bool active() const { return active_; }
+  void update(const std::string& id, const std::string& text) {
+    if (!active_) return;
+    running_[id] = text;
+    draw();
+  }
+  void remove(const std::string& id) { running_.erase(id); }
+  /// A line of ordinary output, above the status line.
+  void print(const char* line) {
+    erase();
+    std::fputs(line, stderr);
+    draw();
+  }
+  void clear() {
+    running_.clear();
+    erase();
+  }
+
+ private:
+  void erase() {
+    if (active_ && shown_) std::fputs("\r\033[K", stderr);
+    shown_ = false;
+  }
+  void draw() {
+    if (!active_ || running_.empty()) return;
+    std::string line;
+    for (const auto& [id, text] : running_) {
+      if (!line.empty()) line += " | ";
+      // one case alone gets its whole report, several share the width
+      line += id + ": " + (running_.size() == 1 ? text : text.substr(0, text.find(',')));
+    }
+    if (line.size() >= width_) line = line.substr(0, width_ - 1);
+    std::fputs(("\r\033[K" + line).c_str(), stderr);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  bool active_;
+  bool shown_ = false;
+  std::size_t width_ = 80;
+  std::map<std::string, std::string> running_;
+};
 
 }  // namespace
 
@@ -141,19 +199,44 @@ int main(int argc, char** argv) {
   log += std::string("losses: ") + cases::to_string(opts.loss_source) +
          ", load profile: " + opts.load_profile + ", pulley coupling: " + (opts.pulley_coupling ? "on" : "off") +
          ", jobs: " + std::to_string(jobs) + "\n";
+  // Progress on stderr: stage ends as lines; inside the long stages, on a
+  // terminal one self-updating status line of the running cases, otherwise
+  // a line per case every few seconds (also in the run log).
+  StatusLine status(!quiet && isatty(fileno(stderr)));
+  std::map<std::string, double> last_line;  // case/stage -> wall time of its last progress line [s]
+  constexpr double line_interval = 5.0;     // [s]
   cases::Progress progress = [&](const std::string& id, const std::string& stage, double case_elapsed) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     char buf[256];
     std::snprintf(buf, sizeof buf, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
                   case_elapsed);
     log += buf;  // run_table serialises progress calls
-    if (!quiet) std::fputs(buf, stderr);
+    if (stage.rfind("life", 0) == 0 || stage.find("FAILED") != std::string::npos) status.remove(id);
+    if (!quiet) status.print(buf);
+  };
+  cases::StageProgress stage_progress = [&](const std::string& id, const ProgressInfo& info, double case_elapsed) {
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double f = info.fraction();
+    char pct[16] = "";
+    if (f >= 0) std::snprintf(pct, sizeof pct, " %3.0f%%", 100.0 * f);
+    status.update(id, info.stage + pct + " " + info.text);
+    const std::string key = id + "/" + info.stage;  // a stage's first report at once, then every line_interval
+    auto it = last_line.find(key);
+    if (it != last_line.end() && total - it->second < line_interval) return;
+    last_line[key] = total;
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "[%7.1f s] case %-8s %s%s: %s (case %.1f s)\n", total, id.c_str(),
+                  info.stage.c_str(), pct, info.text.c_str(), case_elapsed);
+    log += buf;
+    if (!quiet && !status.active()) std::fputs(buf, stderr);
   };
   std::vector<cases::CaseResult> results;
   try {
-    results = cases::run_table(table, opts, jobs, progress);
+    results = cases::run_table(table, opts, jobs, progress, stage_progress);
+    status.clear();
     cases::write_results(out_dir, table, results);
   } catch (const Error& e) {
+    status.clear();
     std::cerr << "belt_sim: " << e.what() << "\n";
     return 2;
   }

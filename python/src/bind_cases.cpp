@@ -22,7 +22,20 @@ namespace {
 /// the run, and later calls are skipped.
 class SafeProgress {
  public:
-  explicit SafeProgress(std::optional<py::function> f) : f_(std::move(f)) {}
+  explicit SafeProgress(std::optional<py::function> f, std::optional<py::function> stage = std::nullopt)
+      : f_(std::move(f)), stage_(std::move(stage)) {}
+  cases::StageProgress get_stage() {
+    if (!stage_) return {};
+    return [this](const std::string& id, const ProgressInfo& info, double t) {
+      py::gil_scoped_acquire gil;
+      if (error_) return;
+      try {
+        (*stage_)(id, info, t);
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+    };
+  }
   cases::Progress get() {
     if (!f_) return {};
     return [this](const std::string& id, const std::string& stage, double t) {
@@ -39,16 +52,28 @@ class SafeProgress {
     if (error_) std::rethrow_exception(error_);
   }
   ~SafeProgress() {
-    if (f_) {
+    if (f_ || stage_) {
       py::gil_scoped_acquire gil;
       f_.reset();
+      stage_.reset();
     }
   }
 
  private:
-  std::optional<py::function> f_;
+  std::optional<py::function> f_, stage_;
   std::exception_ptr error_;
 };
+
+/// Case.settings / CaseTable.settings as an optional copy.
+template <class T>
+std::optional<cases::PipelineOptions> settings_get(const T& self) {
+  if (!self.settings) return std::nullopt;
+  return *self.settings;
+}
+template <class T>
+void settings_set(T& self, std::optional<cases::PipelineOptions> o) {
+  self.settings = o ? std::make_shared<const cases::PipelineOptions>(*o) : nullptr;
+}
 
 void bind_pipeline(py::module_& m) {
   using namespace vbelt::cases;
@@ -77,6 +102,8 @@ void bind_pipeline(py::module_& m) {
       .def_readwrite("contact_conductance", &PipelineOptions::contact_conductance, "h_c belt-groove [W/(m^2 K)].")
       .def_readwrite("default_face_width", &PipelineOptions::default_face_width, "Pulley width when not given [m].")
       .def_readwrite("early_window", &PipelineOptions::early_window, "Unsteady phase for the coupling report [s].")
+      .def_readwrite("progress_interval", &PipelineOptions::progress_interval,
+                     "Wall time between in-stage progress reports (stage_progress) [s].")
       .def_readwrite("life", &PipelineOptions::life, "LifeOptions.")
       .def("validate", &PipelineOptions::validate, "InvalidInputError naming the field, value and range.")
       .def("copy", [](const PipelineOptions& x) { return PipelineOptions(x); });
@@ -85,6 +112,15 @@ void bind_pipeline(py::module_& m) {
         [](const std::filesystem::path& p, const PipelineOptions& base) { return read_settings(p.string(), base); },
         "case_file"_a, py::arg_v("base", PipelineOptions{}, "PipelineOptions()"), release(),
         "PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.");
+
+  py::class_<ProgressInfo>(m, "ProgressInfo", "One progress report from inside a long stage (dynamics, thermal).")
+      .def_readonly("stage", &ProgressInfo::stage, "'dynamics' or 'thermal'.")
+      .def_readonly("current", &ProgressInfo::current, "Amount done, in `unit`.")
+      .def_readonly("target", &ProgressInfo::target, "Amount expected at most, in `unit` (0 if unknown).")
+      .def_readonly("unit", &ProgressInfo::unit, "'s' (simulated time) or 'iterations'.")
+      .def_readonly("text", &ProgressInfo::text, "Short human-readable line.")
+      .def_property_readonly("fraction", &ProgressInfo::fraction, "current/target in [0, 1]; -1 if unknown.")
+      .def("__repr__", [](const ProgressInfo& i) { return "ProgressInfo('" + i.stage + "', '" + i.text + "')"; });
 
   py::class_<StageTiming>(m, "StageTiming", "Wall time of one pipeline stage.")
       .def_readonly("stage", &StageTiming::stage)
@@ -149,36 +185,41 @@ void bind_pipeline(py::module_& m) {
       });
 
   m.def("run_case",
-        [](const Case& c, const PipelineOptions& o, std::optional<py::function> progress) {
-          SafeProgress p(std::move(progress));
+        [](const Case& c, std::optional<PipelineOptions> o, std::optional<py::function> progress,
+           std::optional<py::function> stage_progress) {
+          SafeProgress p(std::move(progress), std::move(stage_progress));
           CaseResult r;
           {
             py::gil_scoped_release unlock;
-            r = run_case(c, o, p.get());
+            r = run_case(c, o ? *o : c.settings ? *c.settings : PipelineOptions{}, p.get(), p.get_stage());
           }
           p.rethrow();
           return r;
         },
-        "case"_a, py::arg_v("options", PipelineOptions{}, "PipelineOptions()"), "progress"_a = py::none(),
-        "Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the "
-        "result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).");
+        "case"_a, "options"_a = py::none(), "progress"_a = py::none(), "stage_progress"_a = py::none(),
+        "Run one case: layout, losses, loads, transient + steady FEM, life. Without `options` the `settings:` "
+        "of the case table the case was loaded from are used (Case.settings; defaults if it has none), as "
+        "belt_sim does. Case failures are reported in the result (ok, error); invalid options raise "
+        "InvalidInputError. progress(case_id, stage, seconds) at each stage's end; stage_progress(case_id, "
+        "ProgressInfo, seconds) inside the dynamics and thermal stages (at most once per "
+        "options.progress_interval).");
   m.def("run_table",
-        [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, std::optional<py::function> progress) {
-          SafeProgress p(std::move(progress));
+        [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, std::optional<py::function> progress,
+           std::optional<py::function> stage_progress) {
+          SafeProgress p(std::move(progress), std::move(stage_progress));
           std::vector<CaseResult> results;
           {
             py::gil_scoped_release unlock;
-            const PipelineOptions opts = o ? *o : (t.source_file.empty() || !std::filesystem::exists(t.source_file)
-                                                       ? PipelineOptions{}
-                                                       : read_settings(t.source_file));
-            results = run_table(t, opts, jobs, p.get());
+            const PipelineOptions opts = o ? *o : t.settings ? *t.settings : PipelineOptions{};
+            results = run_table(t, opts, jobs, p.get(), p.get_stage());
           }
           p.rethrow();
           return results;
         },
-        "table"_a, "options"_a = py::none(), "jobs"_a = 1, "progress"_a = py::none(),
+        "table"_a, "options"_a = py::none(), "jobs"_a = 1, "progress"_a = py::none(), "stage_progress"_a = py::none(),
         "Run all cases with `jobs` threads (results in table order, identical to a serial run). Without "
-        "`options` the table file's `settings:` are used, as belt_sim does.");
+        "`options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has "
+        "none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).");
   m.def("summary_header", &summary_header, "table"_a, "Column names of summary.csv.");
   m.def("summary_row", &summary_row, "table"_a, "result"_a, "One summary.csv row as strings (as belt_sim writes it).");
   m.def("write_results",
@@ -262,6 +303,13 @@ void init_cases(py::module_& m) {
         "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.");
 
   bind_pipeline(m);
+  // After bind_pipeline, so that the signatures name PipelineOptions.
+  c.def_property("settings", &settings_get<Case>, &settings_set<Case>,
+                    "PipelineOptions of the case table's `settings:` (a copy; None if it has none), the "
+                    "default options of run_case.");
+  t.def_property("settings", &settings_get<CaseTable>, &settings_set<CaseTable>,
+                    "PipelineOptions of the table's `settings:` (a copy; None if it has none), the default "
+                    "options of run_table. Each case keeps its own Case.settings.");
 }
 
 }  // namespace vbelt::python

@@ -50,7 +50,7 @@ from ._core import (  # noqa: F401
     OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
     BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, contact_decay_length, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
-    LossSource, PipelineOptions, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
+    LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
     summary_row, write_results, compare_report,
 )
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401

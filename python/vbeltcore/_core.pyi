@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3876,6 +3876,14 @@ class Case:
     def load_torque(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
+    def settings(self) -> PipelineOptions | None:
+        """
+        PipelineOptions of the case table's `settings:` (a copy; None if it has none), the default options of run_case.
+        """
+    @settings.setter
+    def settings(self, arg1: PipelineOptions | None) -> None:
+        ...
+    @property
     def tension(self) -> float:
         """
         Belt tension [N]; meaning given by tension_meaning.
@@ -4031,6 +4039,14 @@ class CaseTable:
         """
     @drive_file.setter
     def drive_file(self, arg0: str) -> None:
+        ...
+    @property
+    def settings(self) -> PipelineOptions | None:
+        """
+        PipelineOptions of the table's `settings:` (a copy; None if it has none), the default options of run_table. Each case keeps its own Case.settings.
+        """
+    @settings.setter
+    def settings(self, arg1: PipelineOptions | None) -> None:
         ...
     @property
     def source_file(self) -> str:
@@ -4194,6 +4210,14 @@ class PipelineOptions:
     def max_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def progress_interval(self) -> float:
+        """
+        Wall time between in-stage progress reports (stage_progress) [s].
+        """
+    @progress_interval.setter
+    def progress_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def pulley_coupling(self) -> bool:
         """
         Lumped pulley thermal coupling (DESIGN §8).
@@ -4217,6 +4241,42 @@ class PipelineOptions:
     @time_step.setter
     def time_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class ProgressInfo:
+    """
+    One progress report from inside a long stage (dynamics, thermal).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def current(self) -> float:
+        """
+        Amount done, in `unit`.
+        """
+    @property
+    def fraction(self) -> float:
+        """
+        current/target in [0, 1]; -1 if unknown.
+        """
+    @property
+    def stage(self) -> str:
+        """
+        'dynamics' or 'thermal'.
+        """
+    @property
+    def target(self) -> float:
+        """
+        Amount expected at most, in `unit` (0 if unknown).
+        """
+    @property
+    def text(self) -> str:
+        """
+        Short human-readable line.
+        """
+    @property
+    def unit(self) -> str:
+        """
+        's' (simulated time) or 'iterations'.
+        """
 class StageTiming:
     """
     Wall time of one pipeline stage.
@@ -4529,9 +4589,9 @@ def read_settings(case_file: os.PathLike | str | bytes, base: PipelineOptions = 
     """
     PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.
     """
-def run_case(case: Case, options: PipelineOptions = ..., progress: collections.abc.Callable | None = None) -> CaseResult:
+def run_case(case: Case, options: PipelineOptions | None = None, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> CaseResult:
     """
-    Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).
+    Run one case: layout, losses, loads, transient + steady FEM, life. Without `options` the `settings:` of the case table the case was loaded from are used (Case.settings; defaults if it has none), as belt_sim does. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds) at each stage's end; stage_progress(case_id, ProgressInfo, seconds) inside the dynamics and thermal stages (at most once per options.progress_interval).
     """
 def run_dynamics(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
     """
@@ -4541,9 +4601,9 @@ def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
     """
-def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None) -> list[CaseResult]:
+def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> list[CaseResult]:
     """
-    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table file's `settings:` are used, as belt_sim does.
+    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).
     """
 def run_transient(mesh: Mesh, loads: HeatLoads, options: TransientOptions = ...) -> TransientResult:
     """

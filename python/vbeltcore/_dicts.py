@@ -40,7 +40,7 @@ FIELDS: dict[type, tuple[str, ...]] = {
     _core.Circle: ("centre", "signed_radius", "name"),
     _core.PipelineOptions: ("loss_source", "load_profile", "dynamics", "duration", "settle",
                             "max_duration", "time_step", "element_size", "element_order", "pulley_coupling",
-                            "contact_conductance", "default_face_width", "early_window", "life"),
+                            "contact_conductance", "default_face_width", "early_window", "progress_interval", "life"),
     _core.DynamicsOptions: ("num_nodes", "rtol", "atol_position", "atol_velocity", "max_step", "max_order",
                             "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency", "jac_eval_frequency",
                             "output_interval", "ramp_time", "settle_time", "max_revolutions", "min_revolutions",

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../io/detail/yaml_reader.hpp"
+#include "detail/settings.hpp"
 #include "detail/stages.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/units.hpp"
@@ -43,6 +44,7 @@ void PipelineOptions::validate() const {
           "settings.contact_conductance must be in [0, 1e6) W/(m^2 K)");
   require(default_face_width > 0, "settings.default_face_width must be > 0");
   require(early_window > 0, "settings.early_window must be > 0 s");
+  require(progress_interval >= 0, "settings.progress_interval must be >= 0 s");
   require(max_duration >= duration && max_duration <= 1e7,
           "settings.max_duration must be in [duration, 1e7] s, got " + std::to_string(max_duration));
   life.validate();
@@ -51,7 +53,12 @@ void PipelineOptions::validate() const {
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   YAML::Node root = io::detail::load_yaml_file(case_file);
   if (!root.IsMap() || !root["settings"]) return o;
-  io::detail::MapReader r(root["settings"], case_file, "settings");
+  return detail::read_settings_node(root["settings"], case_file, std::move(o));
+}
+
+PipelineOptions detail::read_settings_node(const YAML::Node& settings, const std::string& case_file,
+                                           PipelineOptions o) {
+  io::detail::MapReader r(settings, case_file, "settings");
   if (auto v = r.opt_choice("losses", {"dynamics", "given", "quasi_static"}))
     o.loss_source = *v == "given" ? LossSource::Given : *v == "quasi_static" ? LossSource::QuasiStatic : LossSource::Dynamics;
   if (auto v = r.opt_choice("load_profile", {"physical", "paper"})) o.load_profile = *v;
@@ -122,7 +129,8 @@ double seconds_since(Clock::time_point t0) {
 
 }  // namespace
 
-CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress) {
+CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
+                    const StageProgress& stage_progress) {
   options.validate();
   CaseResult r;
   r.id = c.id;
@@ -136,15 +144,23 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
     r.timings.push_back({s, seconds_since(t0)});
     if (progress) progress(c.id, s + " done", seconds_since(t_case));
   };
+  ProgressCallback inside;
+  if (stage_progress)
+    inside = [&](const ProgressInfo& info) { stage_progress(c.id, info, seconds_since(t_case)); };
   try {
     auto t0 = Clock::now();
     const StaticState st = static_state(c);
     r.tensioner_angle_deg = st.layout.tensioner_angle ? *st.layout.tensioner_angle * 180.0 / units::pi : 0.0;
     mark(stage, t0);
 
+    stage = "capacity";
+    t0 = Clock::now();
+    detail::check_capacity(c, st);
+    mark(stage, t0);
+
     stage = "losses";
     t0 = Clock::now();
-    r.losses = detail::compute_losses(c, st, options, r.dynamics_report, &r.belt_state);
+    r.losses = detail::compute_losses(c, st, options, r.dynamics_report, &r.belt_state, inside);
     if (!r.belt_state.x.empty())
       for (const auto& p : c.drive.pulleys) r.belt_state_pulleys.push_back(p.name);
     mark(stage, t0);
@@ -156,7 +172,7 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
 
     stage = "thermal";
     t0 = Clock::now();
-    detail::compute_temperature(c, st, options, r);
+    detail::compute_temperature(c, st, options, r, inside);
     mark(stage, t0);
 
     stage = "life";
@@ -183,7 +199,7 @@ double case_cost_estimate(const Case& c) {
 }
 
 std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
-                                  const Progress& progress) {
+                                  const Progress& progress, const StageProgress& stage_progress) {
   options.validate();
   require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
   std::vector<CaseResult> results(table.cases.size());
@@ -194,6 +210,12 @@ std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions&
     progress(id, s, t);
   })
                               : Progress();
+  StageProgress guarded_stage =
+      stage_progress ? StageProgress([&](const std::string& id, const ProgressInfo& info, double t) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        stage_progress(id, info, t);
+      })
+                     : StageProgress();
   std::vector<std::size_t> order(table.cases.size());
   std::vector<double> cost(table.cases.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -204,7 +226,7 @@ std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions&
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   auto worker = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++)
-      results[order[k]] = run_case(table.cases[order[k]], options, guarded);
+      results[order[k]] = run_case(table.cases[order[k]], options, guarded, guarded_stage);
   };
   const int n = std::min<int>(jobs, static_cast<int>(table.cases.size()));
   std::vector<std::thread> threads;

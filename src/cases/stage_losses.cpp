@@ -7,7 +7,8 @@
 namespace vbelt::cases::detail {
 
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report, dynamics::BeltState* state) {
+                                   std::string& report, dynamics::BeltState* state,
+                                   const ProgressCallback& progress) {
   if (o.loss_source == LossSource::Given) {
     if (!c.given_losses)
       throw InvalidInput(c.where, "losses",
@@ -30,7 +31,12 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
     if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
     return q.losses;
   }
-  const auto result = dynamics::run(c, o.dynamics);
+  dynamics::DynamicsOptions dyn = o.dynamics;
+  if (progress) {
+    dyn.progress = progress;
+    dyn.progress_interval = o.progress_interval;
+  }
+  const auto result = dynamics::run(c, dyn);
   const auto& rep = result.report;
   char buf[400];
   if (o.dynamics.method == dynamics::DynamicsMethod::Steady)

@@ -2,6 +2,7 @@
 // lumped pulley coupling of include/vbelt/cases/pipeline.hpp.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "detail/stages.hpp"
@@ -192,8 +193,13 @@ constexpr double band_abs = 0.5, band_rel = 0.01;
 
 // Run from ambient: at least `min_duration`; if `settle`, go on until the
 // sensor is within the steady band (at most `max_duration`).
+// `progress` gets stage "thermal", the simulated time [s] against
+// min_duration (then max_duration while settling), throttled to one report
+// per `interval` of wall time; `what` names the run in its text.
 ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_duration, bool settle,
-                       double max_duration) {
+                       double max_duration, const ProgressCallback& progress, double interval,
+                       const std::string& what) {
+  ProgressThrottle throttle(progress, interval);
   ThermalRun run;
   run.steady_field = sec.steady();
   run.steady_sensor = sec.sensor(run.steady_field);
@@ -204,6 +210,19 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
   for (int n = 1; n <= max_steps; ++n) {
     sec.step(dt);
     sec.record(run);
+    if (throttle.due()) {
+      ProgressInfo info;
+      info.stage = "thermal";
+      info.current = run.t.back();
+      info.target = n < min_steps || !settle ? min_steps * dt : max_steps * dt;
+      info.unit = "s";
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%s: t = %.0f s simulated (%s %.0f s), sensor %.2f degC, steady %.2f degC",
+                    what.c_str(), info.current, n < min_steps ? "duration" : "settling, at most", info.target,
+                    units::to_celsius(run.tsens.back()), units::to_celsius(run.steady_sensor));
+      info.text = buf;
+      throttle.report(info);
+    }
     if (n >= min_steps && (!settle || std::abs(run.tsens.back() - run.steady_sensor) <= band)) break;
   }
   run.time_to_steady = thermal::time_to_steady(run.t, run.tsens, run.steady_sensor, band_abs, band_rel);
@@ -213,7 +232,8 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
 
 }  // namespace
 
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r) {
+void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r,
+                         const ProgressCallback& progress) {
   const thermal::Mesh& mesh = *r.mesh;
   const double Ta = c.drive.ambient.temperature;
   const auto loads = section_loads(mesh, r, Ta);
@@ -240,9 +260,11 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
   ThermalRun run;
   if (o.pulley_coupling) {
     CoupledSection coupled(mesh, loads, pulleys, o.contact_conductance, L, Ta, o.time_step);
-    run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, progress, o.progress_interval,
+                      "coupled section");
     // The uncoupled paper model over the unsteady phase, for the report.
-    const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0);
+    const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0,
+                                         progress, o.progress_interval, "uncoupled reference");
     double d = 0.0;
     for (std::size_t i = 0; i < early.t.size() && i < run.t.size(); ++i)
       d = std::max(d, std::abs(run.tsens[i] - early.tsens[i]));
@@ -255,7 +277,8 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
       for (double v : series) r.pulley_T_C.back().push_back(to_C(v));
     }
   } else {
-    run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration);
+    run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, progress,
+                      o.progress_interval, "section");
     r.coupling_dT_early_C = 0.0;
   }
   r.time_s = run.t;

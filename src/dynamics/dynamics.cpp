@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -104,6 +105,7 @@ void DynamicsOptions::validate() const {
   check_range(strain_threshold > 0, "strain_threshold", strain_threshold, "> 0");
   check_range(steady_max_iterations >= 1 && steady_max_iterations <= 100000, "steady_max_iterations",
               steady_max_iterations, "[1, 100000]");
+  check_range(progress_interval >= 0, "progress_interval", progress_interval, ">= 0 s");
   check_range(steady_node_spacing == 0 || (steady_node_spacing >= 1e-4 && steady_node_spacing <= 0.1),
               "steady_node_spacing", steady_node_spacing, "0 (use num_nodes) or [1e-4, 0.1] m");
 }
@@ -1019,6 +1021,9 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   process_sample(next++, S.y0.data());
   const std::string hint =
       "try a smaller max_step, a larger stiction_velocity, looser rtol/atol, or fewer nodes";
+  // progress: simulated time against that of max_revolutions at the nominal speed
+  ProgressThrottle throttle(o.progress, o.progress_interval);
+  const double t_nominal_end = t_ramped + (o.max_revolutions + 1) * T_rev;
   while (!finished) {
     const int flag = CVode(mem, t_end, y.get(), &t, CV_ONE_STEP);
     if (m.error) std::rethrow_exception(m.error);
@@ -1029,6 +1034,22 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       throw SolverError(os.str(), t, hint);
     }
     m.refresh_candidates(N_VGetArrayPointer(y.get()));
+    if (throttle.due()) {
+      ProgressInfo info;
+      info.stage = "dynamics";
+      info.current = t;
+      info.target = t_nominal_end;
+      info.unit = "s";
+      char buf[160];
+      if (rep.revolutions >= 2)
+        std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d, change %.3g",
+                      t, t_nominal_end, rep.revolutions, o.max_revolutions, rep.max_relative_change);
+      else
+        std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d", t,
+                      t_nominal_end, rep.revolutions, o.max_revolutions);
+      info.text = buf;
+      throttle.report(info);
+    }
     while (!finished && next <= i_end && next * dt <= t + 1e-12) {
       detail::check_cvode(CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
       process_sample(next, ys);

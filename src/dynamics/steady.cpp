@@ -58,6 +58,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -219,6 +220,7 @@ struct KinsolData {
   SUNLinearSolver ls = nullptr;
   sunindextype last_nnz = -1;
   std::exception_ptr error;
+  std::function<void()> on_jacobian;  ///< after each Jacobian (one per Newton iteration)
 };
 
 int residual_cb(N_Vector z, N_Vector F, void* user) {
@@ -258,6 +260,7 @@ int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vecto
         SUNLinSol_KLUReInit(d->ls, J, SUNSparseMatrix_NNZ(J), SUNKLU_REINIT_FULL) != 0)
       return -1;
     d->last_nnz = nnz;
+    if (d->on_jacobian) d->on_jacobian();
   } catch (...) {
     d->error = std::current_exception();
     return -1;
@@ -320,7 +323,7 @@ void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o,
 
 // Solve one level: Newton (KINSOL), and pseudo-transient continuation if
 // Newton stalls. Throws SolverError if neither converges within the budget.
-void solve_level(Level& L, long max_iters) {
+void solve_level(Level& L, long max_iters, const ProgressCallback& progress, double progress_interval) {
   ChainModel& m = L.S.model;
   SteadyProblem& P = L.P;
   const int N = P.N;
@@ -359,6 +362,22 @@ void solve_level(Level& L, long max_iters) {
   KinsolData data;
   data.problem = &P;
   data.ls = LS.get();
+  // progress: Newton iterations (exact Newton: one Jacobian each) of at most max_iters
+  ProgressThrottle throttle(progress, progress_interval);
+  long jacobians = 0;
+  data.on_jacobian = [&] {
+    ++jacobians;
+    if (!throttle.due()) return;
+    ProgressInfo info;
+    info.stage = "dynamics";
+    info.current = static_cast<double>(jacobians);
+    info.target = static_cast<double>(max_iters);
+    info.unit = "iterations";
+    info.text = "steady solve, " + std::to_string(N) + " nodes: Newton iteration " + std::to_string(jacobians) +
+                " of at most " + std::to_string(max_iters) +
+                (L.ptc_steps > 0 ? " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps)" : "");
+    throttle.report(info);
+  };
 
   const double fnorm_tol = 1e-9;
   std::string failure;
@@ -521,7 +540,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   auto level = std::make_unique<Level>();
   try {
     init_level(drive, op, options, N, *level);
-    solve_level(*level, options.steady_max_iterations);
+    solve_level(*level, options.steady_max_iterations, options.progress, options.progress_interval);
   } catch (const SolverError& e) {
     // No steady state exists beyond the friction capacity: say so if the
     // loads ask for more than the capstan ratio of a wrap.

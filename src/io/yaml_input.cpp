@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
+#include "../cases/detail/settings.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/units.hpp"
 
@@ -406,7 +408,12 @@ cases::CaseTable parse_case_table(const std::string& yaml_text, const std::strin
         throw InvalidInput(table.cases.back().where, "cases[" + std::to_string(i) + "].id",
                            "case id '" + table.cases.back().id + "' is used twice");
   }
-  r.opt_node("settings");  // stage settings: read by the pipeline (cases/pipeline)
+  if (auto s = r.opt_node("settings")) {
+    // Stage settings, parsed now so that every case remembers the table's
+    // options (run without explicit options, a case runs as belt_sim runs it).
+    table.settings = std::make_shared<const cases::PipelineOptions>(cases::detail::read_settings_node(*s, name, {}));
+    for (auto& c : table.cases) c.settings = table.settings;
+  }
   r.finish();
   return table;
 }

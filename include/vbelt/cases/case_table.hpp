@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include "vbelt/layout/drive.hpp"
 
 namespace vbelt::cases {
+
+struct PipelineOptions;  // vbelt/cases/pipeline.hpp
 
 /// What the case's tension value means (DESIGN §2).
 enum class TensionMeaning {
@@ -40,6 +43,10 @@ struct Case {
   std::optional<GivenLosses> given_losses;
   Drive drive;                              ///< the drive with this case's overrides applied
   SourceLocation where;                     ///< where the case is defined
+  /// The `settings:` of the case table the case comes from, parsed when the
+  /// table was loaded (shared by all its cases; null for a table without
+  /// settings or a case built in code: then the PipelineOptions defaults apply).
+  std::shared_ptr<const PipelineOptions> settings;
 };
 
 struct CaseTable {
@@ -47,6 +54,8 @@ struct CaseTable {
   std::string drive_file;   ///< the drive file it references (resolved path)
   std::string title;
   std::vector<Case> cases;
+  /// The table's `settings:` (see Case::settings); null when it has none.
+  std::shared_ptr<const PipelineOptions> settings;
 };
 
 }  // namespace vbelt::cases

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "vbelt/cases/case_table.hpp"
+#include "vbelt/core/progress.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/life/life.hpp"
 #include "vbelt/losses/power_losses.hpp"
@@ -58,6 +59,7 @@ struct PipelineOptions {
   double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
   double default_face_width = 0.025;       ///< pulley width when not given [m]
   double early_window = 475.0;             ///< unsteady phase for the coupling report [s]
+  double progress_interval = 0.2;          ///< wall time between in-stage progress reports [s]
   // life
   life::LifeOptions life;
   /// Throws InvalidInput naming the field, value and allowed range.
@@ -110,16 +112,23 @@ struct CaseResult {
 
 /// Progress callback: (case id, stage, elapsed seconds since the case started).
 using Progress = std::function<void(const std::string&, const std::string&, double)>;
+/// Progress inside the long stages: (case id, report, elapsed seconds since
+/// the case started). Reports come from the dynamics (stage "dynamics":
+/// simulated time or Newton iterations) and the thermal transient (stage
+/// "thermal": simulated time), at most once per options.progress_interval
+/// of wall time per case.
+using StageProgress = std::function<void(const std::string&, const ProgressInfo&, double)>;
 
 /// Run one case; never throws for case failures (they are reported in the
 /// result), only for invalid options.
-CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {});
+CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {},
+                    const StageProgress& stage_progress = {});
 
 /// Run all cases with `jobs` threads; results in table order, identical to a
-/// serial run. With jobs > 1 the cases start in descending order of
+/// serial run. Both callbacks are serialised (never called concurrently). With jobs > 1 the cases start in descending order of
 /// case_cost_estimate(), so the longest ones do not start last.
 std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
-                                  const Progress& progress = {});
+                                  const Progress& progress = {}, const StageProgress& stage_progress = {});
 
 /// Relative cost of a case's dynamics run, for scheduling: its speed times
 /// (1 + total load torque / 50 N m) (the 4LZ-6A table: 24 s at 300 rpm

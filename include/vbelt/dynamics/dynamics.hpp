@@ -59,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "vbelt/core/progress.hpp"
 #include "vbelt/cases/case_table.hpp"
 #include "vbelt/layout/drive.hpp"
 #include "vbelt/losses/power_losses.hpp"
@@ -171,6 +172,12 @@ struct DynamicsOptions {
   /// solve_steady: Newton iterations allowed in all (direct attempt and
   /// pseudo-transient continuation) [-].
   int steady_max_iterations = 2000;
+  /// Progress inside the run, at most once per progress_interval of wall
+  /// time (empty: none): stage "dynamics", simulated time [s] of at most
+  /// the time max_revolutions take (transient), or Newton iterations of at
+  /// most steady_max_iterations (steady).
+  ProgressCallback progress;
+  double progress_interval = 0.2;   ///< wall time between progress reports [s]
 
   void validate() const;
 };

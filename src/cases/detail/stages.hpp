@@ -9,15 +9,22 @@
 
 namespace vbelt::cases::detail {
 
+/// Capstan check of the torque-balance span tensions on every pulley (see
+/// stage_capacity.cpp); throws InvalidInput naming the case, the pulley, the
+/// needed and the available tension ratio if the loads exceed the friction
+/// capacity.
+void check_capacity(const Case& c, const StaticState& st);
 /// Power losses from the dynamics, the quasi-static theory or the case's
-/// given values; `report` receives the dynamics' run summary and `state` (if
+/// given values (`progress` forwarded to the dynamics); `report` receives the dynamics' run summary and `state` (if
 /// given) the belt at its end (if run).
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report, dynamics::BeltState* state = nullptr);
+                                   std::string& report, dynamics::BeltState* state = nullptr,
+                                   const ProgressCallback& progress = {});
 /// Equivalent thermal loads (fills r.alpha, Pf_bar, Ph_bar, h_b, belt_speed, T_steady_lumped_C).
 void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
 /// Transient + steady FEM, with or without pulley coupling (fills the thermal fields of r).
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
+void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r,
+                         const ProgressCallback& progress = {});
 /// Final and steady fields of the case as .vtu (atomically).
 void write_field(const std::string& path, const CaseResult& r);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/SparseLU>
 
@@ -264,4 +265,43 @@ TEST(ContactDecayLength, CoarseChainIsReported) {
   const auto r = dynamics::simulate(d, vbelt::testing::loaded_point(300, 0.0, 300.0), o);
   EXPECT_GT(r.node_spacing, 2.0 * r.contact_decay_length);
   EXPECT_NE(r.report.message.find("under-resolved"), std::string::npos) << r.report.message;
+}
+
+// The progress callback: with no throttling (interval 0) the time stepping
+// reports simulated time that increases from report to report up to the
+// end of the run, against the time of max_revolutions; the steady solver
+// reports Newton iterations 1, 2, 3, ... against steady_max_iterations.
+TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
+  const Drive d = vbelt::testing::two_pulley_drive();
+  auto o = vbelt::testing::quick_options();
+  o.max_revolutions = 4;
+  std::vector<ProgressInfo> seen;
+  o.progress = [&](const ProgressInfo& info) { seen.push_back(info); };
+  o.progress_interval = 0.0;
+  const auto r = dynamics::simulate(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
+  ASSERT_GT(seen.size(), 10u);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i].current, seen[i - 1].current) << i;
+  EXPECT_EQ(seen.front().stage, "dynamics");
+  EXPECT_EQ(seen.front().unit, "s");
+  EXPECT_NEAR(seen.back().current, r.report.time_reached, 0.01 * r.report.time_reached);
+  EXPECT_GT(seen.back().fraction(), 0.2);
+  EXPECT_LE(seen.back().fraction(), 1.0);
+  EXPECT_NE(seen.back().text.find("s simulated"), std::string::npos) << seen.back().text;
+
+  seen.clear();
+  o.method = dynamics::DynamicsMethod::Steady;
+  o.steady_node_spacing = 0.0;
+  const auto s = dynamics::run(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
+  ASSERT_EQ(s.report.status, dynamics::SteadyStatus::Settled) << s.report.message;
+  ASSERT_GE(seen.size(), 2u);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_DOUBLE_EQ(seen[i].current, static_cast<double>(i + 1));
+    EXPECT_DOUBLE_EQ(seen[i].target, static_cast<double>(o.steady_max_iterations));
+  }
+  EXPECT_EQ(seen.front().unit, "iterations");
+  // Throttled to one report per hour: a run of seconds reports nothing.
+  seen.clear();
+  o.progress_interval = 3600.0;
+  dynamics::run(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
+  EXPECT_TRUE(seen.empty());
 }

@@ -1,0 +1,17 @@
+// Private: the `settings:` block of a case-table file, read from its YAML node
+// (by cases::read_settings and by io::parse_case_table, which stores it in the
+// table and its cases).
+#pragma once
+
+#include <string>
+
+#include "../../io/detail/yaml_reader.hpp"
+#include "vbelt/cases/pipeline.hpp"
+
+namespace vbelt::cases::detail {
+
+/// PipelineOptions from a `settings:` mapping of `case_file`; fields not given
+/// keep `base`'s values. Throws InvalidInput naming file:line:column and key.
+PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions base);
+
+}  // namespace vbelt::cases::detail

@@ -1,0 +1,88 @@
+"""run_case / run_table without options use the case table's `settings:`, as belt_sim does."""
+from __future__ import annotations
+
+import csv
+import math
+import subprocess
+
+import pytest
+
+import vbeltcore as vb
+from conftest import DATA_DIR
+from test_pipeline import belt_sim_path
+
+TABLE4 = DATA_DIR / "table4.yaml"
+IDS = ("1", "7")
+
+
+def sub_table(path, ids) -> str:
+    """table4.yaml with only the cases `ids` (same settings), the drive as an absolute path."""
+    text = path.read_text()
+    head, cases = text.split("\ncases:\n", 1)
+    head = head.replace("drive: drive_4lz6a.yaml", f"drive: {DATA_DIR / 'drive_4lz6a.yaml'}")
+    blocks = ["  - id:" + b for b in cases.split("  - id:")[1:]]
+    keep = [b for b in blocks if b.split("\n", 1)[0].split(":", 1)[1].split("#")[0].strip() in ids]
+    assert len(keep) == len(ids)
+    return head + "\ncases:\n" + "".join(b if b.endswith("\n") else b + "\n" for b in keep)
+
+
+def test_cases_carry_the_table_settings():
+    table = vb.load_case_table(TABLE4)
+    s = table.settings
+    assert s is not None and s.dynamics.method == vb.DynamicsMethod.STEADY
+    assert s.dynamics.contact_on_wraps_only and s.dynamics.initial_loaded
+    assert s.dynamics.steady_node_spacing == pytest.approx(3e-3)
+    for c in table.cases:
+        assert c.settings.to_dict() == vb.read_settings(TABLE4).to_dict()
+    # a table without settings: none, so the defaults apply
+    text = TABLE4.read_text().split("\nsettings:\n")[0] + "\ncases:\n  - {id: a, speed: 300 rpm, tension: 120 N}\n"
+    bare = vb.case_table_from_yaml_text(text.replace("drive: drive_4lz6a.yaml",
+                                                     f"drive: {DATA_DIR / 'drive_4lz6a.yaml'}"))
+    assert bare.settings is None and bare.cases[0].settings is None
+
+
+def test_run_case_without_options_equals_belt_sim(tmp_path):
+    exe = belt_sim_path()
+    if exe is None:
+        pytest.skip("belt_sim not built (set VBELT_BELT_SIM)")
+    table = vb.load_case_table(TABLE4)
+    results = [vb.run_case(table.case(i)) for i in IDS]
+    for r in results:
+        assert r.ok, r.error
+        assert r.losses.source == "dynamics" and "steady state solved" in r.dynamics_report
+    case_file = tmp_path / "cases_1_7.yaml"
+    case_file.write_text(sub_table(TABLE4, IDS))
+    out = tmp_path / "out"
+    proc = subprocess.run([str(exe), "--case", str(case_file), "--out", str(out), "-q"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    with open(out / "summary.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    header = vb.summary_header(table)
+    assert rows[0] == header
+    assert [row[0] for row in rows[1:]] == list(IDS)
+    for row, r in zip(rows[1:], results):
+        mine = vb.summary_row(table, r)
+        assert len(row) == len(mine) == len(header)
+        for key, theirs, ours in zip(header, row, mine):
+            try:
+                a, b = float(theirs), float(ours)
+            except ValueError:
+                assert theirs == ours, key
+                continue
+            if math.isnan(a) or math.isnan(b):
+                assert math.isnan(a) and math.isnan(b), key
+            else:
+                assert b == pytest.approx(a, rel=1e-9, abs=1e-12), key
+
+
+def test_explicit_options_win():
+    table = vb.load_case_table(TABLE4)
+    opts = vb.PipelineOptions(loss_source=vb.LossSource.QUASI_STATIC, duration=20.0, time_step=5.0, settle=False,
+                              element_size=1.5e-3)
+    r = vb.run_case(table.case("7"), opts)
+    assert r.ok, r.error
+    assert r.losses.source == "quasi_static" and r.time_s[-1] == pytest.approx(20.0)
+    [rt] = vb.run_table(vb.CaseTable(source_file=table.source_file, drive_file=table.drive_file,
+                                     cases=[table.case("7")]), opts)
+    assert vb.summary_row(table, rt) == vb.summary_row(table, r)

@@ -1,0 +1,95 @@
+// The pipeline's capstan check before the loss models (stage "capacity") and
+// its progress reports from inside the dynamics and thermal stages.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "vbelt/cases/pipeline.hpp"
+#include "vbelt/io/yaml_input.hpp"
+
+using namespace vbelt;
+
+namespace {
+
+std::string source(const std::string& name) { return std::string(VBELT_SOURCE_DIR) + "/" + name; }
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+// 900 N m on driven2 of the 4LZ-6A (slack span 120 N held by the tensioner)
+// asks for a tension ratio far beyond e^(mu' theta) on any wrap: the case
+// fails in stage capacity, naming the pulley and both ratios, within a
+// fraction of a second, for every loss source.
+TEST(Capacity, OverloadFailsBeforeTheLossModels) {
+  const auto table = io::load_case_table(source("data/table4.yaml"));
+  ASSERT_TRUE(table.settings);
+  cases::Case c = table.cases[6];  // case 7: 600 rpm, 30 N m
+  ASSERT_EQ(c.id, "7");
+  c.load_torque["driven2"] = 900.0;
+  for (auto src : {cases::LossSource::Dynamics, cases::LossSource::QuasiStatic, cases::LossSource::Given}) {
+    cases::PipelineOptions o = *table.settings;
+    o.loss_source = src;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = cases::run_case(c, o);
+    EXPECT_LT(seconds(t0), 2.0);
+    ASSERT_FALSE(r.ok) << cases::to_string(src);
+    EXPECT_EQ(r.failed_stage, "capacity");
+    EXPECT_NE(r.error.find("on pulley '"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("T_tight/T_slack"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("e^(mu' theta)"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("raise the belt tension"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("table4.yaml:"), std::string::npos) << r.error;
+  }
+}
+
+// Every case of the main table is within the friction capacity: with the
+// quasi-static losses and a short thermal run all pass the check and run.
+TEST(Capacity, Table4CasesPass) {
+  const auto table = io::load_case_table(source("data/table4.yaml"));
+  cases::PipelineOptions o = *table.settings;
+  o.loss_source = cases::LossSource::QuasiStatic;
+  o.duration = 10.0;
+  o.time_step = 5.0;
+  o.settle = false;
+  o.element_size = 2e-3;
+  for (const auto& r : cases::run_table(table, o, 2)) {
+    EXPECT_TRUE(r.ok) << r.error;
+    ASSERT_GE(r.timings.size(), 2u);
+    EXPECT_EQ(r.timings[1].stage, "capacity");
+  }
+}
+
+// Inside the thermal stage the pipeline reports the simulated time, rising
+// from report to report up to the end of the transient (reports unthrottled).
+TEST(Progress, ThermalStageReportsSimulatedTime) {
+  const auto table = io::load_case_table(source("tests/data/two_cases.yaml"));
+  ASSERT_TRUE(table.settings);
+  cases::PipelineOptions o = *table.settings;  // given losses, 300 s at 2 s
+  o.progress_interval = 0.0;
+  o.settle = false;
+  std::vector<ProgressInfo> seen;
+  std::vector<double> elapsed;
+  const auto r = cases::run_case(table.cases[0], o, {}, [&](const std::string& id, const ProgressInfo& info, double t) {
+    EXPECT_EQ(id, "1");
+    seen.push_back(info);
+    elapsed.push_back(t);
+  });
+  ASSERT_TRUE(r.ok) << r.error;
+  // the coupled section, then the uncoupled reference over the early window
+  std::vector<ProgressInfo> coupled;
+  for (const auto& i : seen)
+    if (i.text.rfind("coupled section", 0) == 0) coupled.push_back(i);
+  ASSERT_EQ(coupled.size(), 150u);
+  for (std::size_t i = 0; i < coupled.size(); ++i) {
+    EXPECT_EQ(coupled[i].stage, "thermal");
+    EXPECT_DOUBLE_EQ(coupled[i].current, 2.0 * static_cast<double>(i + 1));
+    EXPECT_DOUBLE_EQ(coupled[i].target, 300.0);
+  }
+  EXPECT_DOUBLE_EQ(coupled.back().fraction(), 1.0);
+  for (std::size_t i = 1; i < elapsed.size(); ++i) EXPECT_GE(elapsed[i], elapsed[i - 1]);
+}
