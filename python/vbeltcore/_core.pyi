@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -106,7 +106,7 @@ class SourceLocation:
         ...
 class Pulley:
     """
-    A pulley of the drive (docs/model/layout.md). SI units.
+    A pulley of the drive (DESIGN §2). SI units.
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -456,7 +456,7 @@ class BeltLayerList:
         """
 class BeltSection:
     """
-    Belt cross-section geometry (docs/model/thermal.md).
+    Belt cross-section geometry (DESIGN §7).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -1760,7 +1760,7 @@ class PaperReference:
         """
 class QuasiStaticOptions:
     """
-    Options of the quasi-static belt theory (docs/model/losses.md).
+    Options of the quasi-static belt theory (DESIGN §4-5).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -1890,16 +1890,6 @@ class LifeModel(enum.Enum):
     @classmethod
     def __new__(cls, value):
         ...
-class LifeTemperature(enum.Enum):
-    """
-    Which steady temperature of the section the case pipeline rates.
-    """
-    HOT_SPOT: typing.ClassVar[LifeTemperature]
-    MEAN: typing.ClassVar[LifeTemperature]
-    SENSOR: typing.ClassVar[LifeTemperature]
-    @classmethod
-    def __new__(cls, value):
-        ...
 class LifeOptions:
     """
     Options of the life model.
@@ -1965,14 +1955,6 @@ class LifeOptions:
         """
     @reference_temperature.setter
     def reference_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def temperature(self) -> LifeTemperature:
-        """
-        LifeTemperature the case pipeline rates (steady value and transient history).
-        """
-    @temperature.setter
-    def temperature(self, arg0: LifeTemperature) -> None:
         ...
 class DutyPoint:
     """
@@ -3769,7 +3751,7 @@ class DynamicsResult:
         ...
 class TensionMeaning(enum.Enum):
     """
-    What a case's tension means (docs/model/layout.md#what-a-cases-tension-means).
+    What a case's tension means (DESIGN §2).
     """
     HUB_FORCE: typing.ClassVar[TensionMeaning]
     INSTALLED: typing.ClassVar[TensionMeaning]
@@ -3892,6 +3874,14 @@ class Case:
         """
     @load_torque.setter
     def load_torque(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def settings(self) -> PipelineOptions | None:
+        """
+        PipelineOptions of the case table's `settings:` (a copy; None if it has none), the default options of run_case.
+        """
+    @settings.setter
+    def settings(self, arg1: PipelineOptions | None) -> None:
         ...
     @property
     def tension(self) -> float:
@@ -4051,6 +4041,14 @@ class CaseTable:
     def drive_file(self, arg0: str) -> None:
         ...
     @property
+    def settings(self) -> PipelineOptions | None:
+        """
+        PipelineOptions of the table's `settings:` (a copy; None if it has none), the default options of run_table. Each case keeps its own Case.settings.
+        """
+    @settings.setter
+    def settings(self, arg1: PipelineOptions | None) -> None:
+        ...
+    @property
     def source_file(self) -> str:
         """
         The case table file.
@@ -4190,7 +4188,7 @@ class PipelineOptions:
     @property
     def load_profile(self) -> str:
         """
-        'physical' or 'paper' (docs/model/loads.md).
+        'physical' or 'paper' (DESIGN §6).
         """
     @load_profile.setter
     def load_profile(self, arg0: str) -> None:
@@ -4212,9 +4210,17 @@ class PipelineOptions:
     def max_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def progress_interval(self) -> float:
+        """
+        Wall time between in-stage progress reports (stage_progress) [s].
+        """
+    @progress_interval.setter
+    def progress_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def pulley_coupling(self) -> bool:
         """
-        Lumped pulley thermal coupling (docs/model/thermal.md).
+        Lumped pulley thermal coupling (DESIGN §8).
         """
     @pulley_coupling.setter
     def pulley_coupling(self, arg0: bool) -> None:
@@ -4228,14 +4234,6 @@ class PipelineOptions:
     def settle(self, arg0: bool) -> None:
         ...
     @property
-    def snapshot_intervals(self) -> int:
-        """
-        Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].
-        """
-    @snapshot_intervals.setter
-    def snapshot_intervals(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def time_step(self) -> float:
         """
         Transient time step [s].
@@ -4243,6 +4241,42 @@ class PipelineOptions:
     @time_step.setter
     def time_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class ProgressInfo:
+    """
+    One progress report from inside a long stage (dynamics, thermal).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def current(self) -> float:
+        """
+        Amount done, in `unit`.
+        """
+    @property
+    def fraction(self) -> float:
+        """
+        current/target in [0, 1]; -1 if unknown.
+        """
+    @property
+    def stage(self) -> str:
+        """
+        'dynamics' or 'thermal'.
+        """
+    @property
+    def target(self) -> float:
+        """
+        Amount expected at most, in `unit` (0 if unknown).
+        """
+    @property
+    def text(self) -> str:
+        """
+        Short human-readable line.
+        """
+    @property
+    def unit(self) -> str:
+        """
+        's' (simulated time) or 'iterations'.
+        """
 class StageTiming:
     """
     Wall time of one pipeline stage.
@@ -4274,16 +4308,6 @@ class CaseResult:
         Volumetric source [W/m^3].
         """
     @property
-    def T_hotspot_C(self) -> float:
-        """
-        Steady hot spot: hottest node of the section [degC].
-        """
-    @property
-    def T_life_C(self) -> float:
-        """
-        The steady temperature the life rates (see life_temperature) [degC].
-        """
-    @property
     def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4299,11 +4323,6 @@ class CaseResult:
         float64 (k,) [degC].
         """
     @property
-    def T_mean_steady_C(self) -> float:
-        """
-        Steady area-mean temperature [degC].
-        """
-    @property
     def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4311,7 +4330,7 @@ class CaseResult:
     @property
     def T_steady_C(self) -> float:
         """
-        Steady temperature at the sensor point (top-surface midpoint) [degC].
+        Steady belt temperature [degC].
         """
     @property
     def T_steady_lumped_C(self) -> float:
@@ -4341,7 +4360,7 @@ class CaseResult:
     @property
     def consumed_life_transient(self) -> float:
         """
-        Miner damage of the transient history of the same temperature [-].
+        Miner damage of the transient [-].
         """
     @property
     def coupling_dT_early_C(self) -> float:
@@ -4377,12 +4396,7 @@ class CaseResult:
     @property
     def life_factor(self) -> float:
         """
-        L(T_life)/L_ref [-].
-        """
-    @property
-    def life_temperature(self) -> str:
-        """
-        Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.
+        L(T_steady)/L_ref [-].
         """
     @property
     def losses(self) -> PowerLosses:
@@ -4407,11 +4421,6 @@ class CaseResult:
     @property
     def pulley_names(self) -> list[str]:
         ...
-    @property
-    def snapshot_time_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Times of the field snapshots written to field.pvd, float64 (s,) [s].
-        """
     @property
     def speed_rpm(self) -> float:
         """
@@ -4580,9 +4589,9 @@ def read_settings(case_file: os.PathLike | str | bytes, base: PipelineOptions = 
     """
     PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.
     """
-def run_case(case: Case, options: PipelineOptions = ..., progress: collections.abc.Callable | None = None) -> CaseResult:
+def run_case(case: Case, options: PipelineOptions | None = None, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> CaseResult:
     """
-    Run one case: layout, losses, loads, transient + steady FEM, life. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds).
+    Run one case: layout, losses, loads, transient + steady FEM, life. Without `options` the `settings:` of the case table the case was loaded from are used (Case.settings; defaults if it has none), as belt_sim does. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds) at each stage's end; stage_progress(case_id, ProgressInfo, seconds) inside the dynamics and thermal stages (at most once per options.progress_interval).
     """
 def run_dynamics(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
     """
@@ -4592,9 +4601,9 @@ def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
     """
-def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None) -> list[CaseResult]:
+def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> list[CaseResult]:
     """
-    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table file's `settings:` are used, as belt_sim does.
+    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).
     """
 def run_transient(mesh: Mesh, loads: HeatLoads, options: TransientOptions = ...) -> TransientResult:
     """
@@ -4698,25 +4707,20 @@ def write_field_csv(path: os.PathLike | str | bytes, mesh: Mesh, temperature: ty
     """
 def write_history_csv(path: os.PathLike | str | bytes, result: TransientResult) -> None:
     """
-    Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, T_mean_K, T_sensor_K).
+    Write the histories of a transient run as CSV.
     """
 def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseResult]) -> None:
     """
-    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).
+    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, field.vtu} (atomically).
     """
 def write_vtu(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
     """
-    Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).
+    Write a nodal field [K] as VTK .vtu (atomically).
     """
 __version__: str = '0.1.0'
 
 class units:
     """Unit conversion at the input edge (vbelt/core/units.hpp)."""
-    @staticmethod
-    def difference_to_si(text: str, expected_si_unit: str) -> float:
-        """
-        As to_si, for a difference of two values (a temperature difference in K): converted by the scale alone; degC/degF (points of their scales) raise ValueError suggesting K.
-        """
     @staticmethod
     def from_si(value_si: typing.SupportsFloat | typing.SupportsIndex, unit: str) -> float:
         """
