@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -106,7 +106,7 @@ class SourceLocation:
         ...
 class Pulley:
     """
-    A pulley of the drive (DESIGN §2). SI units.
+    A pulley of the drive (docs/model/layout.md). SI units.
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -456,7 +456,7 @@ class BeltLayerList:
         """
 class BeltSection:
     """
-    Belt cross-section geometry (DESIGN §7).
+    Belt cross-section geometry (docs/model/thermal.md).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -1760,7 +1760,7 @@ class PaperReference:
         """
 class QuasiStaticOptions:
     """
-    Options of the quasi-static belt theory (DESIGN §4-5).
+    Options of the quasi-static belt theory (docs/model/losses.md).
     """
     __hash__: typing.ClassVar[None] = None
     def __repr__(self) -> str:
@@ -1890,6 +1890,16 @@ class LifeModel(enum.Enum):
     @classmethod
     def __new__(cls, value):
         ...
+class LifeTemperature(enum.Enum):
+    """
+    Which steady temperature of the section the case pipeline rates.
+    """
+    HOT_SPOT: typing.ClassVar[LifeTemperature]
+    MEAN: typing.ClassVar[LifeTemperature]
+    SENSOR: typing.ClassVar[LifeTemperature]
+    @classmethod
+    def __new__(cls, value):
+        ...
 class LifeOptions:
     """
     Options of the life model.
@@ -1955,6 +1965,14 @@ class LifeOptions:
         """
     @reference_temperature.setter
     def reference_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def temperature(self) -> LifeTemperature:
+        """
+        LifeTemperature the case pipeline rates (steady value and transient history).
+        """
+    @temperature.setter
+    def temperature(self, arg0: LifeTemperature) -> None:
         ...
 class DutyPoint:
     """
@@ -3751,7 +3769,7 @@ class DynamicsResult:
         ...
 class TensionMeaning(enum.Enum):
     """
-    What a case's tension means (DESIGN §2).
+    What a case's tension means (docs/model/layout.md#what-a-cases-tension-means).
     """
     HUB_FORCE: typing.ClassVar[TensionMeaning]
     INSTALLED: typing.ClassVar[TensionMeaning]
@@ -4188,7 +4206,7 @@ class PipelineOptions:
     @property
     def load_profile(self) -> str:
         """
-        'physical' or 'paper' (DESIGN §6).
+        'physical' or 'paper' (docs/model/loads.md).
         """
     @load_profile.setter
     def load_profile(self, arg0: str) -> None:
@@ -4220,7 +4238,7 @@ class PipelineOptions:
     @property
     def pulley_coupling(self) -> bool:
         """
-        Lumped pulley thermal coupling (DESIGN §8).
+        Lumped pulley thermal coupling (docs/model/thermal.md).
         """
     @pulley_coupling.setter
     def pulley_coupling(self, arg0: bool) -> None:
@@ -4232,6 +4250,14 @@ class PipelineOptions:
         """
     @settle.setter
     def settle(self, arg0: bool) -> None:
+        ...
+    @property
+    def snapshot_intervals(self) -> int:
+        """
+        Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].
+        """
+    @snapshot_intervals.setter
+    def snapshot_intervals(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def time_step(self) -> float:
@@ -4308,6 +4334,16 @@ class CaseResult:
         Volumetric source [W/m^3].
         """
     @property
+    def T_hotspot_C(self) -> float:
+        """
+        Steady hot spot: hottest node of the section [degC].
+        """
+    @property
+    def T_life_C(self) -> float:
+        """
+        The steady temperature the life rates (see life_temperature) [degC].
+        """
+    @property
     def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4323,6 +4359,11 @@ class CaseResult:
         float64 (k,) [degC].
         """
     @property
+    def T_mean_steady_C(self) -> float:
+        """
+        Steady area-mean temperature [degC].
+        """
+    @property
     def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (k,) [degC].
@@ -4330,7 +4371,7 @@ class CaseResult:
     @property
     def T_steady_C(self) -> float:
         """
-        Steady belt temperature [degC].
+        Steady temperature at the sensor point (top-surface midpoint) [degC].
         """
     @property
     def T_steady_lumped_C(self) -> float:
@@ -4360,7 +4401,7 @@ class CaseResult:
     @property
     def consumed_life_transient(self) -> float:
         """
-        Miner damage of the transient [-].
+        Miner damage of the transient history of the same temperature [-].
         """
     @property
     def coupling_dT_early_C(self) -> float:
@@ -4396,7 +4437,12 @@ class CaseResult:
     @property
     def life_factor(self) -> float:
         """
-        L(T_steady)/L_ref [-].
+        L(T_life)/L_ref [-].
+        """
+    @property
+    def life_temperature(self) -> str:
+        """
+        Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.
         """
     @property
     def losses(self) -> PowerLosses:
@@ -4414,6 +4460,11 @@ class CaseResult:
         False if a stage failed (see error, failed_stage).
         """
     @property
+    def options(self) -> PipelineOptions:
+        """
+        The settings the case ran with (PipelineOptions).
+        """
+    @property
     def pulley_T_C(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).
@@ -4421,6 +4472,11 @@ class CaseResult:
     @property
     def pulley_names(self) -> list[str]:
         ...
+    @property
+    def snapshot_time_s(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Times of the field snapshots written to field.pvd, float64 (s,) [s].
+        """
     @property
     def speed_rpm(self) -> float:
         """
@@ -4707,20 +4763,26 @@ def write_field_csv(path: os.PathLike | str | bytes, mesh: Mesh, temperature: ty
     """
 def write_history_csv(path: os.PathLike | str | bytes, result: TransientResult) -> None:
     """
-    Write the histories of a transient run as CSV.
+    Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, T_mean_K, T_sensor_K).
     """
 def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseResult]) -> None:
     """
-    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, field.vtu} (atomically).
+    Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).
     """
 def write_vtu(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
     """
-    Write a nodal field [K] as VTK .vtu (atomically).
+    Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).
     """
+__git_revision__: str = 'e6f4712f4745-dirty'
 __version__: str = '0.1.0'
 
 class units:
     """Unit conversion at the input edge (vbelt/core/units.hpp)."""
+    @staticmethod
+    def difference_to_si(text: str, expected_si_unit: str) -> float:
+        """
+        As to_si, for a difference of two values (a temperature difference in K): converted by the scale alone; degC/degF (points of their scales) raise ValueError suggesting K.
+        """
     @staticmethod
     def from_si(value_si: typing.SupportsFloat | typing.SupportsIndex, unit: str) -> float:
         """

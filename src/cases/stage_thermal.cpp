@@ -283,7 +283,7 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
                       o.progress_interval, "coupled section");
     // The uncoupled paper model over the unsteady phase, for the report.
     const ThermalRun early = run_section(uncoupled, Ta, o.time_step, std::min(o.early_window, o.duration), false, 0.0,
-                                         progress, o.progress_interval, "uncoupled reference");
+                                         0, progress, o.progress_interval, "uncoupled reference");
     double d = 0.0;
     for (std::size_t i = 0; i < early.t.size() && i < run.t.size(); ++i)
       d = std::max(d, std::abs(run.tsens[i] - early.tsens[i]));
