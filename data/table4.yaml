@@ -10,8 +10,9 @@ drive: drive_4lz6a.yaml
 # override them). The loss source is the belt-chain model (docs/model/dynamics.md),
 # solved for its steady running state directly (method: steady, KINSOL
 # Newton on the Eulerian chain at 3 mm node spacing, 1178 nodes: about a
-# second per case). `--dynamics-method transient` time-steps the same model
-# to steady state instead (200 nodes, 18-38 s per case, about 2.5 min for the
+# second per case of Table IV, 15-20 s for the extreme case). `--dynamics-method
+# transient` time-steps the same model
+# to steady state instead (200 nodes, 20-45 s per case, several minutes for the
 # table with --jobs 2; see bench_dynamics); `--losses quasi_static` uses the
 # quasi-static belt theory (creep plus the hysteresis model, docs/model/losses.md,
 # milliseconds per case) and `--losses given` the paper's Tables V/VI.

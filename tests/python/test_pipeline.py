@@ -205,3 +205,15 @@ cases:
     assert np.allclose(state["x_m"], b.x) and np.allclose(state["tension_N"], b.tension)
     names = np.array([r.belt_state_pulleys[j] if j >= 0 else "" for j in b.contact_pulley])
     assert list(np.char.strip(state["contact_pulley"].astype(str))) == list(names)
+
+
+def test_results_carry_their_settings_and_the_build_its_revision(small):
+    table, results = small
+    opts = vb.read_settings(table.source_file)
+    for r in results:
+        assert r.options.loss_source == opts.loss_source
+        assert r.options.duration == opts.duration
+        assert r.options.life.temperature == opts.life.temperature
+    assert isinstance(vb.__git_revision__, str)
+    major, minor, patch = (int(x) for x in vb.__version__.split("."))
+    assert (major, minor, patch) >= (0, 1, 0)
