@@ -82,6 +82,18 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs/references COMMAND ${Python3_EXECUTABLE} ${check_refs} ${PROJECT_SOURCE_DIR})
   add_test(NAME docs/references_self_test COMMAND ${Python3_EXECUTABLE} ${check_refs} --self-test)
   set_tests_properties(docs/references docs/references_self_test PROPERTIES LABELS regression)
+  # The main job (data/table4.yaml, its own settings) against the stored
+  # summary.csv and case 7's temperature.csv (tests/regression/reference/
+  # README.md); plus the comparison's self-test on planted differences.
+  set(table4_ref ${CMAKE_CURRENT_SOURCE_DIR}/regression/table4_reference.py)
+  if(VBELT_BUILD_APPS)
+    add_test(NAME regression/table4_reference COMMAND ${Python3_EXECUTABLE} ${table4_ref}
+      --belt-sim $<TARGET_FILE:belt_sim> --out ${CMAKE_CURRENT_BINARY_DIR}/regression_table4)
+    # belt_sim --jobs 2 keeps both cores busy.
+    set_tests_properties(regression/table4_reference PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+  endif()
+  add_test(NAME regression/table4_reference_self_test COMMAND ${Python3_EXECUTABLE} ${table4_ref} --self-test)
+  set_tests_properties(regression/table4_reference_self_test PROPERTIES LABELS regression)
 else()
-  message(WARNING "no Python 3 interpreter: the documentation reference tests are not registered")
+  message(WARNING "no Python 3 interpreter: the documentation reference and table4 regression tests are not registered")
 endif()
