@@ -83,4 +83,12 @@ if(VBELT_BUILD_TESTS)
     ENVIRONMENT "${_vbelt_test_env}"
     LABELS python
     TIMEOUT 900)
+  # The committed stub python/vbeltcore/_core.pyi against one generated from
+  # the built module (needs pybind11-stubgen, installed by scripts/setup.sh).
+  add_test(NAME python/stub_matches_module
+           COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/generate_stubs.py" --check)
+  set_tests_properties(python/stub_matches_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${VBELT_PYTHON_BUILD_DIR}"
+    LABELS python
+    TIMEOUT 120)
 endif()

@@ -41,8 +41,8 @@ if [ ! -x "$PY" ] || ! "$PY" -c "import sys" >/dev/null 2>&1; then
   rm -rf "$VENV"
   "$BASE_PY" -m venv "$VENV"
 fi
-PY_PACKAGES=("numpy>=1.22" "pytest>=7" "matplotlib>=3.5" "meshio>=5" "pybind11>=2.12" "scikit-build-core>=0.10")
-if ! "$PY" -c "import numpy, pytest, matplotlib, meshio, pybind11, scikit_build_core" >/dev/null 2>&1; then
+PY_PACKAGES=("numpy>=1.22" "pytest>=7" "matplotlib>=3.5" "meshio>=5" "pybind11>=2.12" "scikit-build-core>=0.10" "pybind11-stubgen")
+if ! "$PY" -c "import numpy, pytest, matplotlib, meshio, pybind11, scikit_build_core, pybind11_stubgen" >/dev/null 2>&1; then
   echo "setup: installing Python packages into $VENV: ${PY_PACKAGES[*]}"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 fi

@@ -4773,7 +4773,7 @@ def write_vtu(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.A
     """
     Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).
     """
-__git_revision__: str = 'e6f4712f4745-dirty'
+__git_revision__: str
 __version__: str = '0.1.0'
 
 class units:
