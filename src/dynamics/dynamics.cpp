@@ -41,12 +41,14 @@
 #include "dynamics/detail/cycle_counter.hpp"
 #include "dynamics/detail/reduced_newton.hpp"
 #include "dynamics/detail/setup.hpp"
-#include "dynamics/detail/sundials_raii.hpp"
 #include "dynamics/detail/wrms_norm.hpp"
+#include "numerics/sundials.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/layout/layout.hpp"
 
 namespace vbelt::dynamics {
+
+namespace sun = numerics::sundials;
 
 const char* to_string(SteadyStatus s) { return s == SteadyStatus::Settled ? "settled" : "not_settled"; }
 const char* to_string(DynamicsMethod m) { return m == DynamicsMethod::Steady ? "steady" : "transient"; }
@@ -522,7 +524,8 @@ using detail::CycleCounter;
 using detail::Setup;
 
 // ---------------------------------------------------------------------------
-// CVODE callbacks: never let an exception cross the C frames.
+// CVODE callbacks: never let an exception cross the C frames (the guard
+// keeps it; it is rethrown after CVode returns).
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -535,23 +538,22 @@ struct CallbackData {
   detail::ReducedNewton* reduced = nullptr;
   double* s_values = nullptr;     ///< values of the reduced Newton matrix S
   long num_jac_evals = 0;
+  sun::CallbackGuard guard;       ///< keeps what the callbacks throw
 };
 
 int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* cb = static_cast<CallbackData*>(user);
   const auto t0 = Clock::now();
-  try {
+  const int r = cb->guard([&] {
     const double* yv = N_VGetArrayPointer(y);
     const int n = cb->model->dynamic_size();
     for (int k = 0; k < n; ++k)
       if (!std::isfinite(yv[k])) return 1;  // recoverable: CVODE cuts the step
     cb->model->rhs(t, yv, N_VGetArrayPointer(ydot));
-  } catch (...) {
-    cb->model->error = std::current_exception();
-    return -1;
-  }
-  cb->rhs_time += seconds_since(t0);
-  return 0;
+    return 0;
+  });
+  if (r == 0) cb->rhs_time += seconds_since(t0);
+  return r;
 }
 
 // Linear-system callback (CVodeSetLinSysFn): re-evaluates the Jacobian only
@@ -564,7 +566,7 @@ int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* user) {
 int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jok, booleantype* jcur, realtype gamma,
               void* user, N_Vector, N_Vector, N_Vector) {
   auto* cb = static_cast<CallbackData*>(user);
-  try {
+  return cb->guard([&] {
     const ChainModel& m = *cb->model;
     if (cb->jac.empty()) {
       cb->jac.assign(static_cast<std::size_t>(m.nnz()), 0.0);
@@ -580,11 +582,7 @@ int linsys_cb(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jok, bool
       *jcur = SUNFALSE;
     }
     cb->reduced->assemble(gamma, cb->jac.data(), cb->s_values);
-  } catch (...) {
-    cb->model->error = std::current_exception();
-    return -1;
-  }
-  return 0;
+  });
 }
 
 // The linear solver CVODE sees: solves M x = b through the reduced system
@@ -753,10 +751,10 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double eta_t = o.hysteresis_tension_eta >= 0 ? o.hysteresis_tension_eta : eta;
 
   // ---- SUNDIALS objects (RAII; context declared first, freed last) --------
-  auto ctx = detail::make_context();
-  detail::VectorPtr y(N_VNew_Serial(n, *ctx));
-  detail::VectorPtr atol(N_VNew_Serial(n, *ctx));
-  detail::VectorPtr ysample(N_VNew_Serial(n, *ctx));
+  auto ctx = sun::make_context();
+  sun::VectorPtr y(N_VNew_Serial(n, *ctx));
+  sun::VectorPtr atol(N_VNew_Serial(n, *ctx));
+  sun::VectorPtr ysample(N_VNew_Serial(n, *ctx));
   if (!y || !atol || !ysample) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
   // CVODE's clones of y inherit this norm (N_VClone copies the operations).
   y->ops->nvwrmsnorm = detail::wrms_norm;
@@ -772,11 +770,11 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   cb.model = &m;
   // CVODE's matrix (required by its direct-solver interface, not filled:
   // the solver works on the reduced matrix S)
-  detail::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
+  sun::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
   detail::ReducedNewton reduced(m);
   const int nu = reduced.size();
-  detail::MatrixPtr Smat(SUNSparseMatrix(nu, nu, static_cast<sunindextype>(reduced.row_idx.size()), CSC_MAT, *ctx));
-  detail::VectorPtr xr(N_VNew_Serial(nu, *ctx)), br(N_VNew_Serial(nu, *ctx));
+  sun::MatrixPtr Smat(SUNSparseMatrix(nu, nu, static_cast<sunindextype>(reduced.row_idx.size()), CSC_MAT, *ctx));
+  sun::VectorPtr xr(N_VNew_Serial(nu, *ctx)), br(N_VNew_Serial(nu, *ctx));
   if (!A || !Smat || !xr || !br) throw SolverError("SUNSparseMatrix/N_VNew_Serial failed", 0.0, "out of memory?");
   {
     sunindextype* colptr = SUNSparseMatrix_IndexPointers(Smat.get());
@@ -786,7 +784,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   }
   cb.reduced = &reduced;
   cb.s_values = SUNSparseMatrix_Data(Smat.get());
-  detail::SolverPtr klu(SUNLinSol_KLU(xr.get(), Smat.get(), *ctx));
+  sun::SolverPtr klu(SUNLinSol_KLU(xr.get(), Smat.get(), *ctx));
   if (!klu) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
   // AMD ordering (SUNDIALS defaults to COLAMD): on the 40-node test chain
   // COLAMD's factors have 2.6× the fill and need 10× the flops of AMD's; at
@@ -799,7 +797,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   solver.xr = xr.get();
   solver.br = br.get();
   solver.reduced = &reduced;
-  detail::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
+  sun::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
   if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
   LS->content = &solver;
   LS->ops->gettype = reduced_type;
@@ -811,23 +809,23 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   LS->ops->free = reduced_free;
   // CVODE memory is declared after the matrix and the solvers, so it is
   // freed before them.
-  detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
+  sun::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
   if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
   void* mem = cvode.get();
-  detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
-  detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
-  detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
-  detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
-  detail::check_cvode(CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
-  detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
-  detail::check_cvode(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
-  detail::check_cvode(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
-  detail::check_cvode(CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
-  detail::check_cvode(CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
-  detail::check_cvode(CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
-  detail::check_cvode(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
-  detail::check_cvode(CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
-  detail::check_cvode(CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
 
   // ---- sampling grid aligned to whole revolutions -------------------------
   const double T_rev = res.revolution_period;
@@ -838,7 +836,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   // generous end: the belt's actual speed differs from the nominal one
   const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;
   const double t_end = i_end * dt;
-  detail::check_cvode(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime", 0.0);
+  sun::check(sun::Solver::Cvode, CVodeSetStopTime(mem, t_end), "CVodeSetStopTime", 0.0);
 
   CycleCounter curv, strain;
   curv.init(static_cast<std::size_t>(N), o.curvature_threshold);
@@ -1026,13 +1024,10 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   const double t_nominal_end = t_ramped + (o.max_revolutions + 1) * T_rev;
   while (!finished) {
     const int flag = CVode(mem, t_end, y.get(), &t, CV_ONE_STEP);
-    if (m.error) std::rethrow_exception(m.error);
-    if (flag < 0) {
-      std::ostringstream os;
-      os << "CVODE failed at t = " << t << " s with " << detail::cvode_flag_name(flag) << " (" << flag
-         << ") after " << rep.revolutions << " revolutions";
-      throw SolverError(os.str(), t, hint);
-    }
+    cb.guard.rethrow(flag);
+    if (flag < 0)
+      throw sun::make_error(sun::Solver::Cvode, "CVode", flag, t, hint,
+                            " after " + std::to_string(rep.revolutions) + " revolutions");
     m.refresh_candidates(N_VGetArrayPointer(y.get()));
     if (throttle.due()) {
       ProgressInfo info;
@@ -1051,7 +1046,7 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       throttle.report(info);
     }
     while (!finished && next <= i_end && next * dt <= t + 1e-12) {
-      detail::check_cvode(CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
+      sun::check(sun::Solver::Cvode, CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
       process_sample(next, ys);
       ++next;
     }
@@ -1059,14 +1054,14 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
   }
 
   // ---- report --------------------------------------------------------------
-  detail::check_cvode(CVodeGetNumSteps(mem, &rep.num_steps), "CVodeGetNumSteps", t);
-  detail::check_cvode(CVodeGetNumRhsEvals(mem, &rep.num_rhs_evals), "CVodeGetNumRhsEvals", t);
+  sun::check(sun::Solver::Cvode, CVodeGetNumSteps(mem, &rep.num_steps), "CVodeGetNumSteps", t);
+  sun::check(sun::Solver::Cvode, CVodeGetNumRhsEvals(mem, &rep.num_rhs_evals), "CVodeGetNumRhsEvals", t);
   rep.num_jac_evals = cb.num_jac_evals;
-  detail::check_cvode(CVodeGetNumLinSolvSetups(mem, &rep.num_lin_setups), "CVodeGetNumLinSolvSetups", t);
-  detail::check_cvode(CVodeGetNumNonlinSolvIters(mem, &rep.num_nonlin_iters), "CVodeGetNumNonlinSolvIters", t);
-  detail::check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &rep.num_nonlin_conv_fails),
+  sun::check(sun::Solver::Cvode, CVodeGetNumLinSolvSetups(mem, &rep.num_lin_setups), "CVodeGetNumLinSolvSetups", t);
+  sun::check(sun::Solver::Cvode, CVodeGetNumNonlinSolvIters(mem, &rep.num_nonlin_iters), "CVodeGetNumNonlinSolvIters", t);
+  sun::check(sun::Solver::Cvode, CVodeGetNumNonlinSolvConvFails(mem, &rep.num_nonlin_conv_fails),
                       "CVodeGetNumNonlinSolvConvFails", t);
-  detail::check_cvode(CVodeGetNumErrTestFails(mem, &rep.num_err_test_fails), "CVodeGetNumErrTestFails", t);
+  sun::check(sun::Solver::Cvode, CVodeGetNumErrTestFails(mem, &rep.num_err_test_fails), "CVodeGetNumErrTestFails", t);
   rep.time_reached = t;
   rep.rhs_time = cb.rhs_time;
   rep.jacobian_time = cb.jac_time;

@@ -66,7 +66,7 @@
 #include "dynamics/detail/chain_model.hpp"
 #include "dynamics/detail/cycle_counter.hpp"
 #include "dynamics/detail/setup.hpp"
-#include "dynamics/detail/sundials_raii.hpp"
+#include "numerics/sundials.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/layout/layout.hpp"
@@ -78,23 +78,11 @@ using detail::ChainModel;
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, long long>;
 using Triplet = Eigen::Triplet<double, long long>;
 
-struct KinsolDeleter {
-  void operator()(void* mem) const {
-    if (mem) KINFree(&mem);
-  }
-};
-using KinsolPtr = std::unique_ptr<void, KinsolDeleter>;
+namespace sun = numerics::sundials;
 
 // KINSOL reports errors through its return flags, which the solver turns
 // into SolverError messages; its own printing to stderr is switched off.
 void silent_error_handler(int, const char*, const char*, char*, void*) {}
-
-std::string kinsol_flag_name(int flag) {
-  char* s = KINGetReturnFlagName(flag);
-  std::string name = s ? s : "unknown flag";
-  std::free(s);
-  return name;
-}
 
 // The steady problem on z = (q, v, ω_free, θ).
 struct SteadyProblem {
@@ -219,31 +207,27 @@ struct KinsolData {
   SteadyProblem* problem = nullptr;
   SUNLinearSolver ls = nullptr;
   sunindextype last_nnz = -1;
-  std::exception_ptr error;
+  sun::CallbackGuard guard;  ///< keeps what the callbacks throw
   std::function<void()> on_jacobian;  ///< after each Jacobian (one per Newton iteration)
 };
 
 int residual_cb(N_Vector z, N_Vector F, void* user) {
   auto* d = static_cast<KinsolData*>(user);
-  try {
+  return d->guard([&] {
     const double* zv = N_VGetArrayPointer(z);
     for (int k = 0; k < d->problem->nz; ++k)
       if (!std::isfinite(zv[k])) return 1;  // recoverable: the line search backs off
     d->problem->residual(zv, N_VGetArrayPointer(F));
-    if (d->problem->m->error) return -1;
     const double* fv = N_VGetArrayPointer(F);
     for (int k = 0; k < d->problem->nz; ++k)
       if (!std::isfinite(fv[k])) return 1;
-  } catch (...) {
-    d->error = std::current_exception();
-    return -1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
   auto* d = static_cast<KinsolData*>(user);
-  try {
+  return d->guard([&] {
     const SpMat A = d->problem->jacobian(N_VGetArrayPointer(z));
     const auto nnz = static_cast<sunindextype>(A.nonZeros());
     if (SUNSparseMatrix_NNZ(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
@@ -261,11 +245,8 @@ int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vecto
       return -1;
     d->last_nnz = nnz;
     if (d->on_jacobian) d->on_jacobian();
-  } catch (...) {
-    d->error = std::current_exception();
-    return -1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 
@@ -329,8 +310,8 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
   const int N = P.N;
   std::vector<double>& z = L.z;
   const std::vector<double> z_start = z;
-  auto ctx = detail::make_context();
-  detail::VectorPtr zv(N_VNew_Serial(P.nz, *ctx)), us(N_VNew_Serial(P.nz, *ctx)), fs(N_VNew_Serial(P.nz, *ctx));
+  auto ctx = sun::make_context();
+  sun::VectorPtr zv(N_VNew_Serial(P.nz, *ctx)), us(N_VNew_Serial(P.nz, *ctx)), fs(N_VNew_Serial(P.nz, *ctx));
   if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
   {
     // scales: positions by l0, v by its guess, speeds by theirs; node forces
@@ -355,9 +336,9 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
       f[P.ith()] = 1.0 / (T * m.arm_length);
     }
   }
-  detail::MatrixPtr J(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
+  sun::MatrixPtr J(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
   if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
-  detail::SolverPtr LS(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
+  sun::SolverPtr LS(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
   if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
   KinsolData data;
   data.problem = &P;
@@ -383,12 +364,10 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
   std::string failure;
   auto attempt = [&](long iters) {
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
-    KinsolPtr kin(KINCreate(*ctx));
+    sun::KinsolPtr kin(KINCreate(*ctx));
     if (!kin) throw SolverError("KINCreate failed", 0.0, "out of memory?");
     void* mem = kin.get();
-    auto check = [&](int flag, const char* call) {
-      if (flag < 0) throw SolverError(std::string(call) + " failed with " + kinsol_flag_name(flag), 0.0);
-    };
+    auto check = [&](int flag, const char* call) { sun::check(sun::Solver::Kinsol, flag, call, -1); };
     check(KINInit(mem, residual_cb, zv.get()), "KINInit");
     check(KINSetUserData(mem, &data), "KINSetUserData");
     check(KINSetLinearSolver(mem, LS.get(), J.get()), "KINSetLinearSolver");
@@ -399,8 +378,7 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
     check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
     check(KINSetErrHandlerFn(mem, silent_error_handler, nullptr), "KINSetErrHandlerFn");
     const int flag = KINSol(mem, zv.get(), KIN_LINESEARCH, us.get(), fs.get());
-    if (data.error) std::rethrow_exception(data.error);
-    if (m.error) std::rethrow_exception(m.error);
+    data.guard.rethrow(flag);
     long it = 0;
     KINGetNumNonlinSolvIters(mem, &it);
     L.iterations += it;
@@ -414,9 +392,8 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
       return true;
     }
     std::ostringstream os;
-    os << "KINSOL " << kinsol_flag_name(flag) << " (" << flag << ") after " << it << " Newton iterations (scaled residual "
-       << fnorm << ")";
-    failure = os.str();
+    os << " (scaled residual " << fnorm << ")";
+    failure = sun::describe(sun::Solver::Kinsol, "KINSol", flag, static_cast<double>(it), os.str());
     return false;
   };
   // Globalization. Newton from a good guess converges in 10–30 iterations.

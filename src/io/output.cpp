@@ -21,11 +21,16 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
   std::random_device rd;
   const fs::path tmp = target.string() + ".tmp" + std::to_string(rd());
+  // The one write-to-temporary-then-rename in the library: the temporary is
+  // removed on every failure path, so a failed write leaves no file behind.
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot open '" + tmp.string() + "' for writing");
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw IoError("cannot open '" + tmp.string() + "' for writing");
+    }
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
+    out.close();  // a failed flush or close counts as a failed write
     if (!out) {
       fs::remove(tmp, ec);
       throw IoError("writing '" + path + "' failed (disk full?)");

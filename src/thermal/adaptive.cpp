@@ -3,17 +3,15 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sundials/sundials_linearsolver.h>
 
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <exception>
+#include <limits>
 #include <string>
 
+#include "numerics/sundials.hpp"
 #include "thermal/detail/assembly.hpp"
 #include "thermal/detail/cholmod_llt.hpp"
 #include "vbelt/core/error.hpp"
@@ -39,12 +37,7 @@ using detail::SpMat;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string flag_name(int flag) {
-  char* n = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-  std::string s = n ? n : "unknown";
-  std::free(n);
-  return s;
-}
+namespace sun = numerics::sundials;
 
 struct Problem {
   void* cvode = nullptr;
@@ -59,7 +52,7 @@ struct Problem {
   detail::CholmodLLT newton_llt;
   double gamma_factored = -1.0;
   SolverStats stats;
-  std::exception_ptr error;
+  sun::CallbackGuard guard;  // keeps what the callbacks throw
 
   explicit Problem(const SolverOptions& o) : mass_llt(o), newton_llt(o) {}
 
@@ -78,8 +71,8 @@ struct Problem {
   }
   double current_gamma() const {
     double gamma = 0.0;
-    const int flag = CVodeGetCurrentGamma(cvode, &gamma);
-    if (flag != CV_SUCCESS) throw SolverError("CVodeGetCurrentGamma failed: " + flag_name(flag));
+    sun::check(sun::Solver::Cvode, CVodeGetCurrentGamma(cvode, &gamma), "CVodeGetCurrentGamma",
+               std::numeric_limits<double>::quiet_NaN());
     return gamma;
   }
   void setup() {
@@ -115,50 +108,25 @@ struct Problem {
   }
 };
 
-// ---- callbacks: 0 = ok, < 0 = unrecoverable; exceptions are kept and rethrown
-template <class F>
-int guarded(Problem* p, F&& f) {
-  try {
-    f();
-    return 0;
-  } catch (...) {
-    p->error = std::current_exception();
-    return -1;
-  }
-}
+// ---- callbacks: 0 = ok, < 0 = unrecoverable; exceptions are kept by the
+// guard and rethrown after the CVODE call returns
 int rhs_fn(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
   auto* p = static_cast<Problem*>(data);
-  return guarded(p, [&] { p->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+  return p->guard([&] { p->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
 }
 SUNLinearSolver_Type ls_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
 int ls_setup(SUNLinearSolver S, SUNMatrix) {
   auto* p = static_cast<Problem*>(S->content);
-  return guarded(p, [&] { p->setup(); });
+  return p->guard([&] { p->setup(); });
 }
 int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   auto* p = static_cast<Problem*>(S->content);
-  return guarded(p, [&] { p->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x)); });
+  return p->guard([&] { p->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x)); });
 }
 
-/// RAII owner of the SUNDIALS objects.
-struct Cvode {
-  SUNContext ctx = nullptr;
-  N_Vector y = nullptr;
-  void* mem = nullptr;
-  SUNLinearSolver ls = nullptr;
-  ~Cvode() {
-    if (mem) CVodeFree(&mem);
-    if (ls) SUNLinSolFreeEmpty(ls);
-    if (y) N_VDestroy(y);
-    if (ctx) SUNContext_Free(&ctx);
-  }
-};
-
 void check(int flag, const char* call, double t, Problem& p) {
-  if (p.error) std::rethrow_exception(p.error);
-  if (flag < 0)
-    throw SolverError(std::string(call) + " failed with " + flag_name(flag), t,
-                      "loosen AdaptiveOptions tolerances, raise max_num_steps, or use the fixed-step run_transient");
+  sun::check(p.guard, sun::Solver::Cvode, flag, call, t,
+             "loosen AdaptiveOptions tolerances, raise max_num_steps, or use the fixed-step run_transient");
 }
 
 }  // namespace
@@ -182,28 +150,18 @@ TransientResult run_transient_adaptive(const Mesh& mesh, const HeatLoads& loads,
   p.n = static_cast<int>(m.num_nodes());
   p.a = detail::assemble(m, options.solver.mass);
   p.lumped = options.solver.mass == MassType::Lumped;
-  p.A = p.a.pattern;
-  detail::axpy_into(p.A, 1.0, p.a.K);
-  p.f.assign(p.n, 0.0);
-  for (int i = 0; i < p.n; ++i) p.f[i] = loads.volumetric_source * p.a.area_w[i];
-  for (const auto& b : loads.boundaries) {
-    const int t = m.tag_id(b.tag);
-    const double hsum = b.heat_transfer_coeff + b.contact_conductance;
-    if (hsum != 0.0) detail::axpy_into(p.A, hsum, p.a.R[t]);
-    const double g = b.heat_flux + b.heat_transfer_coeff * b.reference_temperature +
-                     b.contact_conductance * b.contact_temperature;
-    const auto& tw = p.a.tag[t];
-    for (std::size_t k = 0; k < tw.node.size(); ++k) p.f[tw.node[k]] += g * tw.weight[k];
-  }
+  std::vector<detail::TagTerm> terms;  // in the order of the loads
+  for (const auto& b : loads.boundaries)
+    terms.push_back({m.tag_id(b.tag), b.heat_transfer_coeff + b.contact_conductance,
+                     b.heat_flux + b.heat_transfer_coeff * b.reference_temperature +
+                         b.contact_conductance * b.contact_temperature});
+  p.A = detail::system_matrix(p.a, 0.0, 1.0, terms);
+  detail::load_vector(p.a, loads.volumetric_source, {}, terms, p.f);
   p.A_rows = p.A;
   p.M_rows = p.a.M;
   p.tmp.assign(p.n, 0.0);
   p.tmp2.assign(p.n, 0.0);
-  if (p.lumped) {
-    p.mass_diag.assign(p.n, 0.0);
-    for (int k = 0; k < p.a.M.outerSize(); ++k)
-      for (SpMat::InnerIterator it(p.a.M, k); it; ++it) p.mass_diag[it.row()] += it.value();
-  }
+  if (p.lumped) p.mass_diag = detail::row_sums(p.a.M);
   p.stats.assembly_seconds += since(t0);
   if (!p.lumped) {
     const auto t1 = Clock::now();
@@ -212,29 +170,28 @@ TransientResult run_transient_adaptive(const Mesh& mesh, const HeatLoads& loads,
     ++p.stats.num_factorizations;
   }
 
-  Cvode cv;
-  if (SUNContext_Create(nullptr, &cv.ctx) != 0) throw SolverError("SUNContext_Create failed");
-  cv.y = N_VNew_Serial(p.n, cv.ctx);
-  if (!cv.y) throw SolverError("N_VNew_Serial failed (out of memory?)");
-  double* y = N_VGetArrayPointer(cv.y);
+  // SUNDIALS objects (RAII; declared in the reverse order of their freeing)
+  const auto ctx = sun::make_context();
+  const auto yv = sun::checked(sun::VectorPtr(N_VNew_Serial(p.n, *ctx)), "N_VNew_Serial");
+  sun::EmptySolverPtr ls;
+  const auto cvode = sun::checked(sun::CvodePtr(CVodeCreate(CV_BDF, *ctx)), "CVodeCreate");
+  void* const mem = cvode.get();
+  double* y = N_VGetArrayPointer(yv.get());
   std::fill(y, y + p.n, loads.initial_temperature);
-  cv.mem = CVodeCreate(CV_BDF, cv.ctx);
-  if (!cv.mem) throw SolverError("CVodeCreate failed");
-  p.cvode = cv.mem;
-  check(CVodeInit(cv.mem, rhs_fn, 0.0, cv.y), "CVodeInit", 0.0, p);
-  check(CVodeSStolerances(cv.mem, ad.relative_tolerance, ad.absolute_tolerance), "CVodeSStolerances", 0.0, p);
-  check(CVodeSetUserData(cv.mem, &p), "CVodeSetUserData", 0.0, p);
-  check(CVodeSetMaxOrd(cv.mem, ad.max_order), "CVodeSetMaxOrd", 0.0, p);
-  check(CVodeSetMaxNumSteps(cv.mem, ad.max_num_steps), "CVodeSetMaxNumSteps", 0.0, p);
-  if (ad.initial_step > 0) check(CVodeSetInitStep(cv.mem, ad.initial_step), "CVodeSetInitStep", 0.0, p);
-  if (ad.max_step > 0) check(CVodeSetMaxStep(cv.mem, ad.max_step), "CVodeSetMaxStep", 0.0, p);
-  cv.ls = SUNLinSolNewEmpty(cv.ctx);
-  if (!cv.ls) throw SolverError("SUNLinSolNewEmpty failed");
-  cv.ls->content = &p;
-  cv.ls->ops->gettype = ls_type;
-  cv.ls->ops->setup = ls_setup;
-  cv.ls->ops->solve = ls_solve;
-  check(CVodeSetLinearSolver(cv.mem, cv.ls, nullptr), "CVodeSetLinearSolver", 0.0, p);
+  p.cvode = mem;
+  check(CVodeInit(mem, rhs_fn, 0.0, yv.get()), "CVodeInit", 0.0, p);
+  check(CVodeSStolerances(mem, ad.relative_tolerance, ad.absolute_tolerance), "CVodeSStolerances", 0.0, p);
+  check(CVodeSetUserData(mem, &p), "CVodeSetUserData", 0.0, p);
+  check(CVodeSetMaxOrd(mem, ad.max_order), "CVodeSetMaxOrd", 0.0, p);
+  check(CVodeSetMaxNumSteps(mem, ad.max_num_steps), "CVodeSetMaxNumSteps", 0.0, p);
+  if (ad.initial_step > 0) check(CVodeSetInitStep(mem, ad.initial_step), "CVodeSetInitStep", 0.0, p);
+  if (ad.max_step > 0) check(CVodeSetMaxStep(mem, ad.max_step), "CVodeSetMaxStep", 0.0, p);
+  ls = sun::checked(sun::EmptySolverPtr(SUNLinSolNewEmpty(*ctx)), "SUNLinSolNewEmpty");
+  ls->content = &p;
+  ls->ops->gettype = ls_type;
+  ls->ops->setup = ls_setup;
+  ls->ops->solve = ls_solve;
+  check(CVodeSetLinearSolver(mem, ls.get(), nullptr), "CVodeSetLinearSolver", 0.0, p);
 
   std::vector<double> T(y, y + p.n);
   auto record = [&](double t) {
@@ -250,13 +207,13 @@ TransientResult run_transient_adaptive(const Mesh& mesh, const HeatLoads& loads,
   double t = 0.0;
   for (int k = 1; k <= nout; ++k) {
     const double tout = std::min(k * ad.output_interval, options.duration);
-    check(CVodeSetStopTime(cv.mem, options.duration), "CVodeSetStopTime", t, p);
-    check(CVode(cv.mem, tout, cv.y, &t, CV_NORMAL), "CVode", t, p);
+    check(CVodeSetStopTime(mem, options.duration), "CVodeSetStopTime", t, p);
+    check(CVode(mem, tout, yv.get(), &t, CV_NORMAL), "CVode", t, p);
     record(t);
   }
   p.stats.step_seconds = since(ts);
   long nsteps = 0;
-  check(CVodeGetNumSteps(cv.mem, &nsteps), "CVodeGetNumSteps", t, p);
+  check(CVodeGetNumSteps(mem, &nsteps), "CVodeGetNumSteps", t, p);
   p.stats.num_steps = static_cast<int>(nsteps);
 
   r.final_field.assign(y, y + p.n);

@@ -41,7 +41,6 @@ namespace {
 
 using detail::Assembled;
 using detail::assemble;
-using detail::axpy_into;
 using detail::SpMat;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -184,9 +183,7 @@ struct HeatSolver::Impl {
     }
     qv = loads.volumetric_source;
     const int n = static_cast<int>(mesh.num_nodes());
-    mass_w.assign(n, 0.0);
-    for (int k = 0; k < a.M.outerSize(); ++k)
-      for (SpMat::InnerIterator it(a.M, k); it; ++it) mass_w[it.row()] += it.value();
+    mass_w = detail::row_sums(a.M);
     for (double w : a.area_w) area += w;
     M_rows = a.M;
     T.assign(n, loads.initial_temperature);
@@ -198,35 +195,26 @@ struct HeatSolver::Impl {
     stats.assembly_seconds += seconds_since(t0);
   }
 
+  /// The boundary terms of every tag, in tag order.
+  std::vector<detail::TagTerm> tag_terms() const {
+    std::vector<detail::TagTerm> terms(ntags);
+    for (std::size_t t = 0; t < ntags; ++t)
+      terms[t] = {static_cast<int>(t), h[t] + hc[t], q[t] + h[t] * Tref[t] + hc[t] * Tc[t]};
+    return terms;
+  }
+
   void update_f() {
     if (!f_dirty) return;
-    for (std::size_t i = 0; i < f.size(); ++i) f[i] = qv * a.area_w[i];
-    if (!extra.empty())
-      for (std::size_t i = 0; i < f.size(); ++i) f[i] += extra[i];
-    for (std::size_t t = 0; t < ntags; ++t) {
-      const double g = q[t] + h[t] * Tref[t] + hc[t] * Tc[t];
-      if (g == 0.0) continue;
-      const auto& tw = a.tag[t];
-      for (std::size_t k = 0; k < tw.node.size(); ++k) f[tw.node[k]] += g * tw.weight[k];
-    }
+    detail::load_vector(a, qv, extra, tag_terms(), f);
     f_dirty = false;
   }
 
   /// S = cm M + ck (K + Σ h R), B = bm M + bk (K + Σ h R), on the common pattern.
   void build(double cm, double ck, double bm, double bk) {
     const auto t0 = Clock::now();
-    auto combo = [&](double m_coef, double k_coef) {
-      SpMat X = a.pattern;
-      if (m_coef != 0.0) axpy_into(X, m_coef, a.M);
-      if (k_coef != 0.0) {
-        axpy_into(X, k_coef, a.K);
-        for (std::size_t t = 0; t < ntags; ++t)
-          if (h[t] + hc[t] != 0.0) axpy_into(X, k_coef * (h[t] + hc[t]), a.R[t]);
-      }
-      return X;
-    };
-    S = combo(cm, ck);
-    if (opt.scheme == TimeScheme::CrankNicolson) B_rows = combo(bm, bk);
+    const auto terms = tag_terms();
+    S = detail::system_matrix(a, cm, ck, terms);
+    if (opt.scheme == TimeScheme::CrankNicolson) B_rows = detail::system_matrix(a, bm, bk, terms);
     stats.assembly_seconds += seconds_since(t0);
   }
 
@@ -418,10 +406,7 @@ std::vector<double> HeatSolver::solve_steady() {
         "steady heat problem is singular: no boundary tag has a heat transfer coefficient > 0; "
         "add convection (Robin) on some boundary");
   I.update_f();
-  SpMat A = I.a.pattern;
-  axpy_into(A, 1.0, I.a.K);
-  for (std::size_t t = 0; t < I.ntags; ++t)
-    if (I.h[t] + I.hc[t] != 0.0) axpy_into(A, I.h[t] + I.hc[t], I.a.R[t]);
+  const SpMat A = detail::system_matrix(I.a, 0.0, 1.0, I.tag_terms());  // K + Σ h R
   detail::CholmodLLT llt(I.opt);
   const auto t0 = Clock::now();
   llt.factorize(A, "steady conduction");

@@ -11,7 +11,6 @@
 // Jacobian is exact and comes from the same code as the right-hand side.
 #pragma once
 
-#include <exception>
 #include <string>
 #include <vector>
 
@@ -152,9 +151,6 @@ class ChainModel {
   // ---- contact candidates (refreshed between internal steps) --------------
   std::vector<std::vector<int>> candidates;  ///< [pulley] pieces (by centre node) near it
   std::vector<double> candidate_state;       ///< node positions and arm angle at the last update
-
-  // ---- error hand-over from the C callbacks --------------------------------
-  mutable std::exception_ptr error;
 
  private:
   long long slot(int row, int col) const;

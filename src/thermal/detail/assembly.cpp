@@ -119,6 +119,35 @@ void axpy_into(SpMat& target, double c, const SpMat& A) {
     }
   }
 }
+SpMat system_matrix(const Assembled& a, double cm, double ck, const std::vector<TagTerm>& terms) {
+  SpMat X = a.pattern;
+  if (cm != 0.0) axpy_into(X, cm, a.M);
+  if (ck != 0.0) {
+    axpy_into(X, ck, a.K);
+    for (const auto& term : terms)
+      if (term.robin != 0.0) axpy_into(X, ck * term.robin, a.R[term.tag]);
+  }
+  return X;
+}
 
+void load_vector(const Assembled& a, double volumetric_source, const std::vector<double>& extra,
+                 const std::vector<TagTerm>& terms, std::vector<double>& f) {
+  f.resize(a.area_w.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = volumetric_source * a.area_w[i];
+  if (!extra.empty())
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] += extra[i];
+  for (const auto& term : terms) {
+    if (term.load == 0.0) continue;
+    const auto& tw = a.tag[term.tag];
+    for (std::size_t k = 0; k < tw.node.size(); ++k) f[tw.node[k]] += term.load * tw.weight[k];
+  }
+}
+
+std::vector<double> row_sums(const SpMat& M) {
+  std::vector<double> s(static_cast<std::size_t>(M.rows()), 0.0);
+  for (int k = 0; k < M.outerSize(); ++k)
+    for (SpMat::InnerIterator it(M, k); it; ++it) s[it.row()] += it.value();
+  return s;
+}
 
 }  // namespace vbelt::thermal::detail

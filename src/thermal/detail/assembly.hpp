@@ -38,4 +38,27 @@ Assembled assemble(const Mesh& m, MassType mass);
 /// target += c A, where A's pattern is a subset of target's (InvalidInput otherwise).
 void axpy_into(SpMat& target, double c, const SpMat& A);
 
+/// The boundary terms of one tag: the Robin coefficient h + h_c [W/(m^2 K)]
+/// of its matrix R and the load density q + h T_ref + h_c T_c [W/m^2] on its
+/// weights.
+struct TagTerm {
+  int tag = 0;
+  double robin = 0.0;
+  double load = 0.0;
+};
+
+/// cm M + ck (K + Σ robin_t R_t) on the common pattern; the terms are added
+/// in the order given, zero coefficients skipped. Units: cm [1/s] M gives
+/// W/(m K), as does ck [1] times K and the Robin matrices.
+SpMat system_matrix(const Assembled& a, double cm, double ck, const std::vector<TagTerm>& terms);
+
+/// f = q_v ∫φ dA (+ extra, unless empty) + Σ load_t w_t [W/m], the terms in
+/// the order given, zero loads skipped; f is resized to the node count.
+void load_vector(const Assembled& a, double volumetric_source, const std::vector<double>& extra,
+                 const std::vector<TagTerm>& terms, std::vector<double>& f);
+
+/// Row sums M 1 of the mass matrix [J/(m K)] per node (the diagonal of a
+/// lumped M).
+std::vector<double> row_sums(const SpMat& M);
+
 }  // namespace vbelt::thermal::detail

@@ -13,8 +13,8 @@
 
 #include "../../../src/dynamics/detail/reduced_newton.hpp"
 #include "../../../src/dynamics/detail/setup.hpp"
-#include "../../../src/dynamics/detail/sundials_raii.hpp"
 #include "../../../src/dynamics/detail/wrms_norm.hpp"
+#include "../../../src/numerics/sundials.hpp"
 #include "vbelt/io/yaml_input.hpp"
 #include "../../verification/dynamics/two_pulley.hpp"
 #include "vbelt/core/units.hpp"
@@ -223,7 +223,7 @@ TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
 // The four-sum weighted RMS norm agrees with SUNDIALS' own for every length
 // (remainder loop included) to rounding.
 TEST(DynamicsWrmsNorm, MatchesTheSerialVectorNorm) {
-  auto ctx = vbelt::dynamics::detail::make_context();
+  auto ctx = vbelt::numerics::sundials::make_context();
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (sunindextype n = 1; n <= 13; ++n) {
