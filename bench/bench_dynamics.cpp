@@ -83,8 +83,10 @@ int main(int argc, char** argv) {
                 opt.stiction_velocity > 0 ? opt.stiction_velocity : drive.contact.stiction_velocity);
     std::printf("status: %s (%s)\n", to_string(rep.status), rep.message.c_str());
     if (steady) {
-      std::printf("steady solver: %zu nodes, %.3f s wall, %ld Newton iterations, %ld residuals, %ld Jacobians\n",
-                  r.final_state.x.size(), rep.wall_time, rep.num_steps, rep.num_rhs_evals, rep.num_jac_evals);
+      std::printf("steady solver: %zu nodes, %.3f s wall, %ld Newton iterations (%d pseudo-transient steps), "
+                  "%ld residuals, %ld Jacobians\n",
+                  r.final_state.x.size(), rep.wall_time, rep.num_newton_iterations, rep.num_ptc_steps,
+                  rep.num_residual_evals, rep.num_jac_evals);
     } else {
       std::printf("simulated %.3f s in %.2f s wall: %.3f s wall per simulated second\n", rep.time_reached,
                   rep.wall_time, rep.wall_time / rep.time_reached);

@@ -123,13 +123,20 @@ void init_dynamics(py::module_& m) {
       .def_readonly("time_reached", &DynamicsReport::time_reached, "[s].")
       .def_readonly("revolutions", &DynamicsReport::revolutions)
       .def_readonly("max_relative_change", &DynamicsReport::max_relative_change, "[-].")
-      .def_readonly("num_steps", &DynamicsReport::num_steps)
-      .def_readonly("num_rhs_evals", &DynamicsReport::num_rhs_evals)
-      .def_readonly("num_jac_evals", &DynamicsReport::num_jac_evals)
-      .def_readonly("num_lin_setups", &DynamicsReport::num_lin_setups)
-      .def_readonly("num_nonlin_iters", &DynamicsReport::num_nonlin_iters)
-      .def_readonly("num_nonlin_conv_fails", &DynamicsReport::num_nonlin_conv_fails)
-      .def_readonly("num_err_test_fails", &DynamicsReport::num_err_test_fails)
+      .def_readonly("num_steps", &DynamicsReport::num_steps, "simulate: CVODE steps (0 from solve_steady).")
+      .def_readonly("num_rhs_evals", &DynamicsReport::num_rhs_evals, "simulate: right-hand-side evaluations.")
+      .def_readonly("num_jac_evals", &DynamicsReport::num_jac_evals, "Jacobian evaluations (both solvers).")
+      .def_readonly("num_lin_setups", &DynamicsReport::num_lin_setups, "simulate: linear solver setups.")
+      .def_readonly("num_nonlin_iters", &DynamicsReport::num_nonlin_iters, "simulate: CVODE's Newton iterations.")
+      .def_readonly("num_nonlin_conv_fails", &DynamicsReport::num_nonlin_conv_fails,
+                    "simulate: Newton convergence failures.")
+      .def_readonly("num_err_test_fails", &DynamicsReport::num_err_test_fails, "simulate: error test failures.")
+      .def_readonly("num_newton_iterations", &DynamicsReport::num_newton_iterations,
+                    "solve_steady: Newton iterations in all, pseudo-transient steps included (0 from simulate).")
+      .def_readonly("num_ptc_steps", &DynamicsReport::num_ptc_steps,
+                    "solve_steady: pseudo-transient continuation steps.")
+      .def_readonly("num_residual_evals", &DynamicsReport::num_residual_evals,
+                    "solve_steady: evaluations of the steady residual.")
       .def_readonly("wall_time", &DynamicsReport::wall_time, "[s].")
       .def_readonly("jacobian_time", &DynamicsReport::jacobian_time, "[s].")
       .def_readonly("linear_solve_time", &DynamicsReport::linear_solve_time, "[s].")

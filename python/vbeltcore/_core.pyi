@@ -3427,25 +3427,54 @@ class DynamicsReport:
         ...
     @property
     def num_err_test_fails(self) -> int:
-        ...
+        """
+        simulate: error test failures.
+        """
     @property
     def num_jac_evals(self) -> int:
-        ...
+        """
+        Jacobian evaluations (both solvers).
+        """
     @property
     def num_lin_setups(self) -> int:
-        ...
+        """
+        simulate: linear solver setups.
+        """
+    @property
+    def num_newton_iterations(self) -> int:
+        """
+        solve_steady: Newton iterations in all, pseudo-transient steps included (0 from simulate).
+        """
     @property
     def num_nonlin_conv_fails(self) -> int:
-        ...
+        """
+        simulate: Newton convergence failures.
+        """
     @property
     def num_nonlin_iters(self) -> int:
-        ...
+        """
+        simulate: CVODE's Newton iterations.
+        """
+    @property
+    def num_ptc_steps(self) -> int:
+        """
+        solve_steady: pseudo-transient continuation steps.
+        """
+    @property
+    def num_residual_evals(self) -> int:
+        """
+        solve_steady: evaluations of the steady residual.
+        """
     @property
     def num_rhs_evals(self) -> int:
-        ...
+        """
+        simulate: right-hand-side evaluations.
+        """
     @property
     def num_steps(self) -> int:
-        ...
+        """
+        simulate: CVODE steps (0 from solve_steady).
+        """
     @property
     def revolutions(self) -> int:
         ...
@@ -4773,7 +4802,7 @@ def write_vtu(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.A
     """
     Write a nodal field [K] as binary VTK XML .vtu (raw appended data; atomically).
     """
-__git_revision__: str = 'e6f4712f4745-dirty'
+__git_revision__: str = 'f58c8fd49de2-dirty'
 __version__: str = '0.1.0'
 
 class units:

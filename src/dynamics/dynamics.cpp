@@ -40,6 +40,7 @@
 #include "dynamics/detail/chain_model.hpp"
 #include "dynamics/detail/cycle_counter.hpp"
 #include "dynamics/detail/reduced_newton.hpp"
+#include "dynamics/detail/result.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/sundials_raii.hpp"
 #include "dynamics/detail/wrms_norm.hpp"
@@ -215,36 +216,48 @@ double weighted_tension(const layout::Layout& lay, const std::vector<double>& sp
 
 Vec2 span_dir(const layout::Layout& lay, std::size_t k) { return lay.path.spans[k].direction; }
 
-}  // namespace
+// What the setup steps share: the drive, the operating point, the options
+// and the figures derived from them.
+struct SetupInputs {
+  const Drive& drive;
+  const OperatingPoint& op;
+  const DynamicsOptions& o;
+  std::size_t np = 0;
+  std::size_t d = 0;   ///< driving pulley
+  bool arm = false;    ///< drive with a tensioner arm
+  std::size_t ja = 0;  ///< pulley on the arm
+  std::vector<double> spans_loaded;  ///< span tensions of the loaded running belt [N]
 
-namespace detail {
-void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S) {
-  const std::size_t np = drive.pulleys.size();
-  const Belt& belt = drive.belt;
-  std::size_t d = 0;
-  for (std::size_t j = 0; j < np; ++j)
-    if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
-  const double T = op.tension;
-  const auto spans_loaded = loaded_span_tensions(drive, op, T);
-  const bool arm = drive.tensioner.has_value();
-  const std::size_t ja = arm ? drive.pulley_index(drive.tensioner->pulley) : 0;
+  SetupInputs(const Drive& dr, const OperatingPoint& p, const DynamicsOptions& opt) : drive(dr), op(p), o(opt) {
+    np = drive.pulleys.size();
+    for (std::size_t j = 0; j < np; ++j)
+      if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
+    spans_loaded = loaded_span_tensions(drive, op, op.tension);
+    arm = drive.tensioner.has_value();
+    ja = arm ? drive.pulley_index(drive.tensioner->pulley) : 0;
+  }
+};
 
-  // 1. installed tension and the rest layout
-  double T_inst = T;
+// Step 1: the installed tension T_inst by the case's tension meaning and the
+// rest layout under it.
+void installed_layout(const SetupInputs& in, layout::Layout& lay, double& T_inst) {
+  const Drive& drive = in.drive;
+  const double T = in.op.tension;
+  T_inst = T;
   auto layout_at = [&](double tension) {
-    if (arm) return layout::solve_tensioner(drive, layout::stretched_length(belt, tension)).layout;
+    if (in.arm) return layout::solve_tensioner(drive, layout::stretched_length(drive.belt, tension)).layout;
     return layout::compute_layout(drive);
   };
-  layout::Layout lay = layout_at(T);
-  if (op.tension_meaning == cases::TensionMeaning::SlackSpan) {
+  lay = layout_at(T);
+  if (in.op.tension_meaning == cases::TensionMeaning::SlackSpan) {
     for (int it = 0; it < 3; ++it) {
-      T_inst = weighted_tension(lay, spans_loaded);
+      T_inst = weighted_tension(lay, in.spans_loaded);
       lay = layout_at(T_inst);
     }
-  } else if (op.tension_meaning == cases::TensionMeaning::HubForce) {
-    if (!arm) throw InvalidInput("tension meaning hub_force needs a tensioner arm in drive '" + drive.name + "'");
+  } else if (in.op.tension_meaning == cases::TensionMeaning::HubForce) {
+    if (!in.arm) throw InvalidInput("tension meaning hub_force needs a tensioner arm in drive '" + drive.name + "'");
     for (int it = 0; it < 30; ++it) {
-      const double per_newton = norm(layout::hub_force(lay, ja, 1.0));
+      const double per_newton = norm(layout::hub_force(lay, in.ja, 1.0));
       const double next = T / per_newton;
       const bool done = std::abs(next - T_inst) < 1e-9 * T;
       T_inst = next;
@@ -252,30 +265,28 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
       if (done) break;
     }
   }
-  S.lay = lay;
-  S.installed_tension = T_inst;
-  S.belt_length = lay.path.length;
+}
 
-  // 2. model parameters
-  ChainModel& m = S.model;
-  const int N = o.num_nodes;
-  m.num_nodes = N;
+// Step 2: the model parameters of the belt, the contact and the pulleys.
+void model_parameters(const SetupInputs& in, const layout::Layout& lay, ChainModel& m) {
+  const Drive& drive = in.drive;
+  const OperatingPoint& op = in.op;
+  const DynamicsOptions& o = in.o;
+  const Belt& belt = drive.belt;
+  m.num_nodes = o.num_nodes;
   m.axial_stiffness = belt.axial_stiffness;
   m.axial_damping = belt.axial_damping;
-  const double l_ref = o.reference_spacing > 0 ? o.reference_spacing
-                       : drive.contact.reference_spacing > 0 ? drive.contact.reference_spacing
-                                                             : belt.pitch_length / 200.0;
   m.contact_exponent = drive.contact.exponent;
   m.damping_depth = drive.contact.damping_depth > 0 ? drive.contact.damping_depth : 1e-4;
   m.stiction_velocity = o.stiction_velocity > 0 ? o.stiction_velocity : drive.contact.stiction_velocity;
   require(m.stiction_velocity > 0, "stiction velocity must be > 0: got " + format_number(m.stiction_velocity) + " m/s");
-  m.driving = static_cast<int>(d);
+  m.driving = static_cast<int>(in.d);
   m.driving_speed = op.driving_speed;
   m.settle_time = o.settle_time;
   m.ramp_time = o.ramp_time;
-  const double V = op.driving_speed * drive.pulleys[d].radius;
+  const double V = op.driving_speed * drive.pulleys[in.d].radius;
   double r_min = std::numeric_limits<double>::max();
-  for (std::size_t j = 0; j < np; ++j) {
+  for (std::size_t j = 0; j < in.np; ++j) {
     const Pulley& p = drive.pulleys[j];
     detail::PulleyModel pm;
     pm.name = p.name;
@@ -286,7 +297,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     pm.sense = lay.path.wraps[j].sense;
     auto it = op.load_torque.find(p.name);
     pm.load_torque = it != op.load_torque.end() ? it->second : 0.0;
-    pm.on_arm = arm && j == ja;
+    pm.on_arm = in.arm && j == in.ja;
     pm.centre = lay.centres[j];
     pm.wrap_entry = lay.path.wraps[j].entry_polar_angle;
     pm.wrap_angle = lay.path.wraps[j].angle;
@@ -296,40 +307,57 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   m.set_contact_points(o.contact_points);
   m.wrap_margin = o.contact_on_wraps_only ? o.wrap_margin_angle : -1.0;
   m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
+}
 
-  // 3. nodes on the path. On a wrap the segments are tangent to the seated
-  // circle (radius R − seat), so the nodes lie at (R − seat)/cos(φ/2),
-  // φ = 2 atan(l/(2(R − seat))). Nodes are marched along the path at equal
-  // chord length l (uniform strain, the static state), with l chosen so that
-  // the N-th node closes the loop.
-  const double L = lay.path.length;
-  const double guess = L / N;
-  {
-    const double scale = guess / (1.0 + T_inst / belt.axial_stiffness) / l_ref;
-    m.contact_stiffness = drive.contact.stiffness * scale;
-    m.contact_damping = drive.contact.damping * scale;
-  }
+// Step 3: the nodes on the path. On a wrap the segments are tangent to the
+// seated circle (radius R − seat), so the nodes lie at (R − seat)/cos(φ/2),
+// φ = 2 atan(l/(2(R − seat))). Nodes are marched along the path at equal
+// chord length l (uniform strain, the static state), with l chosen so that
+// the N-th node closes the loop.
+struct Placement {
+  const SetupInputs& in;
+  const layout::Layout& lay;
+  const double T_inst;
+  ChainModel& m;
+  const int N;
+  const double EA;  ///< axial stiffness [N]
+  const double V;   ///< pitch-line speed [m/s]
+  const double L;   ///< path length [m]
+  const double guess;  ///< first guess of the chord: L/N [m]
+  // Tension of the initial state at path position s: T_inst everywhere, or
+  // with initial_loaded the loaded span tensions of the torque balance and,
+  // on each wrap, the creep-theory profile: the incoming span's tension over
+  // the adhesion arc, then a capstan change e^(μ'θ) over the slip arc
+  // θ_s = ln(T_out/T_in)/μ' before the exit.
+  const bool loaded;
+  double offset = 0.0;  ///< shifts the profile so that its mean is T_inst (the belt's length)
+  std::vector<double> arc;  ///< path coordinate of each node [m]
+  double chord = 0.0;       ///< chord of the installed tension [m]
+  std::vector<Vec2> pos;    ///< node positions [m]
+  std::vector<layout::PathPoint> path_at;  ///< path point of each node
+
+  Placement(const SetupInputs& inputs, const layout::Layout& layout, double T_installed, ChainModel& model)
+      : in(inputs), lay(layout), T_inst(T_installed), m(model), N(inputs.o.num_nodes),
+        EA(inputs.drive.belt.axial_stiffness), V(inputs.op.driving_speed * inputs.drive.pulleys[inputs.d].radius),
+        L(layout.path.length), guess(L / N), loaded(inputs.o.initial_spin && inputs.o.initial_loaded),
+        arc(static_cast<std::size_t>(N) + 1) {}
+
   // Seated radius ρ = R − seat of a piece of chord l on a pulley of radius R
   // under its share T l / R of the wrap pressure. Running at speed V the
   // belt's centripetal load ρ_l V² is carried by its tension, so the seat is
   // that of T − ρ_l V² (without it the belt would start too deep in the
   // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
   // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed).
-  auto seat_tension = [&](double T_local) {
-    return o.initial_spin ? std::max(T_local - belt.linear_density * V * V, 0.05 * T_local) : T_local;
-  };
-  // Tension of the initial state at path position s: T_inst everywhere, or
-  // with initial_loaded the loaded span tensions of the torque balance and,
-  // on each wrap, the creep-theory profile: the incoming span's tension over
-  // the adhesion arc, then a capstan change e^(μ'θ) over the slip arc
-  // θ_s = ln(T_out/T_in)/μ' before the exit.
-  const bool loaded = o.initial_spin && o.initial_loaded;
-  double offset = 0.0;  // shifts the profile so that its mean is T_inst (the belt's length)
+  double seat_tension(double T_local) const {
+    return in.o.initial_spin ? std::max(T_local - in.drive.belt.linear_density * V * V, 0.05 * T_local) : T_local;
+  }
   // On a drive without tensioner the shift can make the slack span's start
   // tension negative under a large load (T_inst − ΔT/2 < 0; the running belt
   // is then held taut by its bending lift-off at the tangent points, which
   // the start does not know): the start tension is kept at ≥ 5 % of T_inst.
-  auto profile = [&](const layout::PathPoint& pt) {  // the loaded profile before the shift
+  double profile(const layout::PathPoint& pt) const {  // the loaded profile before the shift
+    const auto& spans_loaded = in.spans_loaded;
+    const std::size_t np = in.np;
     if (!pt.on_pulley) return spans_loaded[pt.index];
     const std::size_t j = pt.index;
     const double Tin = spans_loaded[(j + np - 1) % np], Tout = spans_loaded[j];
@@ -343,26 +371,25 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     const double start = w.angle - slip;
     if (a <= start) return Tin;
     return Tin * std::pow(Tout / Tin, std::min(1.0, (a - start) / slip));
-  };
-  auto tension_at = [&](const layout::PathPoint& pt) {
+  }
+  double tension_at(const layout::PathPoint& pt) const {
     return loaded ? std::max(profile(pt) + offset, 0.05 * T_inst) : T_inst;
-  };
-  if (loaded) {
-    // The installed tension fixes the belt's length: the profile's mean over
-    // the path must be T_inst (for a slack-span tension T_inst is already the
-    // mean of the loaded spans, up to the wraps' creep profiles).
+  }
+  // The installed tension fixes the belt's length: the profile's mean over
+  // the path must be T_inst (for a slack-span tension T_inst is already the
+  // mean of the loaded spans, up to the wraps' creep profiles).
+  void center_profile() {
+    if (!loaded) return;
     const int samples = 4000;
     double mean = 0.0;
     for (int k = 0; k < samples; ++k) mean += tension_at(layout::point_at(lay, (k + 0.5) * lay.path.length / samples));
     offset = T_inst - mean / samples;
   }
   // chord under the local tension T for the chord l of the installed tension
-  auto chord_for = [&](double T_local, double l) {
-    return l * (1.0 + T_local / belt.axial_stiffness) / (1.0 + T_inst / belt.axial_stiffness);
-  };
-  auto seated_radius = [&](double R, double l, double T_local) {
+  double chord_for(double T_local, double l) const { return l * (1.0 + T_local / EA) / (1.0 + T_inst / EA); }
+  double seated_radius(double R, double l, double T_local) const {
     return R - std::pow(seat_tension(T_local) * l / R / m.contact_stiffness, 1.0 / m.contact_exponent);
-  };
+  }
   // A node at path coordinate s and its chord to the previous node (for the
   // chord l of the installed tension); on a wrap the node sits at the vertex
   // of the seated polygon.
@@ -370,20 +397,20 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
     Vec2 position;
     double chord;
   };
-  auto node_at = [&](double s, double l) {
+  NodeAt node_at(double s, double l) const {
     const auto pt = layout::point_at(lay, s);
     const double T_local = tension_at(pt);
     const double lc = chord_for(T_local, l);
     if (!pt.on_pulley) return NodeAt{pt.position, lc};
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
-    const double R = drive.pulleys[j].radius;
+    const double R = in.drive.pulleys[j].radius;
     const double rho = seated_radius(R, lc, T_local);
     const double half = std::atan(0.5 * lc / rho);
     return NodeAt{c + (rho / std::cos(half) / R) * (pt.position - c), lc};
-  };
-  std::vector<double> arc(static_cast<std::size_t>(N) + 1);
-  auto march = [&](double l) {
+  }
+  // the nodes marched at chord l; > 0: chord too long
+  double march(double l) {
     arc[0] = 0.5 * guess;
     for (int i = 1; i <= N; ++i) {
       const double s0 = arc[static_cast<std::size_t>(i) - 1];
@@ -396,115 +423,123 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
       }
       arc[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
     }
-    return arc[static_cast<std::size_t>(N)] - arc[0] - L;  // > 0: chord too long
-  };
-  double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
-  for (int it = 0; it < 50; ++it) {
-    const double mid = 0.5 * (lo_l + hi_l);
-    (march(mid) > 0 ? hi_l : lo_l) = mid;
+    return arc[static_cast<std::size_t>(N)] - arc[0] - L;
   }
-  const double chord = 0.5 * (lo_l + hi_l);
-  const double gap = march(chord);
-  std::vector<Vec2> pos(static_cast<std::size_t>(N));
-  for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;
-  // the N-th node must close the loop on the first one
-  if (!(std::abs(gap) < 0.05 * chord))
-    throw SolverError("initial placement: " + std::to_string(N) + " nodes do not close the loop of the belt path (gap " +
-                          format_number(gap) + " m against a chord of " + format_number(chord) + " m)",
-                      0.0, "check the tension and the load torques of the case, or start without initial_loaded");
-  std::vector<layout::PathPoint> path_at(static_cast<std::size_t>(N));  // path point of each node
-  for (int i = 0; i < N; ++i) path_at[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]);
-  double l0 = chord / (1.0 + T_inst / belt.axial_stiffness);
-  {
-    const double scale = l0 / l_ref;
-    m.contact_stiffness = drive.contact.stiffness * scale;
-    m.contact_damping = drive.contact.damping * scale;
-  }
-  m.rest_length = l0;
-  m.node_mass = belt.linear_density * l0;
-  m.bending_stiffness = belt.bending_stiffness / l0;
-  m.bending_damping = belt.bending_damping / l0;
-
-  // 4. tensioner arm
-  if (arm) {
-    const Tensioner& t = *drive.tensioner;
-    m.has_arm = true;
-    m.arm_pulley = static_cast<int>(ja);
-    m.pivot = t.pivot;
-    m.arm_length = t.arm_length;
-    m.arm_inertia = std::max(t.mass, 1e-3) * t.arm_length * t.arm_length;
-    m.arm_stiffness = t.torsional_stiffness;
-    m.arm_friction = o.tensioner_friction_torque >= 0 ? o.tensioner_friction_torque : t.friction_torque;
-    m.arm_stiction_rate = o.arm_stiction_rate;
-    m.arm_min = t.angle_min;
-    m.arm_max = t.angle_max;
-    m.stop_stiffness = o.stop_stiffness;
-    m.stop_damping = o.stop_damping;
-    m.arm_reference = *lay.tensioner_angle;
-    // belt moment on the arm at the target state
-    const std::size_t in = (ja + np - 1) % np;
-    double T_in = T_inst, T_out = T_inst;
-    if (op.tension_meaning == cases::TensionMeaning::SlackSpan) {
-      // the spring holds the hub force of the effective (pulley-loading)
-      // tensions T − ρ_l V²: the slack span's effective tension is T, its
-      // running total T + ρ_l V² (as in the quasi-static theory)
-      T_in = spans_loaded[in];
-      T_out = spans_loaded[ja];
+  // the chord that closes the loop, the node positions and path points
+  void place() {
+    double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo_l + hi_l);
+      (march(mid) > 0 ? hi_l : lo_l) = mid;
     }
-    const Vec2 F = T_out * span_dir(lay, ja) - T_in * span_dir(lay, in);
-    const double moment = cross(lay.centres[ja] - t.pivot, F);
-    m.arm_preload = -moment;
+    chord = 0.5 * (lo_l + hi_l);
+    const double gap = march(chord);
+    pos.resize(static_cast<std::size_t>(N));
+    for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;
+    // the N-th node must close the loop on the first one
+    if (!(std::abs(gap) < 0.05 * chord))
+      throw SolverError("initial placement: " + std::to_string(N) + " nodes do not close the loop of the belt path (gap " +
+                            format_number(gap) + " m against a chord of " + format_number(chord) + " m)",
+                        0.0, "check the tension and the load torques of the case, or start without initial_loaded");
+    path_at.resize(static_cast<std::size_t>(N));
+    for (int i = 0; i < N; ++i) path_at[static_cast<std::size_t>(i)] = layout::point_at(lay, arc[static_cast<std::size_t>(i)]);
   }
-  m.finalize();
+};
 
-  // 5. initial state
-  S.y0.assign(static_cast<std::size_t>(m.size()), 0.0);
+// contact stiffness and damping per node for the rest length l of a piece
+void scale_contact(const Drive& drive, double l, double l_ref, ChainModel& m) {
+  const double scale = l / l_ref;
+  m.contact_stiffness = drive.contact.stiffness * scale;
+  m.contact_damping = drive.contact.damping * scale;
+}
+
+// Step 4: the tensioner arm, its spring preloaded to balance the belt's
+// moment at the target state.
+void tensioner_parameters(const SetupInputs& in, const layout::Layout& lay, double T_inst, ChainModel& m) {
+  const Tensioner& t = *in.drive.tensioner;
+  const DynamicsOptions& o = in.o;
+  const std::size_t np = in.np, ja = in.ja;
+  m.has_arm = true;
+  m.arm_pulley = static_cast<int>(ja);
+  m.pivot = t.pivot;
+  m.arm_length = t.arm_length;
+  m.arm_inertia = std::max(t.mass, 1e-3) * t.arm_length * t.arm_length;
+  m.arm_stiffness = t.torsional_stiffness;
+  m.arm_friction = o.tensioner_friction_torque >= 0 ? o.tensioner_friction_torque : t.friction_torque;
+  m.arm_stiction_rate = o.arm_stiction_rate;
+  m.arm_min = t.angle_min;
+  m.arm_max = t.angle_max;
+  m.stop_stiffness = o.stop_stiffness;
+  m.stop_damping = o.stop_damping;
+  m.arm_reference = *lay.tensioner_angle;
+  // belt moment on the arm at the target state
+  const std::size_t ia = (ja + np - 1) % np;
+  double T_in = T_inst, T_out = T_inst;
+  if (in.op.tension_meaning == cases::TensionMeaning::SlackSpan) {
+    // the spring holds the hub force of the effective (pulley-loading)
+    // tensions T − ρ_l V²: the slack span's effective tension is T, its
+    // running total T + ρ_l V² (as in the quasi-static theory)
+    T_in = in.spans_loaded[ia];
+    T_out = in.spans_loaded[ja];
+  }
+  const Vec2 F = T_out * span_dir(lay, ja) - T_in * span_dir(lay, ia);
+  const double moment = cross(lay.centres[ja] - t.pivot, F);
+  m.arm_preload = -moment;
+}
+
+// Step 5: the initial state, the nodes at rest on their placement, or with
+// initial_spin running at the speeds of steady rolling.
+void initial_state(const SetupInputs& in, const Placement& P, std::vector<double>& y0) {
+  const ChainModel& m = P.m;
+  const int N = P.N;
+  const std::size_t np = in.np;
+  const auto& lay = P.lay;
+  y0.assign(static_cast<std::size_t>(m.size()), 0.0);
   for (int i = 0; i < N; ++i) {
-    S.y0[static_cast<std::size_t>(m.iq(i))] = pos[static_cast<std::size_t>(i)].x;
-    S.y0[static_cast<std::size_t>(m.iq(i) + 1)] = pos[static_cast<std::size_t>(i)].y;
+    y0[static_cast<std::size_t>(m.iq(i))] = P.pos[static_cast<std::size_t>(i)].x;
+    y0[static_cast<std::size_t>(m.iq(i) + 1)] = P.pos[static_cast<std::size_t>(i)].y;
   }
-  if (arm) S.y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
-  if (o.initial_spin) {
-    // Belt already running, pulleys at the matching speeds; only the load
-    // torques ramp. The polygon runs as it would in steady rolling without
-    // creep: one node passes per angular pitch φ_j = 2 atan(l/(2ρ_j)) of
-    // each pulley (ρ_j the seated radius), ν = Ω/φ_d nodes per second, so
-    // ω_j = ν φ_j, span nodes move at ν l along the path and nodes on a
-    // wrap rotate rigidly with their pulley. (Nodes moving at the
-    // pitch-line speed instead slide on the wraps by ≈ V φ²/8 and launch
-    // tension waves of ~100 N on the stiff belt.)
-    // With initial_loaded each pulley runs with the belt of its adhesion
-    // arc (the incoming span's chord), span nodes at ν times their chord,
-    // and the load torques act from t = 0.
-    m.settle_time = 0.0;
-    m.spin_start = true;
-    if (loaded) m.ramp_time = 0.0;
-    std::vector<double> pitch(np);
-    for (std::size_t j = 0; j < np; ++j) {
-      const double T_in = loaded ? spans_loaded[(j + np - 1) % np] : T_inst;
-      const double l_in = chord_for(T_in, chord);
-      pitch[j] = 2.0 * std::atan(0.5 * l_in / seated_radius(drive.pulleys[j].radius, l_in, T_in));
-    }
-    const double nu = op.driving_speed / pitch[d];
-    for (int i = 0; i < N; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const auto& pt = path_at[k];
-      Vec2 v = (nu * chord_for(tension_at(pt), chord)) * pt.tangent;
-      if (pt.on_pulley) {
-        const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
-        const Vec2 r = pos[k] - lay.centres[pt.index];
-        v = Vec2{-w * r.y, w * r.x};
-      }
-      S.y0[static_cast<std::size_t>(m.iu(i))] = v.x;
-      S.y0[static_cast<std::size_t>(m.iu(i) + 1)] = v.y;
-    }
-    for (std::size_t j = 0; j < np; ++j) {
-      const auto& pm = m.pulleys[j];
-      if (pm.state >= 0) S.y0[static_cast<std::size_t>(pm.state)] = pm.sense * nu * pitch[j];
-    }
+  if (in.arm) y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
+  if (!in.o.initial_spin) return;
+  // Belt already running, pulleys at the matching speeds; only the load
+  // torques ramp. The polygon runs as it would in steady rolling without
+  // creep: one node passes per angular pitch φ_j = 2 atan(l/(2ρ_j)) of
+  // each pulley (ρ_j the seated radius), ν = Ω/φ_d nodes per second, so
+  // ω_j = ν φ_j, span nodes move at ν l along the path and nodes on a
+  // wrap rotate rigidly with their pulley. (Nodes moving at the
+  // pitch-line speed instead slide on the wraps by ≈ V φ²/8 and launch
+  // tension waves of ~100 N on the stiff belt.)
+  // With initial_loaded each pulley runs with the belt of its adhesion
+  // arc (the incoming span's chord), span nodes at ν times their chord,
+  // and the load torques act from t = 0.
+  std::vector<double> pitch(np);
+  for (std::size_t j = 0; j < np; ++j) {
+    const double T_in = P.loaded ? in.spans_loaded[(j + np - 1) % np] : P.T_inst;
+    const double l_in = P.chord_for(T_in, P.chord);
+    pitch[j] = 2.0 * std::atan(0.5 * l_in / P.seated_radius(in.drive.pulleys[j].radius, l_in, T_in));
   }
+  const double nu = in.op.driving_speed / pitch[in.d];
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto& pt = P.path_at[k];
+    Vec2 v = (nu * P.chord_for(P.tension_at(pt), P.chord)) * pt.tangent;
+    if (pt.on_pulley) {
+      const double w = m.pulleys[pt.index].sense * nu * pitch[pt.index];
+      const Vec2 r = P.pos[k] - lay.centres[pt.index];
+      v = Vec2{-w * r.y, w * r.x};
+    }
+    y0[static_cast<std::size_t>(m.iu(i))] = v.x;
+    y0[static_cast<std::size_t>(m.iu(i) + 1)] = v.y;
+  }
+  for (std::size_t j = 0; j < np; ++j) {
+    const auto& pm = m.pulleys[j];
+    if (pm.state >= 0) y0[static_cast<std::size_t>(pm.state)] = pm.sense * nu * pitch[j];
+  }
+}
 
-  // spans for the tension histories
+// the spans for the tension histories
+void span_geometry(const Drive& drive, const layout::Layout& lay, detail::Setup& S) {
+  const std::size_t np = drive.pulleys.size();
   for (std::size_t k = 0; k < np; ++k) {
     const auto& sp = lay.path.spans[k];
     S.span_mid.push_back(0.5 * (sp.start + sp.end));
@@ -515,6 +550,54 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   }
 }
 
+}  // namespace
+
+namespace detail {
+void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S) {
+  const SetupInputs in(drive, op, o);
+  const Belt& belt = drive.belt;
+
+  // 1. installed tension and the rest layout
+  layout::Layout lay;
+  double T_inst = 0.0;
+  installed_layout(in, lay, T_inst);
+  S.lay = lay;
+  S.installed_tension = T_inst;
+  S.belt_length = lay.path.length;
+
+  // 2. model parameters
+  ChainModel& m = S.model;
+  model_parameters(in, lay, m);
+  const double l_ref = o.reference_spacing > 0 ? o.reference_spacing
+                       : drive.contact.reference_spacing > 0 ? drive.contact.reference_spacing
+                                                             : belt.pitch_length / 200.0;
+
+  // 3. nodes on the path (the contact scaled for the first guess of the
+  // chord while placing, then for the rest length)
+  Placement P(in, lay, T_inst, m);
+  scale_contact(drive, P.guess / (1.0 + T_inst / belt.axial_stiffness), l_ref, m);
+  P.center_profile();
+  P.place();
+  const double l0 = P.chord / (1.0 + T_inst / belt.axial_stiffness);
+  scale_contact(drive, l0, l_ref, m);
+  m.rest_length = l0;
+  m.node_mass = belt.linear_density * l0;
+  m.bending_stiffness = belt.bending_stiffness / l0;
+  m.bending_damping = belt.bending_damping / l0;
+
+  // 4. tensioner arm
+  if (in.arm) tensioner_parameters(in, lay, T_inst, m);
+  m.finalize();
+
+  // 5. initial state
+  if (o.initial_spin) {
+    m.settle_time = 0.0;
+    m.spin_start = true;
+    if (P.loaded) m.ramp_time = 0.0;
+  }
+  initial_state(in, P, S.y0);
+  span_geometry(drive, lay, S);
+}
 }  // namespace detail
 
 namespace {
@@ -728,125 +811,196 @@ void fill_belt_state(ChainModel& m, double t, const double* ys, BeltState& b) {
 }  // namespace detail
 
 // ---------------------------------------------------------------------------
-DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
-  const auto wall0 = Clock::now();
-  o.validate();
-  detail::check_operating_point(drive, op);
+// Time stepping (simulate), in steps: the integrator (the SUNDIALS objects and
+// CVODE's settings), the sampling grid, the sampler (hysteresis counters,
+// histories, revolution sums, node passages and the settling test), the time
+// loop, the final average and the report.
+namespace {
 
-  Setup S;
-  detail::setup_drive(drive, op, o, S);
-  ChainModel& m = S.model;
-  const std::size_t np = m.pulleys.size();
-  const std::size_t ns = S.span_mid.size();
-  const int N = m.num_nodes;
-  const int n = m.size();
-
-  DynamicsResult res;
-  res.span_names = S.span_names;
-  res.installed_tension = S.installed_tension;
-  res.node_spacing = m.rest_length;
-  res.contact_decay_length = contact_decay_length(drive, S.installed_tension);
-  const double r_d = m.pulleys[static_cast<std::size_t>(m.driving)].radius;
-  res.belt_speed = op.driving_speed * r_d;
-  res.revolution_period = S.belt_length / res.belt_speed;
-  const double eta = hysteresis_loss_factor(o, res.belt_speed, S.belt_length);
-  const double eta_t = o.hysteresis_tension_eta >= 0 ? o.hysteresis_tension_eta : eta;
-
-  // ---- SUNDIALS objects (RAII; context declared first, freed last) --------
-  auto ctx = detail::make_context();
-  detail::VectorPtr y(N_VNew_Serial(n, *ctx));
-  detail::VectorPtr atol(N_VNew_Serial(n, *ctx));
-  detail::VectorPtr ysample(N_VNew_Serial(n, *ctx));
-  if (!y || !atol || !ysample) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
-  // CVODE's clones of y inherit this norm (N_VClone copies the operations).
-  y->ops->nvwrmsnorm = detail::wrms_norm;
-  std::copy(S.y0.begin(), S.y0.end(), N_VGetArrayPointer(y.get()));
-  double* av = N_VGetArrayPointer(atol.get());
-  for (int k = 0; k < n; ++k) av[k] = o.atol_velocity;
-  for (int k = 0; k < 2 * N; ++k) av[k] = o.atol_position;
-  if (m.has_arm) av[m.itheta()] = o.atol_position / m.arm_length;
-  for (int k = m.iquad(); k < n; ++k) av[k] = 1e12;  // energy integrals: no error control
-  m.update_candidates(S.y0.data());
-
+// The SUNDIALS objects of one run and CVODE set up on them. Members are
+// destroyed in reverse order of declaration: the context, declared first,
+// is freed last, CVODE's memory, declared after the matrices and the
+// solvers, before them. The callbacks hold pointers into the object, so it
+// is neither copied nor moved.
+struct Integrator {
+  detail::ContextPtr ctx;
+  detail::VectorPtr y, atol, ysample;
   CallbackData cb;
-  cb.model = &m;
-  // CVODE's matrix (required by its direct-solver interface, not filled:
-  // the solver works on the reduced matrix S)
-  detail::MatrixPtr A(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
-  detail::ReducedNewton reduced(m);
-  const int nu = reduced.size();
-  detail::MatrixPtr Smat(SUNSparseMatrix(nu, nu, static_cast<sunindextype>(reduced.row_idx.size()), CSC_MAT, *ctx));
-  detail::VectorPtr xr(N_VNew_Serial(nu, *ctx)), br(N_VNew_Serial(nu, *ctx));
-  if (!A || !Smat || !xr || !br) throw SolverError("SUNSparseMatrix/N_VNew_Serial failed", 0.0, "out of memory?");
-  {
-    sunindextype* colptr = SUNSparseMatrix_IndexPointers(Smat.get());
-    sunindextype* rowval = SUNSparseMatrix_IndexValues(Smat.get());
-    for (std::size_t k = 0; k < reduced.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(reduced.col_ptr[k]);
-    for (std::size_t k = 0; k < reduced.row_idx.size(); ++k) rowval[k] = static_cast<sunindextype>(reduced.row_idx[k]);
-  }
-  cb.reduced = &reduced;
-  cb.s_values = SUNSparseMatrix_Data(Smat.get());
-  detail::SolverPtr klu(SUNLinSol_KLU(xr.get(), Smat.get(), *ctx));
-  if (!klu) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
-  // AMD ordering (SUNDIALS defaults to COLAMD): on the 40-node test chain
-  // COLAMD's factors have 2.6× the fill and need 10× the flops of AMD's; at
-  // 200 nodes the two are equal (5.8 k non-zeros in L, 1.5e5 flops).
-  if (SUNLinSol_KLUSetOrdering(klu.get(), 0) != 0)
-    throw SolverError("SUNLinSol_KLUSetOrdering failed", 0.0, "check the SUNDIALS KLU installation");
+  detail::MatrixPtr A;
+  detail::ReducedNewton reduced;
+  detail::MatrixPtr Smat;
+  detail::VectorPtr xr, br;
+  detail::SolverPtr klu;
   ReducedSolverContent solver;
-  solver.klu = klu.get();
-  solver.S = Smat.get();
-  solver.xr = xr.get();
-  solver.br = br.get();
-  solver.reduced = &reduced;
-  detail::SolverPtr LS(SUNLinSolNewEmpty(*ctx));
-  if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
-  LS->content = &solver;
-  LS->ops->gettype = reduced_type;
-  LS->ops->getid = reduced_id;
-  LS->ops->initialize = reduced_init;
-  LS->ops->setup = reduced_setup;
-  LS->ops->solve = reduced_solve;
-  LS->ops->lastflag = reduced_lastflag;
-  LS->ops->free = reduced_free;
-  // CVODE memory is declared after the matrix and the solvers, so it is
-  // freed before them.
-  detail::CvodePtr cvode(CVodeCreate(CV_BDF, *ctx));
-  if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
-  void* mem = cvode.get();
-  detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
-  detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
-  detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
-  detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
-  detail::check_cvode(CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
-  detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
-  detail::check_cvode(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
-  detail::check_cvode(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
-  detail::check_cvode(CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
-  detail::check_cvode(CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
-  detail::check_cvode(CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
-  detail::check_cvode(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
-  detail::check_cvode(CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
-  detail::check_cvode(CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
+  detail::SolverPtr LS;
+  detail::CvodePtr cvode;
 
-  // ---- sampling grid aligned to whole revolutions -------------------------
-  const double T_rev = res.revolution_period;
-  const int per_rev = std::max(4, static_cast<int>(std::ceil(T_rev / o.output_interval)));
-  const double dt = T_rev / per_rev;
-  const double t_ramped = m.settle_time + m.ramp_time;  // (the setup zeroes what the start skips)
-  const long i0 = static_cast<long>(std::ceil(t_ramped / dt - 1e-9));
+  Integrator(ChainModel& m, const Setup& S, const DynamicsOptions& o)
+      : ctx(detail::make_context()), reduced(m) {
+    init_state(m, S, o);
+    init_linear_solver(m);
+    init_cvode(o);
+  }
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+  void* mem() const { return cvode.get(); }
+
+ private:
+  // state vector, its tolerances, the sample vector
+  void init_state(ChainModel& m, const Setup& S, const DynamicsOptions& o) {
+    const int N = m.num_nodes;
+    const int n = m.size();
+    y.reset(N_VNew_Serial(n, *ctx));
+    atol.reset(N_VNew_Serial(n, *ctx));
+    ysample.reset(N_VNew_Serial(n, *ctx));
+    if (!y || !atol || !ysample) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
+    // CVODE's clones of y inherit this norm (N_VClone copies the operations).
+    y->ops->nvwrmsnorm = detail::wrms_norm;
+    std::copy(S.y0.begin(), S.y0.end(), N_VGetArrayPointer(y.get()));
+    double* av = N_VGetArrayPointer(atol.get());
+    for (int k = 0; k < n; ++k) av[k] = o.atol_velocity;
+    for (int k = 0; k < 2 * N; ++k) av[k] = o.atol_position;
+    if (m.has_arm) av[m.itheta()] = o.atol_position / m.arm_length;
+    for (int k = m.iquad(); k < n; ++k) av[k] = 1e12;  // energy integrals: no error control
+    m.update_candidates(S.y0.data());
+    cb.model = &m;
+  }
+
+  // the reduced Newton system S with KLU, wrapped as the linear solver CVODE sees
+  void init_linear_solver(const ChainModel& m) {
+    const int n = m.size();
+    // CVODE's matrix (required by its direct-solver interface, not filled:
+    // the solver works on the reduced matrix S)
+    A.reset(SUNSparseMatrix(n, n, m.nnz(), CSC_MAT, *ctx));
+    const int nu = reduced.size();
+    Smat.reset(SUNSparseMatrix(nu, nu, static_cast<sunindextype>(reduced.row_idx.size()), CSC_MAT, *ctx));
+    xr.reset(N_VNew_Serial(nu, *ctx));
+    br.reset(N_VNew_Serial(nu, *ctx));
+    if (!A || !Smat || !xr || !br) throw SolverError("SUNSparseMatrix/N_VNew_Serial failed", 0.0, "out of memory?");
+    {
+      sunindextype* colptr = SUNSparseMatrix_IndexPointers(Smat.get());
+      sunindextype* rowval = SUNSparseMatrix_IndexValues(Smat.get());
+      for (std::size_t k = 0; k < reduced.col_ptr.size(); ++k) colptr[k] = static_cast<sunindextype>(reduced.col_ptr[k]);
+      for (std::size_t k = 0; k < reduced.row_idx.size(); ++k) rowval[k] = static_cast<sunindextype>(reduced.row_idx[k]);
+    }
+    cb.reduced = &reduced;
+    cb.s_values = SUNSparseMatrix_Data(Smat.get());
+    klu.reset(SUNLinSol_KLU(xr.get(), Smat.get(), *ctx));
+    if (!klu) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    // AMD ordering (SUNDIALS defaults to COLAMD): on the 40-node test chain
+    // COLAMD's factors have 2.6× the fill and need 10× the flops of AMD's; at
+    // 200 nodes the two are equal (5.8 k non-zeros in L, 1.5e5 flops).
+    if (SUNLinSol_KLUSetOrdering(klu.get(), 0) != 0)
+      throw SolverError("SUNLinSol_KLUSetOrdering failed", 0.0, "check the SUNDIALS KLU installation");
+    solver.klu = klu.get();
+    solver.S = Smat.get();
+    solver.xr = xr.get();
+    solver.br = br.get();
+    solver.reduced = &reduced;
+    LS.reset(SUNLinSolNewEmpty(*ctx));
+    if (!LS) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
+    LS->content = &solver;
+    LS->ops->gettype = reduced_type;
+    LS->ops->getid = reduced_id;
+    LS->ops->initialize = reduced_init;
+    LS->ops->setup = reduced_setup;
+    LS->ops->solve = reduced_solve;
+    LS->ops->lastflag = reduced_lastflag;
+    LS->ops->free = reduced_free;
+  }
+
+  // CVODE: BDF with the options' tolerances, step and Newton settings
+  void init_cvode(const DynamicsOptions& o) {
+    cvode.reset(CVodeCreate(CV_BDF, *ctx));
+    if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
+    void* mem = cvode.get();
+    detail::check_cvode(CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
+    detail::check_cvode(CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
+    detail::check_cvode(CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
+    detail::check_cvode(CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
+    detail::check_cvode(CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
+    detail::check_cvode(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
+    detail::check_cvode(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
+    detail::check_cvode(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
+    detail::check_cvode(CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
+    detail::check_cvode(CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
+    detail::check_cvode(CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
+    detail::check_cvode(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
+    detail::check_cvode(CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
+    detail::check_cvode(CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
+  }
+};
+
+// Sampling grid aligned to whole revolutions.
+struct SampleGrid {
+  double T_rev = 0.0;     ///< nominal revolution period [s]
+  int per_rev = 0;        ///< samples per revolution
+  double dt = 0.0;        ///< sample interval [s]
+  double t_ramped = 0.0;  ///< end of the settling and the ramp [s]
+  long i0 = 0;            ///< first sample after the ramp
+  long i_end = 0;         ///< last sample
+  double t_end = 0.0;     ///< stop time [s]
+};
+
+SampleGrid sample_grid(const DynamicsResult& res, const ChainModel& m, const DynamicsOptions& o) {
+  SampleGrid g;
+  g.T_rev = res.revolution_period;
+  g.per_rev = std::max(4, static_cast<int>(std::ceil(g.T_rev / o.output_interval)));
+  g.dt = g.T_rev / g.per_rev;
+  g.t_ramped = m.settle_time + m.ramp_time;  // (the setup zeroes what the start skips)
+  g.i0 = static_cast<long>(std::ceil(g.t_ramped / g.dt - 1e-9));
   // generous end: the belt's actual speed differs from the nominal one
-  const long i_end = i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * per_rev;
-  const double t_end = i_end * dt;
-  detail::check_cvode(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime", 0.0);
+  g.i_end = g.i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * g.per_rev;
+  g.t_end = g.i_end * g.dt;
+  return g;
+}
+
+// What happens at every sample: the hysteresis counters, the time
+// histories, the sums of the current revolution, the node passages that
+// delimit whole revolutions, the revolution averages and the settling test.
+struct Sampler {
+  const DynamicsOptions& o;
+  const Setup& S;
+  ChainModel& m;
+  const SampleGrid& g;
+  const std::size_t np, ns;
+  const int N, n;
+  const double r_d;                    ///< driving pulley radius [m]
+  const detail::HysteresisFactors eta;
+  const double EI, EA;
+  TimeHistory& H;
+  DynamicsReport& rep;
 
   CycleCounter curv, strain;
-  curv.init(static_cast<std::size_t>(N), o.curvature_threshold);
-  strain.init(static_cast<std::size_t>(N), o.strain_threshold);
-  double w_bend = 0.0, w_tension = 0.0;  // accumulated hysteresis energy [J]
-  const double EI = drive.belt.bending_stiffness, EA = drive.belt.axial_stiffness;
+  double w_bend = 0.0, w_tension = 0.0;  ///< accumulated hysteresis energy [J]
+  RevolutionSums sums;
+  std::vector<Snapshot> marks;  ///< revolution boundaries
+  std::vector<CycleAverages> revs;
+  int settled_at = -1;
+  double settle_change = 0.0;
+  bool finished = false;
+  long passages = 0, passages_at_mark = 0;
+  std::vector<double> last_sample;
+  double last_sample_time = 0.0;
+  int prev_ref = -1;
 
-  auto nearest_element = [&](const double* yv, std::size_t k) {
+  Sampler(const Drive& drive, const DynamicsOptions& opt, Setup& setup, const SampleGrid& grid,
+          detail::HysteresisFactors factors, DynamicsResult& res)
+      : o(opt), S(setup), m(setup.model), g(grid), np(m.pulleys.size()), ns(setup.span_mid.size()),
+        N(m.num_nodes), n(m.size()), r_d(m.pulleys[static_cast<std::size_t>(m.driving)].radius), eta(factors),
+        EI(drive.belt.bending_stiffness), EA(drive.belt.axial_stiffness), H(res.history), rep(res.report) {
+    curv.init(static_cast<std::size_t>(N), o.curvature_threshold);
+    strain.init(static_cast<std::size_t>(N), o.strain_threshold);
+    if (o.record_histories) {
+      H.span_tension.assign(ns, {});
+      H.pulley_speed.assign(np, {});
+      H.slip.assign(np, {});
+    }
+    sums.reset(ns, np);
+  }
+
+  // the element whose midpoint is nearest to the middle of span k
+  int nearest_element(const double* yv, std::size_t k) const {
     int best = 0;
     double bd = std::numeric_limits<double>::max();
     for (int i = 0; i < N; ++i) {
@@ -860,56 +1014,46 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       }
     }
     return best;
-  };
-  TimeHistory& H = res.history;
-  if (o.record_histories) {
-    H.span_tension.assign(ns, {});
-    H.pulley_speed.assign(np, {});
-    H.slip.assign(np, {});
   }
-  RevolutionSums sums;
-  sums.reset(ns, np);
-  std::vector<Snapshot> marks;  // revolution boundaries
-  std::vector<CycleAverages> revs;
-  DynamicsReport& rep = res.report;
-  int settled_at = -1;
-  double settle_change = 0.0;
-  bool finished = false;
 
-  auto make_average = [&](const Snapshot& s0, const Snapshot& s1, const RevolutionSums& rs) {
-    CycleAverages a;
+  // averages between two snapshots with the sums sampled in between
+  CycleAverages average(const Snapshot& s0, const Snapshot& s1, const RevolutionSums& rs) const {
+    detail::MeanTerms mt;
     const double T = s1.t - s0.t;
-    a.period = T;
+    mt.period = T;
     auto q = [&](int k) { return (s1.quad[static_cast<std::size_t>(k)] - s0.quad[static_cast<std::size_t>(k)]) / T; };
-    a.input_power = q(0);
-    a.pulleys.resize(np);
+    mt.power.input = q(0);
+    mt.power.friction.resize(np);
+    mt.power.contact_damping.resize(np);
+    mt.power.output.resize(np);
+    mt.power.belt_torque.resize(np);
+    mt.speed.resize(np);
+    mt.slip.resize(np);
     for (std::size_t j = 0; j < np; ++j) {
-      auto& p = a.pulleys[j];
-      p.name = m.pulleys[j].name;
-      p.friction_loss = q(1 + static_cast<int>(j));
-      p.contact_damping_loss = q(1 + static_cast<int>(np + j));
-      p.output_power = q(1 + static_cast<int>(2 * np + j));
-      p.torque = q(1 + static_cast<int>(3 * np + j));
-      p.speed = rs.speed[j] / rs.samples;
-      p.slip = rs.slip[j] / rs.samples;
+      mt.power.friction[j] = q(1 + static_cast<int>(j));
+      mt.power.contact_damping[j] = q(1 + static_cast<int>(np + j));
+      mt.power.output[j] = q(1 + static_cast<int>(2 * np + j));
+      mt.power.belt_torque[j] = q(1 + static_cast<int>(3 * np + j));
+      mt.speed[j] = rs.speed[j] / rs.samples;
+      mt.slip[j] = rs.slip[j] / rs.samples;
     }
-    a.axial_damper_loss = q(1 + static_cast<int>(4 * np));
-    a.bending_damper_loss = q(2 + static_cast<int>(4 * np));
-    a.arm_loss = q(3 + static_cast<int>(4 * np));
-    a.bending_hysteresis_loss = (s1.w_bend - s0.w_bend) / T;
-    a.tension_hysteresis_loss = (s1.w_tension - s0.w_tension) / T;
-    a.energy_rate = (s1.energy - s0.energy) / T;
-    a.energy_start = s0.energy;
-    a.energy_end = s1.energy;
-    a.span_tension.resize(ns);
-    for (std::size_t k = 0; k < ns; ++k) a.span_tension[k] = rs.tension[k] / rs.samples;
-    a.tensioner_angle = rs.arm_angle / rs.samples;
-    a.tensioner_force = rs.arm_force / rs.samples;
-    a.loss_factor = eta;
-    a.energy_residual = detail::energy_residual(a);
-    return a;
-  };
-  auto change = [&](const CycleAverages& a, const CycleAverages& b) {
+    mt.power.axial_damper = q(1 + static_cast<int>(4 * np));
+    mt.power.bending_damper = q(2 + static_cast<int>(4 * np));
+    mt.power.arm = q(3 + static_cast<int>(4 * np));
+    mt.bending_hysteresis = (s1.w_bend - s0.w_bend) / T;
+    mt.tension_hysteresis = (s1.w_tension - s0.w_tension) / T;
+    mt.energy_rate = (s1.energy - s0.energy) / T;
+    mt.energy_start = s0.energy;
+    mt.energy_end = s1.energy;
+    mt.span_tension.resize(ns);
+    for (std::size_t k = 0; k < ns; ++k) mt.span_tension[k] = rs.tension[k] / rs.samples;
+    mt.tensioner_angle = rs.arm_angle / rs.samples;
+    mt.tensioner_force = rs.arm_force / rs.samples;
+    return detail::cycle_averages(m, mt, eta.bending);
+  }
+
+  // largest relative change of the cycle averages between two revolutions
+  double change(const CycleAverages& a, const CycleAverages& b) const {
     const double loss_scale = std::max(1.0, a.external_loss() + a.internal_loss());
     double c = rel_change(a.input_power, b.input_power, loss_scale);
     for (std::size_t k = 0; k < ns; ++k)
@@ -918,23 +1062,23 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       c = std::max(c, rel_change(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.02 * loss_scale));
     c = std::max(c, rel_change(a.internal_loss(), b.internal_loss(), 0.02 * loss_scale));
     return c;
-  };
+  }
 
-  long passages = 0, passages_at_mark = 0;
-  std::vector<double> last_sample;
-  double last_sample_time = 0.0;
-  int prev_ref = -1;
-  auto process_sample = [&](long i, const double* yv) {
-    const double t = i * dt;
-    // hysteresis counters
-    const double sb = curv.update(static_cast<std::size_t>(N), [&](std::size_t k) {
-      return m.node_curvature(yv, static_cast<int>(k));
-    });
-    const double st = strain.update(static_cast<std::size_t>(N), [&](std::size_t k) {
-      return m.element_strain(yv, static_cast<int>(k));
-    });
-    w_bend += 0.5 * units::pi * eta * EI * m.rest_length * sb;
-    w_tension += 0.5 * units::pi * eta_t * EA * m.rest_length * st;
+  // the snapshot of state yv at time t for the revolution averages
+  Snapshot snapshot(double t, const double* yv) const {
+    Snapshot s;
+    s.t = t;
+    s.quad.assign(yv + m.iquad(), yv + n);
+    s.energy = m.energy(t, yv);
+    s.w_bend = w_bend;
+    s.w_tension = w_tension;
+    return s;
+  }
+
+  // sample i (time i dt) of state yv
+  void sample(long i, const double* yv) {
+    const double t = i * g.dt;
+    count_hysteresis(yv);
     // sampled quantities
     const double wd = std::abs(m.driving_omega(t));
     std::vector<double> tens(ns), speed(np), slip(np);
@@ -949,23 +1093,8 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       arm_angle = yv[m.itheta()];
       arm_force = norm(m.pulley_force(yv, m.arm_pulley, t));
     }
-    if (o.record_histories) {
-      H.time.push_back(t);
-      for (std::size_t k = 0; k < ns; ++k) H.span_tension[k].push_back(tens[k]);
-      for (std::size_t j = 0; j < np; ++j) {
-        H.pulley_speed[j].push_back(speed[j]);
-        H.slip[j].push_back(slip[j]);
-      }
-      if (m.has_arm) {
-        H.tensioner_angle.push_back(arm_angle);
-        H.tensioner_force.push_back(arm_force);
-      }
-      detail::PowerTerms pw;
-      m.powers(t, yv, pw);
-      H.input_power.push_back(pw.input);
-      H.belt_speed.push_back(dot(Vec2{yv[m.iu(ref)], yv[m.iu(ref) + 1]}, S.span_dir[0]));
-    }
-    if (i > i0) {
+    if (o.record_histories) record(t, yv, tens, speed, slip, arm_angle, arm_force, ref);
+    if (i > g.i0) {
       for (std::size_t k = 0; k < ns; ++k) sums.tension[k] += tens[k];
       for (std::size_t j = 0; j < np; ++j) {
         sums.speed[j] += speed[j];
@@ -975,57 +1104,114 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
       sums.arm_force += arm_force;
       ++sums.samples;
     }
-    // Whole belt revolutions are counted by node passages at a reference
-    // point (mid-span of span 0): N passages bring the node pattern back to
-    // where it was, so cycle averages carry no beat with the node passing.
-    {
-      if (prev_ref >= 0 && ref != prev_ref) {
-        const int back = ((prev_ref - ref) % N + N) % N;  // elements passed in the travel direction
-        passages += back <= N / 2 ? back : back - N;
-      }
-      prev_ref = ref;
-    }
+    count_passages(ref);
     last_sample.assign(yv, yv + n);
     last_sample_time = t;
-    const bool boundary = i >= i0 && (marks.empty() || passages - passages_at_mark >= N);
-    if (boundary) {
-      passages_at_mark = marks.empty() ? passages : passages_at_mark + N;
-      Snapshot s;
-      s.t = t;
-      s.quad.assign(yv + m.iquad(), yv + n);
-      s.energy = m.energy(t, yv);
-      s.w_bend = w_bend;
-      s.w_tension = w_tension;
-      marks.push_back(s);
-      if (marks.size() >= 2) {
-        revs.push_back(make_average(marks[marks.size() - 2], marks.back(), sums));
-        sums.reset(ns, np);
-        const int r = static_cast<int>(revs.size());
-        rep.revolutions = r;
-        if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2]);
-        if (settled_at < 0 && r >= std::max(2, o.min_revolutions) && rep.max_relative_change < o.steady_tolerance) {
-          settled_at = r;
-          settle_change = rep.max_relative_change;
-        }
-        if (settled_at >= 0 && r >= settled_at + 1) finished = true;
-        // settled at the cap: still average over one more revolution
-        if (r >= o.max_revolutions && settled_at < 0) finished = true;
-      }
-    }
-  };
+    const bool boundary = i >= g.i0 && (marks.empty() || passages - passages_at_mark >= N);
+    if (boundary) end_revolution(t, yv);
+  }
 
-  // ---- integration loop ---------------------------------------------------
+  // hysteresis counters: energy of the closed curvature and strain cycles
+  void count_hysteresis(const double* yv) {
+    const double sb = curv.update(static_cast<std::size_t>(N), [&](std::size_t k) {
+      return m.node_curvature(yv, static_cast<int>(k));
+    });
+    const double st = strain.update(static_cast<std::size_t>(N), [&](std::size_t k) {
+      return m.element_strain(yv, static_cast<int>(k));
+    });
+    w_bend += 0.5 * units::pi * eta.bending * EI * m.rest_length * sb;
+    w_tension += 0.5 * units::pi * eta.tension * EA * m.rest_length * st;
+  }
+
+  // one row of the time histories
+  void record(double t, const double* yv, const std::vector<double>& tens, const std::vector<double>& speed,
+              const std::vector<double>& slip, double arm_angle, double arm_force, int ref) {
+    H.time.push_back(t);
+    for (std::size_t k = 0; k < ns; ++k) H.span_tension[k].push_back(tens[k]);
+    for (std::size_t j = 0; j < np; ++j) {
+      H.pulley_speed[j].push_back(speed[j]);
+      H.slip[j].push_back(slip[j]);
+    }
+    if (m.has_arm) {
+      H.tensioner_angle.push_back(arm_angle);
+      H.tensioner_force.push_back(arm_force);
+    }
+    detail::PowerTerms pw;
+    m.powers(t, yv, pw);
+    H.input_power.push_back(pw.input);
+    H.belt_speed.push_back(dot(Vec2{yv[m.iu(ref)], yv[m.iu(ref) + 1]}, S.span_dir[0]));
+  }
+
+  // Whole belt revolutions are counted by node passages at a reference
+  // point (mid-span of span 0): N passages bring the node pattern back to
+  // where it was, so cycle averages carry no beat with the node passing.
+  void count_passages(int ref) {
+    if (prev_ref >= 0 && ref != prev_ref) {
+      const int back = ((prev_ref - ref) % N + N) % N;  // elements passed in the travel direction
+      passages += back <= N / 2 ? back : back - N;
+    }
+    prev_ref = ref;
+  }
+
+  // a revolution boundary: its snapshot, the average of the revolution it
+  // closes and the settling test
+  void end_revolution(double t, const double* yv) {
+    passages_at_mark = marks.empty() ? passages : passages_at_mark + N;
+    marks.push_back(snapshot(t, yv));
+    if (marks.size() < 2) return;
+    revs.push_back(average(marks[marks.size() - 2], marks.back(), sums));
+    sums.reset(ns, np);
+    const int r = static_cast<int>(revs.size());
+    rep.revolutions = r;
+    if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2]);
+    if (settled_at < 0 && r >= std::max(2, o.min_revolutions) && rep.max_relative_change < o.steady_tolerance) {
+      settled_at = r;
+      settle_change = rep.max_relative_change;
+    }
+    if (settled_at >= 0 && r >= settled_at + 1) finished = true;
+    // settled at the cap: still average over one more revolution
+    if (r >= o.max_revolutions && settled_at < 0) finished = true;
+  }
+};
+
+// progress: simulated time against that of max_revolutions at the nominal speed
+void report_progress(ProgressThrottle& throttle, double t, double t_nominal_end, const DynamicsReport& rep,
+                     const DynamicsOptions& o) {
+  ProgressInfo info;
+  info.stage = "dynamics";
+  info.current = t;
+  info.target = t_nominal_end;
+  info.unit = "s";
+  char buf[160];
+  if (rep.revolutions >= 2)
+    std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d, change %.3g",
+                  t, t_nominal_end, rep.revolutions, o.max_revolutions, rep.max_relative_change);
+  else
+    std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d", t,
+                  t_nominal_end, rep.revolutions, o.max_revolutions);
+  info.text = buf;
+  throttle.report(info);
+}
+
+// The time loop: CVODE in one-step mode, the contact candidates refreshed
+// after every internal step, the samples on the grid interpolated (CVodeGetDky)
+// and handed to the sampler until it has finished or the stop time is reached.
+// Returns the time reached [s].
+double integrate(Integrator& in, ChainModel& m, const Setup& S, const SampleGrid& g, Sampler& smp,
+                 const DynamicsOptions& o) {
+  void* mem = in.mem();
+  const DynamicsReport& rep = smp.rep;
+  detail::check_cvode(CVodeSetStopTime(mem, g.t_end), "CVodeSetStopTime", 0.0);
   double t = 0.0;
   long next = 0;
-  double* ys = N_VGetArrayPointer(ysample.get());
-  process_sample(next++, S.y0.data());
+  double* ys = N_VGetArrayPointer(in.ysample.get());
+  smp.sample(next++, S.y0.data());
   const std::string hint =
       "try a smaller max_step, a larger stiction_velocity, looser rtol/atol, or fewer nodes";
-  // progress: simulated time against that of max_revolutions at the nominal speed
   ProgressThrottle throttle(o.progress, o.progress_interval);
-  const double t_nominal_end = t_ramped + (o.max_revolutions + 1) * T_rev;
-  while (!finished) {
-    const int flag = CVode(mem, t_end, y.get(), &t, CV_ONE_STEP);
+  const double t_nominal_end = g.t_ramped + (o.max_revolutions + 1) * g.T_rev;
+  while (!smp.finished) {
+    const int flag = CVode(mem, g.t_end, in.y.get(), &t, CV_ONE_STEP);
     if (m.error) std::rethrow_exception(m.error);
     if (flag < 0) {
       std::ostringstream os;
@@ -1033,72 +1219,67 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
          << ") after " << rep.revolutions << " revolutions";
       throw SolverError(os.str(), t, hint);
     }
-    m.refresh_candidates(N_VGetArrayPointer(y.get()));
-    if (throttle.due()) {
-      ProgressInfo info;
-      info.stage = "dynamics";
-      info.current = t;
-      info.target = t_nominal_end;
-      info.unit = "s";
-      char buf[160];
-      if (rep.revolutions >= 2)
-        std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d, change %.3g",
-                      t, t_nominal_end, rep.revolutions, o.max_revolutions, rep.max_relative_change);
-      else
-        std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d", t,
-                      t_nominal_end, rep.revolutions, o.max_revolutions);
-      info.text = buf;
-      throttle.report(info);
-    }
-    while (!finished && next <= i_end && next * dt <= t + 1e-12) {
-      detail::check_cvode(CVodeGetDky(mem, next * dt, 0, ysample.get()), "CVodeGetDky", t, hint);
-      process_sample(next, ys);
+    m.refresh_candidates(N_VGetArrayPointer(in.y.get()));
+    if (throttle.due()) report_progress(throttle, t, t_nominal_end, rep, o);
+    while (!smp.finished && next <= g.i_end && next * g.dt <= t + 1e-12) {
+      detail::check_cvode(CVodeGetDky(mem, next * g.dt, 0, in.ysample.get()), "CVodeGetDky", t, hint);
+      smp.sample(next, ys);
       ++next;
     }
-    if (flag == CV_TSTOP_RETURN || next > i_end) break;
+    if (flag == CV_TSTOP_RETURN || next > g.i_end) break;
   }
+  return t;
+}
 
-  // ---- report --------------------------------------------------------------
+// CVODE's counters and the measured times into the report
+void read_counters(const Integrator& in, double t, DynamicsReport& rep) {
+  void* mem = in.mem();
   detail::check_cvode(CVodeGetNumSteps(mem, &rep.num_steps), "CVodeGetNumSteps", t);
   detail::check_cvode(CVodeGetNumRhsEvals(mem, &rep.num_rhs_evals), "CVodeGetNumRhsEvals", t);
-  rep.num_jac_evals = cb.num_jac_evals;
+  rep.num_jac_evals = in.cb.num_jac_evals;
   detail::check_cvode(CVodeGetNumLinSolvSetups(mem, &rep.num_lin_setups), "CVodeGetNumLinSolvSetups", t);
   detail::check_cvode(CVodeGetNumNonlinSolvIters(mem, &rep.num_nonlin_iters), "CVodeGetNumNonlinSolvIters", t);
   detail::check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &rep.num_nonlin_conv_fails),
                       "CVodeGetNumNonlinSolvConvFails", t);
   detail::check_cvode(CVodeGetNumErrTestFails(mem, &rep.num_err_test_fails), "CVodeGetNumErrTestFails", t);
   rep.time_reached = t;
-  rep.rhs_time = cb.rhs_time;
-  rep.jacobian_time = cb.jac_time;
-  rep.linear_solve_time = solver.time;
+  rep.rhs_time = in.cb.rhs_time;
+  rep.jacobian_time = in.cb.jac_time;
+  rep.linear_solve_time = in.solver.time;
+}
+
+// The reported averages: those of the last whole revolution, or, if not
+// even one was completed (belt stalled by gross slip, or a revolution longer
+// than the time allowed), those of what was reached after the ramp. Returns
+// true in the latter (partial) case.
+bool final_average(Sampler& smp, double t, CycleAverages& average) {
   bool partial = false;
-  if (revs.empty()) {
-    // Not even one whole revolution (belt stalled by gross slip, or a
-    // revolution longer than the time allowed): average what was reached.
-    if (marks.empty() || !(last_sample_time > marks.front().t) || sums.samples == 0)
+  if (smp.revs.empty()) {
+    if (smp.marks.empty() || !(smp.last_sample_time > smp.marks.front().t) || smp.sums.samples == 0)
       throw SolverError("dynamics ended before the averaging started", t, "raise max_revolutions");
-    Snapshot s;
-    s.t = last_sample_time;
-    s.quad.assign(last_sample.begin() + m.iquad(), last_sample.end());
-    s.energy = m.energy(s.t, last_sample.data());
-    s.w_bend = w_bend;
-    s.w_tension = w_tension;
-    revs.push_back(make_average(marks.front(), s, sums));
+    const Snapshot s = smp.snapshot(smp.last_sample_time, smp.last_sample.data());
+    smp.revs.push_back(smp.average(smp.marks.front(), s, smp.sums));
     partial = true;
   }
-  res.average = revs.back();
-  if (!last_sample.empty()) {
-    detail::fill_belt_state(m, last_sample_time, last_sample.data(), res.final_state);
-  }
+  average = smp.revs.back();
+  return partial;
+}
+
+// status and message of the report: settled, not settled or partial, and
+// a note on gross slip when the revolutions take much longer than nominal
+std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial, const DynamicsOptions& o,
+                           DynamicsReport& rep) {
+  const int N = smp.N;
+  const auto& marks = smp.marks;
   std::ostringstream msg;
   if (partial) {
     rep.status = SteadyStatus::NotSettled;
-    msg << "no whole belt revolution after the ramp: " << (passages - passages_at_mark) << " of " << N
-        << " node passages at the reference point in " << (last_sample_time - marks.front().t)
+    msg << "no whole belt revolution after the ramp: " << (smp.passages - smp.passages_at_mark) << " of " << N
+        << " node passages at the reference point in " << (smp.last_sample_time - marks.front().t)
         << " s (gross slip or stalled belt?); averages are over that time";
-  } else if (settled_at >= 0) {
+  } else if (smp.settled_at >= 0) {
     rep.status = SteadyStatus::Settled;
-    msg << "settled after " << settled_at << " revolutions (change " << settle_change
+    msg << "settled after " << smp.settled_at << " revolutions (change " << smp.settle_change
         << "); reported averages are those of revolution " << rep.revolutions << " (change "
         << rep.max_relative_change << ")";
   } else {
@@ -1111,12 +1292,40 @@ DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Dyna
     // a revolution much longer than the nominal one means the belt does
     // not follow the driving pulley: gross slip
     const double period = (marks.back().t - marks.front().t) / static_cast<double>(marks.size() - 1);
-    if (period > 1.2 * T_rev)
-      msg << "; a belt revolution takes " << period << " s against the nominal " << T_rev
+    if (period > 1.2 * g.T_rev)
+      msg << "; a belt revolution takes " << period << " s against the nominal " << g.T_rev
           << " s: the belt slips grossly on the driving pulley (load above the friction capacity)";
   }
-  rep.message = msg.str() + detail::resolution_note(res);
-  rep.wall_time = seconds_since(wall0);
+  return msg.str();
+}
+
+}  // namespace
+
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+  const auto wall0 = Clock::now();
+  o.validate();
+  detail::check_operating_point(drive, op);
+
+  // the model and its initial state
+  Setup S;
+  detail::setup_drive(drive, op, o, S);
+  ChainModel& m = S.model;
+  DynamicsResult res = detail::begin_result(drive, op, S);
+  const detail::HysteresisFactors eta = detail::hysteresis_factors(o, res, S);
+
+  // the integrator, the sampling grid, the sampler
+  Integrator in(m, S, o);
+  const SampleGrid g = sample_grid(res, m, o);
+  Sampler smp(drive, o, S, g, eta, res);
+
+  // the time loop, the averages, the report
+  const double t = integrate(in, m, S, g, smp, o);
+  DynamicsReport& rep = res.report;
+  read_counters(in, t, rep);
+  const bool partial = final_average(smp, t, res.average);
+  const double* y_last = smp.last_sample.empty() ? nullptr : smp.last_sample.data();
+  const std::string message = settle_message(smp, g, partial, o, rep);
+  detail::finish_result(res, m, smp.last_sample_time, y_last, message, wall0);
   return res;
 }
 

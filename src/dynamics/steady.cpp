@@ -65,6 +65,7 @@
 
 #include "dynamics/detail/chain_model.hpp"
 #include "dynamics/detail/cycle_counter.hpp"
+#include "dynamics/detail/result.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/sundials_raii.hpp"
 #include "vbelt/core/units.hpp"
@@ -321,20 +322,49 @@ void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o,
                         0.0, "lower the load torque or raise the tension");
 }
 
-// Solve one level: Newton (KINSOL), and pseudo-transient continuation if
-// Newton stalls. Throws SolverError if neither converges within the budget.
-void solve_level(Level& L, long max_iters, const ProgressCallback& progress, double progress_interval) {
-  ChainModel& m = L.S.model;
-  SteadyProblem& P = L.P;
-  const int N = P.N;
-  std::vector<double>& z = L.z;
-  const std::vector<double> z_start = z;
-  auto ctx = detail::make_context();
-  detail::VectorPtr zv(N_VNew_Serial(P.nz, *ctx)), us(N_VNew_Serial(P.nz, *ctx)), fs(N_VNew_Serial(P.nz, *ctx));
-  if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
-  {
-    // scales: positions by l0, v by its guess, speeds by theirs; node forces
-    // by the installed tension, torques by tension × radius
+// The KINSOL objects of one level (context, vectors and scales, the sparse
+// Jacobian with KLU) and the Newton solves on them. Members are destroyed in
+// reverse order of declaration, the context last. The Jacobian callback's
+// progress hook points into the object, so it is neither copied nor moved.
+struct LevelSolver {
+  Level& L;
+  ChainModel& m;
+  SteadyProblem& P;
+  const long max_iters;
+  detail::ContextPtr ctx;
+  detail::VectorPtr zv, us, fs;
+  detail::MatrixPtr J;
+  detail::SolverPtr LS;
+  KinsolData data;
+  ProgressThrottle throttle;
+  long jacobians = 0;
+  std::string failure;  ///< what the last failed attempt reported
+  static constexpr double fnorm_tol = 1e-9;
+
+  LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
+      : L(level), m(level.S.model), P(level.P), max_iters(iterations), ctx(detail::make_context()),
+        throttle(progress, progress_interval) {
+    zv.reset(N_VNew_Serial(P.nz, *ctx));
+    us.reset(N_VNew_Serial(P.nz, *ctx));
+    fs.reset(N_VNew_Serial(P.nz, *ctx));
+    if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
+    set_scales();
+    J.reset(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
+    if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
+    LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
+    if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    data.problem = &P;
+    data.ls = LS.get();
+    data.on_jacobian = [this] { on_jacobian(); };
+  }
+  LevelSolver(const LevelSolver&) = delete;
+  LevelSolver& operator=(const LevelSolver&) = delete;
+
+  // scales: positions by l0, v by its guess, speeds by theirs; node forces
+  // by the installed tension, torques by tension × radius
+  void set_scales() {
+    const int N = P.N;
+    const std::vector<double>& z = L.z;
     double* u = N_VGetArrayPointer(us.get());
     double* f = N_VGetArrayPointer(fs.get());
     const double T = L.S.installed_tension;
@@ -355,17 +385,9 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
       f[P.ith()] = 1.0 / (T * m.arm_length);
     }
   }
-  detail::MatrixPtr J(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
-  if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
-  detail::SolverPtr LS(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
-  if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
-  KinsolData data;
-  data.problem = &P;
-  data.ls = LS.get();
+
   // progress: Newton iterations (exact Newton: one Jacobian each) of at most max_iters
-  ProgressThrottle throttle(progress, progress_interval);
-  long jacobians = 0;
-  data.on_jacobian = [&] {
+  void on_jacobian() {
     ++jacobians;
     if (!throttle.due()) return;
     ProgressInfo info;
@@ -373,15 +395,16 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
     info.current = static_cast<double>(jacobians);
     info.target = static_cast<double>(max_iters);
     info.unit = "iterations";
-    info.text = "steady solve, " + std::to_string(N) + " nodes: Newton iteration " + std::to_string(jacobians) +
+    info.text = "steady solve, " + std::to_string(P.N) + " nodes: Newton iteration " + std::to_string(jacobians) +
                 " of at most " + std::to_string(max_iters) +
                 (L.ptc_steps > 0 ? " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps)" : "");
     throttle.report(info);
-  };
+  }
 
-  const double fnorm_tol = 1e-9;
-  std::string failure;
-  auto attempt = [&](long iters) {
+  // One KINSOL solve from L.z with at most iters Newton iterations; on
+  // success L.z is the solution, else failure says why.
+  bool attempt(long iters) {
+    std::vector<double>& z = L.z;
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
     KinsolPtr kin(KINCreate(*ctx));
     if (!kin) throw SolverError("KINCreate failed", 0.0, "out of memory?");
@@ -418,27 +441,19 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
        << fnorm << ")";
     failure = os.str();
     return false;
-  };
-  // Globalization. Newton from a good guess converges in 10–30 iterations.
-  // Where it stalls (the statically seated placement can be far from the
-  // steady state: Table II's c_p is ~200× the critical damping of a seated
-  // node, so in steady running the damper carries much of the entry's
-  // contact force and the belt seats over a long arc), pseudo-transient
-  // continuation: backward-Euler steps of the relaxation D ż = F(z) in a
-  // pseudo-time τ (D the residual scale over the unknown scale, so that Δτ
-  // is dimensionless; none on the gauge row), each solved by KINSOL, Δτ
-  // grown by at least 2× per step (4× after an easy step, or by the
-  // residual ratio if larger); once the scaled residual is below 1e-3 a
-  // plain Newton solve is tried after every step (12 iterations), until one
-  // succeeds. No time accuracy is needed, only a path along which every step
-  // is well posed.
-  P.dscale.assign(static_cast<std::size_t>(P.nz), 0.0);
-  {
+  }
+
+  // the pseudo-time scale D: the residual scale over the unknown scale
+  // (none on the gauge row)
+  void set_ptc_scale() {
+    P.dscale.assign(static_cast<std::size_t>(P.nz), 0.0);
     const double* u = N_VGetArrayPointer(us.get());
     const double* f = N_VGetArrayPointer(fs.get());
     for (int k = 0; k < P.nz; ++k) P.dscale[static_cast<std::size_t>(k)] = k == P.iv() ? 0.0 : u[k] / f[k];
   }
-  auto scaled_norm = [&](const std::vector<double>& zz) {
+
+  // scaled norm of the steady residual at zz
+  double scaled_norm(const std::vector<double>& zz) {
     std::vector<double> F(static_cast<std::size_t>(P.nz));
     const double save = P.inv_dtau;
     P.inv_dtau = 0.0;
@@ -448,9 +463,13 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
     double s2 = 0.0;
     for (int k = 0; k < P.nz; ++k) s2 += F[static_cast<std::size_t>(k)] * f[k] * F[static_cast<std::size_t>(k)] * f[k];
     return std::sqrt(s2);
-  };
-  bool ok = attempt(std::min<long>(max_iters, 40));
-  if (!ok) {
+  }
+
+  // Pseudo-transient continuation from z_start (see solve_level); true
+  // once a plain Newton solve has converged.
+  bool pseudo_transient(const std::vector<double>& z_start) {
+    std::vector<double>& z = L.z;
+    bool ok = false;
     z = z_start;
     double dtau = 0.3, norm_prev = scaled_norm(z);
     while (!ok && L.iterations < max_iters) {
@@ -479,10 +498,35 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
       }
     }
     P.inv_dtau = 0.0;
+    return ok;
   }
+};
+
+// Solve one level: Newton (KINSOL), and pseudo-transient continuation if
+// Newton stalls. Throws SolverError if neither converges within the budget.
+//
+// Globalization. Newton from a good guess converges in 10–30 iterations.
+// Where it stalls (the statically seated placement can be far from the
+// steady state: Table II's c_p is ~200× the critical damping of a seated
+// node, so in steady running the damper carries much of the entry's
+// contact force and the belt seats over a long arc), pseudo-transient
+// continuation: backward-Euler steps of the relaxation D ż = F(z) in a
+// pseudo-time τ (D the residual scale over the unknown scale, so that Δτ
+// is dimensionless; none on the gauge row), each solved by KINSOL, Δτ
+// grown by at least 2× per step (4× after an easy step, or by the
+// residual ratio if larger); once the scaled residual is below 1e-3 a
+// plain Newton solve is tried after every step (12 iterations), until one
+// succeeds. No time accuracy is needed, only a path along which every step
+// is well posed.
+void solve_level(Level& L, long max_iters, const ProgressCallback& progress, double progress_interval) {
+  const std::vector<double> z_start = L.z;
+  LevelSolver solver(L, max_iters, progress, progress_interval);
+  solver.set_ptc_scale();
+  bool ok = solver.attempt(std::min<long>(max_iters, 40));
+  if (!ok) ok = solver.pseudo_transient(z_start);
   if (!ok)
-    throw SolverError("steady belt-chain solve failed on the " + std::to_string(N) + "-node chain: " + failure +
-                          " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps, " +
+    throw SolverError("steady belt-chain solve failed on the " + std::to_string(L.P.N) + "-node chain: " +
+                          solver.failure + " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps, " +
                           std::to_string(L.iterations) + " Newton iterations in all)",
                       0.0,
                       "raise steady_max_iterations, refine the chain (smaller steady_node_spacing), a larger "
@@ -526,6 +570,60 @@ std::string gross_slip_estimate(const detail::Setup& S, const OperatingPoint& op
   return os.str();
 }
 
+// The averages of the solved steady state z of a level: its powers, speeds
+// and span tensions, and the hysteresis model over one pass of the material.
+CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options, Level& Lv,
+                              const detail::HysteresisFactors& eta) {
+  detail::Setup& S = Lv.S;
+  ChainModel& m = S.model;
+  SteadyProblem& P = Lv.P;
+  const int N = P.N;
+  const double* y = P.y.data();
+  const double v = Lv.z[static_cast<std::size_t>(P.iv())];
+  const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
+  detail::MeanTerms mt;
+  m.powers(0.0, y, mt.power);
+  const std::size_t np = m.pulleys.size();
+  mt.period = N * P.l0 / v;  // one pass of the material around the loop
+  const double wd = std::abs(m.driving_omega(0.0));
+  mt.speed.resize(np);
+  mt.slip.resize(np);
+  for (std::size_t j = 0; j < np; ++j) {
+    mt.speed[j] = std::abs(m.omega(static_cast<int>(j), 0.0, y));
+    mt.slip[j] = 1.0 - mt.speed[j] * m.pulleys[j].radius / (wd * pd.radius);
+  }
+  // Hysteresis (docs/model/losses.md): every material point sees the curvature and
+  // strain sequence of the nodes along the loop once per pass; the counters
+  // run two passes and the second one counts. Energy per pass of the whole
+  // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).
+  {
+    detail::CycleCounter ck, ce;
+    ck.init(1, options.curvature_threshold);
+    ce.init(1, options.strain_threshold);
+    double sk = 0.0, se = 0.0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < N; ++i) {
+        const double dk = ck.update(1, [&](std::size_t) { return m.node_curvature(y, i); });
+        const double de = ce.update(1, [&](std::size_t) { return m.element_strain(y, i); });
+        if (pass == 1) {
+          sk += dk;
+          se += de;
+        }
+      }
+    mt.bending_hysteresis = 0.5 * units::pi * eta.bending * drive.belt.bending_stiffness * sk * v;
+    mt.tension_hysteresis = 0.5 * units::pi * eta.tension * drive.belt.axial_stiffness * se * v;
+  }
+  mt.energy_rate = 0.0;
+  mt.energy_start = mt.energy_end = m.energy(0.0, y);
+  mt.span_tension.resize(S.span_mid.size());
+  for (std::size_t k = 0; k < S.span_mid.size(); ++k) mt.span_tension[k] = detail::span_tension(S, y, k);
+  if (m.has_arm) {
+    mt.tensioner_angle = y[m.itheta()];
+    mt.tensioner_force = norm(m.pulley_force(y, m.arm_pulley, 0.0));
+  }
+  return detail::cycle_averages(m, mt, eta.bending);
+}
+
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
@@ -550,94 +648,26 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
                       "lower the load torque or raise the tension; the time-domain model (method transient) "
                       "shows the slipping drive");
   }
-  const long iterations = level->iterations, jacobians = level->P.num_jacobians, residuals = level->P.num_residuals;
-  const int ptc_steps = level->ptc_steps;
   Level& Lv = *level;
-  detail::Setup& S = Lv.S;
-  ChainModel& m = S.model;
-  SteadyProblem& P = Lv.P;
-  const std::vector<double>& z = Lv.z;
+  ChainModel& m = Lv.S.model;
 
   // ---- results ---------------------------------------------------------------
-  P.to_state(z.data());
-  const double* y = P.y.data();
+  Lv.P.to_state(Lv.z.data());
+  const double* y = Lv.P.y.data();
   m.update_candidates(y);
-  DynamicsResult res;
-  res.span_names = S.span_names;
-  res.installed_tension = S.installed_tension;
-  res.node_spacing = m.rest_length;
-  res.contact_decay_length = contact_decay_length(drive, S.installed_tension);
-  const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
-  res.belt_speed = op.driving_speed * pd.radius;
-  const double v = z[static_cast<std::size_t>(P.iv())];
-  res.revolution_period = S.belt_length / res.belt_speed;
-  const double eta = hysteresis_loss_factor(options, res.belt_speed, S.belt_length);
-  const double eta_t = options.hysteresis_tension_eta >= 0 ? options.hysteresis_tension_eta : eta;
-
-  detail::PowerTerms pw;
-  m.powers(0.0, y, pw);
-  CycleAverages& a = res.average;
-  const std::size_t np = m.pulleys.size();
-  a.period = N * P.l0 / v;  // one pass of the material around the loop
-  a.input_power = pw.input;
-  a.pulleys.resize(np);
-  const double wd = std::abs(m.driving_omega(0.0));
-  for (std::size_t j = 0; j < np; ++j) {
-    auto& p = a.pulleys[j];
-    p.name = m.pulleys[j].name;
-    p.friction_loss = pw.friction[j];
-    p.contact_damping_loss = pw.contact_damping[j];
-    p.output_power = pw.output[j];
-    p.torque = pw.belt_torque[j];
-    p.speed = std::abs(m.omega(static_cast<int>(j), 0.0, y));
-    p.slip = 1.0 - p.speed * m.pulleys[j].radius / (wd * pd.radius);
-  }
-  a.axial_damper_loss = pw.axial_damper;
-  a.bending_damper_loss = pw.bending_damper;
-  a.arm_loss = pw.arm;
-  // Hysteresis (docs/model/losses.md): every material point sees the curvature and
-  // strain sequence of the nodes along the loop once per pass; the counters
-  // run two passes and the second one counts. Energy per pass of the whole
-  // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).
-  {
-    detail::CycleCounter ck, ce;
-    ck.init(1, options.curvature_threshold);
-    ce.init(1, options.strain_threshold);
-    double sk = 0.0, se = 0.0;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int i = 0; i < N; ++i) {
-        const double dk = ck.update(1, [&](std::size_t) { return m.node_curvature(y, i); });
-        const double de = ce.update(1, [&](std::size_t) { return m.element_strain(y, i); });
-        if (pass == 1) {
-          sk += dk;
-          se += de;
-        }
-      }
-    a.bending_hysteresis_loss = 0.5 * units::pi * eta * drive.belt.bending_stiffness * sk * v;
-    a.tension_hysteresis_loss = 0.5 * units::pi * eta_t * drive.belt.axial_stiffness * se * v;
-  }
-  a.energy_rate = 0.0;
-  a.energy_start = a.energy_end = m.energy(0.0, y);
-  a.span_tension.resize(S.span_mid.size());
-  for (std::size_t k = 0; k < S.span_mid.size(); ++k) a.span_tension[k] = detail::span_tension(S, y, k);
-  if (m.has_arm) {
-    a.tensioner_angle = y[m.itheta()];
-    a.tensioner_force = norm(m.pulley_force(y, m.arm_pulley, 0.0));
-  }
-  a.loss_factor = eta;
-  a.energy_residual = detail::energy_residual(a);
-  detail::fill_belt_state(m, 0.0, y, res.final_state);
+  DynamicsResult res = detail::begin_result(drive, op, Lv.S);
+  res.average = steady_averages(drive, options, Lv, detail::hysteresis_factors(options, res, Lv.S));
 
   DynamicsReport& rep = res.report;
   rep.status = SteadyStatus::Settled;
-  rep.num_steps = iterations;
-  rep.num_rhs_evals = residuals;
-  rep.num_jac_evals = jacobians;
+  rep.num_newton_iterations = Lv.iterations;
+  rep.num_ptc_steps = Lv.ptc_steps;
+  rep.num_residual_evals = Lv.P.num_residuals;
+  rep.num_jac_evals = Lv.P.num_jacobians;
   std::ostringstream msg;
-  msg << "steady state solved (Eulerian chain, " << N << " nodes): " << iterations << " Newton iterations";
-  if (ptc_steps > 0) msg << " (" << ptc_steps << " pseudo-transient steps)";
-  rep.message = msg.str() + detail::resolution_note(res);
-  rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
+  if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
+  detail::finish_result(res, m, 0.0, y, msg.str(), wall0);
   return res;
 }
 

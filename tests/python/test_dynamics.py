@@ -120,6 +120,11 @@ def test_solve_steady_running():
     r = vb.solve_steady_running(drive, point, options)
     assert r.report.status == vb.SteadyStatus.SETTLED
     assert "Newton" in r.report.message
+    rep = r.report                                                       # the steady solver's own counters
+    assert rep.num_newton_iterations >= 1 and rep.num_ptc_steps >= 0
+    assert f"{rep.num_newton_iterations} Newton iterations" in rep.message
+    assert rep.num_residual_evals > rep.num_newton_iterations
+    assert rep.num_steps == 0 and rep.num_rhs_evals == 0                 # the time stepper's stay zero
     n = math.ceil(drive.belt.pitch_length / 3e-3)
     assert r.final_state.x.shape == (n,) and r.final_state.tension.shape == (n,)
     a = r.average

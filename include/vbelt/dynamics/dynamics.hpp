@@ -192,8 +192,14 @@ struct DynamicsReport {
   double time_reached = 0.0;        ///< simulated time [s]
   int revolutions = 0;              ///< whole belt revolutions after the ramp [-]
   double max_relative_change = 0.0; ///< change of cycle averages between the last two revolutions [-]
-  long num_steps = 0, num_rhs_evals = 0, num_jac_evals = 0, num_lin_setups = 0;
+  // time stepping (simulate): CVODE's counters (0 from solve_steady)
+  long num_steps = 0, num_rhs_evals = 0, num_lin_setups = 0;
   long num_nonlin_iters = 0, num_nonlin_conv_fails = 0, num_err_test_fails = 0;
+  long num_jac_evals = 0;           ///< Jacobian evaluations (both solvers)
+  // steady solver (solve_steady; 0 from simulate)
+  long num_newton_iterations = 0;   ///< Newton iterations in all, those of the pseudo-transient steps included
+  int num_ptc_steps = 0;            ///< pseudo-transient continuation steps (0: plain Newton converged)
+  long num_residual_evals = 0;      ///< evaluations of the steady residual
   double wall_time = 0.0;           ///< [s]
   double jacobian_time = 0.0;       ///< wall time in Jacobian evaluation [s]
   double linear_solve_time = 0.0;   ///< wall time in KLU setup (factorization) and solves [s]
@@ -313,9 +319,10 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {
 /// smoothly with N. Uses num_nodes, the contact, friction, tensioner and
 /// hysteresis options and steady_max_iterations; the integrator options do
 /// not apply. Returns the averages of the steady state (period: one pass of
-/// the material around the loop), the belt state, no time history; report
-/// .num_steps counts Newton iterations. Throws SolverError naming the
-/// Newton failure if it does not converge.
+/// the material around the loop), the belt state, no time history; the
+/// report counts num_newton_iterations, num_ptc_steps, num_residual_evals
+/// and num_jac_evals (the time stepper's counters stay 0). Throws
+/// SolverError naming the Newton failure if it does not converge.
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 /// Same, for a case.
 DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options = {});

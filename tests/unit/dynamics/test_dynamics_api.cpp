@@ -270,7 +270,8 @@ TEST(ContactDecayLength, CoarseChainIsReported) {
 // The progress callback: with no throttling (interval 0) the time stepping
 // reports simulated time that increases from report to report up to the
 // end of the run, against the time of max_revolutions; the steady solver
-// reports Newton iterations 1, 2, 3, ... against steady_max_iterations.
+// reports Newton iterations 1, 2, 3, ... against steady_max_iterations, and
+// its report counts them in its own fields.
 TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
   const Drive d = vbelt::testing::two_pulley_drive();
   auto o = vbelt::testing::quick_options();
@@ -299,6 +300,24 @@ TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
     EXPECT_DOUBLE_EQ(seen[i].target, static_cast<double>(o.steady_max_iterations));
   }
   EXPECT_EQ(seen.front().unit, "iterations");
+  // The steady solver's report counts its own work, and the time stepper's
+  // counters stay zero (and the other way round).
+  const auto& sr = s.report;
+  EXPECT_EQ(sr.num_jac_evals, static_cast<long>(seen.size()));  // one progress report per Jacobian
+  EXPECT_EQ(sr.num_newton_iterations, sr.num_jac_evals);         // exact Newton: a Jacobian every iteration
+  EXPECT_GT(sr.num_residual_evals, sr.num_newton_iterations);
+  EXPECT_GE(sr.num_ptc_steps, 0);
+  EXPECT_NE(sr.message.find(std::to_string(sr.num_newton_iterations) + " Newton iterations"), std::string::npos)
+      << sr.message;
+  EXPECT_EQ(sr.num_steps, 0);
+  EXPECT_EQ(sr.num_rhs_evals, 0);
+  EXPECT_EQ(sr.num_nonlin_iters, 0);
+  EXPECT_EQ(sr.time_reached, 0.0);
+  EXPECT_GT(r.report.num_steps, 0);
+  EXPECT_GT(r.report.num_rhs_evals, r.report.num_steps);
+  EXPECT_EQ(r.report.num_newton_iterations, 0);
+  EXPECT_EQ(r.report.num_ptc_steps, 0);
+  EXPECT_EQ(r.report.num_residual_evals, 0);
   // Throttled to one report per hour: a run of seconds reports nothing.
   seen.clear();
   o.progress_interval = 3600.0;
