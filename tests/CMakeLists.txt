@@ -82,6 +82,12 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs/references COMMAND ${Python3_EXECUTABLE} ${check_refs} ${PROJECT_SOURCE_DIR})
   add_test(NAME docs/references_self_test COMMAND ${Python3_EXECUTABLE} ${check_refs} --self-test)
   set_tests_properties(docs/references docs/references_self_test PROPERTIES LABELS regression)
+  # Function length: no function in src/ spans more than 150 lines (opening
+  # to closing brace); plus the scanner's self-test on a planted long function.
+  set(check_len ${CMAKE_CURRENT_SOURCE_DIR}/code/check_function_length.py)
+  add_test(NAME code/function_length COMMAND ${Python3_EXECUTABLE} ${check_len} ${PROJECT_SOURCE_DIR})
+  add_test(NAME code/function_length_self_test COMMAND ${Python3_EXECUTABLE} ${check_len} --self-test)
+  set_tests_properties(code/function_length code/function_length_self_test PROPERTIES LABELS regression)
 else()
-  message(WARNING "no Python 3 interpreter: the documentation reference tests are not registered")
+  message(WARNING "no Python 3 interpreter: the documentation reference and function length tests are not registered")
 endif()
