@@ -94,6 +94,12 @@ if(Python3_Interpreter_FOUND)
   endif()
   add_test(NAME regression/table4_reference_self_test COMMAND ${Python3_EXECUTABLE} ${table4_ref} --self-test)
   set_tests_properties(regression/table4_reference_self_test PROPERTIES LABELS regression)
+  # Function length: no function in src/ spans more than 150 lines (opening
+  # to closing brace); plus the scanner's self-test on a planted long function.
+  set(check_len ${CMAKE_CURRENT_SOURCE_DIR}/code/check_function_length.py)
+  add_test(NAME code/function_length COMMAND ${Python3_EXECUTABLE} ${check_len} ${PROJECT_SOURCE_DIR})
+  add_test(NAME code/function_length_self_test COMMAND ${Python3_EXECUTABLE} ${check_len} --self-test)
+  set_tests_properties(code/function_length code/function_length_self_test PROPERTIES LABELS regression)
 else()
-  message(WARNING "no Python 3 interpreter: the documentation reference and table4 regression tests are not registered")
+  message(WARNING "no Python 3 interpreter: the documentation, table4 regression and function length tests are not registered")
 endif()

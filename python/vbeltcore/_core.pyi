@@ -3427,25 +3427,54 @@ class DynamicsReport:
         ...
     @property
     def num_err_test_fails(self) -> int:
-        ...
+        """
+        simulate: error test failures.
+        """
     @property
     def num_jac_evals(self) -> int:
-        ...
+        """
+        Jacobian evaluations (both solvers).
+        """
     @property
     def num_lin_setups(self) -> int:
-        ...
+        """
+        simulate: linear solver setups.
+        """
+    @property
+    def num_newton_iterations(self) -> int:
+        """
+        solve_steady: Newton iterations in all, pseudo-transient steps included (0 from simulate).
+        """
     @property
     def num_nonlin_conv_fails(self) -> int:
-        ...
+        """
+        simulate: Newton convergence failures.
+        """
     @property
     def num_nonlin_iters(self) -> int:
-        ...
+        """
+        simulate: CVODE's Newton iterations.
+        """
+    @property
+    def num_ptc_steps(self) -> int:
+        """
+        solve_steady: pseudo-transient continuation steps.
+        """
+    @property
+    def num_residual_evals(self) -> int:
+        """
+        solve_steady: evaluations of the steady residual.
+        """
     @property
     def num_rhs_evals(self) -> int:
-        ...
+        """
+        simulate: right-hand-side evaluations.
+        """
     @property
     def num_steps(self) -> int:
-        ...
+        """
+        simulate: CVODE steps (0 from solve_steady).
+        """
     @property
     def revolutions(self) -> int:
         ...
