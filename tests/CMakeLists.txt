@@ -82,6 +82,13 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME docs/references COMMAND ${Python3_EXECUTABLE} ${check_refs} ${PROJECT_SOURCE_DIR})
   add_test(NAME docs/references_self_test COMMAND ${Python3_EXECUTABLE} ${check_refs} --self-test)
   set_tests_properties(docs/references docs/references_self_test PROPERTIES LABELS regression)
+  # Include structure: no include cycle between the areas (include/vbelt/<area>,
+  # src/<area>), no include of another area's detail/ headers; prints the area
+  # graph. Plus the checker's own self-test on a planted cycle and detail include.
+  set(check_areas ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_areas.py)
+  add_test(NAME structure/areas COMMAND ${Python3_EXECUTABLE} ${check_areas} ${PROJECT_SOURCE_DIR})
+  add_test(NAME structure/areas_self_test COMMAND ${Python3_EXECUTABLE} ${check_areas} --self-test)
+  set_tests_properties(structure/areas structure/areas_self_test PROPERTIES LABELS regression)
 else()
-  message(WARNING "no Python 3 interpreter: the documentation reference tests are not registered")
+  message(WARNING "no Python 3 interpreter: the documentation reference and include structure tests are not registered")
 endif()

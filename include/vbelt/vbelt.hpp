@@ -1,7 +1,6 @@
 // vbeltcore — umbrella header: the whole public API, one stage per folder.
 #pragma once
 
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
@@ -13,7 +12,9 @@
 #include "vbelt/core/version.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/io/output.hpp"
+#include "vbelt/io/settings.hpp"
 #include "vbelt/io/yaml_input.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
 #include "vbelt/layout/layout.hpp"
 #include "vbelt/life/life.hpp"

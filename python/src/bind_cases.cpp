@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "bindings.hpp"
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/thermal/mesh.hpp"
 
 namespace vbelt::python {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/core/types.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
 
 // Lists bound by reference (edits in Python reach the C++ object). Declared

@@ -1,12 +1,10 @@
 #include "vbelt/cases/compare.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "../io/detail/yaml_reader.hpp"
+#include "vbelt/core/units.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 
 namespace vbelt::cases {
@@ -54,9 +52,8 @@ std::string compare_report(const std::string& reference_file, const CaseTable& t
       }
   }
   // The extreme case (Fig. 17): steady temperature about 65.4 °C.
-  YAML::Node root = io::detail::load_yaml_file(reference_file);
-  if (root["extreme_case"] && root["extreme_case"]["steady_temperature_C"]) {
-    const double paper_T = root["extreme_case"]["steady_temperature_C"].as<double>();
+  if (ref.extreme_steady_temperature) {
+    const double paper_T = units::to_celsius(*ref.extreme_steady_temperature);
     for (const auto& r : results)
       if (r.id == "extreme") {
         out << "  extreme case (" << r.speed_rpm << " rpm)\n";

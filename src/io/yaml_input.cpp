@@ -7,7 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "../cases/detail/settings.hpp"
+#include "detail/settings.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/units.hpp"
 
@@ -411,7 +411,7 @@ cases::CaseTable parse_case_table(const std::string& yaml_text, const std::strin
   if (auto s = r.opt_node("settings")) {
     // Stage settings, parsed now so that every case remembers the table's
     // options (run without explicit options, a case runs as belt_sim runs it).
-    table.settings = std::make_shared<const cases::PipelineOptions>(cases::detail::read_settings_node(*s, name, {}));
+    table.settings = std::make_shared<const cases::PipelineOptions>(io::detail::read_settings_node(*s, name, {}));
     for (auto& c : table.cases) c.settings = table.settings;
   }
   r.finish();

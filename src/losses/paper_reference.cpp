@@ -79,6 +79,8 @@ PaperReference load_paper_reference(const std::string& path) {
     r.table_viii.push_back({static_cast<int>(c.num(n, "case")), c.num(n, "Pf_bar_W_m2"), c.num(n, "Ph_bar_W_m3"),
                             c.num(n, "h_b_W_m2K")});
   }
+  if (YAML::Node e = root["extreme_case"]; e && e["steady_temperature_C"])
+    r.extreme_steady_temperature = units::celsius(c.num(e, "steady_temperature_C"));
   return r;
 }
 

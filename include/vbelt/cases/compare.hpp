@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/cases/pipeline.hpp"
+#include "vbelt/layout/case.hpp"
 
 namespace vbelt::cases {
 

@@ -28,10 +28,10 @@
 #include <string>
 #include <vector>
 
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/core/progress.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
-#include "vbelt/life/life.hpp"
+#include "vbelt/io/settings.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/losses/power_losses.hpp"
 
 namespace vbelt::thermal {
@@ -39,42 +39,6 @@ struct Mesh;
 }
 
 namespace vbelt::cases {
-
-/// Where the heat sources come from: the belt-chain dynamics, the values given
-/// in the case file, or the quasi-static belt theory (milliseconds per case).
-enum class LossSource { Dynamics, Given, QuasiStatic };
-const char* to_string(LossSource s);
-
-struct PipelineOptions {
-  LossSource loss_source = LossSource::Dynamics;
-  std::string load_profile = "physical";   ///< "physical" or "paper" (docs/model/loads.md)
-  dynamics::DynamicsOptions dynamics;      ///< belt-chain model settings (num_nodes, tolerances, ...)
-  // thermal
-  double duration = 900.0;                 ///< transient from ambient, at least [s]
-  bool settle = true;                      ///< go on after `duration` until the steady band is reached
-  double max_duration = 6.0 * 3600.0;      ///< limit of the settling run [s]
-  double time_step = 1.0;                  ///< [s]
-  double element_size = 0.5e-3;            ///< section mesh size [m]
-  int element_order = 1;                   ///< 1 or 2
-  bool pulley_coupling = true;             ///< docs/model/thermal.md#pulley-thermal-coupling
-  double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
-  double default_face_width = 0.025;       ///< pulley width when not given [m]
-  double early_window = 475.0;             ///< unsteady phase for the coupling report [s]
-  /// Snapshots of the transient field for case_<id>/field.pvd: every
-  /// ceil(steps/10)-th step of the `duration` run from t = 0 (11 snapshots),
-  /// the stride doubling if settling runs longer (11 to 21), plus the final
-  /// step (thermal::SnapshotRecorder). [1, 1000]
-  int snapshot_intervals = 10;
-  double progress_interval = 0.2;          ///< wall time between in-stage progress reports [s]
-  // life
-  life::LifeOptions life;
-  /// Throws InvalidInput naming the field, value and allowed range.
-  void validate() const;
-};
-
-/// Read `settings:` of a case-table file (keys = field names, with units);
-/// unknown keys are errors. Fields not given keep `base`'s values.
-PipelineOptions read_settings(const std::string& case_file, PipelineOptions base = {});
 
 struct StageTiming {
   std::string stage;

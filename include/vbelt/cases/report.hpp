@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/cases/static_state.hpp"
+#include "vbelt/layout/case.hpp"
 
 namespace vbelt::cases {
 

@@ -10,7 +10,7 @@
 //                           solved for T by fixed-point iteration on θ_t.
 #pragma once
 
-#include "vbelt/cases/case_table.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/layout/layout.hpp"
 
 namespace vbelt::cases {

@@ -60,7 +60,7 @@
 #include <vector>
 
 #include "vbelt/core/progress.hpp"
-#include "vbelt/cases/case_table.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
 #include "vbelt/losses/power_losses.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "vbelt/cases/case_table.hpp"
+#include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
 
 namespace vbelt::io {

@@ -3,6 +3,7 @@
 // the thermal side can be run on the paper's own heat sources.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@ struct PaperReference {
   ConvectionPolynomial convection;
   std::vector<PaperCase> cases;
   std::vector<PaperTableVIIIRow> table_viii;
+  /// Steady belt temperature of the extreme case (1480 rpm, 150 N m; Fig. 17) [K], if given.
+  std::optional<double> extreme_steady_temperature;
 
   const PaperCase& find_case(int id) const;              ///< throws InvalidInput
   const PaperTableVIIIRow& find_table_viii(int id) const;///< throws InvalidInput

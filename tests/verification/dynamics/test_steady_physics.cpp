@@ -8,11 +8,11 @@
 #include <string>
 
 #include "two_pulley.hpp"
-#include "vbelt/cases/case_table.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/io/yaml_input.hpp"
+#include "vbelt/layout/case.hpp"
 
 using namespace vbelt;
 using namespace vbelt::testing;

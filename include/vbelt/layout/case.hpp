@@ -4,6 +4,11 @@
 // pulley, and the belt tension, plus optional overrides of any drive value
 // (already applied to `drive`) and, optionally, given loss values that can
 // replace the dynamics stage (e.g. the paper's Tables V/VI).
+//
+// These are drive-description data (a Drive plus the conditions it runs
+// at), so they live in layout, below the stages that use them (dynamics
+// needs the tension meaning), the readers (io) and the pipeline (cases).
+// The names stay in namespace vbelt::cases.
 #pragma once
 
 #include <map>
@@ -17,7 +22,7 @@
 
 namespace vbelt::cases {
 
-struct PipelineOptions;  // vbelt/cases/pipeline.hpp
+struct PipelineOptions;  // vbelt/io/settings.hpp (declared only: no include upwards)
 
 /// What the case's tension value means (docs/model/layout.md).
 enum class TensionMeaning {

@@ -1,4 +1,4 @@
-#include "vbelt/cases/case_table.hpp"
+#include "vbelt/layout/case.hpp"
 
 namespace vbelt::cases {
 

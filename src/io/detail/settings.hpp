@@ -5,13 +5,14 @@
 
 #include <string>
 
-#include "../../io/detail/yaml_reader.hpp"
-#include "vbelt/cases/pipeline.hpp"
+#include "vbelt/io/settings.hpp"
+#include "yaml_reader.hpp"
 
-namespace vbelt::cases::detail {
+namespace vbelt::io::detail {
 
 /// PipelineOptions from a `settings:` mapping of `case_file`; fields not given
 /// keep `base`'s values. Throws InvalidInput naming file:line:column and key.
-PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions base);
+cases::PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file,
+                                          cases::PipelineOptions base);
 
-}  // namespace vbelt::cases::detail
+}  // namespace vbelt::io::detail
