@@ -56,3 +56,10 @@ TEST(TableVIII, PhysicalProfileDiffersAsDocumented) {
   EXPECT_NEAR(phys.flank_flux / paper.flank_flux, alpha * 0.060 / geom.flank_length, 1e-9);
   EXPECT_GT(phys.heat_transfer_coeff, 1.5 * paper.heat_transfer_coeff);
 }
+
+// The extreme case's steady temperature (Fig. 17, 65.4 degC) is read with the
+// reference data, in K, for the comparison report.
+TEST(TableVIII, ExtremeCaseSteadyTemperatureRead) {
+  ASSERT_TRUE(ref().extreme_steady_temperature.has_value());
+  EXPECT_NEAR(*ref().extreme_steady_temperature, 65.4 + 273.15, 1e-9);
+}
