@@ -234,6 +234,9 @@ void bind_pipeline(py::module_& m) {
         "none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).");
   m.def("summary_header", &summary_header, "table"_a, "Column names of summary.csv.");
   m.def("summary_row", &summary_row, "table"_a, "result"_a, "One summary.csv row as strings (as belt_sim writes it).");
+  m.def("summary_values", &summary_values, "table"_a, "result"_a,
+        "One case's summary as (column, value) pairs in summary.csv's column order: numbers as float (in the "
+        "unit the column names), text as str, empty as None; summary.json holds the same numbers.");
   m.def("write_results",
         [](const std::filesystem::path& dir, const CaseTable& t, const std::vector<CaseResult>& r) {
           write_results(dir.string(), t, r);

@@ -51,7 +51,7 @@ from ._core import (  # noqa: F401
     BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, contact_decay_length, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
     LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
-    summary_row, write_results, compare_report,
+    summary_row, summary_values, write_results, compare_report,
 )
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
@@ -60,17 +60,7 @@ _dicts.install()
 
 def summary_records(table: CaseTable, results: list) -> list[dict]:
     """The rows of belt_sim's summary.csv as dicts (numbers as float, text as str, empty as None)."""
-    header = summary_header(table)
-    records = []
-    for r in results:
-        rec = {}
-        for key, text in zip(header, summary_row(table, r)):
-            if key in ("case", "status", "life_temperature", "error") or text == "":
-                rec[key] = text if text != "" else None
-            else:
-                rec[key] = float(text)
-        records.append(rec)
-    return records
+    return [dict(summary_values(table, r)) for r in results]
 
 
 def drive_from_dict(data: dict) -> Drive:

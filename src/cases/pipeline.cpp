@@ -237,30 +237,45 @@ std::vector<std::string> summary_header(const CaseTable& table) {
   return h;
 }
 
-std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r) {
-  using io::number;
-  std::vector<std::string> row = {r.id, r.ok ? "ok" : "failed", number(r.speed_rpm)};
-  for (const auto& n : driven_names(table)) row.push_back(number(r.torque_Nm.count(n) ? r.torque_Nm.at(n) : 0.0));
-  row.push_back(number(r.tension_N));
+std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseResult& r) {
+  const auto header = summary_header(table);
+  std::vector<SummaryValue> row = {r.id.empty() ? SummaryValue{} : SummaryValue{r.id}, std::string(r.ok ? "ok" : "failed"), r.speed_rpm};
+  for (const auto& n : driven_names(table)) row.emplace_back(r.torque_Nm.count(n) ? r.torque_Nm.at(n) : 0.0);
+  row.emplace_back(r.tension_N);
   if (!r.ok) {
-    const std::size_t rest = summary_header(table).size() - row.size() - 1;
-    for (std::size_t i = 0; i < rest; ++i) row.push_back("");
-    row.push_back(r.error);
-    return row;
+    while (row.size() + 1 < header.size()) row.emplace_back(std::monostate{});
+    row.emplace_back(r.error.empty() ? SummaryValue{} : SummaryValue{r.error});
+  } else {
+    row.emplace_back(r.tensioner_angle_deg);
+    for (const auto& n : pulley_names(table)) {
+      double v = std::nan("");
+      for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
+        if (r.losses.pulley_names[i] == n) v = r.losses.external[i];
+      row.emplace_back(v);
+    }
+    for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
+                     r.T_steady_C, r.T_hotspot_C, r.T_mean_steady_C, r.T_steady_lumped_C, r.t_steady_s,
+                     r.T_max_transient_C, r.coupling_dT_early_C, r.life_factor, r.consumed_life_transient})
+      row.emplace_back(v);
+    row.emplace_back(r.life_temperature.empty() ? SummaryValue{} : SummaryValue{r.life_temperature});
+    row.emplace_back(std::monostate{});
   }
-  row.push_back(number(r.tensioner_angle_deg));
-  for (const auto& n : pulley_names(table)) {
-    double v = std::nan("");
-    for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
-      if (r.losses.pulley_names[i] == n) v = r.losses.external[i];
-    row.push_back(number(v));
+  std::vector<std::pair<std::string, SummaryValue>> out;
+  out.reserve(header.size());
+  for (std::size_t i = 0; i < header.size(); ++i) out.emplace_back(header[i], std::move(row.at(i)));
+  return out;
+}
+
+std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r) {
+  std::vector<std::string> row;
+  for (const auto& [key, v] : summary_values(table, r)) {
+    if (const double* d = std::get_if<double>(&v))
+      row.push_back(io::number(*d));
+    else if (const std::string* s = std::get_if<std::string>(&v))
+      row.push_back(*s);
+    else
+      row.emplace_back();
   }
-  for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
-                   r.T_steady_C, r.T_hotspot_C, r.T_mean_steady_C, r.T_steady_lumped_C, r.t_steady_s,
-                   r.T_max_transient_C, r.coupling_dT_early_C, r.life_factor, r.consumed_life_transient})
-    row.push_back(number(v));
-  row.push_back(r.life_temperature);
-  row.push_back("");
   return row;
 }
 
@@ -276,19 +291,14 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
   j["git_revision"] = *git_revision() != '\0' ? nlohmann::json(git_revision()) : nlohmann::json(nullptr);
   j["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
-    auto row = summary_row(table, r);
     nlohmann::json jr;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      const auto& key = summary.header[i];
-      char* end = nullptr;
-      const double v = std::strtod(row[i].c_str(), &end);
-      const bool numeric = !row[i].empty() && end == row[i].c_str() + row[i].size() && key != "case";
-      if (numeric && std::isfinite(v))
-        jr[key] = v;
-      else if (row[i].empty() || row[i] == "nan")
-        jr[key] = nullptr;
+    for (const auto& [key, v] : summary_values(table, r)) {
+      if (const double* d = std::get_if<double>(&v))
+        jr[key] = std::isfinite(*d) ? nlohmann::json(*d) : nlohmann::json(nullptr);
+      else if (const std::string* s = std::get_if<std::string>(&v))
+        jr[key] = *s;
       else
-        jr[key] = row[i];
+        jr[key] = nullptr;
     }
     nlohmann::json timings;
     for (const auto& t : r.timings) timings[t.stage] = t.seconds;
@@ -296,7 +306,7 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
     if (!r.dynamics_report.empty()) jr["dynamics_report"] = r.dynamics_report;
     jr["settings"] = settings_json(r.options);
     j["cases"].push_back(jr);
-    summary.add_row(std::move(row));
+    summary.add_row(summary_row(table, r));
     if (!r.ok) continue;
     const std::string cdir = (fs::path(dir) / ("case_" + r.id)).string();
     std::vector<std::string> header = {"time_s", "T_max_C", "T_mean_C", "T_sensor_C"};

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import os
 import pathlib
 import shutil
@@ -85,6 +86,29 @@ def test_python_equals_belt_sim_summary(small, tmp_path):
     # The history file holds the arrays Python sees.
     hist = np.genfromtxt(out / "case_10" / "temperature.csv", delimiter=",", names=True)
     assert hist["T_max_C"] == pytest.approx(results[1].T_max_C, rel=1e-9)
+
+
+def test_summary_records_are_the_typed_values(small, tmp_path):
+    """summary_records and summary.json carry the results' numbers exactly (no text round trip)."""
+    table, results = small
+    records = vb.summary_records(table, results)
+    header = vb.summary_header(table)
+    vb.write_results(tmp_path, table, results)
+    cases = json.loads((tmp_path / "summary.json").read_text())["cases"]
+    for r, rec, js in zip(results, records, cases):
+        assert list(rec) == header
+        assert rec == dict(vb.summary_values(table, r))
+        assert rec["case"] == r.id and rec["status"] == "ok" and rec["error"] is None
+        assert rec["T_steady_C"] == r.T_steady_C and rec["T_hotspot_C"] == r.T_hotspot_C
+        assert rec["Pf_bar_W_m2"] == r.Pf_bar and rec["h_b_W_m2K"] == r.h_b
+        assert rec["P_int_W"] == r.losses.internal and rec["life_factor"] == r.life_factor
+        for key in header:
+            value = rec[key]
+            if isinstance(value, float):
+                assert js[key] == value, key
+            else:
+                assert value is None or isinstance(value, str), key
+                assert js[key] == value, key
 
 
 def test_write_results_and_plots(small, tmp_path):

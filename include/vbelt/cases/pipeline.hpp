@@ -26,6 +26,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "vbelt/core/progress.hpp"
@@ -115,8 +117,18 @@ std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions&
 /// without load, 44 s at 600 rpm and 90 N m, 100 s at 1480 rpm and 150 N m).
 double case_cost_estimate(const Case& c);
 
+/// One summary value: empty (a failed case's missing columns, no error),
+/// a number (in the unit its column names) or text.
+using SummaryValue = std::variant<std::monostate, double, std::string>;
+
 /// Columns of summary.csv (one row per case).
 std::vector<std::string> summary_header(const CaseTable& table);
+/// One case's summary as typed values, keyed by the columns of
+/// summary_header(table) (same order): summary.csv formats them
+/// (summary_row), summary.json writes the numbers as they are (non-finite
+/// → null).
+std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseResult& r);
+/// summary_values formatted for summary.csv: numbers by io::number, empty as "".
 std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r);
 
 /// Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv,

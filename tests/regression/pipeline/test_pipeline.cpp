@@ -17,6 +17,7 @@
 #include "../../support/vtu_reader.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/core/version.hpp"
+#include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
 #include "vbelt/thermal/mesh.hpp"
 
@@ -198,6 +199,83 @@ TEST(Pipeline, BadCaseFailsAlone) {
   EXPECT_FALSE(std::filesystem::exists(dir / "case_too_tight"));
   EXPECT_TRUE(std::filesystem::exists(dir / "case_good2" / "temperature.csv"));
   EXPECT_NE(read((dir / "summary.csv").string()).find("failed"), std::string::npos);
+}
+
+// summary.json holds the typed results themselves: every number is the
+// CaseResult field bit for bit (no rounding through the CSV text), the keys
+// are summary.csv's columns in order, text stays text, and a failed case's
+// missing columns are null.
+TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
+  const auto table = io::load_case_table(data("bad_tension.yaml"));
+  auto opts = cases::read_settings(data("bad_tension.yaml"));
+  opts.duration = 20.0;
+  opts.time_step = 2.0;
+  opts.settle = false;
+  const auto results = cases::run_table(table, opts, 1);
+  ASSERT_EQ(results.size(), 3u);
+  ASSERT_TRUE(results[0].ok) << results[0].error;
+  ASSERT_FALSE(results[1].ok);
+  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_json_typed";
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  const auto j = nlohmann::json::parse(read((dir / "summary.json").string()));
+  const auto header = cases::summary_header(table);
+  ASSERT_EQ(j.at("cases").size(), results.size());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& r = results[k];
+    const auto& c = j.at("cases")[k];
+    const auto values = cases::summary_values(table, r);
+    ASSERT_EQ(values.size(), header.size());
+    std::size_t n_numbers = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const auto& [key, v] = values[i];
+      EXPECT_EQ(key, header[i]);
+      const auto& x = c.at(key);
+      if (const double* d = std::get_if<double>(&v)) {
+        ++n_numbers;
+        if (std::isfinite(*d)) {
+          ASSERT_TRUE(x.is_number()) << key;
+          EXPECT_EQ(x.get<double>(), *d) << key << " (case " << r.id << ")";
+        } else {
+          EXPECT_TRUE(x.is_null()) << key;
+        }
+      } else if (const std::string* t = std::get_if<std::string>(&v)) {
+        EXPECT_EQ(x.get<std::string>(), *t) << key;
+      } else {
+        EXPECT_TRUE(x.is_null()) << key;
+      }
+    }
+    EXPECT_EQ(c.at("case").get<std::string>(), r.id);
+    EXPECT_EQ(c.at("speed_rpm").get<double>(), r.speed_rpm);
+    EXPECT_EQ(c.at("tension_N").get<double>(), r.tension_N);
+    if (r.ok) {
+      EXPECT_EQ(n_numbers, header.size() - 4) << r.id;  // all but case, status, life_temperature, error
+      EXPECT_EQ(c.at("status"), "ok");
+      EXPECT_EQ(c.at("T_steady_C").get<double>(), r.T_steady_C);
+      EXPECT_EQ(c.at("T_hotspot_C").get<double>(), r.T_hotspot_C);
+      EXPECT_EQ(c.at("Pf_bar_W_m2").get<double>(), r.Pf_bar);
+      EXPECT_EQ(c.at("h_b_W_m2K").get<double>(), r.h_b);
+      EXPECT_EQ(c.at("P_int_W").get<double>(), r.losses.internal);
+      EXPECT_EQ(c.at("life_factor").get<double>(), r.life_factor);
+      EXPECT_EQ(c.at("consumed_life_transient").get<double>(), r.consumed_life_transient);
+      EXPECT_EQ(c.at("life_temperature"), r.life_temperature);
+      EXPECT_TRUE(c.at("error").is_null());
+    } else {
+      EXPECT_EQ(c.at("status"), "failed");
+      EXPECT_TRUE(c.at("T_steady_C").is_null());
+      EXPECT_TRUE(c.at("tensioner_angle_deg").is_null());
+      EXPECT_EQ(c.at("error").get<std::string>(), r.error);
+    }
+    // summary.csv's row is the same values formatted (10 significant digits).
+    const auto row = cases::summary_row(table, r);
+    ASSERT_EQ(row.size(), values.size());
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (const double* d = std::get_if<double>(&values[i].second)) {
+        EXPECT_EQ(row[i], io::number(*d)) << header[i];
+        if (std::isfinite(*d)) EXPECT_NEAR(std::strtod(row[i].c_str(), nullptr), *d, 1e-9 * std::abs(*d)) << header[i];
+      }
+    }
+  }
 }
 
 TEST(Pipeline, ZeroContactConductanceIsTheUncoupledModel) {
