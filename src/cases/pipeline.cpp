@@ -69,12 +69,19 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
 
     stage = "loads";
     t0 = Clock::now();
-    detail::compute_loads(c, st, options, r);
+    r.mesh = detail::section_mesh(c, options);
+    const LoadResult loads = detail::compute_loads(c, st, options, r.losses, *r.mesh);
+    r.alpha = loads.alpha;
+    r.Pf_bar = loads.Pf_bar;
+    r.Ph_bar = loads.Ph_bar;
+    r.h_b = loads.h_b;
+    r.belt_speed = loads.belt_speed;
+    r.T_steady_lumped_C = units::to_celsius(c.drive.ambient.temperature) + loads.lumped_rise;
     mark(stage, t0);
 
     stage = "thermal";
     t0 = Clock::now();
-    detail::compute_temperature(c, st, options, r, inside);
+    detail::compute_temperature(c, st, options, r.losses, loads, *r.mesh, r, inside);
     mark(stage, t0);
 
     stage = "life";

@@ -26,7 +26,7 @@ losses::LoadGeometry load_geometry(const thermal::Mesh& mesh, double belt_length
   return g;
 }
 
-thermal::HeatLoads section_loads(const thermal::Mesh& mesh, const CaseResult& r, double ambient) {
+thermal::HeatLoads section_loads(const thermal::Mesh& mesh, const LoadResult& r, double ambient) {
   thermal::HeatLoads loads;
   loads.volumetric_source = r.Ph_bar;
   loads.initial_temperature = ambient;
@@ -54,25 +54,32 @@ struct PulleyLump {
 
 }  // namespace
 
-void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r) {
+std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineOptions& o) {
   const Belt& belt = c.drive.belt;
   thermal::MeshOptions mo;
   mo.element_size = o.element_size;
   mo.order = o.element_order;
-  r.mesh = std::make_shared<const thermal::Mesh>(thermal::make_section_mesh(belt.section, belt, mo));
-  const auto geometry = load_geometry(*r.mesh, st.layout.length());
+  return std::make_shared<const thermal::Mesh>(thermal::make_section_mesh(belt.section, belt, mo));
+}
+
+LoadResult compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o,
+                         const losses::PowerLosses& power, const thermal::Mesh& mesh) {
+  const Belt& belt = c.drive.belt;
+  const auto geometry = load_geometry(mesh, st.layout.length());
+  LoadResult r;
   double driving_radius = 0.0;
   for (const auto& p : c.drive.pulleys)
     if (p.role == PulleyRole::Driving) driving_radius = p.radius;
   r.belt_speed = c.driving_speed * driving_radius;  // pitch-line speed [m/s]
   const double alpha = losses::heat_partition(belt, c.drive.pulley_material);
   const auto profile = o.load_profile == "paper" ? losses::LoadProfile::paper() : losses::LoadProfile::physical();
-  const auto eq = losses::equivalent_loads(r.losses, r.belt_speed, profile, geometry, alpha);
+  const auto eq = losses::equivalent_loads(power, r.belt_speed, profile, geometry, alpha);
   r.alpha = eq.alpha;
   r.Pf_bar = eq.flank_flux;
   r.Ph_bar = eq.volumetric_source;
   r.h_b = eq.heat_transfer_coeff;
-  r.T_steady_lumped_C = to_C(c.drive.ambient.temperature) + losses::steady_lumped_rise(eq, geometry);
+  r.lumped_rise = losses::steady_lumped_rise(eq, geometry);
+  return r;
 }
 
 namespace {
@@ -251,11 +258,11 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
 
 }  // namespace
 
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r,
-                         const ProgressCallback& progress) {
-  const thermal::Mesh& mesh = *r.mesh;
+void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o,
+                         const losses::PowerLosses& power, const LoadResult& load, const thermal::Mesh& mesh,
+                         CaseResult& r, const ProgressCallback& progress) {
   const double Ta = c.drive.ambient.temperature;
-  const auto loads = section_loads(mesh, r, Ta);
+  const auto loads = section_loads(mesh, load, Ta);
   const double L = st.layout.length();
 
   // Lumped pulleys (docs/model/thermal.md#pulley-thermal-coupling).
@@ -268,9 +275,9 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
     PulleyLump q;
     q.name = p.name;
     q.capacity = mass * steel.specific_heat;
-    q.h_area = r.h_b * (2.0 * units::pi * p.radius * p.radius + 2.0 * units::pi * p.radius * w);
+    q.h_area = load.h_b * (2.0 * units::pi * p.radius * p.radius + 2.0 * units::pi * p.radius * w);
     q.fraction = st.layout.path.wraps[j].arc_length / L;
-    q.heat_in = (1.0 - r.alpha) * r.losses.external[j];
+    q.heat_in = (1.0 - load.alpha) * power.external[j];
     q.T = Ta;
     pulleys.push_back(q);
   }

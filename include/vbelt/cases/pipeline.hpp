@@ -47,6 +47,17 @@ struct StageTiming {
   double seconds = 0.0;
 };
 
+/// The loads stage's result: the case's equivalent thermal loads
+/// (docs/model/loads.md), SI units. The thermal stage takes it as input.
+struct LoadResult {
+  double alpha = 0.0;          ///< heat partition into the belt [-]
+  double Pf_bar = 0.0;         ///< flank heat flux [W/m²]
+  double Ph_bar = 0.0;         ///< volumetric heat source [W/m³]
+  double h_b = 0.0;            ///< convection coefficient on the section's perimeter [W/(m² K)]
+  double belt_speed = 0.0;     ///< pitch-line speed [m/s]
+  double lumped_rise = 0.0;    ///< steady lumped balance (eq. 2): rise over ambient [K]
+};
+
 struct CaseResult {
   std::string id;
   bool ok = false;

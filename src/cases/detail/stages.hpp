@@ -2,6 +2,7 @@
 // library (dynamics, losses, thermal) stays out of the others' translation units.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "vbelt/cases/pipeline.hpp"
@@ -20,11 +21,16 @@ void check_capacity(const Case& c, const StaticState& st);
 losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
                                    std::string& report, dynamics::BeltState* state = nullptr,
                                    const ProgressCallback& progress = {});
-/// Equivalent thermal loads (fills r.alpha, Pf_bar, Ph_bar, h_b, belt_speed, T_steady_lumped_C).
-void compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r);
-/// Transient + steady FEM, with or without pulley coupling (fills the thermal fields of r).
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o, CaseResult& r,
-                         const ProgressCallback& progress = {});
+/// The belt's cross-section mesh (settings element_size, element_order).
+std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineOptions& o);
+/// Equivalent thermal loads of the losses on the section `mesh`.
+LoadResult compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o,
+                         const losses::PowerLosses& power, const thermal::Mesh& mesh);
+/// Transient + steady FEM on `mesh` under `loads`, with or without pulley
+/// coupling (fills the thermal fields of r; reads nothing back from r).
+void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o,
+                         const losses::PowerLosses& power, const LoadResult& loads, const thermal::Mesh& mesh,
+                         CaseResult& r, const ProgressCallback& progress = {});
 /// The case's fields in `case_dir` (each atomically): field.vtu (final),
 /// field_steady.vtu, field_NNNN.vtu per snapshot and field.pvd listing them.
 void write_field(const std::string& case_dir, const CaseResult& r);

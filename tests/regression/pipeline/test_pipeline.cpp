@@ -272,7 +272,9 @@ TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (const double* d = std::get_if<double>(&values[i].second)) {
         EXPECT_EQ(row[i], io::number(*d)) << header[i];
-        if (std::isfinite(*d)) EXPECT_NEAR(std::strtod(row[i].c_str(), nullptr), *d, 1e-9 * std::abs(*d)) << header[i];
+        if (std::isfinite(*d)) {
+          EXPECT_NEAR(std::strtod(row[i].c_str(), nullptr), *d, 1e-9 * std::abs(*d)) << header[i];
+        }
       }
     }
   }
