@@ -21,7 +21,8 @@ struct CsvTable {
   std::string str() const;
 };
 
-/// Format a number for CSV/JSON output (shortest round-trip form, "nan" if not finite).
+/// Format a number for CSV output: 10 significant digits (%.10g), "nan" if not
+/// finite. summary.json and Python carry the full double values.
 std::string number(double v);
 
 /// Write columns of equal length as CSV atomically.
