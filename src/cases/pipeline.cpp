@@ -165,59 +165,33 @@ std::vector<std::string> pulley_names(const CaseTable& table) {
 /// The effective settings as a `settings:` block would give them: quantities
 /// as "<value> <SI unit>" strings (readable back by read_settings), choices as
 /// their names, counts and flags plain.
+/// Every table field of `o` in the input format: quantities as "<value>
+/// <unit>" (shortest text that reads back exactly; dimensionless ones as
+/// numbers), integers, bools and choices as themselves.
+template <class S>
+nlohmann::json fields_json(const S& o, const std::vector<FieldDescriptor<S>>& fields) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : fields) {
+    switch (f.kind) {
+      case FieldKind::Quantity:
+        if (f.unit == "1")
+          j[f.name] = o.*f.real;
+        else
+          j[f.name] = f.text(o);
+        break;
+      case FieldKind::Integer: j[f.name] = o.*f.integer; break;
+      case FieldKind::Bool: j[f.name] = o.*f.flag; break;
+      case FieldKind::Choice: j[f.name] = f.get_choice(o); break;
+    }
+  }
+  return j;
+}
+
 nlohmann::json settings_json(const PipelineOptions& o) {
-  auto q = [](double v, const char* unit) {
-    char buf[64];
-    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that reads back exactly
-    return std::string(buf, end) + " " + unit;
-  };
-  const auto& d = o.dynamics;
-  nlohmann::json dj = {
-      {"method", dynamics::to_string(d.method)},
-      {"num_nodes", d.num_nodes},
-      {"steady_node_spacing", q(d.steady_node_spacing, "m")},
-      {"steady_max_iterations", d.steady_max_iterations},
-      {"rtol", d.rtol},
-      {"max_step", q(d.max_step, "s")},
-      {"output_interval", q(d.output_interval, "s")},
-      {"ramp_time", q(d.ramp_time, "s")},
-      {"max_revolutions", d.max_revolutions},
-      {"min_revolutions", d.min_revolutions},
-      {"steady_tolerance", d.steady_tolerance},
-      {"hysteresis_eta0", d.hysteresis_eta0},
-      {"hysteresis_f0", q(d.hysteresis_f0, "Hz")},
-      {"hysteresis_n", d.hysteresis_n},
-      {"initial_spin", d.initial_spin},
-      {"initial_loaded", d.initial_loaded},
-      {"contact_on_wraps_only", d.contact_on_wraps_only},
-      {"wrap_margin_angle", q(d.wrap_margin_angle, "rad")},
-      {"contact_points", d.contact_points},
-      {"max_order", d.max_order},
-      {"atol_velocity", q(d.atol_velocity, "m/s")},
-      {"arm_stiction_rate", q(d.arm_stiction_rate, "rad/s")}};
-  // <= 0: the drive's contact.stiction_velocity is used (not a settings value).
-  if (d.stiction_velocity > 0) dj["stiction_velocity"] = q(d.stiction_velocity, "m/s");
-  const auto& l = o.life;
-  return {{"losses", to_string(o.loss_source)},
-          {"load_profile", o.load_profile},
-          {"dynamics", dj},
-          {"duration", q(o.duration, "s")},
-          {"settle", o.settle},
-          {"max_duration", q(o.max_duration, "s")},
-          {"time_step", q(o.time_step, "s")},
-          {"element_size", q(o.element_size, "m")},
-          {"element_order", o.element_order},
-          {"pulley_coupling", o.pulley_coupling},
-          {"contact_conductance", q(o.contact_conductance, "W/(m^2 K)")},
-          {"default_face_width", q(o.default_face_width, "m")},
-          {"early_window", q(o.early_window, "s")},
-          {"life",
-           {{"model", l.model == life::LifeModel::Arrhenius ? "arrhenius" : "halving_rule"},
-            {"temperature", life::to_string(l.temperature)},
-            {"reference_temperature", q(l.reference_temperature, "K")},
-            {"reference_life", q(l.reference_life, "s")},
-            {"halving_interval", q(l.halving_interval, "K")},
-            {"activation_energy", q(l.activation_energy, "J/mol")}}}};
+  nlohmann::json j = fields_json(o, pipeline_option_fields());
+  j["dynamics"] = fields_json(o.dynamics, dynamics::dynamics_option_fields());
+  j["life"] = fields_json(o.life, life::life_option_fields());
+  return j;
 }
 
 }  // namespace

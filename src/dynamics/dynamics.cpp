@@ -67,50 +67,90 @@ void check_range(bool ok, const std::string& field, double v, const std::string&
 
 }  // namespace
 
+const std::vector<FieldDescriptor<DynamicsOptions>>& dynamics_option_fields() {
+  using O = DynamicsOptions;
+  static const std::vector<FieldDescriptor<O>> fields = {
+      choice_field<O, DynamicsMethod>("method", &O::method,
+                                      {{"transient", DynamicsMethod::Transient}, {"steady", DynamicsMethod::Steady}},
+                                      "how the pipeline reaches the steady state: time stepping or the steady solver"),
+      integer_field<O>("num_nodes", &O::num_nodes, closed(20, 100000), "belt nodes N"),
+      quantity_field<O>("steady_node_spacing", &O::steady_node_spacing, "m", closed(0, 0.1),
+                        "steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly)"),
+      integer_field<O>("steady_max_iterations", &O::steady_max_iterations, closed(1, 100000),
+                       "steady solver: Newton iterations in all"),
+      quantity_field<O>("rtol", &O::rtol, "1", left_open(0, 1e-2), "CVODE relative tolerance"),
+      quantity_field<O>("atol_position", &O::atol_position, "m", left_open(0, 1e-3),
+                        "absolute tolerance of node positions (and the arm angle in rad)"),
+      quantity_field<O>("atol_velocity", &O::atol_velocity, "m/s", left_open(0, 1),
+                        "absolute tolerance of node and pulley velocities"),
+      quantity_field<O>("max_step", &O::max_step, "s", left_open(0, 0.1), "maximum internal step"),
+      integer_field<O>("max_order", &O::max_order, closed(1, 5), "maximum BDF order"),
+      integer_field<O>("max_nonlin_iters", &O::max_nonlin_iters, closed(1, 50),
+                       "Newton iterations per step before CVODE cuts the step"),
+      quantity_field<O>("nonlin_conv_coef", &O::nonlin_conv_coef, "1", left_open(0, 1),
+                        "Newton convergence coefficient (CVodeSetNonlinConvCoef)"),
+      integer_field<O>("lsetup_frequency", &O::lsetup_frequency, at_least(1), "steps between linear-solver setups"),
+      integer_field<O>("jac_eval_frequency", &O::jac_eval_frequency, at_least(1),
+                       "steps between Jacobian evaluations, >= lsetup_frequency"),
+      quantity_field<O>("output_interval", &O::output_interval, "s", left_open(0, 0.05),
+                        "sampling interval of the time histories and the hysteresis model"),
+      quantity_field<O>("ramp_time", &O::ramp_time, "s", left_open(0, 100),
+                        "duration of the smooth speed/torque ramp from rest"),
+      quantity_field<O>("settle_time", &O::settle_time, "s", closed(0, 10),
+                        "time at rest before the ramp starts (contact seating)"),
+      integer_field<O>("max_revolutions", &O::max_revolutions, closed(2, 10000),
+                       "belt revolutions after the ramp before giving up (NotSettled)"),
+      integer_field<O>("min_revolutions", &O::min_revolutions, at_least(1),
+                       "revolutions after the ramp before settling is tested, < max_revolutions"),
+      quantity_field<O>("steady_tolerance", &O::steady_tolerance, "1", open(0, 1),
+                        "relative change of cycle averages between revolutions"),
+      quantity_field<O>("stiction_velocity", &O::stiction_velocity, "m/s", below(1),
+                        "friction regularization velocity; <= 0: the drive's contact.stiction_velocity"),
+      quantity_field<O>("arm_stiction_rate", &O::arm_stiction_rate, "rad/s", open(0, 10),
+                        "regularization rate of the tensioner pivot friction"),
+      quantity_field<O>("tensioner_friction_torque", &O::tensioner_friction_torque, "N m", any_value(),
+                        "pivot Coulomb torque; < 0: the drive's tensioner.friction_torque"),
+      integer_field<O>("contact_points", &O::contact_points, closed(1, 6), "Gauss points per contact piece"),
+      quantity_field<O>("contact_margin", &O::contact_margin, "m", open(0, 0.1), "broad-phase contact margin"),
+      bool_field<O>("contact_on_wraps_only", &O::contact_on_wraps_only,
+                    "restrict contact to each pulley's static wrap arc +- wrap_margin_angle"),
+      quantity_field<O>("wrap_margin_angle", &O::wrap_margin_angle, "rad", right_open(0, 3.14159),
+                        "margin of the contact wrap arcs"),
+      quantity_field<O>("stop_stiffness", &O::stop_stiffness, "N m/rad", above(0),
+                        "tensioner travel-stop penalty stiffness"),
+      quantity_field<O>("stop_damping", &O::stop_damping, "N m s/rad", at_least(0), "tensioner travel-stop damping"),
+      quantity_field<O>("reference_spacing", &O::reference_spacing, "m", at_least(0),
+                        "node spacing k_c and c_p belong to; 0: the drive's, else L0/200"),
+      quantity_field<O>("hysteresis_eta0", &O::hysteresis_eta0, "1", right_open(0, 2),
+                        "hysteresis loss factor at f0 (0 disables the model)"),
+      quantity_field<O>("hysteresis_f0", &O::hysteresis_f0, "Hz", above(0), "hysteresis reference frequency"),
+      quantity_field<O>("hysteresis_n", &O::hysteresis_n, "1", open(-3, 3), "hysteresis frequency exponent"),
+      quantity_field<O>("hysteresis_tension_eta", &O::hysteresis_tension_eta, "1", below(2),
+                        "loss factor of tension cycles; < 0: the bending one"),
+      quantity_field<O>("curvature_threshold", &O::curvature_threshold, "m^-1", above(0),
+                        "reversal threshold of the curvature cycle counter"),
+      quantity_field<O>("strain_threshold", &O::strain_threshold, "1", above(0),
+                        "reversal threshold of the strain cycle counter"),
+      bool_field<O>("initial_spin", &O::initial_spin, "start with the belt and pulleys at the nominal speeds"),
+      bool_field<O>("initial_loaded", &O::initial_loaded,
+                    "with initial_spin: start from the loaded running state"),
+      bool_field<O>("record_histories", &O::record_histories, "keep the time histories"),
+      quantity_field<O>("progress_interval", &O::progress_interval, "s", at_least(0),
+                        "wall time between progress reports"),
+  };
+  return fields;
+}
+
 void DynamicsOptions::validate() const {
-  check_range(num_nodes >= 20 && num_nodes <= 100000, "num_nodes", num_nodes, "[20, 100000]");
-  check_range(rtol > 0 && rtol <= 1e-2, "rtol", rtol, "(0, 1e-2]");
-  check_range(atol_position > 0 && atol_position <= 1e-3, "atol_position", atol_position, "(0, 1e-3] m");
-  check_range(atol_velocity > 0 && atol_velocity <= 1.0, "atol_velocity", atol_velocity, "(0, 1] m/s");
-  check_range(max_step > 0 && max_step <= 0.1, "max_step", max_step, "(0, 0.1] s");
-  check_range(output_interval > 0 && output_interval <= 0.05, "output_interval", output_interval, "(0, 0.05] s");
-  check_range(max_order >= 1 && max_order <= 5, "max_order", max_order, "[1, 5]");
-  check_range(max_nonlin_iters >= 1 && max_nonlin_iters <= 50, "max_nonlin_iters", max_nonlin_iters, "[1, 50]");
-  check_range(nonlin_conv_coef > 0 && nonlin_conv_coef <= 1, "nonlin_conv_coef", nonlin_conv_coef, "(0, 1]");
-  check_range(lsetup_frequency >= 1, "lsetup_frequency", lsetup_frequency, ">= 1");
+  validate_fields(*this, dynamics_option_fields(), "DynamicsOptions");
+  // Cross-field rules.
   check_range(jac_eval_frequency >= lsetup_frequency, "jac_eval_frequency", jac_eval_frequency, ">= lsetup_frequency");
-  check_range(ramp_time > 0 && ramp_time <= 100, "ramp_time", ramp_time, "(0, 100] s");
   if (initial_loaded && !initial_spin)
     throw InvalidInput("dynamics options: initial_loaded = true needs initial_spin = true (the loaded "
                        "tension distribution is that of the running belt)");
-  check_range(settle_time >= 0 && settle_time <= 10, "settle_time", settle_time, "[0, 10] s");
-  check_range(max_revolutions >= 2 && max_revolutions <= 10000, "max_revolutions", max_revolutions,
-              "[2, 10000]");
-  check_range(min_revolutions >= 1 && min_revolutions < max_revolutions, "min_revolutions", min_revolutions,
-              "[1, max_revolutions)");
-  check_range(steady_tolerance > 0 && steady_tolerance < 1, "steady_tolerance", steady_tolerance, "(0, 1)");
-  check_range(stiction_velocity <= 0 || stiction_velocity < 1.0, "stiction_velocity", stiction_velocity,
-              "<= 0 (use the drive's) or (0, 1) m/s");
-  check_range(arm_stiction_rate > 0 && arm_stiction_rate < 10, "arm_stiction_rate", arm_stiction_rate,
-              "(0, 10) rad/s");
-  check_range(contact_points >= 1 && contact_points <= 6, "contact_points", contact_points, "[1, 6]");
-  check_range(contact_margin > 0 && contact_margin < 0.1, "contact_margin", contact_margin, "(0, 0.1) m");
-  check_range(stop_stiffness > 0, "stop_stiffness", stop_stiffness, "> 0 N m/rad");
-  check_range(stop_damping >= 0, "stop_damping", stop_damping, ">= 0 N m s/rad");
-  check_range(wrap_margin_angle >= 0 && wrap_margin_angle < 3.14159, "wrap_margin_angle", wrap_margin_angle,
-              "[0, pi) rad");
-  check_range(reference_spacing >= 0, "reference_spacing", reference_spacing, ">= 0 m");
-  check_range(hysteresis_eta0 >= 0 && hysteresis_eta0 < 2, "hysteresis_eta0", hysteresis_eta0, "[0, 2)");
-  check_range(hysteresis_f0 > 0, "hysteresis_f0", hysteresis_f0, "> 0 Hz");
-  check_range(std::abs(hysteresis_n) < 3, "hysteresis_n", hysteresis_n, "(-3, 3)");
-  check_range(hysteresis_tension_eta < 2, "hysteresis_tension_eta", hysteresis_tension_eta, "< 2");
-  check_range(curvature_threshold > 0, "curvature_threshold", curvature_threshold, "> 0 1/m");
-  check_range(strain_threshold > 0, "strain_threshold", strain_threshold, "> 0");
-  check_range(steady_max_iterations >= 1 && steady_max_iterations <= 100000, "steady_max_iterations",
-              steady_max_iterations, "[1, 100000]");
-  check_range(progress_interval >= 0, "progress_interval", progress_interval, ">= 0 s");
-  check_range(steady_node_spacing == 0 || (steady_node_spacing >= 1e-4 && steady_node_spacing <= 0.1),
-              "steady_node_spacing", steady_node_spacing, "0 (use num_nodes) or [1e-4, 0.1] m");
+  check_range(min_revolutions < max_revolutions, "min_revolutions", min_revolutions, "[1, max_revolutions)");
+  check_range(steady_node_spacing == 0 || steady_node_spacing >= 1e-4, "steady_node_spacing", steady_node_spacing,
+              "0 (use num_nodes) or [1e-4, 0.1] m");
 }
 
 double hysteresis_loss_factor(const DynamicsOptions& o, double belt_speed, double belt_length) {

@@ -18,26 +18,50 @@ const char* to_string(LossSource s) {
   return "?";
 }
 
+const std::vector<FieldDescriptor<PipelineOptions>>& pipeline_option_fields() {
+  using O = PipelineOptions;
+  static const std::vector<FieldDescriptor<O>> fields = [] {
+    std::vector<FieldDescriptor<O>> f = {
+        choice_field<O, LossSource>("losses", &O::loss_source,
+                                    {{"dynamics", LossSource::Dynamics},
+                                     {"given", LossSource::Given},
+                                     {"quasi_static", LossSource::QuasiStatic}},
+                                    "where the heat sources come from"),
+        choice_field<O, std::string>("load_profile", &O::load_profile,
+                                     {{"physical", "physical"}, {"paper", "paper"}},
+                                     "load profile (docs/model/loads.md)"),
+        quantity_field<O>("duration", &O::duration, "s", left_open(0, 1e6), "thermal transient from ambient, at least"),
+        bool_field<O>("settle", &O::settle, "go on after duration until the steady band is reached"),
+        quantity_field<O>("max_duration", &O::max_duration, "s", left_open(0, 1e7),
+                          "limit of the settling run, >= duration"),
+        quantity_field<O>("time_step", &O::time_step, "s", above(0), "thermal time step, <= duration"),
+        quantity_field<O>("element_size", &O::element_size, "m", closed(1e-5, 5e-3), "section mesh size"),
+        integer_field<O>("element_order", &O::element_order, closed(1, 2), "section element order"),
+        bool_field<O>("pulley_coupling", &O::pulley_coupling, "thermal coupling of belt and pulleys"),
+        quantity_field<O>("contact_conductance", &O::contact_conductance, "W/(m^2 K)", right_open(0, 1e6),
+                          "belt-groove contact conductance h_c"),
+        quantity_field<O>("default_face_width", &O::default_face_width, "m", above(0),
+                          "pulley width when not given"),
+        quantity_field<O>("early_window", &O::early_window, "s", above(0), "unsteady phase for the coupling report"),
+        integer_field<O>("snapshot_intervals", &O::snapshot_intervals, closed(1, 1000),
+                         "snapshot intervals of the transient field over duration"),
+        quantity_field<O>("progress_interval", &O::progress_interval, "s", at_least(0),
+                          "wall time between in-stage progress reports"),
+    };
+    f[0].python_name = "loss_source";
+    return f;
+  }();
+  return fields;
+}
+
 void PipelineOptions::validate() const {
-  require(load_profile == "physical" || load_profile == "paper",
-          "settings.load_profile must be 'physical' or 'paper', got '" + load_profile + "'");
+  validate_fields(*this, pipeline_option_fields(), "settings");
   dynamics.validate();
-  require(duration > 0 && duration <= 1e6, "settings.duration must be in (0, 1e6] s, got " + std::to_string(duration));
-  require(time_step > 0 && time_step <= duration,
+  // Cross-field rules.
+  require(time_step <= duration,
           "settings.time_step must be in (0, duration] s, got " + std::to_string(time_step));
-  require(element_size >= 1e-5 && element_size <= 5e-3,
-          "settings.element_size must be in [0.01, 5] mm, got " + std::to_string(element_size * 1e3) + " mm");
-  require(element_order == 1 || element_order == 2,
-          "settings.element_order must be 1 or 2, got " + std::to_string(element_order));
-  require(contact_conductance >= 0 && contact_conductance < 1e6,
-          "settings.contact_conductance must be in [0, 1e6) W/(m^2 K)");
-  require(default_face_width > 0, "settings.default_face_width must be > 0");
-  require(early_window > 0, "settings.early_window must be > 0 s");
-  require(progress_interval >= 0, "settings.progress_interval must be >= 0 s");
-  require(max_duration >= duration && max_duration <= 1e7,
+  require(max_duration >= duration,
           "settings.max_duration must be in [duration, 1e7] s, got " + std::to_string(max_duration));
-  require(snapshot_intervals >= 1 && snapshot_intervals <= 1000,
-          "snapshot_intervals must be in [1, 1000], got " + std::to_string(snapshot_intervals));
   life.validate();
 }
 
@@ -54,61 +78,45 @@ namespace vbelt::io::detail {
 using cases::LossSource;
 using cases::PipelineOptions;
 
+namespace {
+
+/// Read every key of `fields` present in the map of `r` into `o` (quantities
+/// with their unit readers, a temperature difference with the K-only one).
+template <class S>
+void read_fields(MapReader& r, const std::vector<FieldDescriptor<S>>& fields, S& o) {
+  for (const auto& f : fields) {
+    switch (f.kind) {
+      case FieldKind::Quantity:
+        if (auto v = f.temperature_difference ? r.opt_quantity_difference(f.name, f.unit)
+                                              : r.opt_quantity(f.name, f.unit))
+          o.*f.real = *v;
+        break;
+      case FieldKind::Integer:
+        if (auto v = r.opt_integer(f.name)) o.*f.integer = *v;
+        break;
+      case FieldKind::Bool:
+        if (auto v = r.opt_bool(f.name)) o.*f.flag = *v;
+        break;
+      case FieldKind::Choice:
+        if (auto v = r.opt_choice(f.name, f.choices)) f.set_choice(o, *v);
+        break;
+    }
+  }
+}
+
+}  // namespace
+
 PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions o) {
   MapReader r(settings, case_file, "settings");
-  if (auto v = r.opt_choice("losses", {"dynamics", "given", "quasi_static"}))
-    o.loss_source = *v == "given" ? LossSource::Given : *v == "quasi_static" ? LossSource::QuasiStatic : LossSource::Dynamics;
-  if (auto v = r.opt_choice("load_profile", {"physical", "paper"})) o.load_profile = *v;
+  read_fields(r, cases::pipeline_option_fields(), o);
   if (auto dn = r.opt_node("dynamics")) {
     MapReader dr(*dn, case_file, "settings.dynamics");
-    auto& d = o.dynamics;
-    if (auto v = dr.opt_integer("num_nodes")) d.num_nodes = *v;
-    if (auto v = dr.opt_choice("method", {"transient", "steady"})) d.method = dynamics::parse_dynamics_method(*v);
-    d.steady_node_spacing = dr.quantity_or("steady_node_spacing", "m", d.steady_node_spacing);
-    if (auto v = dr.opt_integer("steady_max_iterations")) d.steady_max_iterations = *v;
-    d.rtol = dr.quantity_or("rtol", "1", d.rtol);
-    d.max_step = dr.quantity_or("max_step", "s", d.max_step);
-    d.output_interval = dr.quantity_or("output_interval", "s", d.output_interval);
-    d.ramp_time = dr.quantity_or("ramp_time", "s", d.ramp_time);
-    if (auto v = dr.opt_integer("max_revolutions")) d.max_revolutions = *v;
-    if (auto v = dr.opt_integer("min_revolutions")) d.min_revolutions = *v;
-    d.steady_tolerance = dr.quantity_or("steady_tolerance", "1", d.steady_tolerance);
-    d.stiction_velocity = dr.quantity_or("stiction_velocity", "m/s", d.stiction_velocity);
-    d.hysteresis_eta0 = dr.quantity_or("hysteresis_eta0", "1", d.hysteresis_eta0);
-    d.hysteresis_f0 = dr.quantity_or("hysteresis_f0", "Hz", d.hysteresis_f0);
-    d.hysteresis_n = dr.quantity_or("hysteresis_n", "1", d.hysteresis_n);
-    if (auto v = dr.opt_bool("initial_spin")) d.initial_spin = *v;
-    if (auto v = dr.opt_bool("initial_loaded")) d.initial_loaded = *v;
-    if (auto v = dr.opt_bool("contact_on_wraps_only")) d.contact_on_wraps_only = *v;
-    d.wrap_margin_angle = dr.quantity_or("wrap_margin_angle", "rad", d.wrap_margin_angle);
-    if (auto v = dr.opt_integer("contact_points")) d.contact_points = *v;
-    if (auto v = dr.opt_integer("max_order")) d.max_order = *v;
-    d.atol_velocity = dr.quantity_or("atol_velocity", "m/s", d.atol_velocity);
-    d.arm_stiction_rate = dr.quantity_or("arm_stiction_rate", "rad/s", d.arm_stiction_rate);
+    read_fields(dr, dynamics::dynamics_option_fields(), o.dynamics);
     dr.finish();
   }
-  o.duration = r.quantity_or("duration", "s", o.duration);
-  o.time_step = r.quantity_or("time_step", "s", o.time_step);
-  if (auto v = r.opt_bool("settle")) o.settle = *v;
-  o.max_duration = r.quantity_or("max_duration", "s", o.max_duration);
-  o.element_size = r.quantity_or("element_size", "m", o.element_size);
-  if (auto v = r.opt_integer("element_order")) o.element_order = *v;
-  if (auto v = r.opt_bool("pulley_coupling")) o.pulley_coupling = *v;
-  o.contact_conductance = r.quantity_or("contact_conductance", "W/(m^2 K)", o.contact_conductance);
-  o.default_face_width = r.quantity_or("default_face_width", "m", o.default_face_width);
-  o.early_window = r.quantity_or("early_window", "s", o.early_window);
   if (auto l = r.opt_node("life")) {
     MapReader lr(*l, case_file, "settings.life");
-    if (auto m = lr.opt_choice("model", {"halving_rule", "arrhenius"}))
-      o.life.model = *m == "arrhenius" ? life::LifeModel::Arrhenius : life::LifeModel::HalvingRule;
-    o.life.reference_temperature = lr.quantity_or("reference_temperature", "K", o.life.reference_temperature);
-    o.life.reference_life = lr.quantity_or("reference_life", "s", o.life.reference_life);
-    o.life.halving_interval = lr.quantity_difference_or("halving_interval", "K", o.life.halving_interval);
-    o.life.activation_energy = lr.quantity_or("activation_energy", "J/mol", o.life.activation_energy);
-    if (auto t = lr.opt_choice("temperature", {"hot_spot", "sensor", "mean"}))
-      o.life.temperature = *t == "sensor" ? life::LifeTemperature::Sensor
-                           : *t == "mean" ? life::LifeTemperature::Mean
-                                          : life::LifeTemperature::HotSpot;
+    read_fields(lr, life::life_option_fields(), o.life);
     lr.finish();
   }
   r.finish();

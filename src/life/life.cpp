@@ -19,15 +19,29 @@ const char* to_string(LifeTemperature t) {
   return "?";
 }
 
-void LifeOptions::validate() const {
-  require(reference_temperature > 0.0,
-          "life.reference_temperature must be > 0 K, got " + std::to_string(reference_temperature));
-  require(reference_life > 0.0, "life.reference_life must be > 0 s, got " + std::to_string(reference_life));
-  require(halving_interval > 0.0,
-          "life.halving_interval must be > 0 K, got " + std::to_string(halving_interval));
-  require(activation_energy > 0.0,
-          "life.activation_energy must be > 0 J/mol, got " + std::to_string(activation_energy));
+const std::vector<FieldDescriptor<LifeOptions>>& life_option_fields() {
+  using O = LifeOptions;
+  static const std::vector<FieldDescriptor<O>> fields = {
+      choice_field<O, LifeModel>("model", &O::model,
+                                 {{"halving_rule", LifeModel::HalvingRule}, {"arrhenius", LifeModel::Arrhenius}},
+                                 "life model: rule of the halving interval or Arrhenius"),
+      quantity_field<O>("reference_temperature", &O::reference_temperature, "K", above(0),
+                        "temperature T_ref of the reference life"),
+      quantity_field<O>("reference_life", &O::reference_life, "s", above(0), "life L_ref at T_ref"),
+      difference_field<O>("halving_interval", &O::halving_interval, above(0),
+                          "temperature rise that halves the life (a difference: K only)"),
+      quantity_field<O>("activation_energy", &O::activation_energy, "J/mol", above(0),
+                        "activation energy E_a (Arrhenius only)"),
+      choice_field<O, LifeTemperature>("temperature", &O::temperature,
+                                       {{"hot_spot", LifeTemperature::HotSpot},
+                                        {"sensor", LifeTemperature::Sensor},
+                                        {"mean", LifeTemperature::Mean}},
+                                       "which temperature of the section the pipeline rates"),
+  };
+  return fields;
 }
+
+void LifeOptions::validate() const { validate_fields(*this, life_option_fields(), "life"); }
 
 double life_factor(double temperature, const LifeOptions& o) {
   require(std::isfinite(temperature) && temperature > 0.0,

@@ -59,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "vbelt/core/options.hpp"
 #include "vbelt/core/progress.hpp"
 #include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
@@ -179,8 +180,13 @@ struct DynamicsOptions {
   ProgressCallback progress;
   double progress_interval = 0.2;   ///< wall time between progress reports [s]
 
+  /// Ranges from dynamics_option_fields(), then the cross-field rules.
   void validate() const;
 };
+
+/// The field table of DynamicsOptions (vbelt/core/options.hpp): every field
+/// but `progress`; keys of `settings.dynamics`. A new field must be added here.
+const std::vector<FieldDescriptor<DynamicsOptions>>& dynamics_option_fields();
 
 enum class SteadyStatus { Settled, NotSettled };
 const char* to_string(SteadyStatus s);

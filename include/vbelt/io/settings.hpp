@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/life/life.hpp"
@@ -43,9 +44,17 @@ struct PipelineOptions {
   double progress_interval = 0.2;          ///< wall time between in-stage progress reports [s]
   // life
   life::LifeOptions life;
-  /// Throws InvalidInput naming the field, value and allowed range.
+  /// Ranges from pipeline_option_fields() (and the nested tables), then the
+  /// cross-field rules; throws InvalidInput naming the field, value and
+  /// allowed range.
   void validate() const;
 };
+
+/// The field table of PipelineOptions' own fields (vbelt/core/options.hpp):
+/// keys of `settings:`; `dynamics` and `life` have their tables
+/// (dynamics::dynamics_option_fields(), life::life_option_fields()).
+/// A new field must be added here.
+const std::vector<FieldDescriptor<PipelineOptions>>& pipeline_option_fields();
 
 /// Read `settings:` of a case-table file (keys = field names, with units);
 /// unknown keys are errors. Fields not given keep `base`'s values.

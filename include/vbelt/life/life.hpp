@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "vbelt/core/options.hpp"
+
 namespace vbelt::life {
 
 enum class LifeModel { HalvingRule, Arrhenius };
@@ -34,9 +36,14 @@ struct LifeOptions {
   double halving_interval = 10.0;                ///< ΔT_h [K]
   double activation_energy = 80e3;               ///< E_a [J/mol] (Arrhenius only)
   LifeTemperature temperature = LifeTemperature::HotSpot;  ///< rated by the case pipeline
-  /// Throws InvalidInput naming the bad field and value.
+  /// Ranges from life_option_fields(); throws InvalidInput naming the bad
+  /// field and value.
   void validate() const;
 };
+
+/// The field table of LifeOptions (vbelt/core/options.hpp); keys of
+/// `settings.life`. A new field must be added here.
+const std::vector<FieldDescriptor<LifeOptions>>& life_option_fields();
 
 /// L(T)/L_ref [-] (1 at T_ref, 0.5 at T_ref + ΔT_h for the halving rule).
 double life_factor(double temperature, const LifeOptions& options);

@@ -288,6 +288,20 @@ TEST(Pipeline, DynamicsMethodSetting) {
 // summary.json records the library version, the git revision (or null) and,
 // per case, the effective settings in the `settings:` input format: read back
 // as a case table's settings they give the same options.
+namespace {
+/// Every table field of `a` equals that of `b` (choices by their spelling).
+template <class S>
+void expect_fields_equal(const std::vector<FieldDescriptor<S>>& fields, const S& a, const S& b,
+                         const std::string& where) {
+  for (const auto& f : fields) {
+    if (f.kind == FieldKind::Choice)
+      EXPECT_EQ(f.get_choice(a), f.get_choice(b)) << where << "." << f.name;
+    else
+      EXPECT_EQ(f.number(a), f.number(b)) << where << "." << f.name;
+  }
+}
+}  // namespace
+
 TEST(Pipeline, SummaryJsonRecordsVersionRevisionAndSettings) {
   const auto table = io::load_case_table(data("two_cases.yaml"));
   auto opts = cases::read_settings(data("two_cases.yaml"));
@@ -318,26 +332,11 @@ TEST(Pipeline, SummaryJsonRecordsVersionRevisionAndSettings) {
     const auto file = dir / ("settings_" + c.at("case").get<std::string>() + ".yaml");
     std::ofstream(file) << nlohmann::json{{"settings", s}}.dump(2) << "\n";
     const auto back = cases::read_settings(file.string());
-    EXPECT_EQ(back.loss_source, opts.loss_source);
-    EXPECT_EQ(back.load_profile, opts.load_profile);
-    EXPECT_EQ(back.duration, opts.duration);
-    EXPECT_EQ(back.time_step, opts.time_step);
-    EXPECT_EQ(back.settle, opts.settle);
-    EXPECT_EQ(back.max_duration, opts.max_duration);
-    EXPECT_EQ(back.element_size, opts.element_size);
-    EXPECT_EQ(back.element_order, opts.element_order);
-    EXPECT_EQ(back.pulley_coupling, opts.pulley_coupling);
-    EXPECT_EQ(back.contact_conductance, opts.contact_conductance);
-    EXPECT_EQ(back.dynamics.method, opts.dynamics.method);
-    EXPECT_EQ(back.dynamics.steady_node_spacing, opts.dynamics.steady_node_spacing);
-    EXPECT_EQ(back.dynamics.num_nodes, opts.dynamics.num_nodes);
-    EXPECT_EQ(back.dynamics.wrap_margin_angle, opts.dynamics.wrap_margin_angle);
-    EXPECT_EQ(back.dynamics.hysteresis_eta0, opts.dynamics.hysteresis_eta0);
-    EXPECT_EQ(back.life.model, opts.life.model);
-    EXPECT_EQ(back.life.halving_interval, opts.life.halving_interval);
-    EXPECT_EQ(back.life.reference_temperature, opts.life.reference_temperature);
-    EXPECT_EQ(back.life.reference_life, opts.life.reference_life);
-    EXPECT_EQ(back.life.temperature, opts.life.temperature);
+    // Every field of the three tables reads back equal.
+    expect_fields_equal(cases::pipeline_option_fields(), back, opts, "settings");
+    expect_fields_equal(dynamics::dynamics_option_fields(), back.dynamics, opts.dynamics, "settings.dynamics");
+    expect_fields_equal(life::life_option_fields(), back.life, opts.life, "settings.life");
+    EXPECT_EQ(s.at("dynamics").size(), dynamics::dynamics_option_fields().size());
   }
 }
 
