@@ -89,23 +89,10 @@ void bind_pipeline(py::module_& m) {
   py::class_<PipelineOptions> options_cls(m, "PipelineOptions",
                                 "Options of the whole study (the `settings:` of a case table; belt_sim's options).");
   def_kwargs_init<PipelineOptions>(options_cls);
+  def_option_fields(options_cls, vbelt::cases::pipeline_option_fields());
   options_cls.def_readwrite("loss_source", &PipelineOptions::loss_source, "LossSource.")
       .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (docs/model/loads.md).")
       .def_readwrite("dynamics", &PipelineOptions::dynamics, "DynamicsOptions of the belt-chain model.")
-      .def_readwrite("duration", &PipelineOptions::duration, "Transient from ambient, at least [s].")
-      .def_readwrite("settle", &PipelineOptions::settle, "Go on after `duration` until the steady band is reached.")
-      .def_readwrite("max_duration", &PipelineOptions::max_duration, "Limit of the settling run [s].")
-      .def_readwrite("time_step", &PipelineOptions::time_step, "Transient time step [s].")
-      .def_readwrite("element_size", &PipelineOptions::element_size, "Section mesh size [m].")
-      .def_readwrite("element_order", &PipelineOptions::element_order, "1 or 2.")
-      .def_readwrite("pulley_coupling", &PipelineOptions::pulley_coupling, "Lumped pulley thermal coupling (docs/model/thermal.md).")
-      .def_readwrite("contact_conductance", &PipelineOptions::contact_conductance, "h_c belt-groove [W/(m^2 K)].")
-      .def_readwrite("default_face_width", &PipelineOptions::default_face_width, "Pulley width when not given [m].")
-      .def_readwrite("early_window", &PipelineOptions::early_window, "Unsteady phase for the coupling report [s].")
-      .def_readwrite("snapshot_intervals", &PipelineOptions::snapshot_intervals,
-                     "Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].")
-      .def_readwrite("progress_interval", &PipelineOptions::progress_interval,
-                     "Wall time between in-stage progress reports (stage_progress) [s].")
       .def_readwrite("life", &PipelineOptions::life, "LifeOptions.")
       .def("validate", &PipelineOptions::validate, "InvalidInputError naming the field, value and range.")
       .def("copy", [](const PipelineOptions& x) { return PipelineOptions(x); });

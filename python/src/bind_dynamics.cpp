@@ -62,54 +62,9 @@ void init_dynamics(py::module_& m) {
 
   py::class_<DynamicsOptions> o(m, "DynamicsOptions", "Options of the dynamic simulation (SI).");
   def_kwargs_init<DynamicsOptions>(o);
-  o.def_readwrite("num_nodes", &DynamicsOptions::num_nodes, "Belt nodes N [-], >= 20.")
-      .def_readwrite("rtol", &DynamicsOptions::rtol, "CVODE relative tolerance [-].")
-      .def_readwrite("atol_position", &DynamicsOptions::atol_position, "Absolute tolerance of positions [m], [rad].")
-      .def_readwrite("atol_velocity", &DynamicsOptions::atol_velocity, "Absolute tolerance of velocities [m/s], [rad/s].")
-      .def_readwrite("max_step", &DynamicsOptions::max_step, "Maximum internal step [s].")
-      .def_readwrite("max_order", &DynamicsOptions::max_order, "Maximum BDF order 1..5.")
-      .def_readwrite("max_nonlin_iters", &DynamicsOptions::max_nonlin_iters, "Newton iterations per step.")
-      .def_readwrite("nonlin_conv_coef", &DynamicsOptions::nonlin_conv_coef, "Newton convergence coefficient.")
-      .def_readwrite("lsetup_frequency", &DynamicsOptions::lsetup_frequency, "Steps between linear-solver setups.")
-      .def_readwrite("jac_eval_frequency", &DynamicsOptions::jac_eval_frequency, "Steps between Jacobian evaluations.")
-      .def_readwrite("output_interval", &DynamicsOptions::output_interval, "Sampling interval of the histories [s].")
-      .def_readwrite("ramp_time", &DynamicsOptions::ramp_time, "Speed/torque ramp from rest [s].")
-      .def_readwrite("settle_time", &DynamicsOptions::settle_time, "Time at rest before the ramp [s].")
-      .def_readwrite("max_revolutions", &DynamicsOptions::max_revolutions, "Give up after this many revolutions.")
-      .def_readwrite("min_revolutions", &DynamicsOptions::min_revolutions, "Revolutions before settling is tested.")
-      .def_readwrite("steady_tolerance", &DynamicsOptions::steady_tolerance, "Relative change of cycle averages [-].")
-      .def_readwrite("stiction_velocity", &DynamicsOptions::stiction_velocity, "v_s [m/s]; <= 0: the drive's.")
-      .def_readwrite("arm_stiction_rate", &DynamicsOptions::arm_stiction_rate, "Pivot friction regularization [rad/s].")
-      .def_readwrite("tensioner_friction_torque", &DynamicsOptions::tensioner_friction_torque,
-                     "Pivot Coulomb torque [N m]; < 0: the drive's.")
-      .def_readwrite("contact_points", &DynamicsOptions::contact_points, "Gauss points per contact piece (B-spline belt surface) [-], 1..6.")
-      .def_readwrite("contact_margin", &DynamicsOptions::contact_margin, "Broad-phase contact margin [m].")
-      .def_readwrite("stop_stiffness", &DynamicsOptions::stop_stiffness, "Travel-stop stiffness [N m/rad].")
-      .def_readwrite("stop_damping", &DynamicsOptions::stop_damping, "Travel-stop damping [N m s/rad].")
-      .def_readwrite("reference_spacing", &DynamicsOptions::reference_spacing,
-                     "Node spacing of k_c and c_p [m]; 0: the drive's, else L0/200.")
-      .def_readwrite("hysteresis_eta0", &DynamicsOptions::hysteresis_eta0, "Loss factor at f0 [-] (0 disables).")
-      .def_readwrite("hysteresis_f0", &DynamicsOptions::hysteresis_f0, "Reference frequency [Hz].")
-      .def_readwrite("hysteresis_n", &DynamicsOptions::hysteresis_n, "Frequency exponent [-].")
-      .def_readwrite("hysteresis_tension_eta", &DynamicsOptions::hysteresis_tension_eta,
-                     "Loss factor of tension cycles [-]; < 0: same as bending.")
-      .def_readwrite("curvature_threshold", &DynamicsOptions::curvature_threshold, "Curvature reversal threshold [1/m].")
-      .def_readwrite("strain_threshold", &DynamicsOptions::strain_threshold, "Strain reversal threshold [-].")
-      .def_readwrite("contact_on_wraps_only", &DynamicsOptions::contact_on_wraps_only,
-                     "Restrict contact to each pulley's static wrap arc +- wrap_margin_angle.")
-      .def_readwrite("wrap_margin_angle", &DynamicsOptions::wrap_margin_angle, "[rad].")
-      .def_readwrite("initial_loaded", &DynamicsOptions::initial_loaded,
-                     "With initial_spin: start from the loaded running state (torque-balance span tensions, "
-                     "creep-theory wrap profiles), loads from t = 0.")
-      .def_readwrite("initial_spin", &DynamicsOptions::initial_spin,
-                     "Start with belt and pulleys at the nominal speeds; only the load torques ramp.")
-      .def_readwrite("record_histories", &DynamicsOptions::record_histories, "Keep the time histories.")
-      .def_readwrite("method", &DynamicsOptions::method,
-                     "How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).")
-      .def_readwrite("steady_node_spacing", &DynamicsOptions::steady_node_spacing,
-                     "solve_steady: largest node spacing [m]; N = max(num_nodes, L/spacing) (0: num_nodes).")
-      .def_readwrite("steady_max_iterations", &DynamicsOptions::steady_max_iterations,
-                     "solve_steady: Newton iterations allowed in all.")
+  def_option_fields(o, vbelt::dynamics::dynamics_option_fields());
+  o.def_readwrite("method", &DynamicsOptions::method,
+                  "How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).")
       .def("validate", &DynamicsOptions::validate, "InvalidInputError naming the field, value and range.");
 
   py::native_enum<SteadyStatus>(m, "SteadyStatus", "enum.Enum", "Whether the run reached steady state.")

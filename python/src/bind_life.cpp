@@ -22,11 +22,8 @@ void init_life(py::module_& m) {
 
   py::class_<LifeOptions> o(m, "LifeOptions", "Options of the life model.");
   def_kwargs_init<LifeOptions>(o);
+  def_option_fields(o, vbelt::life::life_option_fields());
   o.def_readwrite("model", &LifeOptions::model, "LifeModel.")
-      .def_readwrite("reference_temperature", &LifeOptions::reference_temperature, "T_ref [K].")
-      .def_readwrite("reference_life", &LifeOptions::reference_life, "L_ref at T_ref [s].")
-      .def_readwrite("halving_interval", &LifeOptions::halving_interval, "dT_h [K] (halving rule).")
-      .def_readwrite("activation_energy", &LifeOptions::activation_energy, "E_a [J/mol] (Arrhenius).")
       .def_readwrite("temperature", &LifeOptions::temperature,
                      "LifeTemperature the case pipeline rates (steady value and transient history).")
       .def("validate", &LifeOptions::validate, "Raise InvalidInputError naming a bad field.");

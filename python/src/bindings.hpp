@@ -13,9 +13,11 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <deque>
 #include <string>
 #include <vector>
 
+#include "vbelt/core/options.hpp"
 #include "vbelt/core/types.hpp"
 #include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
@@ -81,6 +83,47 @@ void def_kwargs_init(Class& cls) {
             return obj.cast<T>();
           }),
           "Create with default values; keyword arguments set fields of the same name.");
+}
+
+/// A read/write property per numeric and bool descriptor of `fields` (the
+/// options tables, vbelt/core/options.hpp), named like the field, with the
+/// help line, unit, allowed range and default in the docstring. Choice
+/// fields are bound by hand (their Python type is the enum). Sets
+/// `__option_fields__` to the tuple of every table field's attribute name.
+template <class S, class Class>
+void def_option_fields(Class& cls, const std::vector<vbelt::FieldDescriptor<S>>& fields) {
+  static std::deque<std::string> docs;  // pybind11 keeps the pointers
+  py::list names;
+  for (const auto& f : fields) {
+    names.append(f.attribute());
+    if (f.kind == vbelt::FieldKind::Choice) continue;
+    std::string doc = f.help;
+    if (!doc.empty()) doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
+    if (f.kind == vbelt::FieldKind::Quantity) doc += " [" + (f.unit == "1" ? std::string("-") : f.unit) + "]";
+    doc += "; allowed " + f.allowed_text() + ", default " + f.default_text() + ".";
+    docs.push_back(doc);
+    const char* d = docs.back().c_str();
+    const char* name = f.attribute().c_str();  // the tables are static
+    switch (f.kind) {
+      case vbelt::FieldKind::Quantity: {
+        auto m = f.real;
+        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, double v) { s.*m = v; }, d);
+        break;
+      }
+      case vbelt::FieldKind::Integer: {
+        auto m = f.integer;
+        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, int v) { s.*m = v; }, d);
+        break;
+      }
+      case vbelt::FieldKind::Bool: {
+        auto m = f.flag;
+        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, bool v) { s.*m = v; }, d);
+        break;
+      }
+      case vbelt::FieldKind::Choice: break;
+    }
+  }
+  cls.attr("__option_fields__") = py::tuple(names);
 }
 
 /// 1-D float64 array copied from a vector.

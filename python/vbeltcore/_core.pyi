@@ -1905,6 +1905,7 @@ class LifeOptions:
     Options of the life model.
     """
     __hash__: typing.ClassVar[None] = None
+    __option_fields__: typing.ClassVar[tuple] = ('model', 'reference_temperature', 'reference_life', 'halving_interval', 'activation_energy', 'temperature')
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict[str, typing.Any]:
@@ -1929,18 +1930,18 @@ class LifeOptions:
     @property
     def activation_energy(self) -> float:
         """
-        E_a [J/mol] (Arrhenius).
+        Activation energy E_a (Arrhenius only) [J/mol]; allowed > 0 J/mol, default 80000 J/mol.
         """
     @activation_energy.setter
-    def activation_energy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def activation_energy(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def halving_interval(self) -> float:
         """
-        dT_h [K] (halving rule).
+        Temperature rise that halves the life (a difference: K only) [K]; allowed > 0 K, default 10 K.
         """
     @halving_interval.setter
-    def halving_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def halving_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def model(self) -> LifeModel:
@@ -1953,18 +1954,18 @@ class LifeOptions:
     @property
     def reference_life(self) -> float:
         """
-        L_ref at T_ref [s].
+        Life L_ref at T_ref [s]; allowed > 0 s, default 1.8e+07 s.
         """
     @reference_life.setter
-    def reference_life(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def reference_life(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def reference_temperature(self) -> float:
         """
-        T_ref [K].
+        Temperature T_ref of the reference life [K]; allowed > 0 K, default 313.15 K.
         """
     @reference_temperature.setter
-    def reference_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def reference_temperature(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def temperature(self) -> LifeTemperature:
@@ -3069,6 +3070,7 @@ class DynamicsOptions:
     Options of the dynamic simulation (SI).
     """
     __hash__: typing.ClassVar[None] = None
+    __option_fields__: typing.ClassVar[tuple] = ('method', 'num_nodes', 'steady_node_spacing', 'steady_max_iterations', 'rtol', 'atol_position', 'atol_velocity', 'max_step', 'max_order', 'max_nonlin_iters', 'nonlin_conv_coef', 'lsetup_frequency', 'jac_eval_frequency', 'output_interval', 'ramp_time', 'settle_time', 'max_revolutions', 'min_revolutions', 'steady_tolerance', 'stiction_velocity', 'arm_stiction_rate', 'tensioner_friction_torque', 'contact_points', 'contact_margin', 'contact_on_wraps_only', 'wrap_margin_angle', 'stop_stiffness', 'stop_damping', 'reference_spacing', 'hysteresis_eta0', 'hysteresis_f0', 'hysteresis_n', 'hysteresis_tension_eta', 'curvature_threshold', 'strain_threshold', 'initial_spin', 'initial_loaded', 'record_histories', 'progress_interval')
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict[str, typing.Any]:
@@ -3093,154 +3095,154 @@ class DynamicsOptions:
     @property
     def arm_stiction_rate(self) -> float:
         """
-        Pivot friction regularization [rad/s].
+        Regularization rate of the tensioner pivot friction [rad/s]; allowed (0, 10) rad/s, default 0.1 rad/s.
         """
     @arm_stiction_rate.setter
-    def arm_stiction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def arm_stiction_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def atol_position(self) -> float:
         """
-        Absolute tolerance of positions [m], [rad].
+        Absolute tolerance of node positions (and the arm angle in rad) [m]; allowed (0, 0.001] m, default 1e-08 m.
         """
     @atol_position.setter
-    def atol_position(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def atol_position(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def atol_velocity(self) -> float:
         """
-        Absolute tolerance of velocities [m/s], [rad/s].
+        Absolute tolerance of node and pulley velocities [m/s]; allowed (0, 1] m/s, default 3e-05 m/s.
         """
     @atol_velocity.setter
-    def atol_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def atol_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def contact_margin(self) -> float:
         """
-        Broad-phase contact margin [m].
+        Broad-phase contact margin [m]; allowed (0, 0.1) m, default 0.002 m.
         """
     @contact_margin.setter
-    def contact_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def contact_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def contact_on_wraps_only(self) -> bool:
         """
-        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle.
+        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle; allowed true, false, default false.
         """
     @contact_on_wraps_only.setter
-    def contact_on_wraps_only(self, arg0: bool) -> None:
+    def contact_on_wraps_only(self, arg1: bool) -> None:
         ...
     @property
     def contact_points(self) -> int:
         """
-        Gauss points per contact piece (B-spline belt surface) [-], 1..6.
+        Gauss points per contact piece; allowed [1, 6], default 6.
         """
     @contact_points.setter
-    def contact_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def contact_points(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def curvature_threshold(self) -> float:
         """
-        Curvature reversal threshold [1/m].
+        Reversal threshold of the curvature cycle counter [m^-1]; allowed > 0 m^-1, default 0.5 m^-1.
         """
     @curvature_threshold.setter
-    def curvature_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def curvature_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hysteresis_eta0(self) -> float:
         """
-        Loss factor at f0 [-] (0 disables).
+        Hysteresis loss factor at f0 (0 disables the model) [-]; allowed [0, 2), default 0.179.
         """
     @hysteresis_eta0.setter
-    def hysteresis_eta0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hysteresis_eta0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hysteresis_f0(self) -> float:
         """
-        Reference frequency [Hz].
+        Hysteresis reference frequency [Hz]; allowed > 0 Hz, default 1 Hz.
         """
     @hysteresis_f0.setter
-    def hysteresis_f0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hysteresis_f0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hysteresis_n(self) -> float:
         """
-        Frequency exponent [-].
+        Hysteresis frequency exponent [-]; allowed (-3, 3), default 0.476.
         """
     @hysteresis_n.setter
-    def hysteresis_n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hysteresis_n(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hysteresis_tension_eta(self) -> float:
         """
-        Loss factor of tension cycles [-]; < 0: same as bending.
+        Loss factor of tension cycles; < 0: the bending one [-]; allowed < 2, default -1.
         """
     @hysteresis_tension_eta.setter
-    def hysteresis_tension_eta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hysteresis_tension_eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_loaded(self) -> bool:
         """
-        With initial_spin: start from the loaded running state (torque-balance span tensions, creep-theory wrap profiles), loads from t = 0.
+        With initial_spin: start from the loaded running state; allowed true, false, default false.
         """
     @initial_loaded.setter
-    def initial_loaded(self, arg0: bool) -> None:
+    def initial_loaded(self, arg1: bool) -> None:
         ...
     @property
     def initial_spin(self) -> bool:
         """
-        Start with belt and pulleys at the nominal speeds; only the load torques ramp.
+        Start with the belt and pulleys at the nominal speeds; allowed true, false, default false.
         """
     @initial_spin.setter
-    def initial_spin(self, arg0: bool) -> None:
+    def initial_spin(self, arg1: bool) -> None:
         ...
     @property
     def jac_eval_frequency(self) -> int:
         """
-        Steps between Jacobian evaluations.
+        Steps between Jacobian evaluations, >= lsetup_frequency; allowed >= 1, default 10.
         """
     @jac_eval_frequency.setter
-    def jac_eval_frequency(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def jac_eval_frequency(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def lsetup_frequency(self) -> int:
         """
-        Steps between linear-solver setups.
+        Steps between linear-solver setups; allowed >= 1, default 5.
         """
     @lsetup_frequency.setter
-    def lsetup_frequency(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def lsetup_frequency(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_nonlin_iters(self) -> int:
         """
-        Newton iterations per step.
+        Newton iterations per step before CVODE cuts the step; allowed [1, 50], default 3.
         """
     @max_nonlin_iters.setter
-    def max_nonlin_iters(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_nonlin_iters(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_order(self) -> int:
         """
-        Maximum BDF order 1..5.
+        Maximum BDF order; allowed [1, 5], default 2.
         """
     @max_order.setter
-    def max_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_order(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_revolutions(self) -> int:
         """
-        Give up after this many revolutions.
+        Belt revolutions after the ramp before giving up (NotSettled); allowed [2, 10000], default 12.
         """
     @max_revolutions.setter
-    def max_revolutions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_revolutions(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_step(self) -> float:
         """
-        Maximum internal step [s].
+        Maximum internal step [s]; allowed (0, 0.1] s, default 0.002 s.
         """
     @max_step.setter
-    def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def method(self) -> DynamicsMethod:
@@ -3253,146 +3255,154 @@ class DynamicsOptions:
     @property
     def min_revolutions(self) -> int:
         """
-        Revolutions before settling is tested.
+        Revolutions after the ramp before settling is tested, < max_revolutions; allowed >= 1, default 2.
         """
     @min_revolutions.setter
-    def min_revolutions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def min_revolutions(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def nonlin_conv_coef(self) -> float:
         """
-        Newton convergence coefficient.
+        Newton convergence coefficient (CVodeSetNonlinConvCoef) [-]; allowed (0, 1], default 0.1.
         """
     @nonlin_conv_coef.setter
-    def nonlin_conv_coef(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def nonlin_conv_coef(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def num_nodes(self) -> int:
         """
-        Belt nodes N [-], >= 20.
+        Belt nodes N; allowed [20, 100000], default 200.
         """
     @num_nodes.setter
-    def num_nodes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def num_nodes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def output_interval(self) -> float:
         """
-        Sampling interval of the histories [s].
+        Sampling interval of the time histories and the hysteresis model [s]; allowed (0, 0.05] s, default 5e-04 s.
         """
     @output_interval.setter
-    def output_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def output_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def progress_interval(self) -> float:
+        """
+        Wall time between progress reports [s]; allowed >= 0 s, default 0.2 s.
+        """
+    @progress_interval.setter
+    def progress_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ramp_time(self) -> float:
         """
-        Speed/torque ramp from rest [s].
+        Duration of the smooth speed/torque ramp from rest [s]; allowed (0, 100] s, default 0.3 s.
         """
     @ramp_time.setter
-    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def ramp_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def record_histories(self) -> bool:
         """
-        Keep the time histories.
+        Keep the time histories; allowed true, false, default true.
         """
     @record_histories.setter
-    def record_histories(self, arg0: bool) -> None:
+    def record_histories(self, arg1: bool) -> None:
         ...
     @property
     def reference_spacing(self) -> float:
         """
-        Node spacing of k_c and c_p [m]; 0: the drive's, else L0/200.
+        Node spacing k_c and c_p belong to; 0: the drive's, else L0/200 [m]; allowed >= 0 m, default 0 m.
         """
     @reference_spacing.setter
-    def reference_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def reference_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def rtol(self) -> float:
         """
-        CVODE relative tolerance [-].
+        CVODE relative tolerance [-]; allowed (0, 0.01], default 1e-06.
         """
     @rtol.setter
-    def rtol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rtol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def settle_time(self) -> float:
         """
-        Time at rest before the ramp [s].
+        Time at rest before the ramp starts (contact seating) [s]; allowed [0, 10] s, default 0.05 s.
         """
     @settle_time.setter
-    def settle_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def settle_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def steady_max_iterations(self) -> int:
         """
-        solve_steady: Newton iterations allowed in all.
+        Steady solver: Newton iterations in all; allowed [1, 100000], default 2000.
         """
     @steady_max_iterations.setter
-    def steady_max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def steady_max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def steady_node_spacing(self) -> float:
         """
-        solve_steady: largest node spacing [m]; N = max(num_nodes, L/spacing) (0: num_nodes).
+        Steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly) [m]; allowed [0, 0.1] m, default 0.003 m.
         """
     @steady_node_spacing.setter
-    def steady_node_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def steady_node_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def steady_tolerance(self) -> float:
         """
-        Relative change of cycle averages [-].
+        Relative change of cycle averages between revolutions [-]; allowed (0, 1), default 0.005.
         """
     @steady_tolerance.setter
-    def steady_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def steady_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stiction_velocity(self) -> float:
         """
-        v_s [m/s]; <= 0: the drive's.
+        Friction regularization velocity; <= 0: the drive's contact.stiction_velocity [m/s]; allowed < 1 m/s, default -1 m/s.
         """
     @stiction_velocity.setter
-    def stiction_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def stiction_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_damping(self) -> float:
         """
-        Travel-stop damping [N m s/rad].
+        Tensioner travel-stop damping [N m s/rad]; allowed >= 0 N m s/rad, default 50 N m s/rad.
         """
     @stop_damping.setter
-    def stop_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def stop_damping(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_stiffness(self) -> float:
         """
-        Travel-stop stiffness [N m/rad].
+        Tensioner travel-stop penalty stiffness [N m/rad]; allowed > 0 N m/rad, default 10000 N m/rad.
         """
     @stop_stiffness.setter
-    def stop_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def stop_stiffness(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strain_threshold(self) -> float:
         """
-        Strain reversal threshold [-].
+        Reversal threshold of the strain cycle counter [-]; allowed > 0, default 2e-05.
         """
     @strain_threshold.setter
-    def strain_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def strain_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def tensioner_friction_torque(self) -> float:
         """
-        Pivot Coulomb torque [N m]; < 0: the drive's.
+        Pivot Coulomb torque; < 0: the drive's tensioner.friction_torque [N m]; allowed any, default -1 N m.
         """
     @tensioner_friction_torque.setter
-    def tensioner_friction_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def tensioner_friction_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wrap_margin_angle(self) -> float:
         """
-        [rad].
+        Margin of the contact wrap arcs [rad]; allowed [0, 3.14159) rad, default 0.35 rad.
         """
     @wrap_margin_angle.setter
-    def wrap_margin_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def wrap_margin_angle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SteadyStatus(enum.Enum):
     """
@@ -4145,6 +4155,7 @@ class PipelineOptions:
     Options of the whole study (the `settings:` of a case table; belt_sim's options).
     """
     __hash__: typing.ClassVar[None] = None
+    __option_fields__: typing.ClassVar[tuple] = ('loss_source', 'load_profile', 'duration', 'settle', 'max_duration', 'time_step', 'element_size', 'element_order', 'pulley_coupling', 'contact_conductance', 'default_face_width', 'early_window', 'snapshot_intervals', 'progress_interval')
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict[str, typing.Any]:
@@ -4171,26 +4182,26 @@ class PipelineOptions:
     @property
     def contact_conductance(self) -> float:
         """
-        h_c belt-groove [W/(m^2 K)].
+        Belt-groove contact conductance h_c [W/(m^2 K)]; allowed [0, 1e+06) W/(m^2 K), default 500 W/(m^2 K).
         """
     @contact_conductance.setter
-    def contact_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def contact_conductance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def default_face_width(self) -> float:
         """
-        Pulley width when not given [m].
+        Pulley width when not given [m]; allowed > 0 m, default 0.025 m.
         """
     @default_face_width.setter
-    def default_face_width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def default_face_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def duration(self) -> float:
         """
-        Transient from ambient, at least [s].
+        Thermal transient from ambient, at least [s]; allowed (0, 1e+06] s, default 900 s.
         """
     @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dynamics(self) -> DynamicsOptions:
@@ -4203,26 +4214,26 @@ class PipelineOptions:
     @property
     def early_window(self) -> float:
         """
-        Unsteady phase for the coupling report [s].
+        Unsteady phase for the coupling report [s]; allowed > 0 s, default 475 s.
         """
     @early_window.setter
-    def early_window(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def early_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def element_order(self) -> int:
         """
-        1 or 2.
+        Section element order; allowed [1, 2], default 1.
         """
     @element_order.setter
-    def element_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def element_order(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def element_size(self) -> float:
         """
-        Section mesh size [m].
+        Section mesh size [m]; allowed [1e-05, 0.005] m, default 5e-04 m.
         """
     @element_size.setter
-    def element_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def element_size(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def life(self) -> LifeOptions:
@@ -4251,50 +4262,50 @@ class PipelineOptions:
     @property
     def max_duration(self) -> float:
         """
-        Limit of the settling run [s].
+        Limit of the settling run, >= duration [s]; allowed (0, 1e+07] s, default 21600 s.
         """
     @max_duration.setter
-    def max_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def progress_interval(self) -> float:
         """
-        Wall time between in-stage progress reports (stage_progress) [s].
+        Wall time between in-stage progress reports [s]; allowed >= 0 s, default 0.2 s.
         """
     @progress_interval.setter
-    def progress_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def progress_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pulley_coupling(self) -> bool:
         """
-        Lumped pulley thermal coupling (docs/model/thermal.md).
+        Thermal coupling of belt and pulleys; allowed true, false, default true.
         """
     @pulley_coupling.setter
-    def pulley_coupling(self, arg0: bool) -> None:
+    def pulley_coupling(self, arg1: bool) -> None:
         ...
     @property
     def settle(self) -> bool:
         """
-        Go on after `duration` until the steady band is reached.
+        Go on after duration until the steady band is reached; allowed true, false, default true.
         """
     @settle.setter
-    def settle(self, arg0: bool) -> None:
+    def settle(self, arg1: bool) -> None:
         ...
     @property
     def snapshot_intervals(self) -> int:
         """
-        Intervals between the transient field snapshots of case_<id>/field.pvd [1, 1000].
+        Snapshot intervals of the transient field over duration; allowed [1, 1000], default 10.
         """
     @snapshot_intervals.setter
-    def snapshot_intervals(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def snapshot_intervals(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def time_step(self) -> float:
         """
-        Transient time step [s].
+        Thermal time step, <= duration [s]; allowed > 0 s, default 1 s.
         """
     @time_step.setter
-    def time_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def time_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ProgressInfo:
     """
