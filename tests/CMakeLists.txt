@@ -15,6 +15,8 @@ if(VBELT_BUILD_APPS)
   add_test(NAME cli/bad_input_names_place COMMAND ${expect} 2
     "bad_radius.yaml.*:[0-9]+:[0-9]+: key 'pulleys\\[[0-9]\\]\\.pitch_diameter': must be > 0"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.yaml)
+  add_test(NAME cli/list_settings COMMAND ${expect} 0 "dynamics\\.steady_node_spacing` \\| `0\\.003 m`"
+    $<TARGET_FILE:belt_sim> --list-settings)
   add_test(NAME cli/missing_file COMMAND ${expect} 2 "does not exist|File does not exist"
     $<TARGET_FILE:belt_sim> --case /nonexistent.yaml)
   add_test(NAME cli/bad_case_fails_alone COMMAND ${expect} 1 "case 'too_tight' failed in stage layout"
@@ -51,7 +53,7 @@ if(VBELT_BUILD_APPS)
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/overload.yaml
     --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload -q)
   set_tests_properties(cli/capacity_fails_fast PROPERTIES TIMEOUT 20)
-  set_tests_properties(cli/help cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
+  set_tests_properties(cli/help cli/list_settings cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
     cli/steady_dynamics cli/bad_dynamics_method cli/thermal_run_series cli/thermal_run_history_columns
     cli/progress_dynamics cli/progress_thermal cli/quiet_no_progress cli/capacity_fails_fast
     PROPERTIES LABELS regression)

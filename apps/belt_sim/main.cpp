@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
   std::optional<double> duration, time_step, mesh_size_mm, spacing_mm;
   std::optional<int> order, nodes, max_revolutions;
   app.set_version_flag("--version", vbelt::version_string(), "print the version (and git revision) and exit");
+  app.add_flag_callback(
+      "--list-settings",
+      [] {
+        std::cout << vbelt::cases::settings_markdown();
+        throw CLI::Success();
+      },
+      "print the table of the `settings:` keys (Markdown, as in docs/input_format.md) and exit");
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -135,7 +142,9 @@ int main(int argc, char** argv) {
                  "--node-spacing)")
       ->check(CLI::Range(20, 20000));
   app.add_option("--node-spacing", spacing_mm,
-                 "steady dynamics: largest node spacing [mm] (default 2; N = max(nodes, L/spacing))")
+                 "steady dynamics: largest node spacing [mm] (default " +
+                     vbelt::format_number(vbelt::dynamics::DynamicsOptions{}.steady_node_spacing * 1e3) +
+                     "; N = max(nodes, L/spacing))")
       ->check(CLI::Range(0.1, 100.0));
   app.add_option("--max-revolutions", max_revolutions,
                  "dynamics: give up settling after this many belt revolutions (default 12)")

@@ -65,6 +65,24 @@ void PipelineOptions::validate() const {
   life.validate();
 }
 
+namespace {
+
+template <class S>
+void markdown_rows(std::string& out, const std::vector<FieldDescriptor<S>>& fields, const std::string& prefix) {
+  for (const auto& f : fields)
+    out += "| `" + prefix + f.name + "` | `" + f.default_text() + "` | " + f.allowed_text() + " | " + f.help + " |\n";
+}
+
+}  // namespace
+
+std::string settings_markdown() {
+  std::string out = "| key | default | allowed | meaning |\n|---|---|---|---|\n";
+  markdown_rows(out, pipeline_option_fields(), "");
+  markdown_rows(out, dynamics::dynamics_option_fields(), "dynamics.");
+  markdown_rows(out, life::life_option_fields(), "life.");
+  return out;
+}
+
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   YAML::Node root = io::detail::load_yaml_file(case_file);
   if (!root.IsMap() || !root["settings"]) return o;

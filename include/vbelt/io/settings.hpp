@@ -56,6 +56,11 @@ struct PipelineOptions {
 /// A new field must be added here.
 const std::vector<FieldDescriptor<PipelineOptions>>& pipeline_option_fields();
 
+/// The settings table of docs/input_format.md, printed from the three field
+/// tables (Markdown: key, default, allowed, meaning); `belt_sim
+/// --list-settings` prints it, and a test checks that the docs hold it.
+std::string settings_markdown();
+
 /// Read `settings:` of a case-table file (keys = field names, with units);
 /// unknown keys are errors. Fields not given keep `base`'s values.
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions base = {});
