@@ -19,7 +19,8 @@
 // in summary.json are written from the same table.
 //
 // A NEW FIELD of an options struct must be added to its table (otherwise it
-// is neither read, validated nor recorded); tests/unit/core/test_options.cpp
+// is neither read, validated nor recorded);
+// tests/regression/pipeline/test_options_tables.cpp
 // lists the expected names, so a forgotten entry shows up there.
 //
 // Why a plain C++17 table and not a macro or reflection library: C++17 has no
