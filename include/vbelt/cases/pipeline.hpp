@@ -1,4 +1,4 @@
-// vbeltcore — the whole study for a case table (issue: belt_sim end to end).
+// vbeltcore — the whole study for a case table: belt_sim end to end.
 //
 // Per case: layout at rest → power losses (dynamics to steady state, or the
 // loss values given in the case file) → equivalent thermal loads (profile

@@ -136,7 +136,7 @@ void expect_external_losses_within(const dynamics::DynamicsResult& coarse, const
 }
 }  // namespace
 
-// Friction regularization convergence (issue item 3; bench_friction_convergence
+// Friction regularization convergence (bench_friction_convergence
 // prints the longer sequence): halving the stiction velocity from 1 mm/s to
 // 0.5 mm/s changes each pulley's external loss (friction + contact damping)
 // by less than 2 %. Two-pulley drive, 40 nodes, 300 rpm, 10 N m.
