@@ -38,6 +38,12 @@ std::string read(const std::string& path) {
 // transient part's timesteps increase from 0 to the run's end; the last
 // snapshot is the final field (and field.vtu); the steady part is the steady
 // field at every timestep. Returns the number of snapshots.
+// Outputs are complete or absent: no temporary file is left anywhere in dir.
+void expect_no_temporaries(const std::filesystem::path& dir) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
 std::size_t check_field_series(const std::filesystem::path& cdir, const cases::CaseResult& r) {
   const auto entries = vtu_test::read_pvd((cdir / "field.pvd").string());
   std::vector<double> times;
@@ -125,8 +131,7 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
     EXPECT_GE(n, 11u) << r.id;
     EXPECT_LE(n, 22u) << r.id;
   }
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  expect_no_temporaries(dir);
 }
 
 TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
@@ -146,8 +151,7 @@ TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
     EXPECT_EQ(check_field_series(dir / ("case_" + r.id), r), 11u);
     EXPECT_EQ(r.snapshot_time_s, (std::vector<double>{0, 6, 12, 18, 24, 30, 36, 42, 48, 54, 60}));
   }
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  expect_no_temporaries(dir);
 }
 
 TEST(Pipeline, ParallelEqualsSerial) {
