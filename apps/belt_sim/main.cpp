@@ -17,28 +17,32 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 namespace {
 
-void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseResult>& results) {
+void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseRecord>& results) {
+  using vbelt::units::to_celsius;
   // T_sens/T_hot: steady temperature at the sensor point and at the hottest node.
   std::printf("%-8s %6s %9s %9s %9s %9s %8s %9s %9s %9s %10s %8s\n", "case", "rpm", "M_Nm", "P_ext_W", "P_int_W",
               "Pf_W/m2", "h_b", "T_sens_C", "T_hot_C", "t_st_s", "T_lump_C", "life");
   std::string life_at;
   for (const auto& r : results) {
     double torque = 0;
-    for (const auto& [n, m] : r.torque_Nm) torque += m;
+    for (const auto& [n, m] : r.inputs.load_torque) torque += m;
     if (!r.ok) {
-      std::printf("%-8s %6.0f %9.1f  FAILED: %s\n", r.id.c_str(), r.speed_rpm, torque, r.error.c_str());
+      std::printf("%-8s %6.0f %9.1f  FAILED: %s\n", r.id.c_str(), r.inputs.speed_rpm(), torque, r.error.c_str());
       continue;
     }
+    const auto& t = r.thermal;
     std::printf("%-8s %6.0f %9.1f %9.2f %9.2f %9.1f %8.2f %9.2f %9.2f %9.0f %10.2f %8.3f\n", r.id.c_str(),
-                r.speed_rpm, torque, r.losses.external_total(), r.losses.internal, r.Pf_bar, r.h_b, r.T_steady_C,
-                r.T_hotspot_C, r.t_steady_s, r.T_steady_lumped_C, r.life_factor);
-    life_at = r.life_temperature;
+                r.inputs.speed_rpm(), torque, r.losses.external_total(), r.losses.internal, r.loads.Pf_bar,
+                r.loads.h_b, to_celsius(t.T_steady_sensor), to_celsius(t.T_steady_hotspot), t.t_steady,
+                to_celsius(t.T_steady_lumped()), r.life.life_factor);
+    life_at = vbelt::life::to_string(r.life.temperature);
   }
   if (!life_at.empty()) std::printf("life: L(T)/L_ref at the steady %s temperature (settings.life.temperature)\n", life_at.c_str());
   (void)table;
@@ -245,7 +249,7 @@ int main(int argc, char** argv) {
     log += buf;
     if (!quiet && !status.active()) std::fputs(buf, stderr);
   };
-  std::vector<cases::CaseResult> results;
+  std::vector<cases::CaseRecord> results;
   try {
     results = cases::run_table(table, opts, jobs, progress, stage_progress);
     status.clear();
@@ -259,7 +263,7 @@ int main(int argc, char** argv) {
   print_summary(table, results);
   int failed = 0;
   for (const auto& r : results)
-    if (!r.dynamics_report.empty()) log += "case " + r.id + " dynamics: " + r.dynamics_report + "\n";
+    if (!r.losses.report.empty()) log += "case " + r.id + " dynamics: " + r.losses.report + "\n";
   for (const auto& r : results)
     if (!r.ok) {
       ++failed;

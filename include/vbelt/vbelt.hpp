@@ -17,6 +17,7 @@
 #include "vbelt/io/yaml_input.hpp"
 #include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
+#include "vbelt/layout/installed.hpp"
 #include "vbelt/layout/layout.hpp"
 #include "vbelt/life/life.hpp"
 #include "vbelt/losses/loads.hpp"

@@ -77,10 +77,10 @@ def main(argv=None) -> int:
                     "life_factor"])
         for c, r in zip(cases, results):
             w.writerow([c.driving_speed * 60.0 / (2.0 * math.pi), c.load_torque["driven2"],
-                        "ok" if r.ok else r.error, r.losses.external_total(), r.losses.internal, r.T_steady_C,
-                        r.life_factor])
-    T = np.array([r.T_steady_C if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
-    life = np.array([r.life_factor if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
+                        "ok" if r.ok else r.error, r.losses.external_total(), r.losses.internal, (r.thermal.T_steady_sensor - 273.15),
+                        r.life.life_factor])
+    T = np.array([(r.thermal.T_steady_sensor - 273.15) if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
+    life = np.array([r.life.life_factor if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
 
     plt = _pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
@@ -96,7 +96,7 @@ def main(argv=None) -> int:
     for c, r in zip(cases, results):
         n = c.driving_speed * 60.0 / (2.0 * math.pi)
         print(f"  {n:6.0f} rpm {c.load_torque['driven2']:5.1f} N m  " +
-              (f"T_steady = {r.T_steady_C:6.2f} C, life factor {r.life_factor:.3f}" if r.ok else f"failed: {r.error}"))
+              (f"T_steady = {(r.thermal.T_steady_sensor - 273.15):6.2f} C, life factor {r.life.life_factor:.3f}" if r.ok else f"failed: {r.error}"))
     print(f"results in {out}/ ({failed} failed)")
     return 0 if failed == 0 else 1
 

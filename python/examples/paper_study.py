@@ -90,8 +90,8 @@ def main(argv=None) -> int:
             ax.set_title(title)
             ax.figure.savefig(out / name, dpi=120)
     if ok:
-        hottest = max(ok.values(), key=lambda r: r.T_steady_C)
-        ax = plots.plot_section_field(hottest.mesh, values=hottest.steady_field_K,
+        hottest = max(ok.values(), key=lambda r: r.thermal.T_steady_sensor)
+        ax = plots.plot_section_field(hottest.thermal.mesh, values=hottest.thermal.steady_field,
                                       title=f"Steady field, case {hottest.id}")
         ax.figure.savefig(out / "field_hottest.png", dpi=120)
     failed = [r for r in results if not r.ok]

@@ -80,18 +80,18 @@ def main(argv=None) -> int:
         for name, values, results in (("tension_N", tensions, by_tension), ("ambient_C", ambients, by_ambient)):
             for v, r in zip(values, results):
                 w.writerow([name, v, "ok" if r.ok else r.error, r.losses.external_total(), r.losses.internal,
-                            r.T_steady_C, r.life_factor])
+                            (r.thermal.T_steady_sensor - 273.15), r.life.life_factor])
     plt = _pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, values, results, label in ((axes[0], tensions, by_tension, "slack-span tension [N]"),
                                        (axes[1], ambients, by_ambient, "ambient temperature [°C]")):
         ok = [(v, r) for v, r in zip(values, results) if r.ok]
-        ax.plot([v for v, _ in ok], [r.T_steady_C for _, r in ok], "o-", label="steady belt temperature")
+        ax.plot([v for v, _ in ok], [(r.thermal.T_steady_sensor - 273.15) for _, r in ok], "o-", label="steady belt temperature")
         ax.set_xlabel(label)
         ax.set_ylabel("steady temperature [°C]")
         ax.grid(True, alpha=0.3)
         twin = ax.twinx()
-        twin.plot([v for v, _ in ok], [r.life_factor for _, r in ok], "s--", color="C3", label="life factor")
+        twin.plot([v for v, _ in ok], [r.life.life_factor for _, r in ok], "s--", color="C3", label="life factor")
         twin.set_ylabel("life factor L/L_ref [-]", color="C3")
     fig.suptitle(f"Case {base.id}: {base.driving_speed * 60 / (2 * np.pi):.0f} rpm, "
                  f"{sum(base.load_torque.values()):.0f} N m (quasi-static losses)")
@@ -100,7 +100,7 @@ def main(argv=None) -> int:
     for name, values, results in (("tension [N]", tensions, by_tension), ("ambient [degC]", ambients, by_ambient)):
         print(name)
         for v, r in zip(values, results):
-            print(f"  {v:8.1f}  " + (f"T_steady = {r.T_steady_C:6.2f} C, life factor {r.life_factor:.3f}"
+            print(f"  {v:8.1f}  " + (f"T_steady = {(r.thermal.T_steady_sensor - 273.15):6.2f} C, life factor {r.life.life_factor:.3f}"
                                      if r.ok else f"failed: {r.error}"))
     failed = sum(not r.ok for r in by_tension + by_ambient)
     print(f"results in {out}/ ({failed} failed)")

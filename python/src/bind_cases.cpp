@@ -75,6 +75,97 @@ void settings_set(T& self, std::optional<cases::PipelineOptions> o) {
   self.settings = o ? std::make_shared<const cases::PipelineOptions>(*o) : nullptr;
 }
 
+/// (n,) numpy array of a vector member.
+template <class T>
+auto array_of(std::vector<double> T::*f) {
+  return [f](const T& r) { return to_array(r.*f); };
+}
+
+/// (rows, k) numpy array of equally long rows.
+py::array_t<double> matrix(const std::vector<std::vector<double>>& rows) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  const py::ssize_t k = n ? static_cast<py::ssize_t>(rows[0].size()) : 0;
+  py::array_t<double> a({n, k});
+  for (py::ssize_t i = 0; i < n; ++i) std::copy(rows[i].begin(), rows[i].end(), a.mutable_data(i, 0));
+  return a;
+}
+
+void bind_stage_results(py::module_& m) {
+  using namespace vbelt::cases;
+  py::class_<CaseInputs>(m, "CaseInputs", "A case's operating point as given (SI units).")
+      .def_readonly("driving_speed", &CaseInputs::driving_speed, "Driving pulley speed [rad/s].")
+      .def_readonly("load_torque", &CaseInputs::load_torque, "Load torque per driven pulley [N m].")
+      .def_readonly("tension", &CaseInputs::tension, "The case's tension value [N] (see tension_meaning).")
+      .def_readonly("tension_meaning", &CaseInputs::tension_meaning, "TensionMeaning.")
+      .def_property_readonly("speed_rpm", &CaseInputs::speed_rpm, "Driving speed [rpm].");
+
+  py::class_<LossResult, losses::PowerLosses>(
+      m, "LossResult",
+      "The losses stage's result: PowerLosses (external per pulley, internal, source) [W] and the mechanisms the "
+      "source computes (dynamics: friction and contact damping per pulley, dampers, hysteresis; quasi_static: "
+      "creep and hysteresis; given: none, arrays empty and scalars NaN).")
+      .def_property_readonly("friction", array_of(&LossResult::friction), "Friction (creep) loss per pulley, float64 (p,) [W].")
+      .def_property_readonly("contact_damping", array_of(&LossResult::contact_damping),
+                             "Normal contact damper loss per pulley, float64 (p,) [W].")
+      .def_readonly("axial_damping", &LossResult::axial_damping, "Belt axial damper [W].")
+      .def_readonly("bending_damping", &LossResult::bending_damping, "Belt bending damper [W].")
+      .def_readonly("bending_hysteresis", &LossResult::bending_hysteresis, "Hysteresis model, curvature cycles [W].")
+      .def_readonly("tension_hysteresis", &LossResult::tension_hysteresis, "Hysteresis model, strain cycles [W].")
+      .def_readonly("arm_loss", &LossResult::arm_loss, "Tensioner pivot friction and stops [W] (not a belt heat source).")
+      .def_readonly("input_power", &LossResult::input_power, "Driving power [W] (dynamics).")
+      .def_readonly("output_power", &LossResult::output_power, "Sum of the load powers [W] (dynamics).")
+      .def_readonly("energy_residual", &LossResult::energy_residual, "Energy balance residual of the dynamics [W].")
+      .def_readonly("report", &LossResult::report, "Status, revolutions, steps and energy residual (dynamics source).")
+      .def_readonly("dynamics", &LossResult::dynamics, "DynamicsReport of the run (None for the other sources).")
+      .def_readonly("belt_state", &LossResult::belt_state, "The belt at the end of the dynamics run (BeltState; empty otherwise).")
+      .def_readonly("belt_state_pulleys", &LossResult::belt_state_pulleys, "Pulley names belt_state.contact_pulley indexes.")
+      .def_property_readonly("has_breakdown", &LossResult::has_breakdown, "True if the source gives the mechanisms.");
+
+  py::class_<LoadResult>(m, "LoadResult", "The loads stage's result: equivalent thermal loads (docs/model/loads.md).")
+      .def_readonly("alpha", &LoadResult::alpha, "Heat partition into the belt [-].")
+      .def_readonly("Pf_bar", &LoadResult::Pf_bar, "Flank heat flux [W/m^2].")
+      .def_readonly("Ph_bar", &LoadResult::Ph_bar, "Volumetric source [W/m^3].")
+      .def_readonly("h_b", &LoadResult::h_b, "Convection coefficient [W/(m^2 K)].")
+      .def_readonly("belt_speed", &LoadResult::belt_speed, "Pitch-line speed [m/s].")
+      .def_readonly("lumped_rise", &LoadResult::lumped_rise, "Steady lumped balance (eq. 2): rise over ambient [K].");
+
+  py::class_<ThermalResult>(m, "ThermalResult", "The thermal stage's result, temperatures in K.")
+      .def_readonly("ambient", &ThermalResult::ambient, "Ambient temperature [K].")
+      .def_readonly("T_steady_sensor", &ThermalResult::T_steady_sensor,
+                    "Steady temperature at the sensor point (top-surface midpoint) [K].")
+      .def_readonly("T_steady_hotspot", &ThermalResult::T_steady_hotspot, "Steady hot spot: hottest node [K].")
+      .def_readonly("T_steady_mean", &ThermalResult::T_steady_mean, "Steady area-mean temperature [K].")
+      .def_readonly("lumped_rise", &ThermalResult::lumped_rise, "Steady lumped balance: rise over ambient [K].")
+      .def_property_readonly("T_steady_lumped", &ThermalResult::T_steady_lumped, "ambient + lumped_rise [K].")
+      .def_readonly("T_max_transient", &ThermalResult::T_max_transient, "Max of the hot-spot history [K].")
+      .def_readonly("t_steady", &ThermalResult::t_steady, "Time to the steady band [s] (NaN if not reached).")
+      .def_readonly("coupling_dT_early", &ThermalResult::coupling_dT_early,
+                    "max |T_coupled - T_uncoupled| at the sensor over the early window [K].")
+      .def_property_readonly("time", array_of(&ThermalResult::time), "float64 (k,) [s].")
+      .def_property_readonly("T_max", array_of(&ThermalResult::T_max), "Hot-spot history, float64 (k,) [K].")
+      .def_property_readonly("T_mean", array_of(&ThermalResult::T_mean), "Area-mean history, float64 (k,) [K].")
+      .def_property_readonly("T_sensor", array_of(&ThermalResult::T_sensor), "Sensor history, float64 (k,) [K].")
+      .def_readonly("pulley_names", &ThermalResult::pulley_names, "Coupled pulleys (empty when uncoupled).")
+      .def_property_readonly("pulley_T", [](const ThermalResult& r) { return matrix(r.pulley_T); },
+                             "Pulley temperatures, float64 (num_pulleys, k) [K] (empty when uncoupled).")
+      .def_property_readonly("final_field", array_of(&ThermalResult::final_field), "Field at the end, float64 (n,) [K].")
+      .def_property_readonly("steady_field", array_of(&ThermalResult::steady_field), "Steady field, float64 (n,) [K].")
+      .def_property_readonly("snapshot_time", array_of(&ThermalResult::snapshot_time),
+                             "Times of the field snapshots written to field.pvd, float64 (s,) [s].")
+      .def_property_readonly("snapshot_field", [](const ThermalResult& r) { return matrix(r.snapshot_field); },
+                             "Field at each snapshot time, float64 (s, n) [K].")
+      .def_property_readonly(
+          "mesh", [](const ThermalResult& r) { return std::const_pointer_cast<thermal::Mesh>(r.mesh); },
+          "The section Mesh the fields live on (None if the thermal stage did not run).");
+
+  py::class_<LifeResult>(m, "LifeResult", "The life stage's result (docs/model/life.md).")
+      .def_readonly("temperature", &LifeResult::temperature, "LifeTemperature the life rates.")
+      .def_readonly("T_life", &LifeResult::T_life, "The steady temperature the life rates [K].")
+      .def_readonly("life_factor", &LifeResult::life_factor, "L(T_life)/L_ref [-].")
+      .def_readonly("consumed_transient", &LifeResult::consumed_transient,
+                    "Miner damage of the transient history of the same temperature [-].");
+}
+
 void bind_pipeline(py::module_& m) {
   using namespace vbelt::cases;
   using namespace pybind11::literals;
@@ -116,78 +207,33 @@ void bind_pipeline(py::module_& m) {
       .def_readonly("seconds", &StageTiming::seconds, "[s].")
       .def("__repr__", [](const StageTiming& t) { return "StageTiming('" + t.stage + "', " + std::to_string(t.seconds) + " s)"; });
 
-  auto arr = [](std::vector<double> CaseResult::*f) {
-    return [f](const CaseResult& r) { return to_array(r.*f); };
-  };
-  py::class_<CaseResult>(m, "CaseResult",
-                         "Result of one case (the numbers of summary.csv; temperatures in degC where named _C).")
-      .def_readonly("id", &CaseResult::id)
-      .def_readonly("ok", &CaseResult::ok, "False if a stage failed (see error, failed_stage).")
-      .def_readonly("error", &CaseResult::error, "Message when not ok (stage named).")
-      .def_readonly("failed_stage", &CaseResult::failed_stage)
-      .def_readonly("options", &CaseResult::options, "The settings the case ran with (PipelineOptions).")
-      .def_readonly("speed_rpm", &CaseResult::speed_rpm, "Driving speed [rpm].")
-      .def_readonly("torque_Nm", &CaseResult::torque_Nm, "Load torque per driven pulley [N m].")
-      .def_readonly("tension_N", &CaseResult::tension_N, "[N].")
-      .def_readonly("tensioner_angle_deg", &CaseResult::tensioner_angle_deg, "[deg].")
-      .def_readonly("losses", &CaseResult::losses, "PowerLosses [W].")
-      .def_readonly("alpha", &CaseResult::alpha, "Heat partition [-].")
-      .def_readonly("Pf_bar", &CaseResult::Pf_bar, "Flank heat flux [W/m^2].")
-      .def_readonly("Ph_bar", &CaseResult::Ph_bar, "Volumetric source [W/m^3].")
-      .def_readonly("h_b", &CaseResult::h_b, "Convection coefficient [W/(m^2 K)].")
-      .def_readonly("belt_speed", &CaseResult::belt_speed, "Pitch-line speed [m/s].")
-      .def_readonly("T_steady_C", &CaseResult::T_steady_C,
-                    "Steady temperature at the sensor point (top-surface midpoint) [degC].")
-      .def_readonly("T_hotspot_C", &CaseResult::T_hotspot_C, "Steady hot spot: hottest node of the section [degC].")
-      .def_readonly("T_mean_steady_C", &CaseResult::T_mean_steady_C, "Steady area-mean temperature [degC].")
-      .def_readonly("t_steady_s", &CaseResult::t_steady_s, "Time to steady state [s].")
-      .def_readonly("T_max_transient_C", &CaseResult::T_max_transient_C, "[degC].")
-      .def_readonly("T_steady_lumped_C", &CaseResult::T_steady_lumped_C, "Steady lumped balance, eq. 2 [degC].")
-      .def_readonly("coupling_dT_early_C", &CaseResult::coupling_dT_early_C,
-                    "max |T_coupled - T_uncoupled| over the early window [K].")
-      .def_property_readonly("time_s", arr(&CaseResult::time_s), "float64 (k,) [s].")
-      .def_property_readonly("T_max_C", arr(&CaseResult::T_max_C), "float64 (k,) [degC].")
-      .def_property_readonly("T_mean_C", arr(&CaseResult::T_mean_C), "float64 (k,) [degC].")
-      .def_property_readonly("T_sensor_C", arr(&CaseResult::T_sensor_C), "float64 (k,) [degC].")
-      .def_readonly("pulley_names", &CaseResult::pulley_names)
-      .def_property_readonly(
-          "pulley_T_C",
-          [](const CaseResult& r) {
-            const auto n = static_cast<py::ssize_t>(r.pulley_T_C.size());
-            const py::ssize_t k = n ? static_cast<py::ssize_t>(r.pulley_T_C[0].size()) : 0;
-            py::array_t<double> a({n, k});
-            for (py::ssize_t i = 0; i < n; ++i) std::copy(r.pulley_T_C[i].begin(), r.pulley_T_C[i].end(), a.mutable_data(i, 0));
-            return a;
-          },
-          "Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).")
-      .def_property_readonly("final_field_K", arr(&CaseResult::final_field_K), "Field at the end, float64 (n,) [K].")
-      .def_property_readonly("steady_field_K", arr(&CaseResult::steady_field_K), "Steady field, float64 (n,) [K].")
-      .def_property_readonly("snapshot_time_s", arr(&CaseResult::snapshot_time_s),
-                             "Times of the field snapshots written to field.pvd, float64 (s,) [s].")
-      .def_property_readonly(
-          "mesh", [](const CaseResult& r) { return std::const_pointer_cast<thermal::Mesh>(r.mesh); },
-          "The section Mesh the fields live on (None if the thermal stage did not run).")
-      .def_readonly("life_temperature", &CaseResult::life_temperature,
-                    "Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.")
-      .def_readonly("T_life_C", &CaseResult::T_life_C, "The steady temperature the life rates (see life_temperature) [degC].")
-      .def_readonly("life_factor", &CaseResult::life_factor, "L(T_life)/L_ref [-].")
-      .def_readonly("consumed_life_transient", &CaseResult::consumed_life_transient,
-                    "Miner damage of the transient history of the same temperature [-].")
-      .def_readonly("timings", &CaseResult::timings, "List of StageTiming.")
-      .def_readonly("belt_state", &CaseResult::belt_state, "The belt at the end of the dynamics run (BeltState; empty otherwise).")
-      .def_readonly("belt_state_pulleys", &CaseResult::belt_state_pulleys, "Pulley names belt_state.contact_pulley indexes.")
-      .def_readonly("dynamics_report", &CaseResult::dynamics_report,
-                    "Status, revolutions, steps and energy residual of the dynamics (dynamics loss source).")
-      .def("__repr__", [](const CaseResult& r) {
-        return "CaseResult(id='" + r.id + "', ok=" + (r.ok ? "True" : "False") +
-               ", T_steady_C=" + std::to_string(r.T_steady_C) + ")";
+  bind_stage_results(m);
+
+  py::class_<CaseRecord>(m, "CaseRecord",
+                         "One case: inputs, settings, each stage's result (SI units, temperatures in K), outcome. "
+                         "The results of the stages after failed_stage are empty (default values).")
+      .def_readonly("id", &CaseRecord::id)
+      .def_readonly("ok", &CaseRecord::ok, "False if a stage failed (see error, failed_stage).")
+      .def_readonly("error", &CaseRecord::error, "Message when not ok (stage named).")
+      .def_readonly("failed_stage", &CaseRecord::failed_stage)
+      .def_readonly("options", &CaseRecord::options, "The settings the case ran with (PipelineOptions).")
+      .def_readonly("inputs", &CaseRecord::inputs, "CaseInputs: the operating point as given.")
+      .def_readonly("layout", &CaseRecord::layout, "LayoutResult of the layout stage.")
+      .def_readonly("losses", &CaseRecord::losses, "LossResult of the losses stage [W].")
+      .def_readonly("loads", &CaseRecord::loads, "LoadResult of the loads stage.")
+      .def_readonly("thermal", &CaseRecord::thermal, "ThermalResult of the thermal stage [K].")
+      .def_readonly("life", &CaseRecord::life, "LifeResult of the life stage.")
+      .def_readonly("timings", &CaseRecord::timings, "List of StageTiming.")
+      .def("__repr__", [](const CaseRecord& r) {
+        return "CaseRecord(id='" + r.id + "', ok=" + (r.ok ? "True" : "False") +
+               (r.ok ? ", T_steady_sensor=" + std::to_string(r.thermal.T_steady_sensor) + " K" : std::string()) + ")";
       });
 
   m.def("run_case",
         [](const Case& c, std::optional<PipelineOptions> o, std::optional<py::function> progress,
            std::optional<py::function> stage_progress) {
           SafeProgress p(std::move(progress), std::move(stage_progress));
-          CaseResult r;
+          CaseRecord r;
           {
             py::gil_scoped_release unlock;
             r = run_case(c, o ? *o : c.settings ? *c.settings : PipelineOptions{}, p.get(), p.get_stage());
@@ -206,7 +252,7 @@ void bind_pipeline(py::module_& m) {
         [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, std::optional<py::function> progress,
            std::optional<py::function> stage_progress) {
           SafeProgress p(std::move(progress), std::move(stage_progress));
-          std::vector<CaseResult> results;
+          std::vector<CaseRecord> results;
           {
             py::gil_scoped_release unlock;
             const PipelineOptions opts = o ? *o : t.settings ? *t.settings : PipelineOptions{};
@@ -225,14 +271,14 @@ void bind_pipeline(py::module_& m) {
         "One case's summary as (column, value) pairs in summary.csv's column order: numbers as float (in the "
         "unit the column names), text as str, empty as None; summary.json holds the same numbers.");
   m.def("write_results",
-        [](const std::filesystem::path& dir, const CaseTable& t, const std::vector<CaseResult>& r) {
+        [](const std::filesystem::path& dir, const CaseTable& t, const std::vector<CaseRecord>& r) {
           write_results(dir.string(), t, r);
         },
         "dir"_a, "table"_a, "results"_a, release(),
         "Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, "
         "field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).");
   m.def("compare_report",
-        [](const std::filesystem::path& ref, const CaseTable& t, const std::vector<CaseResult>& r) {
+        [](const std::filesystem::path& ref, const CaseTable& t, const std::vector<CaseRecord>& r) {
           return compare_report(ref.string(), t, r);
         },
         "reference_file"_a, "table"_a, "results"_a, release(),
@@ -295,13 +341,23 @@ void init_cases(py::module_& m) {
       .def("__copy__", [](const CaseTable& self) { return CaseTable(self); })
       .def("__deepcopy__", [](const CaseTable& self, py::dict) { return CaseTable(self); }, "memo"_a);
 
-  py::class_<StaticState>(m, "StaticState", "The drive at rest under a case's installed tension.")
-      .def_readonly("span_tension", &StaticState::span_tension, "Uniform span tension at rest [N].")
-      .def_readonly("layout", &StaticState::layout, "Layout at rest (tensioner solved, if any).")
-      .def_readonly("target_length", &StaticState::target_length, "Stretched belt length solved for [m].");
+  py::class_<LayoutResult>(m, "LayoutResult",
+                           "The layout stage's result: the drive at rest under a case's tension and the installed "
+                           "tension of the belt-chain model (docs/model/layout.md).")
+      .def_readonly("rest_tension", &LayoutResult::rest_tension, "Uniform span tension at rest [N].")
+      .def_readonly("rest_layout", &LayoutResult::rest_layout, "Layout at rest (tensioner solved, if any).")
+      .def_readonly("target_length", &LayoutResult::target_length, "Stretched belt length of the rest layout [m].")
+      .def_readonly("tensioner_angle", &LayoutResult::tensioner_angle, "Arm angle at rest [rad] (0 without arm).")
+      .def_readonly("installed_tension", &LayoutResult::installed_tension,
+                    "Uniform tension the belt chain is installed at [N] (slack_span: loaded length-weighted mean).")
+      .def_readonly("installed_layout", &LayoutResult::installed_layout, "Layout under installed_tension.")
+      .def_readonly("span_tension", &LayoutResult::rest_tension, "Former name of rest_tension [N].")
+      .def_readonly("layout", &LayoutResult::rest_layout, "Former name of rest_layout.");
+  m.def("solve_layout", &solve_layout, "case"_a, py::call_guard<py::gil_scoped_release>(),
+        "The layout stage of a case (LayoutResult); raises InvalidInputError naming the case if the belt "
+        "cannot close within the tensioner's travel.");
   m.def("static_state", &static_state, "case"_a, py::call_guard<py::gil_scoped_release>(),
-        "Layout at rest of a case (tensioner solved for the stretched length); raises "
-        "InvalidInputError naming the case if the belt cannot close within the travel.");
+        "Former name of solve_layout.");
   m.def("layout_report", &layout_report, "case"_a, "state"_a,
         "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.");
 

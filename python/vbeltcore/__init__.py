@@ -4,7 +4,10 @@ A thin Python layer over the vbelt C++ library: every model runs in the
 compiled module ``vbeltcore._core``; this package re-exports it, adds
 dict/YAML conversion and plots (:mod:`vbeltcore.plots`). All quantities are
 SI (m, kg, s, N, W, K; angles in rad) unless a name says otherwise
-(``speed_rpm``, ``T_steady_C``).
+(``speed_rpm``, ``T_steady_C``): a case's :class:`CaseRecord` holds each
+stage's typed result (:class:`LayoutResult`, :class:`LossResult`,
+:class:`LoadResult`, :class:`ThermalResult` in K, :class:`LifeResult`);
+:func:`summary_records` gives the summary.csv rows (degC) built from them.
 
 Errors: :class:`InvalidInputError` (a ``ValueError``; message names
 file:line:column and the key), :class:`SolverError` and
@@ -30,7 +33,7 @@ from ._core import (  # noqa: F401
     # input
     load_drive, drive_from_yaml_text, load_case_table, case_table_from_yaml_text,
     # cases
-    TensionMeaning, GivenLosses, Case, CaseList, CaseTable, StaticState, static_state, layout_report,
+    TensionMeaning, GivenLosses, Case, CaseList, CaseTable, LayoutResult, solve_layout, static_state, layout_report,
     # losses and thermal loads
     PowerLosses, ConvectionPolynomial, LoadGeometry, LoadProfile, EquivalentLoads, effusivity, heat_partition,
     convection_coefficient, equivalent_loads, steady_lumped_rise, steady_lumped_temperature, steady_balance_rise, format_side_by_side,
@@ -50,16 +53,25 @@ from ._core import (  # noqa: F401
     OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
     BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, contact_decay_length, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
-    LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseResult, read_settings, run_case, run_table, summary_header,
+    LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseInputs, LossResult, LoadResult, ThermalResult,
+    LifeResult, CaseRecord, read_settings, run_case, run_table, summary_header,
     summary_row, summary_values, write_results, compare_report,
 )
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
 _dicts.install()
 
+#: Former names (the layout stage's and the case's results).
+StaticState = LayoutResult
+CaseResult = CaseRecord
+
 
 def summary_records(table: CaseTable, results: list) -> list[dict]:
-    """The rows of belt_sim's summary.csv as dicts (numbers as float, text as str, empty as None)."""
+    """The rows of belt_sim's summary.csv as dicts (numbers as float, text as str, empty as None).
+
+    Built from the records' typed values (:func:`summary_values`: the stage
+    results converted to the columns' units, degC for temperatures), not
+    from formatted text."""
     return [dict(summary_values(table, r)) for r in results]
 
 

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossResult', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -4121,24 +4121,49 @@ class CaseTable:
     @title.setter
     def title(self, arg0: str) -> None:
         ...
-class StaticState:
+class LayoutResult:
     """
-    The drive at rest under a case's installed tension.
+    The layout stage's result: the drive at rest under a case's tension and the installed tension of the belt-chain model (docs/model/layout.md).
     """
     @property
+    def installed_layout(self) -> Layout:
+        """
+        Layout under installed_tension.
+        """
+    @property
+    def installed_tension(self) -> float:
+        """
+        Uniform tension the belt chain is installed at [N] (slack_span: loaded length-weighted mean).
+        """
+    @property
     def layout(self) -> Layout:
+        """
+        Former name of rest_layout.
+        """
+    @property
+    def rest_layout(self) -> Layout:
         """
         Layout at rest (tensioner solved, if any).
         """
     @property
-    def span_tension(self) -> float:
+    def rest_tension(self) -> float:
         """
         Uniform span tension at rest [N].
         """
     @property
+    def span_tension(self) -> float:
+        """
+        Former name of rest_tension [N].
+        """
+    @property
     def target_length(self) -> float:
         """
-        Stretched belt length solved for [m].
+        Stretched belt length of the rest layout [m].
+        """
+    @property
+    def tensioner_angle(self) -> float:
+        """
+        Arm angle at rest [rad] (0 without arm).
         """
 class LossSource(enum.Enum):
     """
@@ -4357,76 +4382,48 @@ class StageTiming:
     @property
     def stage(self) -> str:
         ...
-class CaseResult:
+class CaseInputs:
     """
-    Result of one case (the numbers of summary.csv; temperatures in degC where named _C).
+    A case's operating point as given (SI units).
     """
-    def __repr__(self) -> str:
-        ...
     @property
-    def Pf_bar(self) -> float:
+    def driving_speed(self) -> float:
         """
-        Flank heat flux [W/m^2].
+        Driving pulley speed [rad/s].
         """
     @property
-    def Ph_bar(self) -> float:
+    def load_torque(self) -> dict[str, float]:
         """
-        Volumetric source [W/m^3].
-        """
-    @property
-    def T_hotspot_C(self) -> float:
-        """
-        Steady hot spot: hottest node of the section [degC].
+        Load torque per driven pulley [N m].
         """
     @property
-    def T_life_C(self) -> float:
+    def speed_rpm(self) -> float:
         """
-        The steady temperature the life rates (see life_temperature) [degC].
-        """
-    @property
-    def T_max_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [degC].
+        Driving speed [rpm].
         """
     @property
-    def T_max_transient_C(self) -> float:
+    def tension(self) -> float:
         """
-        [degC].
-        """
-    @property
-    def T_mean_C(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [degC].
+        The case's tension value [N] (see tension_meaning).
         """
     @property
-    def T_mean_steady_C(self) -> float:
+    def tension_meaning(self) -> TensionMeaning:
         """
-        Steady area-mean temperature [degC].
+        TensionMeaning.
+        """
+class LossResult(PowerLosses):
+    """
+    The losses stage's result: PowerLosses (external per pulley, internal, source) [W] and the mechanisms the source computes (dynamics: friction and contact damping per pulley, dampers, hysteresis; quasi_static: creep and hysteresis; given: none, arrays empty and scalars NaN).
+    """
+    @property
+    def arm_loss(self) -> float:
+        """
+        Tensioner pivot friction and stops [W] (not a belt heat source).
         """
     @property
-    def T_sensor_C(self) -> numpy.typing.NDArray[numpy.float64]:
+    def axial_damping(self) -> float:
         """
-        float64 (k,) [degC].
-        """
-    @property
-    def T_steady_C(self) -> float:
-        """
-        Steady temperature at the sensor point (top-surface midpoint) [degC].
-        """
-    @property
-    def T_steady_lumped_C(self) -> float:
-        """
-        Steady lumped balance, eq. 2 [degC].
-        """
-    @property
-    def alpha(self) -> float:
-        """
-        Heat partition [-].
-        """
-    @property
-    def belt_speed(self) -> float:
-        """
-        Pitch-line speed [m/s].
+        Belt axial damper [W].
         """
     @property
     def belt_state(self) -> BeltState:
@@ -4439,20 +4436,228 @@ class CaseResult:
         Pulley names belt_state.contact_pulley indexes.
         """
     @property
-    def consumed_life_transient(self) -> float:
+    def bending_damping(self) -> float:
+        """
+        Belt bending damper [W].
+        """
+    @property
+    def bending_hysteresis(self) -> float:
+        """
+        Hysteresis model, curvature cycles [W].
+        """
+    @property
+    def contact_damping(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Normal contact damper loss per pulley, float64 (p,) [W].
+        """
+    @property
+    def dynamics(self) -> DynamicsReport | None:
+        """
+        DynamicsReport of the run (None for the other sources).
+        """
+    @property
+    def energy_residual(self) -> float:
+        """
+        Energy balance residual of the dynamics [W].
+        """
+    @property
+    def friction(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Friction (creep) loss per pulley, float64 (p,) [W].
+        """
+    @property
+    def has_breakdown(self) -> bool:
+        """
+        True if the source gives the mechanisms.
+        """
+    @property
+    def input_power(self) -> float:
+        """
+        Driving power [W] (dynamics).
+        """
+    @property
+    def output_power(self) -> float:
+        """
+        Sum of the load powers [W] (dynamics).
+        """
+    @property
+    def report(self) -> str:
+        """
+        Status, revolutions, steps and energy residual (dynamics source).
+        """
+    @property
+    def tension_hysteresis(self) -> float:
+        """
+        Hysteresis model, strain cycles [W].
+        """
+class LoadResult:
+    """
+    The loads stage's result: equivalent thermal loads (docs/model/loads.md).
+    """
+    @property
+    def Pf_bar(self) -> float:
+        """
+        Flank heat flux [W/m^2].
+        """
+    @property
+    def Ph_bar(self) -> float:
+        """
+        Volumetric source [W/m^3].
+        """
+    @property
+    def alpha(self) -> float:
+        """
+        Heat partition into the belt [-].
+        """
+    @property
+    def belt_speed(self) -> float:
+        """
+        Pitch-line speed [m/s].
+        """
+    @property
+    def h_b(self) -> float:
+        """
+        Convection coefficient [W/(m^2 K)].
+        """
+    @property
+    def lumped_rise(self) -> float:
+        """
+        Steady lumped balance (eq. 2): rise over ambient [K].
+        """
+class ThermalResult:
+    """
+    The thermal stage's result, temperatures in K.
+    """
+    @property
+    def T_max(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Hot-spot history, float64 (k,) [K].
+        """
+    @property
+    def T_max_transient(self) -> float:
+        """
+        Max of the hot-spot history [K].
+        """
+    @property
+    def T_mean(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Area-mean history, float64 (k,) [K].
+        """
+    @property
+    def T_sensor(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sensor history, float64 (k,) [K].
+        """
+    @property
+    def T_steady_hotspot(self) -> float:
+        """
+        Steady hot spot: hottest node [K].
+        """
+    @property
+    def T_steady_lumped(self) -> float:
+        """
+        ambient + lumped_rise [K].
+        """
+    @property
+    def T_steady_mean(self) -> float:
+        """
+        Steady area-mean temperature [K].
+        """
+    @property
+    def T_steady_sensor(self) -> float:
+        """
+        Steady temperature at the sensor point (top-surface midpoint) [K].
+        """
+    @property
+    def ambient(self) -> float:
+        """
+        Ambient temperature [K].
+        """
+    @property
+    def coupling_dT_early(self) -> float:
+        """
+        max |T_coupled - T_uncoupled| at the sensor over the early window [K].
+        """
+    @property
+    def final_field(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Field at the end, float64 (n,) [K].
+        """
+    @property
+    def lumped_rise(self) -> float:
+        """
+        Steady lumped balance: rise over ambient [K].
+        """
+    @property
+    def mesh(self) -> Mesh | None:
+        """
+        The section Mesh the fields live on (None if the thermal stage did not run).
+        """
+    @property
+    def pulley_T(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Pulley temperatures, float64 (num_pulleys, k) [K] (empty when uncoupled).
+        """
+    @property
+    def pulley_names(self) -> list[str]:
+        """
+        Coupled pulleys (empty when uncoupled).
+        """
+    @property
+    def snapshot_field(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Field at each snapshot time, float64 (s, n) [K].
+        """
+    @property
+    def snapshot_time(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Times of the field snapshots written to field.pvd, float64 (s,) [s].
+        """
+    @property
+    def steady_field(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Steady field, float64 (n,) [K].
+        """
+    @property
+    def t_steady(self) -> float:
+        """
+        Time to the steady band [s] (NaN if not reached).
+        """
+    @property
+    def time(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (k,) [s].
+        """
+class LifeResult:
+    """
+    The life stage's result (docs/model/life.md).
+    """
+    @property
+    def T_life(self) -> float:
+        """
+        The steady temperature the life rates [K].
+        """
+    @property
+    def consumed_transient(self) -> float:
         """
         Miner damage of the transient history of the same temperature [-].
         """
     @property
-    def coupling_dT_early_C(self) -> float:
+    def life_factor(self) -> float:
         """
-        max |T_coupled - T_uncoupled| over the early window [K].
+        L(T_life)/L_ref [-].
         """
     @property
-    def dynamics_report(self) -> str:
+    def temperature(self) -> LifeTemperature:
         """
-        Status, revolutions, steps and energy residual of the dynamics (dynamics loss source).
+        LifeTemperature the life rates.
         """
+class CaseRecord:
+    """
+    One case: inputs, settings, each stage's result (SI units, temperatures in K), outcome. The results of the stages after failed_stage are empty (default values).
+    """
+    def __repr__(self) -> str:
+        ...
     @property
     def error(self) -> str:
         """
@@ -4462,37 +4667,32 @@ class CaseResult:
     def failed_stage(self) -> str:
         ...
     @property
-    def final_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Field at the end, float64 (n,) [K].
-        """
-    @property
-    def h_b(self) -> float:
-        """
-        Convection coefficient [W/(m^2 K)].
-        """
-    @property
     def id(self) -> str:
         ...
     @property
-    def life_factor(self) -> float:
+    def inputs(self) -> CaseInputs:
         """
-        L(T_life)/L_ref [-].
-        """
-    @property
-    def life_temperature(self) -> str:
-        """
-        Which temperature the life rates: 'hot_spot', 'sensor' or 'mean'.
+        CaseInputs: the operating point as given.
         """
     @property
-    def losses(self) -> PowerLosses:
+    def layout(self) -> LayoutResult:
         """
-        PowerLosses [W].
+        LayoutResult of the layout stage.
         """
     @property
-    def mesh(self) -> Mesh | None:
+    def life(self) -> LifeResult:
         """
-        The section Mesh the fields live on (None if the thermal stage did not run).
+        LifeResult of the life stage.
+        """
+    @property
+    def loads(self) -> LoadResult:
+        """
+        LoadResult of the loads stage.
+        """
+    @property
+    def losses(self) -> LossResult:
+        """
+        LossResult of the losses stage [W].
         """
     @property
     def ok(self) -> bool:
@@ -4505,63 +4705,20 @@ class CaseResult:
         The settings the case ran with (PipelineOptions).
         """
     @property
-    def pulley_T_C(self) -> numpy.typing.NDArray[numpy.float64]:
+    def thermal(self) -> ThermalResult:
         """
-        Pulley temperatures, float64 (num_pulleys, k) [degC] (empty when uncoupled).
-        """
-    @property
-    def pulley_names(self) -> list[str]:
-        ...
-    @property
-    def snapshot_time_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Times of the field snapshots written to field.pvd, float64 (s,) [s].
-        """
-    @property
-    def speed_rpm(self) -> float:
-        """
-        Driving speed [rpm].
-        """
-    @property
-    def steady_field_K(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Steady field, float64 (n,) [K].
-        """
-    @property
-    def t_steady_s(self) -> float:
-        """
-        Time to steady state [s].
-        """
-    @property
-    def tension_N(self) -> float:
-        """
-        [N].
-        """
-    @property
-    def tensioner_angle_deg(self) -> float:
-        """
-        [deg].
-        """
-    @property
-    def time_s(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (k,) [s].
+        ThermalResult of the thermal stage [K].
         """
     @property
     def timings(self) -> list[StageTiming]:
         """
         List of StageTiming.
         """
-    @property
-    def torque_Nm(self) -> dict[str, float]:
-        """
-        Load torque per driven pulley [N m].
-        """
 def case_table_from_yaml_text(text: str, name: str = '<string>', base_dir: os.PathLike | str | bytes = ...) -> CaseTable:
     """
     Parse case-table YAML text; `base_dir` resolves the drive file it names.
     """
-def compare_report(reference_file: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseResult]) -> str:
+def compare_report(reference_file: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseRecord]) -> str:
     """
     Text report of our losses, loads and temperatures next to the paper's (data/paper_reference.yaml).
     """
@@ -4621,7 +4778,7 @@ def hysteresis_loss_factor(options: DynamicsOptions, belt_speed: typing.Supports
     """
     eta of the hysteresis model at belt speed [m/s] and length [m].
     """
-def layout_report(case: Case, state: StaticState) -> str:
+def layout_report(case: Case, state: LayoutResult) -> str:
     """
     Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.
     """
@@ -4685,7 +4842,7 @@ def read_settings(case_file: os.PathLike | str | bytes, base: PipelineOptions = 
     """
     PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.
     """
-def run_case(case: Case, options: PipelineOptions | None = None, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> CaseResult:
+def run_case(case: Case, options: PipelineOptions | None = None, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> CaseRecord:
     """
     Run one case: layout, losses, loads, transient + steady FEM, life. Without `options` the `settings:` of the case table the case was loaded from are used (Case.settings; defaults if it has none), as belt_sim does. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds) at each stage's end; stage_progress(case_id, ProgressInfo, seconds) inside the dynamics and thermal stages (at most once per options.progress_interval).
     """
@@ -4697,7 +4854,7 @@ def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
     """
-def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> list[CaseResult]:
+def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> list[CaseRecord]:
     """
     Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).
     """
@@ -4727,6 +4884,10 @@ def simulate(case: ..., options: DynamicsOptions = ...) -> DynamicsResult:
     """
     Same, for a case.
     """
+def solve_layout(case: Case) -> LayoutResult:
+    """
+    The layout stage of a case (LayoutResult); raises InvalidInputError naming the case if the belt cannot close within the tensioner's travel.
+    """
 def solve_steady(mesh: Mesh, loads: HeatLoads, options: SolverOptions = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     Direct steady field, float64 (n,) [K]; FactorizationError if singular (no h > 0).
@@ -4745,9 +4906,9 @@ def solve_tensioner(drive: Drive, target_length: typing.SupportsFloat | typing.S
     """
     Solve the tensioner arm angle within its travel so the path length equals `target_length` [m]. Raises InvalidInputError giving the reachable length range if it cannot close.
     """
-def static_state(case: Case) -> StaticState:
+def static_state(case: Case) -> LayoutResult:
     """
-    Layout at rest of a case (tensioner solved for the stretched length); raises InvalidInputError naming the case if the belt cannot close within the travel.
+    Former name of solve_layout.
     """
 def steady_balance_rise(alpha: typing.SupportsFloat | typing.SupportsIndex, external_total: typing.SupportsFloat | typing.SupportsIndex, internal: typing.SupportsFloat | typing.SupportsIndex, air_contact_area: typing.SupportsFloat | typing.SupportsIndex, heat_transfer_coeff: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -4769,11 +4930,11 @@ def summary_header(table: CaseTable) -> list[str]:
     """
     Column names of summary.csv.
     """
-def summary_row(table: CaseTable, result: CaseResult) -> list[str]:
+def summary_row(table: CaseTable, result: CaseRecord) -> list[str]:
     """
     One summary.csv row as strings (as belt_sim writes it).
     """
-def summary_values(table: CaseTable, result: CaseResult) -> list[tuple[str, None | float | str]]:
+def summary_values(table: CaseTable, result: CaseRecord) -> list[tuple[str, None | float | str]]:
     """
     One case's summary as (column, value) pairs in summary.csv's column order: numbers as float (in the unit the column names), text as str, empty as None; summary.json holds the same numbers.
     """
@@ -4809,7 +4970,7 @@ def write_history_csv(path: os.PathLike | str | bytes, result: TransientResult) 
     """
     Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, T_mean_K, T_sensor_K).
     """
-def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseResult]) -> None:
+def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseRecord]) -> None:
     """
     Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv, belt_state.csv, field.vtu, field_steady.vtu, field_NNNN.vtu, field.pvd} (each atomically).
     """

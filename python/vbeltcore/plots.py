@@ -52,11 +52,13 @@ def plot_layout(layout: Any, drive: Any = None, ax: Any = None, *, units: str = 
     """Draw a drive layout: pulley pitch circles, wrap arcs (thick) and free spans.
 
     ``layout`` is a :class:`vbeltcore.Layout` (or a ``TensionerSolution`` /
-    ``StaticState``, whose ``layout`` is used); ``drive`` (optional) gives
+    ``LayoutResult``, whose ``rest_layout`` is used, or a ``CaseRecord``,
+    whose layout stage's is); ``drive`` (optional) gives
     pulley names, and the tensioner arm is drawn when it has one. Lengths
     are drawn in ``units`` ("mm" or "m").
     """
-    layout = getattr(layout, "layout", layout)
+    layout = getattr(layout, "layout", layout)  # CaseRecord -> LayoutResult, TensionerSolution -> Layout
+    layout = getattr(layout, "rest_layout", layout)
     scale = {"mm": 1e3, "m": 1.0}[units]
     ax = _axes(ax, figsize=(9, 5))
     centres = layout.centres * scale
@@ -94,6 +96,14 @@ def plot_layout(layout: Any, drive: Any = None, ax: Any = None, *, units: str = 
 
 
 def _series(result: Any, quantity: str):
+    """(time [s], temperature [degC]) of a CaseRecord's thermal result (K), or of an object with
+    ``time_s`` and ``T_max_C`` / ``T_mean_C`` / ``T_sensor_C`` [degC]."""
+    thermal = getattr(result, "thermal", None)
+    if thermal is not None:
+        t = np.asarray(thermal.time, dtype=float)
+        y = np.asarray({"max": thermal.T_max, "mean": thermal.T_mean, "sensor": thermal.T_sensor}[quantity],
+                       dtype=float) - 273.15
+        return t, y
     t = np.asarray(result.time_s, dtype=float)
     y = np.asarray({"max": result.T_max_C, "mean": result.T_mean_C, "sensor": result.T_sensor_C}[quantity],
                    dtype=float)
@@ -104,8 +114,10 @@ def plot_temperature_rise(results: Iterable[Any], ax: Any = None, *, quantity: s
                           ambient_C: float | Sequence[float] | None = None, labels: Sequence[str] | None = None):
     """Belt temperature rise [K] over time [s] per case (paper Fig. 11/15).
 
-    ``results`` are pipeline results (``CaseResult``: ``time_s`` and
-    ``T_max_C`` / ``T_mean_C`` / ``T_sensor_C`` per ``quantity``). The rise
+    ``results`` are pipeline results (``CaseRecord``: its ``thermal``
+    histories ``T_max`` / ``T_mean`` / ``T_sensor`` [K] per ``quantity``;
+    or objects with ``time_s`` and ``T_max_C`` / ``T_mean_C`` /
+    ``T_sensor_C`` [degC]). The rise
     is taken from ``ambient_C`` [°C] (one value or one per case), else from
     each history's first value (the transient starts at ambient). Failed
     cases are skipped.
@@ -134,7 +146,13 @@ def plot_temperature_rise(results: Iterable[Any], ax: Any = None, *, quantity: s
 
 def _case_label(r: Any) -> str:
     label = f"case {r.id}"
-    if hasattr(r, "speed_rpm"):
+    inputs = getattr(r, "inputs", None)
+    if inputs is not None:
+        label += f": {inputs.speed_rpm:.0f} rpm"
+        torque = sum(inputs.load_torque.values())
+        if torque:
+            label += f", {torque:.0f} N m"
+    elif hasattr(r, "speed_rpm"):
         label += f": {r.speed_rpm:.0f} rpm"
         torque = sum(getattr(r, "torque_Nm", {}).values())
         if torque:
@@ -240,9 +258,11 @@ def plot_belt_state(state: Any, ax: Any = None, *, quantity: str = "tension", un
     "slip_velocity", "curvature"), joined by the chain.
 
     ``state`` is a :class:`vbeltcore.BeltState` (or a ``DynamicsResult`` /
-    ``CaseResult``, whose ``final_state`` / ``belt_state`` is used);
+    ``CaseRecord``, whose ``final_state`` / ``losses.belt_state`` is used);
     ``layout`` (optional) draws the pulleys underneath with :func:`plot_layout`.
     """
+    if hasattr(getattr(state, "losses", None), "belt_state"):  # CaseRecord -> LossResult
+        state = state.losses
     state = getattr(state, "final_state", getattr(state, "belt_state", state))
     if quantity not in _BELT_STATE_QUANTITIES:
         raise ValueError(f"quantity must be one of {sorted(_BELT_STATE_QUANTITIES)}, got {quantity!r}")

@@ -20,13 +20,13 @@ std::string line(const char* label, double ours, double paper) {
 }  // namespace
 
 std::string compare_report(const std::string& reference_file, const CaseTable& table,
-                           const std::vector<CaseResult>& results) {
+                           const std::vector<CaseRecord>& results) {
   const auto ref = losses::load_paper_reference(reference_file);
   std::ostringstream out;
   out << "Comparison with the paper (" << reference_file << ")\n";
   out << "    quantity                       ours        paper   difference  relative\n";
   for (std::size_t k = 0; k < results.size(); ++k) {
-    const CaseResult& r = results[k];
+    const CaseRecord& r = results[k];
     char* end = nullptr;
     const long id = std::strtol(r.id.c_str(), &end, 10);
     if (end == r.id.c_str() || *end != '\0') continue;
@@ -46,9 +46,9 @@ std::string compare_report(const std::string& reference_file, const CaseTable& t
     out << line("P_int [W]", r.losses.internal, pc->losses.internal);
     for (const auto& row : ref.table_viii)
       if (row.id == id) {
-        out << line("Pf_bar [W/m^2]", r.Pf_bar, row.flank_flux);
-        out << line("Ph_bar [W/m^3]", r.Ph_bar, row.volumetric_source);
-        out << line("h_b [W/(m^2 K)]", r.h_b, row.heat_transfer_coeff);
+        out << line("Pf_bar [W/m^2]", r.loads.Pf_bar, row.flank_flux);
+        out << line("Ph_bar [W/m^3]", r.loads.Ph_bar, row.volumetric_source);
+        out << line("h_b [W/(m^2 K)]", r.loads.h_b, row.heat_transfer_coeff);
       }
   }
   // The extreme case (Fig. 17): steady temperature about 65.4 °C.
@@ -56,9 +56,9 @@ std::string compare_report(const std::string& reference_file, const CaseTable& t
     const double paper_T = units::to_celsius(*ref.extreme_steady_temperature);
     for (const auto& r : results)
       if (r.id == "extreme") {
-        out << "  extreme case (" << r.speed_rpm << " rpm)\n";
+        out << "  extreme case (" << r.inputs.speed_rpm() << " rpm)\n";
         if (r.ok)
-          out << line("T_steady [degC]", r.T_steady_C, paper_T);
+          out << line("T_steady [degC]", units::to_celsius(r.thermal.T_steady_sensor), paper_T);
         else
           out << "    failed: " << r.error << "\n";
       }

@@ -30,16 +30,43 @@ double seconds_since(Clock::time_point t0) {
 
 }  // namespace
 
-CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
+double CaseInputs::speed_rpm() const { return driving_speed * 60.0 / (2.0 * units::pi); }
+
+namespace {
+
+// The life stage: the temperature settings.life.temperature names, steady
+// and as history [K].
+LifeResult compute_life(const ThermalResult& t, const life::LifeOptions& o) {
+  LifeResult r;
+  r.temperature = o.temperature;
+  const bool sensor = o.temperature == life::LifeTemperature::Sensor;
+  const bool mean = o.temperature == life::LifeTemperature::Mean;
+  r.T_life = sensor ? t.T_steady_sensor : mean ? t.T_steady_mean : t.T_steady_hotspot;
+  const std::vector<double>& history = sensor ? t.T_sensor : mean ? t.T_mean : t.T_max;
+  r.life_factor = life::life_factor(r.T_life, o);
+  r.consumed_transient = life::miner_damage(t.time, history, o);
+  return r;
+}
+
+CaseInputs case_inputs(const Case& c) {
+  CaseInputs in;
+  in.driving_speed = c.driving_speed;
+  in.tension = c.tension;
+  in.tension_meaning = c.tension_meaning;
+  for (const auto& p : c.drive.pulleys)
+    if (p.role == PulleyRole::Driven) in.load_torque[p.name] = c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0;
+  return in;
+}
+
+}  // namespace
+
+CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
                     const StageProgress& stage_progress) {
   options.validate();
-  CaseResult r;
+  CaseRecord r;
   r.id = c.id;
   r.options = options;
-  r.speed_rpm = c.driving_speed * 60.0 / (2.0 * units::pi);
-  r.tension_N = c.tension;
-  for (const auto& p : c.drive.pulleys)
-    if (p.role == PulleyRole::Driven) r.torque_Nm[p.name] = c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0;
+  r.inputs = case_inputs(c);
   const auto t_case = Clock::now();
   std::string stage = "layout";
   auto mark = [&](const std::string& s, Clock::time_point t0) {
@@ -49,56 +76,42 @@ CaseResult run_case(const Case& c, const PipelineOptions& options, const Progres
   ProgressCallback inside;
   if (stage_progress)
     inside = [&](const ProgressInfo& info) { stage_progress(c.id, info, seconds_since(t_case)); };
+  // Each stage's result goes forward as an argument; the record only keeps them.
   try {
     auto t0 = Clock::now();
-    const StaticState st = static_state(c);
-    r.tensioner_angle_deg = st.layout.tensioner_angle ? *st.layout.tensioner_angle * 180.0 / units::pi : 0.0;
+    r.layout = solve_layout(c);
+    const LayoutResult& lay = r.layout;
     mark(stage, t0);
 
     stage = "capacity";
     t0 = Clock::now();
-    detail::check_capacity(c, st);
+    detail::check_capacity(c, lay);
     mark(stage, t0);
 
     stage = "losses";
     t0 = Clock::now();
-    r.losses = detail::compute_losses(c, st, options, r.dynamics_report, &r.belt_state, inside);
-    if (!r.belt_state.x.empty())
-      for (const auto& p : c.drive.pulleys) r.belt_state_pulleys.push_back(p.name);
+    r.losses = detail::compute_losses(c, lay, options, inside);
+    const LossResult& losses = r.losses;
+    detail::check_settled(losses);
     mark(stage, t0);
 
     stage = "loads";
     t0 = Clock::now();
-    r.mesh = detail::section_mesh(c, options);
-    const LoadResult loads = detail::compute_loads(c, st, options, r.losses, *r.mesh);
-    r.alpha = loads.alpha;
-    r.Pf_bar = loads.Pf_bar;
-    r.Ph_bar = loads.Ph_bar;
-    r.h_b = loads.h_b;
-    r.belt_speed = loads.belt_speed;
-    r.T_steady_lumped_C = units::to_celsius(c.drive.ambient.temperature) + loads.lumped_rise;
+    auto mesh = detail::section_mesh(c, options);
+    r.loads = detail::compute_loads(c, lay, options, losses, *mesh);
+    const LoadResult& loads = r.loads;
     mark(stage, t0);
 
     stage = "thermal";
     t0 = Clock::now();
-    detail::compute_temperature(c, st, options, r.losses, loads, *r.mesh, r, inside);
+    r.thermal = detail::compute_temperature(c, lay, options, losses, loads, std::move(mesh), inside);
+    const ThermalResult& thermal = r.thermal;
+    detail::check_settled(thermal, options);
     mark(stage, t0);
 
     stage = "life";
     t0 = Clock::now();
-    // The temperature settings.life.temperature names, steady and as history.
-    const auto which = options.life.temperature;
-    r.life_temperature = life::to_string(which);
-    r.T_life_C = which == life::LifeTemperature::Sensor ? r.T_steady_C
-                 : which == life::LifeTemperature::Mean ? r.T_mean_steady_C
-                                                        : r.T_hotspot_C;
-    const auto& history = which == life::LifeTemperature::Sensor ? r.T_sensor_C
-                          : which == life::LifeTemperature::Mean ? r.T_mean_C
-                                                                 : r.T_max_C;
-    r.life_factor = life::life_factor(units::celsius(r.T_life_C), options.life);
-    std::vector<double> TK(history.size());
-    std::transform(history.begin(), history.end(), TK.begin(), [](double v) { return units::celsius(v); });
-    r.consumed_life_transient = life::miner_damage(r.time_s, TK, options.life);
+    r.life = compute_life(thermal, options.life);
     mark(stage, t0);
     r.ok = true;
   } catch (const std::exception& e) {
@@ -116,11 +129,11 @@ double case_cost_estimate(const Case& c) {
   return std::abs(c.driving_speed) * (1.0 + torque / 50.0);
 }
 
-std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
+std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
                                   const Progress& progress, const StageProgress& stage_progress) {
   options.validate();
   require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
-  std::vector<CaseResult> results(table.cases.size());
+  std::vector<CaseRecord> results(table.cases.size());
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
   Progress guarded = progress ? Progress([&](const std::string& id, const std::string& s, double t) {
@@ -218,27 +231,34 @@ std::vector<std::string> summary_header(const CaseTable& table) {
   return h;
 }
 
-std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseResult& r) {
+std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseRecord& r) {
+  // The one place (with write_results) where K become degC and rad/s rpm.
   const auto header = summary_header(table);
-  std::vector<SummaryValue> row = {r.id.empty() ? SummaryValue{} : SummaryValue{r.id}, std::string(r.ok ? "ok" : "failed"), r.speed_rpm};
-  for (const auto& n : driven_names(table)) row.emplace_back(r.torque_Nm.count(n) ? r.torque_Nm.at(n) : 0.0);
-  row.emplace_back(r.tension_N);
+  const auto C = [](double kelvin) { return units::to_celsius(kelvin); };
+  std::vector<SummaryValue> row = {r.id.empty() ? SummaryValue{} : SummaryValue{r.id}, std::string(r.ok ? "ok" : "failed"),
+                                   r.inputs.speed_rpm()};
+  for (const auto& n : driven_names(table))
+    row.emplace_back(r.inputs.load_torque.count(n) ? r.inputs.load_torque.at(n) : 0.0);
+  row.emplace_back(r.inputs.tension);
   if (!r.ok) {
     while (row.size() + 1 < header.size()) row.emplace_back(std::monostate{});
     row.emplace_back(r.error.empty() ? SummaryValue{} : SummaryValue{r.error});
   } else {
-    row.emplace_back(r.tensioner_angle_deg);
+    row.emplace_back(r.layout.tensioner_angle * 180.0 / units::pi);
     for (const auto& n : pulley_names(table)) {
       double v = std::nan("");
       for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
         if (r.losses.pulley_names[i] == n) v = r.losses.external[i];
       row.emplace_back(v);
     }
-    for (double v : {r.losses.external_total(), r.losses.internal, r.alpha, r.belt_speed, r.Pf_bar, r.Ph_bar, r.h_b,
-                     r.T_steady_C, r.T_hotspot_C, r.T_mean_steady_C, r.T_steady_lumped_C, r.t_steady_s,
-                     r.T_max_transient_C, r.coupling_dT_early_C, r.life_factor, r.consumed_life_transient})
+    const ThermalResult& t = r.thermal;
+    const LoadResult& l = r.loads;
+    for (double v : {r.losses.external_total(), r.losses.internal, l.alpha, l.belt_speed, l.Pf_bar, l.Ph_bar, l.h_b,
+                     C(t.T_steady_sensor), C(t.T_steady_hotspot), C(t.T_steady_mean), C(t.T_steady_lumped()),
+                     t.t_steady, C(t.T_max_transient), t.coupling_dT_early, r.life.life_factor,
+                     r.life.consumed_transient})
       row.emplace_back(v);
-    row.emplace_back(r.life_temperature.empty() ? SummaryValue{} : SummaryValue{r.life_temperature});
+    row.emplace_back(std::string(life::to_string(r.life.temperature)));
     row.emplace_back(std::monostate{});
   }
   std::vector<std::pair<std::string, SummaryValue>> out;
@@ -247,7 +267,7 @@ std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable
   return out;
 }
 
-std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r) {
+std::vector<std::string> summary_row(const CaseTable& table, const CaseRecord& r) {
   std::vector<std::string> row;
   for (const auto& [key, v] : summary_values(table, r)) {
     if (const double* d = std::get_if<double>(&v))
@@ -260,7 +280,7 @@ std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r
   return row;
 }
 
-void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseResult>& results) {
+void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results) {
   namespace fs = std::filesystem;
   io::CsvTable summary;
   summary.header = summary_header(table);
@@ -284,17 +304,23 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
     nlohmann::json timings;
     for (const auto& t : r.timings) timings[t.stage] = t.seconds;
     jr["stage_seconds"] = timings;
-    if (!r.dynamics_report.empty()) jr["dynamics_report"] = r.dynamics_report;
+    if (!r.losses.report.empty()) jr["dynamics_report"] = r.losses.report;
     jr["settings"] = settings_json(r.options);
     j["cases"].push_back(jr);
     summary.add_row(summary_row(table, r));
     if (!r.ok) continue;
     const std::string cdir = (fs::path(dir) / ("case_" + r.id)).string();
+    const ThermalResult& th = r.thermal;
+    const auto C = [](const std::vector<double>& kelvin) {
+      std::vector<double> c(kelvin.size());
+      std::transform(kelvin.begin(), kelvin.end(), c.begin(), [](double v) { return units::to_celsius(v); });
+      return c;
+    };
     std::vector<std::string> header = {"time_s", "T_max_C", "T_mean_C", "T_sensor_C"};
-    std::vector<std::vector<double>> cols = {r.time_s, r.T_max_C, r.T_mean_C, r.T_sensor_C};
-    for (std::size_t k = 0; k < r.pulley_T_C.size(); ++k) {
-      header.push_back("T_pulley_" + r.pulley_names[k] + "_C");
-      cols.push_back(r.pulley_T_C[k]);
+    std::vector<std::vector<double>> cols = {th.time, C(th.T_max), C(th.T_mean), C(th.T_sensor)};
+    for (std::size_t k = 0; k < th.pulley_T.size(); ++k) {
+      header.push_back("T_pulley_" + th.pulley_names[k] + "_C");
+      cols.push_back(C(th.pulley_T[k]));
     }
     io::write_columns_csv(cdir + "/temperature.csv", header, cols);
     io::CsvTable lt;
@@ -303,7 +329,7 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
       lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
     lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
     io::write_file_atomic(cdir + "/losses.csv", lt.str());
-    if (const auto& b = r.belt_state; !b.x.empty()) {
+    if (const auto& b = r.losses.belt_state; !b.x.empty()) {
       io::CsvTable bt;
       bt.header = {"node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m", "contact_pulley",
                    "normal_force_N", "friction_force_N", "slip_velocity_m_s"};
@@ -311,12 +337,12 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
         const int on = b.contact_pulley[i];
         bt.add_row({std::to_string(i), io::number(b.x[i]), io::number(b.y[i]), io::number(b.vx[i]), io::number(b.vy[i]),
                     io::number(b.tension[i]), io::number(b.curvature[i]),
-                    on >= 0 ? r.belt_state_pulleys[static_cast<std::size_t>(on)] : std::string(),
+                    on >= 0 ? r.losses.belt_state_pulleys[static_cast<std::size_t>(on)] : std::string(),
                     io::number(b.normal_force[i]), io::number(b.friction_force[i]), io::number(b.slip_velocity[i])});
       }
       io::write_file_atomic(cdir + "/belt_state.csv", bt.str());
     }
-    detail::write_field(cdir, r);
+    detail::write_field(cdir, r.thermal);
   }
   io::write_file_atomic((fs::path(dir) / "summary.csv").string(), summary.str());
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");

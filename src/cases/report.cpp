@@ -7,15 +7,15 @@
 
 namespace vbelt::cases {
 
-std::string layout_report(const Case& c, const StaticState& st) {
+std::string layout_report(const Case& c, const LayoutResult& st) {
   const Drive& d = c.drive;
-  const auto& lay = st.layout;
+  const auto& lay = st.rest_layout;
   std::ostringstream out;
   char buf[256];
   const double deg = 180.0 / units::pi;
   std::snprintf(buf, sizeof buf, "Layout of case %s (%s, travel %s, span tension at rest %.1f N)\n",
                 c.id.c_str(), d.name.c_str(), lay.travel_sense > 0 ? "counter-clockwise" : "clockwise",
-                st.span_tension);
+                st.rest_tension);
   out << buf;
   out << "  pulley      role       side   radius_mm   wrap_deg   arc_mm\n";
   for (std::size_t i = 0; i < d.pulleys.size(); ++i) {
@@ -33,7 +33,7 @@ std::string layout_report(const Case& c, const StaticState& st) {
     out << buf;
   }
   std::snprintf(buf, sizeof buf, "  total pitch length %.2f mm (belt L0 %.2f mm stretched by %.1f N)\n",
-                lay.length() * 1e3, d.belt.pitch_length * 1e3, st.span_tension);
+                lay.length() * 1e3, d.belt.pitch_length * 1e3, st.rest_tension);
   out << buf;
   if (lay.tensioner_angle && d.tensioner) {
     const auto& t = *d.tensioner;

@@ -4,11 +4,14 @@
 // quasi_static.hpp): the slack span, leaving the driving pulley, carries
 // T_s; each driven pulley j raises the tension by M_j / r_j; idlers and the
 // tensioner leave it unchanged. T_s is
-//   - the case's tension when it is the slack-span tension held by a tensioner;
+//   - the case's tension when it is the slack-span tension (tension_meaning
+//     slack_span; held by a tensioner, or on a fixed-centre drive because the
+//     installed tension is the length-weighted mean of these span tensions,
+//     layout::installed_state);
 //   - with a tensioner and an installed tension or hub force, the static span
 //     tension at the tensioner minus the torque-balance steps before it (the
 //     arm keeps its spans at the tension it holds at rest);
-//   - on a fixed-centre drive, from the belt length: the stretch Σ T_k ℓ_k / EA
+//   - on a fixed-centre drive with an installed tension, from the belt length: the stretch Σ T_k ℓ_k / EA
 //     of the running belt equals that of the installed one, T_0 L / EA, so
 //     T_s = T_0 − Σ_k ΔT_k ℓ_k / L (ΔT_k the step of span/wrap k over the
 //     slack span; a wrap counts with the mean of its two spans).
@@ -29,9 +32,9 @@
 
 namespace vbelt::cases::detail {
 
-void check_capacity(const Case& c, const StaticState& st) {
+void check_capacity(const Case& c, const LayoutResult& st) {
   const Drive& d = c.drive;
-  const layout::Layout& lay = st.layout;
+  const layout::Layout& lay = st.rest_layout;
   const std::size_t n = d.pulleys.size();
   std::size_t drv = n;
   for (std::size_t j = 0; j < n; ++j)
@@ -50,11 +53,11 @@ void check_capacity(const Case& c, const StaticState& st) {
   }
   double slack = 0.0;  // slack-span tension [N]
   std::string held;    // the tension the user can raise
-  if (d.tensioner && c.tension_meaning == TensionMeaning::SlackSpan) {
+  if (c.tension_meaning == TensionMeaning::SlackSpan) {
     slack = c.tension;
     held = "slack-span tension";
   } else if (d.tensioner) {
-    slack = st.span_tension - step[d.pulley_index(d.tensioner->pulley)];
+    slack = st.rest_tension - step[d.pulley_index(d.tensioner->pulley)];
     held = c.tension_meaning == TensionMeaning::HubForce ? "tensioner force" : "installed tension";
   } else {
     double weighted = 0.0, length = 0.0;
@@ -63,7 +66,7 @@ void check_capacity(const Case& c, const StaticState& st) {
       weighted += step[j] * l_span + 0.5 * (step[(j + n - 1) % n] + step[j]) * l_wrap;
       length += l_span + l_wrap;
     }
-    slack = st.span_tension - weighted / length;
+    slack = st.installed_tension - weighted / length;
     held = c.tension_meaning == TensionMeaning::HubForce ? "hub force" : "installed tension";
   }
   auto fail = [&](const std::string& what) {

@@ -1,4 +1,5 @@
-// Pipeline stage: power losses (dynamics to steady state, or given values).
+// Pipeline stage: power losses (dynamics to steady state, the quasi-static
+// theory, or given values), with the mechanisms each source computes.
 #include <cstdio>
 
 #include "detail/stages.hpp"
@@ -6,40 +7,44 @@
 
 namespace vbelt::cases::detail {
 
-losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report, dynamics::BeltState* state,
-                                   const ProgressCallback& progress) {
-  if (o.loss_source == LossSource::Given) {
-    if (!c.given_losses)
-      throw InvalidInput(c.where, "losses",
-                         "case '" + c.id + "' gives no 'losses' but the loss source is 'given' "
-                         "(add losses: {external: {...}, internal: ...} or use --losses dynamics)");
-    losses::PowerLosses l;
-    l.source = "given";
-    for (const auto& p : c.drive.pulleys) {
-      l.pulley_names.push_back(p.name);
-      auto it = c.given_losses->external.find(p.name);
-      l.external.push_back(it == c.given_losses->external.end() ? 0.0 : it->second);
-    }
-    l.internal = c.given_losses->internal;
-    return l;
+namespace {
+
+LossResult given_losses(const Case& c) {
+  if (!c.given_losses)
+    throw InvalidInput(c.where, "losses",
+                       "case '" + c.id + "' gives no 'losses' but the loss source is 'given' "
+                       "(add losses: {external: {...}, internal: ...} or use --losses dynamics)");
+  LossResult l;
+  l.source = "given";
+  for (const auto& p : c.drive.pulleys) {
+    l.pulley_names.push_back(p.name);
+    auto it = c.given_losses->external.find(p.name);
+    l.external.push_back(it == c.given_losses->external.end() ? 0.0 : it->second);
   }
-  if (o.loss_source == LossSource::QuasiStatic) {
-    std::vector<double> torque;
-    for (const auto& p : c.drive.pulleys) torque.push_back(c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0);
-    const auto q = losses::quasi_static(c.drive, st.layout, c.driving_speed, st.span_tension, torque);
-    if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
-    return q.losses;
-  }
-  dynamics::DynamicsOptions dyn = o.dynamics;
-  if (progress) {
-    dyn.progress = progress;
-    dyn.progress_interval = o.progress_interval;
-  }
-  const auto result = dynamics::run(c, dyn);
+  l.internal = c.given_losses->internal;
+  return l;
+}
+
+// Quasi-static theory on the rest layout, the slack span at the rest tension.
+LossResult quasi_static_losses(const Case& c, const LayoutResult& lay) {
+  std::vector<double> torque;
+  for (const auto& p : c.drive.pulleys) torque.push_back(c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0);
+  const auto q = losses::quasi_static(c.drive, lay.rest_layout, c.driving_speed, lay.rest_tension, torque);
+  if (q.gross_slip) throw SolverError("quasi-static belt theory: " + q.message, 0.0, "a higher tension");
+  LossResult l;
+  static_cast<losses::PowerLosses&>(l) = q.losses;
+  l.friction = q.losses.external;
+  l.contact_damping.assign(q.losses.external.size(), 0.0);
+  l.axial_damping = l.bending_damping = 0.0;
+  l.bending_hysteresis = q.bending_hysteresis_loss;
+  l.tension_hysteresis = q.tension_hysteresis_loss;
+  return l;
+}
+
+std::string dynamics_report(const dynamics::DynamicsResult& result, dynamics::DynamicsMethod method) {
   const auto& rep = result.report;
   char buf[400];
-  if (o.dynamics.method == dynamics::DynamicsMethod::Steady)
+  if (method == dynamics::DynamicsMethod::Steady)
     std::snprintf(buf, sizeof buf, "%s; %ld Jacobians, %.2f s wall; energy residual %.3g W of %.3g W input",
                   rep.message.c_str(), rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
                   result.average.input_power);
@@ -50,12 +55,48 @@ losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const P
                   dynamics::to_string(rep.status), rep.revolutions, rep.time_reached, rep.max_relative_change,
                   rep.num_steps, rep.num_jac_evals, rep.wall_time, result.average.energy_residual,
                   result.average.input_power);
-  report = buf;
-  if (state) *state = result.final_state;
-  if (result.report.status != dynamics::SteadyStatus::Settled)
-    throw SolverError("the belt-chain dynamics did not settle: " + result.report.message, result.report.time_reached,
-                      "more settings.dynamics.max_revolutions, or --losses quasi_static for an estimate");
-  return dynamics::to_power_losses(c.drive, result);
+  return buf;
+}
+
+}  // namespace
+
+LossResult compute_losses(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
+                          const ProgressCallback& progress) {
+  if (o.loss_source == LossSource::Given) return given_losses(c);
+  if (o.loss_source == LossSource::QuasiStatic) return quasi_static_losses(c, lay);
+  dynamics::DynamicsOptions dyn = o.dynamics;
+  if (progress) {
+    dyn.progress = progress;
+    dyn.progress_interval = o.progress_interval;
+  }
+  const auto result = dynamics::run(c.drive, dynamics::operating_point(c), lay.installation(), dyn);
+  LossResult l;
+  l.report = dynamics_report(result, o.dynamics.method);
+  l.dynamics = result.report;
+  l.belt_state = result.final_state;
+  if (!l.belt_state.x.empty())
+    for (const auto& p : c.drive.pulleys) l.belt_state_pulleys.push_back(p.name);
+  static_cast<losses::PowerLosses&>(l) = dynamics::to_power_losses(c.drive, result);
+  const auto& a = result.average;
+  for (std::size_t j = 0; j < c.drive.pulleys.size(); ++j) {
+    l.friction.push_back(j < a.pulleys.size() ? a.pulleys[j].friction_loss : 0.0);
+    l.contact_damping.push_back(j < a.pulleys.size() ? a.pulleys[j].contact_damping_loss : 0.0);
+  }
+  l.axial_damping = a.axial_damper_loss;
+  l.bending_damping = a.bending_damper_loss;
+  l.bending_hysteresis = a.bending_hysteresis_loss;
+  l.tension_hysteresis = a.tension_hysteresis_loss;
+  l.arm_loss = a.arm_loss;
+  l.input_power = a.input_power;
+  l.output_power = a.output_power();
+  l.energy_residual = a.energy_residual;
+  return l;
+}
+
+void check_settled(const LossResult& l) {
+  if (!l.dynamics || l.dynamics->status == dynamics::SteadyStatus::Settled) return;
+  throw SolverError("the belt-chain dynamics did not settle: " + l.dynamics->message, l.dynamics->time_reached,
+                    "more settings.dynamics.max_revolutions, or --losses quasi_static for an estimate");
 }
 
 }  // namespace vbelt::cases::detail

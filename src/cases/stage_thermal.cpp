@@ -41,8 +41,6 @@ thermal::HeatLoads section_loads(const thermal::Mesh& mesh, const LoadResult& r,
   return loads;
 }
 
-double to_C(double kelvin) { return units::to_celsius(kelvin); }
-
 struct PulleyLump {
   std::string name;
   double capacity = 0.0;   // C_j [J/K]
@@ -62,10 +60,10 @@ std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineO
   return std::make_shared<const thermal::Mesh>(thermal::make_section_mesh(belt.section, belt, mo));
 }
 
-LoadResult compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o,
+LoadResult compute_loads(const Case& c, const LayoutResult& st, const PipelineOptions& o,
                          const losses::PowerLosses& power, const thermal::Mesh& mesh) {
   const Belt& belt = c.drive.belt;
-  const auto geometry = load_geometry(mesh, st.layout.length());
+  const auto geometry = load_geometry(mesh, st.rest_layout.length());
   LoadResult r;
   double driving_radius = 0.0;
   for (const auto& p : c.drive.pulleys)
@@ -258,12 +256,14 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
 
 }  // namespace
 
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o,
-                         const losses::PowerLosses& power, const LoadResult& load, const thermal::Mesh& mesh,
-                         CaseResult& r, const ProgressCallback& progress) {
+ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const PipelineOptions& o,
+                                  const losses::PowerLosses& power, const LoadResult& load,
+                                  std::shared_ptr<const thermal::Mesh> mesh_ptr, const ProgressCallback& progress) {
+  const thermal::Mesh& mesh = *mesh_ptr;
   const double Ta = c.drive.ambient.temperature;
   const auto loads = section_loads(mesh, load, Ta);
-  const double L = st.layout.length();
+  const layout::Layout& lay = st.rest_layout;
+  const double L = lay.length();
 
   // Lumped pulleys (docs/model/thermal.md#pulley-thermal-coupling).
   const PulleyMaterial& steel = c.drive.pulley_material;
@@ -276,12 +276,16 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
     q.name = p.name;
     q.capacity = mass * steel.specific_heat;
     q.h_area = load.h_b * (2.0 * units::pi * p.radius * p.radius + 2.0 * units::pi * p.radius * w);
-    q.fraction = st.layout.path.wraps[j].arc_length / L;
+    q.fraction = lay.path.wraps[j].arc_length / L;
     q.heat_in = (1.0 - load.alpha) * power.external[j];
     q.T = Ta;
     pulleys.push_back(q);
   }
 
+  ThermalResult r;
+  r.ambient = Ta;
+  r.lumped_rise = load.lumped_rise;
+  r.mesh = std::move(mesh_ptr);
   CoupledSection uncoupled(mesh, loads, {}, 0.0, L, Ta, o.time_step);
   ThermalRun run;
   if (o.pulley_coupling) {
@@ -294,46 +298,42 @@ void compute_temperature(const Case& c, const StaticState& st, const PipelineOpt
     double d = 0.0;
     for (std::size_t i = 0; i < early.t.size() && i < run.t.size(); ++i)
       d = std::max(d, std::abs(run.tsens[i] - early.tsens[i]));
-    r.coupling_dT_early_C = d;
-    r.pulley_names.clear();
+    r.coupling_dT_early = d;
     for (const auto& q : pulleys) r.pulley_names.push_back(q.name);
-    r.pulley_T_C.clear();
-    for (const auto& series : run.pulley_T) {
-      r.pulley_T_C.emplace_back();
-      for (double v : series) r.pulley_T_C.back().push_back(to_C(v));
-    }
+    r.pulley_T = std::move(run.pulley_T);
   } else {
     run = run_section(uncoupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, o.snapshot_intervals,
                       progress, o.progress_interval, "section");
-    r.coupling_dT_early_C = 0.0;
+    r.coupling_dT_early = 0.0;
   }
-  r.time_s = run.t;
-  r.T_max_C.clear();
-  r.T_mean_C.clear();
-  r.T_sensor_C.clear();
-  for (double v : run.tmax) r.T_max_C.push_back(to_C(v));
-  for (double v : run.tmean) r.T_mean_C.push_back(to_C(v));
-  for (double v : run.tsens) r.T_sensor_C.push_back(to_C(v));
-  r.T_max_transient_C = *std::max_element(r.T_max_C.begin(), r.T_max_C.end());
-  r.final_field_K = run.final_field;
-  r.steady_field_K = run.steady_field;
-  r.snapshot_time_s = std::move(run.snapshot_t);
-  r.snapshot_field_K = std::move(run.snapshot_field);
-  r.T_steady_C = to_C(run.steady_sensor);
-  r.T_hotspot_C = to_C(run.steady_max);
-  r.T_mean_steady_C = to_C(run.steady_mean);
-  r.t_steady_s = run.time_to_steady;
-  if (o.settle && !std::isfinite(r.t_steady_s))
-    throw SolverError("the section did not reach its steady temperature within " +
-                          std::to_string(r.time_s.back()) + " s",
-                      r.time_s.back(), "a longer settings.max_duration");
+  r.time = std::move(run.t);
+  r.T_max = std::move(run.tmax);
+  r.T_mean = std::move(run.tmean);
+  r.T_sensor = std::move(run.tsens);
+  r.T_max_transient = *std::max_element(r.T_max.begin(), r.T_max.end());
+  r.final_field = std::move(run.final_field);
+  r.steady_field = std::move(run.steady_field);
+  r.snapshot_time = std::move(run.snapshot_t);
+  r.snapshot_field = std::move(run.snapshot_field);
+  r.T_steady_sensor = run.steady_sensor;
+  r.T_steady_hotspot = run.steady_max;
+  r.T_steady_mean = run.steady_mean;
+  r.t_steady = run.time_to_steady;
+  return r;
 }
 
-void write_field(const std::string& case_dir, const CaseResult& r) {
-  if (!r.mesh || r.final_field_K.empty()) return;
-  thermal::write_vtu(case_dir + "/field.vtu", *r.mesh, r.final_field_K);
-  if (!r.snapshot_field_K.empty())
-    thermal::write_vtu_series(case_dir, "field", *r.mesh, r.snapshot_time_s, r.snapshot_field_K, r.steady_field_K);
+void check_settled(const ThermalResult& r, const PipelineOptions& o) {
+  if (o.settle && !std::isfinite(r.t_steady))
+    throw SolverError("the section did not reach its steady temperature within " + std::to_string(r.time.back()) +
+                          " s",
+                      r.time.back(), "a longer settings.max_duration");
+}
+
+void write_field(const std::string& case_dir, const ThermalResult& r) {
+  if (!r.mesh || r.final_field.empty()) return;
+  thermal::write_vtu(case_dir + "/field.vtu", *r.mesh, r.final_field);
+  if (!r.snapshot_field.empty())
+    thermal::write_vtu_series(case_dir, "field", *r.mesh, r.snapshot_time, r.snapshot_field, r.steady_field);
 }
 
 }  // namespace vbelt::cases::detail

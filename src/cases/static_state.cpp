@@ -1,41 +1,30 @@
+// The pipeline's layout stage; definitions in include/vbelt/cases/static_state.hpp.
 #include "vbelt/cases/static_state.hpp"
 
-#include <cmath>
+#include <string>
+
+#include "vbelt/layout/installed.hpp"
 
 namespace vbelt::cases {
 
-namespace {
-layout::Layout layout_for(const Drive& d, double length) {
-  if (d.tensioner) return layout::solve_tensioner(d, length).layout;
-  return layout::compute_layout(d);
-}
-}  // namespace
-
-StaticState static_state(const Case& c) {
+LayoutResult solve_layout(const Case& c) {
   const Drive& d = c.drive;
-  StaticState st;
+  LayoutResult r;
   try {
-    st.span_tension = c.tension;
-    if (c.tension_meaning == TensionMeaning::HubForce) {
-      if (!d.tensioner)
-        throw InvalidInput(c.where, "tension_meaning",
-                           "hub_force needs a tensioner arm in the drive");
-      const std::size_t it = d.pulley_index(d.tensioner->pulley);
-      for (int k = 0; k < 50; ++k) {
-        st.layout = layout_for(d, layout::stretched_length(d.belt, st.span_tension));
-        const double wrap = st.layout.path.wraps[it].angle;
-        const double next = c.tension / (2.0 * std::sin(0.5 * wrap));
-        if (std::abs(next - st.span_tension) < 1e-9 * next) break;
-        st.span_tension = next;
-      }
-    }
-    st.target_length = layout::stretched_length(d.belt, st.span_tension);
-    st.layout = layout_for(d, st.target_length);
+    if (c.tension_meaning == TensionMeaning::HubForce && !d.tensioner)
+      throw InvalidInput(c.where, "tension_meaning", "hub_force needs a tensioner arm in the drive");
+    layout::InstalledState st = layout::installed_state(d, c.tension, c.tension_meaning, c.load_torque);
+    r.rest_tension = st.rest_tension;
+    r.rest_layout = std::move(st.rest_layout);
+    r.target_length = st.rest_length;
+    r.tensioner_angle = r.rest_layout.tensioner_angle ? *r.rest_layout.tensioner_angle : 0.0;
+    r.installed_tension = st.installed_tension;
+    r.installed_layout = std::move(st.installed_layout);
   } catch (const InvalidInput& e) {
     throw InvalidInput(c.where, "tension",
                        "case '" + c.id + "' (tension " + std::to_string(c.tension) + " N): " + e.what());
   }
-  return st;
+  return r;
 }
 
 }  // namespace vbelt::cases

@@ -5,7 +5,8 @@
 // and the steady-state test. Model equations: include/vbelt/dynamics/dynamics.hpp.
 //
 // Initial state: the static layout under the installed tension T_inst,
-// belt at rest. T_inst by the case's tension meaning:
+// belt at rest (layout::installed_state, which the pipeline's layout stage
+// solves and hands over as an Installation). T_inst by the case's tension meaning:
 //   Installed   T_inst = T;
 //   HubForce    T_inst such that |F_hub| on the tensioner pulley equals T;
 //   SlackSpan   T_inst = length-weighted mean of the loaded span tensions
@@ -45,6 +46,7 @@
 #include "dynamics/detail/wrms_norm.hpp"
 #include "numerics/sundials.hpp"
 #include "vbelt/core/units.hpp"
+#include "vbelt/layout/installed.hpp"
 #include "vbelt/layout/layout.hpp"
 
 namespace vbelt::dynamics {
@@ -207,6 +209,16 @@ DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsO
 DynamicsResult run(const cases::Case& c, const DynamicsOptions& options) {
   return run(c.drive, operating_point(c), options);
 }
+DynamicsResult run(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                   const DynamicsOptions& options) {
+  return options.method == DynamicsMethod::Steady ? solve_steady(drive, op, installed, options)
+                                                  : simulate(drive, op, installed, options);
+}
+
+Installation installation(const Drive& drive, const OperatingPoint& op) {
+  layout::InstalledState st = layout::installed_state(drive, op.tension, op.tension_meaning, op.load_torque);
+  return {std::move(st.installed_layout), st.installed_tension};
+}
 
 losses::PowerLosses to_power_losses(const Drive& drive, const DynamicsResult& r) {
   losses::PowerLosses pl;
@@ -226,36 +238,6 @@ using detail::ChainModel;
 // ---------------------------------------------------------------------------
 // Setup
 
-// Span tensions of the loaded running belt: slack span (leaving the driving
-// pulley) at T, + M_j/r_j across each driven pulley in the travel direction.
-std::vector<double> loaded_span_tensions(const Drive& drive, const OperatingPoint& op, double T) {
-  const std::size_t np = drive.pulleys.size();
-  std::size_t d = 0;
-  for (std::size_t j = 0; j < np; ++j)
-    if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
-  std::vector<double> span(np, T);  // span k runs from pulley k to k+1
-  double t = T;
-  for (std::size_t k = 1; k < np; ++k) {
-    const std::size_t j = (d + k) % np;
-    auto it = op.load_torque.find(drive.pulleys[j].name);
-    if (it != op.load_torque.end()) t += it->second / drive.pulleys[j].radius;
-    span[j] = t;
-  }
-  span[d] = T;
-  return span;
-}
-
-double weighted_tension(const layout::Layout& lay, const std::vector<double>& span) {
-  const std::size_t np = span.size();
-  double s = 0.0;
-  for (std::size_t k = 0; k < np; ++k) {
-    s += lay.path.spans[k].length * span[k];
-    const std::size_t prev = (k + np - 1) % np;
-    s += lay.path.wraps[k].arc_length * 0.5 * (span[prev] + span[k]);
-  }
-  return s / lay.path.length;
-}
-
 Vec2 span_dir(const layout::Layout& lay, std::size_t k) { return lay.path.spans[k].direction; }
 
 // What the setup steps share: the drive, the operating point, the options
@@ -274,40 +256,11 @@ struct SetupInputs {
     np = drive.pulleys.size();
     for (std::size_t j = 0; j < np; ++j)
       if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
-    spans_loaded = loaded_span_tensions(drive, op, op.tension);
+    spans_loaded = layout::loaded_span_tensions(drive, op.load_torque, op.tension);
     arm = drive.tensioner.has_value();
     ja = arm ? drive.pulley_index(drive.tensioner->pulley) : 0;
   }
 };
-
-// Step 1: the installed tension T_inst by the case's tension meaning and the
-// rest layout under it.
-void installed_layout(const SetupInputs& in, layout::Layout& lay, double& T_inst) {
-  const Drive& drive = in.drive;
-  const double T = in.op.tension;
-  T_inst = T;
-  auto layout_at = [&](double tension) {
-    if (in.arm) return layout::solve_tensioner(drive, layout::stretched_length(drive.belt, tension)).layout;
-    return layout::compute_layout(drive);
-  };
-  lay = layout_at(T);
-  if (in.op.tension_meaning == cases::TensionMeaning::SlackSpan) {
-    for (int it = 0; it < 3; ++it) {
-      T_inst = weighted_tension(lay, in.spans_loaded);
-      lay = layout_at(T_inst);
-    }
-  } else if (in.op.tension_meaning == cases::TensionMeaning::HubForce) {
-    if (!in.arm) throw InvalidInput("tension meaning hub_force needs a tensioner arm in drive '" + drive.name + "'");
-    for (int it = 0; it < 30; ++it) {
-      const double per_newton = norm(layout::hub_force(lay, in.ja, 1.0));
-      const double next = T / per_newton;
-      const bool done = std::abs(next - T_inst) < 1e-9 * T;
-      T_inst = next;
-      lay = layout_at(T_inst);
-      if (done) break;
-    }
-  }
-}
 
 // Step 2: the model parameters of the belt, the contact and the pulleys.
 void model_parameters(const SetupInputs& in, const layout::Layout& lay, ChainModel& m) {
@@ -596,13 +549,17 @@ void span_geometry(const Drive& drive, const layout::Layout& lay, detail::Setup&
 
 namespace detail {
 void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S) {
+  setup_drive(drive, op, installation(drive, op), o, S);
+}
+
+void setup_drive(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                 const DynamicsOptions& o, Setup& S) {
   const SetupInputs in(drive, op, o);
   const Belt& belt = drive.belt;
 
-  // 1. installed tension and the rest layout
-  layout::Layout lay;
-  double T_inst = 0.0;
-  installed_layout(in, lay, T_inst);
+  // 1. installed tension and the rest layout (layout::installed_state)
+  const layout::Layout& lay = installed.layout;
+  const double T_inst = installed.tension;
   S.lay = lay;
   S.installed_tension = T_inst;
   S.belt_length = lay.path.length;
@@ -1337,13 +1294,20 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
 }  // namespace
 
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+  o.validate();
+  detail::check_operating_point(drive, op);
+  return simulate(drive, op, installation(drive, op), o);
+}
+
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                        const DynamicsOptions& o) {
   const auto wall0 = Clock::now();
   o.validate();
   detail::check_operating_point(drive, op);
 
   // the model and its initial state
   Setup S;
-  detail::setup_drive(drive, op, o, S);
+  detail::setup_drive(drive, op, installed, o, S);
   ChainModel& m = S.model;
   DynamicsResult res = detail::begin_result(drive, op, S);
   const detail::HysteresisFactors eta = detail::hysteresis_factors(o, res, S);

@@ -263,11 +263,12 @@ struct Level {
 };
 
 // Set up the N-node chain and its initial guess, the loaded running state.
-void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o, int N, Level& L) {
+void init_level(const Drive& drive, const OperatingPoint& op, const Installation& installed, DynamicsOptions o,
+                int N, Level& L) {
   o.num_nodes = N;
   o.initial_spin = true;
   o.initial_loaded = true;
-  detail::setup_drive(drive, op, o, L.S);
+  detail::setup_drive(drive, op, installed, o, L.S);
   ChainModel& m = L.S.model;
   SteadyProblem& P = L.P;
   P.m = &m;
@@ -606,6 +607,13 @@ CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
+  options.validate();
+  detail::check_operating_point(drive, op);
+  return solve_steady(drive, op, installation(drive, op), options);
+}
+
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                            const DynamicsOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   options.validate();
   detail::check_operating_point(drive, op);
@@ -616,7 +624,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   }
   auto level = std::make_unique<Level>();
   try {
-    init_level(drive, op, options, N, *level);
+    init_level(drive, op, installed, options, N, *level);
     solve_level(*level, options.steady_max_iterations, options.progress, options.progress_interval);
   } catch (const SolverError& e) {
     // No steady state exists beyond the friction capacity: say so if the

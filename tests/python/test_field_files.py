@@ -53,14 +53,14 @@ def test_belt_sim_field_pvd_reads_with_meshio(tmp_path):
         assert len(transient) == len(steady) == 11        # 20 steps, 10 intervals: every 2nd step
         times = np.array([float(d.get("timestep")) for d in transient])
         np.testing.assert_array_equal(times, np.arange(0.0, 40.0 + 1e-9, 4.0))
-        np.testing.assert_array_equal(times, r.snapshot_time_s)
+        np.testing.assert_array_equal(times, r.thermal.snapshot_time)
         assert {d.get("file") for d in steady} == {"field_steady.vtu"}
         for d in sets:
             assert (cdir / d.get("file")).is_file()
         first = meshio.read(cdir / transient[0].get("file"))
-        np.testing.assert_allclose(first.point_data["temperature_C"], r.T_mean_C[0], rtol=0, atol=1e-12)  # ambient
+        np.testing.assert_allclose(first.point_data["temperature_C"], (r.thermal.T_mean - 273.15)[0], rtol=0, atol=1e-12)  # ambient
         last = meshio.read(cdir / transient[-1].get("file"))
-        np.testing.assert_array_equal(last.point_data["temperature_K"], r.final_field_K)
-        np.testing.assert_array_equal(meshio.read(cdir / "field.vtu").point_data["temperature_K"], r.final_field_K)
+        np.testing.assert_array_equal(last.point_data["temperature_K"], r.thermal.final_field)
+        np.testing.assert_array_equal(meshio.read(cdir / "field.vtu").point_data["temperature_K"], r.thermal.final_field)
         np.testing.assert_array_equal(meshio.read(cdir / "field_steady.vtu").point_data["temperature_K"],
-                                      r.steady_field_K)
+                                      r.thermal.steady_field)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import os
 import pathlib
 import shutil
@@ -40,19 +41,19 @@ def test_results_are_arrays(small):
     assert [r.id for r in results] == ["1", "10"]
     for r in results:
         assert r.ok, r.error
-        k = r.time_s.shape[0]
-        for arr in (r.time_s, r.T_max_C, r.T_mean_C, r.T_sensor_C):
+        k = r.thermal.time.shape[0]
+        for arr in (r.thermal.time, r.thermal.T_max, r.thermal.T_mean, r.thermal.T_sensor):
             assert arr.dtype == np.float64 and arr.shape == (k,)
-        assert np.all(np.diff(r.time_s) > 0)
-        assert np.all(r.T_max_C >= r.T_mean_C - 1e-9)
-        assert r.pulley_T_C.shape == (len(r.pulley_names), k)
-        assert r.final_field_K.shape == r.steady_field_K.shape == (r.mesh.num_nodes,)
-        assert r.mesh.triangles.shape == (r.mesh.num_triangles, 3)
+        assert np.all(np.diff(r.thermal.time) > 0)
+        assert np.all(r.thermal.T_max >= r.thermal.T_mean - 1e-9)
+        assert r.thermal.pulley_T.shape == (len(r.thermal.pulley_names), k)
+        assert r.thermal.final_field.shape == r.thermal.steady_field.shape == (r.thermal.mesh.num_nodes,)
+        assert r.thermal.mesh.triangles.shape == (r.thermal.mesh.num_triangles, 3)
         # The steady field's maximum is the reported steady temperature or close to it.
-        assert r.T_steady_C <= r.steady_field_K.max() - 273.15 + 1e-9
+        assert r.thermal.T_steady_sensor <= r.thermal.steady_field.max() + 1e-9
         assert r.losses.source == "given"
         assert r.losses.external_total() == pytest.approx(sum(table.case(r.id).given_losses.external.values()))
-    assert results[1].T_steady_C > results[0].T_steady_C  # 600 rpm and 90 N m run hotter than 300 rpm idle
+    assert results[1].thermal.T_steady_sensor > results[0].thermal.T_steady_sensor  # 600 rpm and 90 N m run hotter than 300 rpm idle
 
 
 def test_run_case_equals_run_table(small):
@@ -81,11 +82,11 @@ def test_python_equals_belt_sim_summary(small, tmp_path):
     assert rows[1:] == [vb.summary_row(table, r) for r in results]
     # And the same through the record helper, as numbers.
     records = vb.summary_records(table, results)
-    assert records[0]["T_steady_C"] == pytest.approx(results[0].T_steady_C, rel=1e-9)
+    assert records[0]["T_steady_C"] == pytest.approx((results[0].thermal.T_steady_sensor - 273.15), rel=1e-9)
     assert records[1]["P_int_W"] == pytest.approx(153.5)
     # The history file holds the arrays Python sees.
     hist = np.genfromtxt(out / "case_10" / "temperature.csv", delimiter=",", names=True)
-    assert hist["T_max_C"] == pytest.approx(results[1].T_max_C, rel=1e-9)
+    assert hist["T_max_C"] == pytest.approx((results[1].thermal.T_max - 273.15), rel=1e-9)
 
 
 def test_summary_records_are_the_typed_values(small, tmp_path):
@@ -99,9 +100,9 @@ def test_summary_records_are_the_typed_values(small, tmp_path):
         assert list(rec) == header
         assert rec == dict(vb.summary_values(table, r))
         assert rec["case"] == r.id and rec["status"] == "ok" and rec["error"] is None
-        assert rec["T_steady_C"] == r.T_steady_C and rec["T_hotspot_C"] == r.T_hotspot_C
-        assert rec["Pf_bar_W_m2"] == r.Pf_bar and rec["h_b_W_m2K"] == r.h_b
-        assert rec["P_int_W"] == r.losses.internal and rec["life_factor"] == r.life_factor
+        assert rec["T_steady_C"] == (r.thermal.T_steady_sensor - 273.15) and rec["T_hotspot_C"] == (r.thermal.T_steady_hotspot - 273.15)
+        assert rec["Pf_bar_W_m2"] == r.loads.Pf_bar and rec["h_b_W_m2K"] == r.loads.h_b
+        assert rec["P_int_W"] == r.losses.internal and rec["life_factor"] == r.life.life_factor
         for key in header:
             value = rec[key]
             if isinstance(value, float):
@@ -124,7 +125,7 @@ def test_write_results_and_plots(small, tmp_path):
     assert len(ax.patches) == 2 * 6
     ax.figure.savefig(tmp_path / "losses.png")
     r = results[1]
-    ax = plots.plot_section_field(r.mesh, values=r.steady_field_K, title="steady")
+    ax = plots.plot_section_field(r.thermal.mesh, values=r.thermal.steady_field, title="steady")
     ax.figure.savefig(tmp_path / "field.png")
     for name in ("rise.png", "losses.png", "field.png"):
         assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
@@ -135,12 +136,12 @@ def test_life_temperature_choice(small, tmp_path):
     table, results = small
     r = results[1]
     factor = lambda T_C: 2.0 ** (-(T_C - 40.0) / 10.0)  # noqa: E731  L/L_ref, T_ref 40 degC, dT_h 10 K
-    assert r.T_hotspot_C == pytest.approx(r.steady_field_K.max() - 273.15, abs=1e-9)
-    assert r.T_hotspot_C >= r.T_steady_C and r.T_hotspot_C > r.T_mean_steady_C
-    assert r.life_temperature == "hot_spot" and r.T_life_C == r.T_hotspot_C
-    assert r.life_factor == pytest.approx(factor(r.T_hotspot_C), rel=1e-12)
+    assert r.thermal.T_steady_hotspot == pytest.approx(r.thermal.steady_field.max(), abs=1e-9)
+    assert r.thermal.T_steady_hotspot >= r.thermal.T_steady_sensor and r.thermal.T_steady_hotspot > r.thermal.T_steady_mean
+    assert r.life.temperature == vb.LifeTemperature.HOT_SPOT and r.life.T_life == r.thermal.T_steady_hotspot
+    assert r.life.life_factor == pytest.approx(factor((r.thermal.T_steady_hotspot - 273.15)), rel=1e-12)
     rec = vb.summary_records(table, results)[1]
-    assert rec["life_temperature"] == "hot_spot" and rec["T_hotspot_C"] == pytest.approx(r.T_hotspot_C, rel=1e-9)
+    assert rec["life_temperature"] == "hot_spot" and rec["T_hotspot_C"] == pytest.approx((r.thermal.T_steady_hotspot - 273.15), rel=1e-9)
 
     (tmp_path / "s.yaml").write_text("drive: x.yaml\nsettings:\n  losses: given\n  life: {temperature: sensor}\ncases: []\n")
     opts = vb.read_settings(tmp_path / "s.yaml")
@@ -150,9 +151,9 @@ def test_life_temperature_choice(small, tmp_path):
     base = vb.read_settings(table.source_file)
     base.life.temperature = vb.LifeTemperature.SENSOR
     s = vb.run_case(table.case("10"), base)
-    assert s.life_temperature == "sensor"
-    assert s.life_factor == pytest.approx(factor(s.T_steady_C), rel=1e-12)
-    assert s.life_factor > r.life_factor
+    assert s.life.temperature == vb.LifeTemperature.SENSOR and s.life.T_life == s.thermal.T_steady_sensor
+    assert s.life.life_factor == pytest.approx(factor((s.thermal.T_steady_sensor - 273.15)), rel=1e-12)
+    assert s.life.life_factor > r.life.life_factor
 
     (tmp_path / "s.yaml").write_text("drive: x.yaml\nsettings:\n  life: {temperature: top}\ncases: []\n")
     with pytest.raises(vb.InvalidInputError, match=r"settings\.life\.temperature.*hot_spot, sensor, mean"):
@@ -208,7 +209,23 @@ cases:
     assert r.ok, r.error
     assert r.losses.source == "dynamics"
     assert r.losses.internal > 0 and all(v > 0 for v in r.losses.external)
-    assert isinstance(r.dynamics_report, str)
+    assert isinstance(r.losses.report, str)
+    # The mechanisms the dynamics computed add up to the losses handed to the loads stage.
+    lo = r.losses
+    assert lo.has_breakdown and lo.dynamics.status == vb.SteadyStatus.SETTLED
+    assert lo.friction.shape == lo.contact_damping.shape == (2,)
+    np.testing.assert_allclose(lo.friction + lo.contact_damping, lo.external, rtol=1e-12, atol=0)
+    assert lo.axial_damping + lo.bending_damping + lo.bending_hysteresis + lo.tension_hysteresis == pytest.approx(
+        lo.internal, rel=1e-12)
+    assert lo.input_power > lo.output_power > 0
+    # The layout stage installs the belt chain at the length-weighted mean of the loaded span tensions
+    # (slack span 300 N, + M/r = 5 N m / r_driven across the driven pulley; each wrap at the mean of its spans).
+    lay = r.layout
+    assert lay.rest_tension == 300.0 and lay.tensioner_angle == 0.0
+    path = lay.installed_layout
+    step = 5.0 / table.cases[0].drive.pulleys[1].radius
+    tight = path.span_lengths[1] + 0.5 * (path.wraps[0].arc_length + path.wraps[1].arc_length)
+    assert lay.installed_tension == pytest.approx(300.0 + step * tight / path.length, rel=1e-12)
     exe = belt_sim_path()
     if exe is None:
         pytest.skip("belt_sim not built (set VBELT_BELT_SIM)")
@@ -220,15 +237,36 @@ cases:
         rows = list(csv.reader(f))
     assert rows[1:] == [vb.summary_row(table, x) for x in results]
     # the belt at the end of the dynamics run, one row per node
-    b = r.belt_state
-    assert b.x.shape == (40,) and r.belt_state_pulleys == ["driving", "driven"]
+    b = r.losses.belt_state
+    assert b.x.shape == (40,) and r.losses.belt_state_pulleys == ["driving", "driven"]
     state = np.genfromtxt(out / "case_a" / "belt_state.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
     assert state.dtype.names == ("node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m",
                                  "contact_pulley", "normal_force_N", "friction_force_N", "slip_velocity_m_s")
     assert len(state) == 40 and np.all(state["node"] == np.arange(40))
     assert np.allclose(state["x_m"], b.x) and np.allclose(state["tension_N"], b.tension)
-    names = np.array([r.belt_state_pulleys[j] if j >= 0 else "" for j in b.contact_pulley])
+    names = np.array([r.losses.belt_state_pulleys[j] if j >= 0 else "" for j in b.contact_pulley])
     assert list(np.char.strip(state["contact_pulley"].astype(str))) == list(names)
+
+
+def test_stage_results_are_si_and_converted_once(small):
+    """The records hold SI values (K); the summary's degC columns are those values less 273.15."""
+    table, results = small
+    for r, rec in zip(results, vb.summary_records(table, results)):
+        t = r.thermal
+        assert t.ambient == pytest.approx(16.2 + 273.15, abs=1e-12)
+        assert t.T_sensor[0] == pytest.approx(t.ambient, abs=1e-9)
+        assert rec["T_mean_steady_C"] == t.T_steady_mean - 273.15
+        assert rec["T_steady_lumped_C"] == t.T_steady_lumped - 273.15
+        assert t.T_steady_lumped == t.ambient + r.loads.lumped_rise == t.ambient + t.lumped_rise
+        assert rec["T_max_transient_C"] == t.T_max_transient - 273.15 and t.T_max_transient == t.T_max.max()
+        assert rec["t_steady_s"] == t.t_steady and rec["coupling_dT_early_C"] == t.coupling_dT_early
+        assert rec["speed_rpm"] == r.inputs.speed_rpm == pytest.approx(r.inputs.driving_speed * 30 / math.pi, rel=1e-15)
+        assert rec["tensioner_angle_deg"] == pytest.approx(math.degrees(r.layout.tensioner_angle), rel=1e-15)
+        assert r.layout.tensioner_angle == r.layout.rest_layout.tensioner_angle
+        assert rec["belt_speed_m_s"] == r.loads.belt_speed and rec["alpha"] == r.loads.alpha
+        # given losses: totals only, no mechanisms
+        assert not r.losses.has_breakdown and r.losses.friction.shape == (0,) and math.isnan(r.losses.axial_damping)
+        assert r.losses.dynamics is None and r.losses.report == ""
 
 
 def test_results_carry_their_settings_and_the_build_its_revision(small):

@@ -49,7 +49,7 @@ def test_run_case_without_options_equals_belt_sim(tmp_path):
     results = [vb.run_case(table.case(i)) for i in IDS]
     for r in results:
         assert r.ok, r.error
-        assert r.losses.source == "dynamics" and "steady state solved" in r.dynamics_report
+        assert r.losses.source == "dynamics" and "steady state solved" in r.losses.report
     case_file = tmp_path / "cases_1_7.yaml"
     case_file.write_text(sub_table(TABLE4, IDS))
     out = tmp_path / "out"
@@ -82,7 +82,7 @@ def test_explicit_options_win():
                               element_size=1.5e-3)
     r = vb.run_case(table.case("7"), opts)
     assert r.ok, r.error
-    assert r.losses.source == "quasi_static" and r.time_s[-1] == pytest.approx(20.0)
+    assert r.losses.source == "quasi_static" and r.thermal.time[-1] == pytest.approx(20.0)
     [rt] = vb.run_table(vb.CaseTable(source_file=table.source_file, drive_file=table.drive_file,
                                      cases=[table.case("7")]), opts)
     assert vb.summary_row(table, rt) == vb.summary_row(table, r)

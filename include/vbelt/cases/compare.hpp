@@ -15,6 +15,6 @@ namespace vbelt::cases {
 /// difference; then the extreme case's steady temperature next to the
 /// paper's. `reference_file` is data/paper_reference.yaml or alike.
 std::string compare_report(const std::string& reference_file, const CaseTable& table,
-                           const std::vector<CaseResult>& results);
+                           const std::vector<CaseRecord>& results);
 
 }  // namespace vbelt::cases

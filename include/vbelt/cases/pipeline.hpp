@@ -21,6 +21,7 @@
 // pulley's pitch radius and face width (25 mm if not given).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,6 +31,7 @@
 #include <variant>
 #include <vector>
 
+#include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/progress.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/io/settings.hpp"
@@ -47,6 +49,57 @@ struct StageTiming {
   double seconds = 0.0;
 };
 
+// Stage results. Each stage returns its own result in SI units
+// (temperatures in K) and the next stages take the earlier results as
+// arguments; nothing is read back out of the CaseRecord. Conversion to
+// degC (summary.csv/json, temperature.csv, the console) happens only
+// where the results are written (summary_values, write_results).
+//
+//   stage     result         takes
+//   layout    LayoutResult   the case
+//   capacity  (a check)      LayoutResult
+//   losses    LossResult     LayoutResult (its Installation to the dynamics)
+//   loads     LoadResult     LayoutResult, LossResult, the section mesh
+//   thermal   ThermalResult  LayoutResult, LossResult, LoadResult, the mesh
+//   life      LifeResult     ThermalResult
+
+/// The case's operating point as given (SI units).
+struct CaseInputs {
+  double driving_speed = 0.0;                 ///< driving pulley speed Ω [rad/s]
+  std::map<std::string, double> load_torque;  ///< per driven pulley (0 if not given) [N m]
+  double tension = 0.0;                       ///< the case's tension value [N], meaning below
+  TensionMeaning tension_meaning = TensionMeaning::SlackSpan;
+  double speed_rpm() const;                   ///< Ω in rpm (summary.csv's unit)
+};
+
+/// The losses stage's result: the power losses handed to the loads stage
+/// (the PowerLosses part: per-pulley external, internal [W], source) and,
+/// where the source computes them, the mechanisms they are made of [W].
+/// Source "dynamics": friction and contact damping per pulley (external =
+/// their sum), axial and bending dampers and the hysteresis model (internal
+/// = their sum), the arm loss and the energy balance; "quasi_static":
+/// creep (friction) per pulley, the two hysteresis terms, dampers 0;
+/// "given": totals only (vectors empty, scalars NaN).
+struct LossResult : losses::PowerLosses {
+  std::vector<double> friction;           ///< friction (creep) loss per pulley [W]
+  std::vector<double> contact_damping;    ///< normal contact damper loss per pulley [W]
+  double axial_damping = std::nan("");     ///< belt axial damper [W]
+  double bending_damping = std::nan("");   ///< belt bending damper [W]
+  double bending_hysteresis = std::nan(""); ///< hysteresis model, curvature cycles [W]
+  double tension_hysteresis = std::nan(""); ///< hysteresis model, strain cycles [W]
+  double arm_loss = std::nan("");          ///< tensioner pivot friction and stops [W] (not a belt heat source)
+  double input_power = std::nan("");       ///< driving power [W] (dynamics)
+  double output_power = std::nan("");      ///< Σ load power [W] (dynamics)
+  double energy_residual = std::nan("");   ///< energy balance residual of the dynamics [W]
+  std::string report;                      ///< status, revolutions, steps, residual (dynamics source)
+  std::optional<dynamics::DynamicsReport> dynamics;  ///< the dynamics' run report (dynamics source)
+  /// The belt at the end of the dynamics run (empty for the other loss
+  /// sources); its contact_pulley indexes belt_state_pulleys.
+  dynamics::BeltState belt_state;
+  std::vector<std::string> belt_state_pulleys;
+  bool has_breakdown() const { return !friction.empty(); }
+};
+
 /// The loads stage's result: the case's equivalent thermal loads
 /// (docs/model/loads.md), SI units. The thermal stage takes it as input.
 struct LoadResult {
@@ -58,50 +111,56 @@ struct LoadResult {
   double lumped_rise = 0.0;    ///< steady lumped balance (eq. 2): rise over ambient [K]
 };
 
-struct CaseResult {
+/// The thermal stage's result, temperatures in K. Three steady temperatures
+/// of the direct steady field: at the sensor (the top-surface point the
+/// rig's infrared sensor reads), the hot spot (hottest node), the area mean.
+struct ThermalResult {
+  double ambient = 0.0;                      ///< ambient temperature T_a [K]
+  double T_steady_sensor = 0.0;              ///< steady temperature at the sensor point [K]
+  double T_steady_hotspot = 0.0;             ///< steady hot spot: max over the nodes [K]
+  double T_steady_mean = 0.0;                ///< steady area mean ∫T dA / A [K]
+  double lumped_rise = 0.0;                  ///< steady lumped balance (eq. 2): rise over ambient [K]
+  double T_steady_lumped() const { return ambient + lumped_rise; }  ///< [K]
+  double T_max_transient = 0.0;              ///< max of the transient's hot spot history [K]
+  double t_steady = 0.0;                     ///< time to the steady band [s] (NaN if not reached)
+  double coupling_dT_early = 0.0;            ///< max |T_coupled − T_uncoupled| at the sensor over 0..early_window [K]
+  std::vector<double> time;                  ///< transient sample times [s]
+  std::vector<double> T_max, T_mean, T_sensor;  ///< histories: hot spot, area mean, sensor [K]
+  std::vector<std::string> pulley_names;     ///< coupled pulleys (empty when uncoupled)
+  std::vector<std::vector<double>> pulley_T; ///< per pulley, history of its lumped temperature [K]
+  std::vector<double> final_field;           ///< nodal field at the end of the transient [K]
+  std::vector<double> steady_field;          ///< direct steady field [K]
+  std::vector<double> snapshot_time;         ///< times of the field snapshots [s], increasing
+  std::vector<std::vector<double>> snapshot_field;  ///< field at each snapshot time [K]; last = final_field
+  std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
+};
+
+/// The life stage's result (docs/model/life.md).
+struct LifeResult {
+  life::LifeTemperature temperature = life::LifeTemperature::HotSpot;  ///< which temperature life rates
+  double T_life = 0.0;                       ///< the steady temperature the life rates [K]
+  double life_factor = 0.0;                  ///< L(T_life)/L_ref [-]
+  double consumed_transient = 0.0;           ///< Miner damage of the same temperature's history [-]
+};
+
+/// One case: the inputs, the settings, each stage's result, the outcome.
+/// The results of the stages after failed_stage are default-constructed.
+struct CaseRecord {
   std::string id;
   bool ok = false;
   std::string error;                         ///< message when !ok (stage named)
   std::string failed_stage;
   PipelineOptions options;                   ///< the settings the case ran with (summary.json records them)
-  // inputs
-  double speed_rpm = 0.0;
-  std::map<std::string, double> torque_Nm;   ///< per driven pulley
-  double tension_N = 0.0;
-  double tensioner_angle_deg = 0.0;
-  // losses
-  losses::PowerLosses losses;
-  // loads
-  double alpha = 0.0, Pf_bar = 0.0, Ph_bar = 0.0, h_b = 0.0, belt_speed = 0.0;
-  // thermal (°C for temperatures). Three steady temperatures of the direct
-  // steady field: at the sensor (the top-surface point the rig's infrared
-  // sensor reads), the hot spot (hottest node) and the area mean.
-  double T_steady_C = 0.0;                   ///< steady temperature at the sensor point
-  double T_hotspot_C = 0.0;                  ///< steady hot spot: max over the nodes
-  double T_mean_steady_C = 0.0;              ///< steady area mean ∫T dA / A
-  double t_steady_s = 0.0, T_max_transient_C = 0.0;
-  double T_steady_lumped_C = 0.0;            ///< steady lumped balance (eq. 2)
-  double coupling_dT_early_C = 0.0;          ///< max |T_coupled − T_uncoupled| over 0..early_window
-  std::vector<double> time_s, T_max_C, T_mean_C, T_sensor_C;
-  std::vector<std::string> pulley_names;
-  std::vector<std::vector<double>> pulley_T_C;  ///< per pulley, when coupled
-  std::vector<double> final_field_K;         ///< nodal field at the end of the transient [K]
-  std::vector<double> steady_field_K;        ///< direct steady field [K]
-  std::vector<double> snapshot_time_s;       ///< times of the field snapshots [s], increasing
-  std::vector<std::vector<double>> snapshot_field_K;  ///< field at each snapshot time [K]; last = final_field_K
-  std::shared_ptr<const thermal::Mesh> mesh; ///< the section mesh the fields live on
-  // life
-  std::string life_temperature;              ///< which temperature life rates: hot_spot, sensor or mean
-  double T_life_C = 0.0;                     ///< the steady temperature the life rates
-  double life_factor = 0.0;                  ///< L(T_life)/L_ref
-  double consumed_life_transient = 0.0;      ///< Miner damage of the same temperature's history [-]
+  CaseInputs inputs;
+  LayoutResult layout;
+  LossResult losses;
+  LoadResult loads;
+  ThermalResult thermal;
+  LifeResult life;
   std::vector<StageTiming> timings;
-  std::string dynamics_report;               ///< status, revolutions, steps, residual (dynamics source)
-  /// The belt at the end of the dynamics run (empty for the other loss
-  /// sources); its contact_pulley indexes belt_state_pulleys.
-  dynamics::BeltState belt_state;
-  std::vector<std::string> belt_state_pulleys;
 };
+/// The former name of CaseRecord.
+using CaseResult = CaseRecord;
 
 /// Progress callback: (case id, stage, elapsed seconds since the case started).
 using Progress = std::function<void(const std::string&, const std::string&, double)>;
@@ -114,13 +173,13 @@ using StageProgress = std::function<void(const std::string&, const ProgressInfo&
 
 /// Run one case; never throws for case failures (they are reported in the
 /// result), only for invalid options.
-CaseResult run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {},
+CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {},
                     const StageProgress& stage_progress = {});
 
 /// Run all cases with `jobs` threads; results in table order, identical to a
 /// serial run. Both callbacks are serialised (never called concurrently). With jobs > 1 the cases start in descending order of
 /// case_cost_estimate(), so the longest ones do not start last.
-std::vector<CaseResult> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
+std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
                                   const Progress& progress = {}, const StageProgress& stage_progress = {});
 
 /// Relative cost of a case's dynamics run, for scheduling: its speed times
@@ -138,15 +197,15 @@ std::vector<std::string> summary_header(const CaseTable& table);
 /// summary_header(table) (same order): summary.csv formats them
 /// (summary_row), summary.json writes the numbers as they are (non-finite
 /// → null).
-std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseResult& r);
+std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable& table, const CaseRecord& r);
 /// summary_values formatted for summary.csv: numbers by io::number, empty as "".
-std::vector<std::string> summary_row(const CaseTable& table, const CaseResult& r);
+std::vector<std::string> summary_row(const CaseTable& table, const CaseRecord& r);
 
 /// Write summary.csv, summary.json and case_<id>/{temperature.csv, losses.csv,
 /// belt_state.csv, field.vtu (final field), field_steady.vtu, field_NNNN.vtu +
 /// field.pvd (the transient's snapshots as a ParaView time series)} into `dir`
 /// (each file atomically; field.pvd after the files it lists). Failed cases
 /// get no case files.
-void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseResult>& results);
+void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results);
 
 }  // namespace vbelt::cases

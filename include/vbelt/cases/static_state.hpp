@@ -1,28 +1,45 @@
-// vbeltcore — the drive at rest under a case's installed tension.
+// vbeltcore — the pipeline's layout stage: the drive at rest under a case's
+// tension, solved once per case (layout::installed_state, one definition of
+// the installed tension; docs/model/layout.md).
 //
-// At rest every span carries the same tension T (no load, no friction
-// losses). The tensioner arm angle is solved so that the path length equals
-// the belt stretched under T: L(θ) = L0 (1 + T/EA) (docs/model/layout.md). The case's
-// tension value is read according to its meaning:
-//   slack_span, installed:  T = value (at rest the slack span carries the
-//                           installed tension the tensioner maintains);
-//   hub_force:              |F_hub| = 2 T sin(θ_t/2) on the tensioner pulley,
-//                           solved for T by fixed-point iteration on θ_t.
+// At rest every span carries the same tension T_r (no load, no friction
+// losses); the tensioner arm angle is solved so that the path length equals
+// the belt stretched under it: L(θ) = L0 (1 + T_r/EA). The case's tension
+// value is read according to its meaning:
+//   slack_span, installed:  T_r = value (at rest the slack span carries the
+//                           tension the tensioner maintains);
+//   hub_force:              |F_hub| = 2 T_r sin(θ_t/2) on the tensioner pulley,
+//                           solved for T_r by fixed-point iteration on θ_t.
+// The belt-chain dynamics is installed at T_i (= T_r, except for slack_span:
+// the length-weighted mean of the loaded span tensions, so that the loaded
+// running belt keeps the installed belt's length) on the layout under T_i.
+// The capacity check, the loads and the thermal stage use the rest layout.
 #pragma once
 
+#include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/layout/case.hpp"
 #include "vbelt/layout/layout.hpp"
 
 namespace vbelt::cases {
 
-struct StaticState {
-  double span_tension = 0.0;  ///< uniform span tension at rest [N]
-  layout::Layout layout;      ///< geometry at rest (tensioner solved, if any)
-  double target_length = 0.0; ///< stretched belt length solved for [m]
+/// The layout stage's result, SI units.
+struct LayoutResult {
+  double rest_tension = 0.0;        ///< uniform span tension at rest T_r [N]
+  layout::Layout rest_layout;       ///< geometry at rest under T_r (tensioner solved, if any)
+  double target_length = 0.0;       ///< stretched belt length the rest layout closes, L0 (1 + T_r/EA) [m]
+  double tensioner_angle = 0.0;     ///< arm angle of the rest layout [rad] (0 without a tensioner arm)
+  double installed_tension = 0.0;   ///< uniform tension the belt chain is installed at, T_i [N]
+  layout::Layout installed_layout;  ///< geometry under T_i (the rest layout when T_i = T_r or without an arm)
+  /// The hand-over to the dynamics (dynamics::run on a solved installation).
+  dynamics::Installation installation() const { return {installed_layout, installed_tension}; }
 };
+/// The former name of LayoutResult.
+using StaticState = LayoutResult;
 
-/// Layout at rest; throws InvalidInput (naming the case) if the belt cannot
-/// close within the tensioner's travel at this tension.
-StaticState static_state(const Case& c);
+/// The layout stage of a case; throws InvalidInput (naming the case) if the
+/// belt cannot close within the tensioner's travel at this tension.
+LayoutResult solve_layout(const Case& c);
+/// The former name of solve_layout.
+inline LayoutResult static_state(const Case& c) { return solve_layout(c); }
 
 }  // namespace vbelt::cases

@@ -63,6 +63,7 @@
 #include "vbelt/core/progress.hpp"
 #include "vbelt/layout/case.hpp"
 #include "vbelt/layout/drive.hpp"
+#include "vbelt/layout/layout.hpp"
 #include "vbelt/losses/power_losses.hpp"
 
 namespace vbelt::dynamics {
@@ -308,6 +309,18 @@ struct DynamicsResult {
 /// contact_decay_length (see DynamicsResult) of a drive at tension T [N].
 double contact_decay_length(const Drive& drive, double tension);
 
+/// The rest layout the belt chain is installed on and its uniform installed
+/// tension (layout::installed_state, docs/model/layout.md): the
+/// pipeline's layout stage solves it once per case and hands it over.
+struct Installation {
+  layout::Layout layout;  ///< geometry under `tension` (tensioner solved, if any)
+  double tension = 0.0;   ///< uniform installed tension T_i [N]
+};
+
+/// The installation of `drive` at the operating point's tension and meaning
+/// (layout::installed_state); the overloads below without one solve it so.
+Installation installation(const Drive& drive, const OperatingPoint& op);
+
 /// Run the drive from rest at the operating point to steady state.
 /// Throws InvalidInput for bad options or inputs, SolverError when the
 /// integrator fails (message: what failed, at what time, what to try).
@@ -315,6 +328,11 @@ double contact_decay_length(const Drive& drive, double tension);
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 /// Same, for a case (its drive, speed, torques and tension).
 DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {});
+/// Same, on a solved installation of this operating point (its layout and
+/// tension replace the solve; op.tension still sets the slack span of the
+/// loaded start profile and of the tensioner preload).
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                        const DynamicsOptions& options = {});
 
 /// Steady running state solved directly, without time stepping: the same
 /// chain, elements, contact and friction laws in an Eulerian description
@@ -332,10 +350,15 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 /// Same, for a case.
 DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options = {});
+/// Same, on a solved installation of this operating point (see simulate).
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                            const DynamicsOptions& options = {});
 
 /// simulate() or solve_steady() by options.method.
 DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 DynamicsResult run(const cases::Case& c, const DynamicsOptions& options = {});
+DynamicsResult run(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                   const DynamicsOptions& options = {});
 
 /// Operating point of a case.
 OperatingPoint operating_point(const cases::Case& c);

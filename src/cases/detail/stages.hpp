@@ -1,5 +1,7 @@
 // Private: the pipeline's stages, each in its own file so that each stage's
-// library (dynamics, losses, thermal) stays out of the others' translation units.
+// library (dynamics, losses, thermal) stays out of the others' translation
+// units. Each stage returns its result (SI units) and takes the earlier
+// stages' results as arguments.
 #pragma once
 
 #include <memory>
@@ -14,25 +16,30 @@ namespace vbelt::cases::detail {
 /// stage_capacity.cpp); throws InvalidInput naming the case, the pulley, the
 /// needed and the available tension ratio if the loads exceed the friction
 /// capacity.
-void check_capacity(const Case& c, const StaticState& st);
-/// Power losses from the dynamics, the quasi-static theory or the case's
-/// given values (`progress` forwarded to the dynamics); `report` receives the dynamics' run summary and `state` (if
-/// given) the belt at its end (if run).
-losses::PowerLosses compute_losses(const Case& c, const StaticState& st, const PipelineOptions& o,
-                                   std::string& report, dynamics::BeltState* state = nullptr,
-                                   const ProgressCallback& progress = {});
+void check_capacity(const Case& c, const LayoutResult& lay);
+/// Power losses from the dynamics (on the layout stage's installation), the
+/// quasi-static theory or the case's given values (`progress` forwarded to
+/// the dynamics).
+LossResult compute_losses(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
+                          const ProgressCallback& progress = {});
+/// Throws SolverError if the dynamics ran and did not settle (the result
+/// keeps its report and belt state for the failed case's record).
+void check_settled(const LossResult& l);
 /// The belt's cross-section mesh (settings element_size, element_order).
 std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineOptions& o);
 /// Equivalent thermal loads of the losses on the section `mesh`.
-LoadResult compute_loads(const Case& c, const StaticState& st, const PipelineOptions& o,
+LoadResult compute_loads(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                          const losses::PowerLosses& power, const thermal::Mesh& mesh);
 /// Transient + steady FEM on `mesh` under `loads`, with or without pulley
-/// coupling (fills the thermal fields of r; reads nothing back from r).
-void compute_temperature(const Case& c, const StaticState& st, const PipelineOptions& o,
-                         const losses::PowerLosses& power, const LoadResult& loads, const thermal::Mesh& mesh,
-                         CaseResult& r, const ProgressCallback& progress = {});
+/// coupling.
+ThermalResult compute_temperature(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
+                                  const losses::PowerLosses& power, const LoadResult& loads,
+                                  std::shared_ptr<const thermal::Mesh> mesh, const ProgressCallback& progress = {});
+/// Throws SolverError if settings.settle asks for the steady band and the
+/// transient of `t` did not reach it.
+void check_settled(const ThermalResult& t, const PipelineOptions& o);
 /// The case's fields in `case_dir` (each atomically): field.vtu (final),
 /// field_steady.vtu, field_NNNN.vtu per snapshot and field.pvd listing them.
-void write_field(const std::string& case_dir, const CaseResult& r);
+void write_field(const std::string& case_dir, const ThermalResult& t);
 
 }  // namespace vbelt::cases::detail

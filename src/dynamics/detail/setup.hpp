@@ -23,6 +23,10 @@ struct Setup {
 };
 
 /// Build the chain model and its initial state (belt at rest on the layout).
+/// `installed`: the rest layout and installed tension (dynamics::installation).
+void setup_drive(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                 const DynamicsOptions& o, Setup& S);
+/// Same, solving the installation from the operating point.
 void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S);
 
 /// Throw InvalidInput unless the drive and the operating point are usable.

@@ -80,7 +80,7 @@ bool same(const FieldDescriptor<S>& f, const S& a, const S& b) {
 /// case run with `o`, written as a case file and read back.
 cases::PipelineOptions round_trip(const cases::PipelineOptions& o, const std::string& tag) {
   const auto table = io::load_case_table(data_file("two_cases.yaml"));
-  cases::CaseResult r;
+  cases::CaseRecord r;
   r.id = "x";
   r.ok = false;
   r.error = "not run";

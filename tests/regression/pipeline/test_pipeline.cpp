@@ -16,6 +16,7 @@
 
 #include "../../support/vtu_reader.hpp"
 #include "vbelt/cases/pipeline.hpp"
+#include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
 #include "vbelt/io/yaml_input.hpp"
@@ -24,6 +25,13 @@
 using namespace vbelt;
 
 namespace {
+
+// The records hold K; the summary columns and these checks speak degC.
+double C(double kelvin) { return units::to_celsius(kelvin); }
+std::vector<double> Cv(std::vector<double> kelvin) {
+  for (double& v : kelvin) v = units::to_celsius(v);
+  return kelvin;
+}
 
 std::string data(const std::string& name) { return std::string(VBELT_SOURCE_DIR) + "/tests/data/" + name; }
 
@@ -44,7 +52,7 @@ void expect_no_temporaries(const std::filesystem::path& dir) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
 
-std::size_t check_field_series(const std::filesystem::path& cdir, const cases::CaseResult& r) {
+std::size_t check_field_series(const std::filesystem::path& cdir, const cases::CaseRecord& r) {
   const auto entries = vtu_test::read_pvd((cdir / "field.pvd").string());
   std::vector<double> times;
   std::string last_file;
@@ -63,7 +71,7 @@ std::size_t check_field_series(const std::filesystem::path& cdir, const cases::C
     last_file = e.file;
     // Every snapshot decodes to a field of the mesh's size.
     const auto T = vtu_test::values<double>(vtu_test::read_vtu((cdir / e.file).string()).arrays.at("temperature_K"));
-    EXPECT_EQ(T.size(), r.mesh->num_nodes());
+    EXPECT_EQ(T.size(), r.thermal.mesh->num_nodes());
   }
   if (times.empty()) {
     ADD_FAILURE() << "no transient entries in " << cdir / "field.pvd";
@@ -71,13 +79,13 @@ std::size_t check_field_series(const std::filesystem::path& cdir, const cases::C
   }
   EXPECT_EQ(entries.size(), 2 * times.size());
   EXPECT_EQ(times.front(), 0.0);
-  EXPECT_EQ(times.back(), r.time_s.back());
+  EXPECT_EQ(times.back(), r.thermal.time.back());
   const auto last = vtu_test::read_vtu((cdir / last_file).string());
-  EXPECT_EQ(vtu_test::values<double>(last.arrays.at("temperature_K")), r.final_field_K);
+  EXPECT_EQ(vtu_test::values<double>(last.arrays.at("temperature_K")), r.thermal.final_field);
   const auto final_vtu = vtu_test::read_vtu((cdir / "field.vtu").string());
-  EXPECT_EQ(vtu_test::values<double>(final_vtu.arrays.at("temperature_K")), r.final_field_K);
+  EXPECT_EQ(vtu_test::values<double>(final_vtu.arrays.at("temperature_K")), r.thermal.final_field);
   const auto steady = vtu_test::read_vtu((cdir / "field_steady.vtu").string());
-  EXPECT_EQ(vtu_test::values<double>(steady.arrays.at("temperature_K")), r.steady_field_K);
+  EXPECT_EQ(vtu_test::values<double>(steady.arrays.at("temperature_K")), r.thermal.steady_field);
   return times.size();
 }
 
@@ -105,13 +113,13 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
       EXPECT_TRUE(std::isfinite(v) && row[i] != "nan") << header[i] << " = " << row[i] << " (case " << r.id << ")";
     }
     // The belt warms up from ambient and settles above it; higher load, hotter belt.
-    EXPECT_GT(r.T_steady_C, 16.2 + 5.0);
-    EXPECT_NEAR(r.T_sensor_C.front(), 16.2, 1e-9);
-    EXPECT_NEAR(r.T_sensor_C.back(), r.T_steady_C, std::max(0.5, 0.01 * (r.T_steady_C - 16.2)) + 1e-9);
-    EXPECT_GE(r.time_s.back(), 300.0);
-    EXPECT_GT(r.life_factor, 0.0);
+    EXPECT_GT(C(r.thermal.T_steady_sensor), 16.2 + 5.0);
+    EXPECT_NEAR(Cv(r.thermal.T_sensor).front(), 16.2, 1e-9);
+    EXPECT_NEAR(Cv(r.thermal.T_sensor).back(), C(r.thermal.T_steady_sensor), std::max(0.5, 0.01 * (C(r.thermal.T_steady_sensor) - 16.2)) + 1e-9);
+    EXPECT_GE(r.thermal.time.back(), 300.0);
+    EXPECT_GT(r.life.life_factor, 0.0);
   }
-  EXPECT_GT(results[1].T_steady_C, results[0].T_steady_C);
+  EXPECT_GT(C(results[1].thermal.T_steady_sensor), C(results[0].thermal.T_steady_sensor));
   // P_ext_total is the sum of the per-pulley values.
   EXPECT_NEAR(results[1].losses.external_total(), 39.26 + 0.16 + 0.92 + 7.63 + 17.53, 1e-12);
 
@@ -146,10 +154,10 @@ TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
   cases::write_results(dir.string(), table, results);
   for (const auto& r : results) {
     ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_EQ(r.time_s.size(), 31u);
+    ASSERT_EQ(r.thermal.time.size(), 31u);
     // 30 steps, 10 intervals: every 3rd step, t = 0, 6, ..., 60 s.
     EXPECT_EQ(check_field_series(dir / ("case_" + r.id), r), 11u);
-    EXPECT_EQ(r.snapshot_time_s, (std::vector<double>{0, 6, 12, 18, 24, 30, 36, 42, 48, 54, 60}));
+    EXPECT_EQ(r.thermal.snapshot_time, (std::vector<double>{0, 6, 12, 18, 24, 30, 36, 42, 48, 54, 60}));
   }
   expect_no_temporaries(dir);
 }
@@ -164,7 +172,7 @@ TEST(Pipeline, ParallelEqualsSerial) {
   ASSERT_EQ(serial.size(), parallel.size());
   for (std::size_t i = 0; i < serial.size(); ++i) {
     EXPECT_EQ(cases::summary_row(table, serial[i]), cases::summary_row(table, parallel[i]));
-    EXPECT_EQ(serial[i].T_sensor_C, parallel[i].T_sensor_C);
+    EXPECT_EQ(serial[i].thermal.T_sensor, parallel[i].thermal.T_sensor);
   }
 }
 
@@ -206,7 +214,7 @@ TEST(Pipeline, BadCaseFailsAlone) {
 }
 
 // summary.json holds the typed results themselves: every number is the
-// CaseResult field bit for bit (no rounding through the CSV text), the keys
+// CaseRecord value bit for bit (no rounding through the CSV text), the keys
 // are summary.csv's columns in order, text stays text, and a failed case's
 // missing columns are null.
 TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
@@ -250,19 +258,19 @@ TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
       }
     }
     EXPECT_EQ(c.at("case").get<std::string>(), r.id);
-    EXPECT_EQ(c.at("speed_rpm").get<double>(), r.speed_rpm);
-    EXPECT_EQ(c.at("tension_N").get<double>(), r.tension_N);
+    EXPECT_EQ(c.at("speed_rpm").get<double>(), r.inputs.speed_rpm());
+    EXPECT_EQ(c.at("tension_N").get<double>(), r.inputs.tension);
     if (r.ok) {
       EXPECT_EQ(n_numbers, header.size() - 4) << r.id;  // all but case, status, life_temperature, error
       EXPECT_EQ(c.at("status"), "ok");
-      EXPECT_EQ(c.at("T_steady_C").get<double>(), r.T_steady_C);
-      EXPECT_EQ(c.at("T_hotspot_C").get<double>(), r.T_hotspot_C);
-      EXPECT_EQ(c.at("Pf_bar_W_m2").get<double>(), r.Pf_bar);
-      EXPECT_EQ(c.at("h_b_W_m2K").get<double>(), r.h_b);
+      EXPECT_EQ(c.at("T_steady_C").get<double>(), C(r.thermal.T_steady_sensor));
+      EXPECT_EQ(c.at("T_hotspot_C").get<double>(), C(r.thermal.T_steady_hotspot));
+      EXPECT_EQ(c.at("Pf_bar_W_m2").get<double>(), r.loads.Pf_bar);
+      EXPECT_EQ(c.at("h_b_W_m2K").get<double>(), r.loads.h_b);
       EXPECT_EQ(c.at("P_int_W").get<double>(), r.losses.internal);
-      EXPECT_EQ(c.at("life_factor").get<double>(), r.life_factor);
-      EXPECT_EQ(c.at("consumed_life_transient").get<double>(), r.consumed_life_transient);
-      EXPECT_EQ(c.at("life_temperature"), r.life_temperature);
+      EXPECT_EQ(c.at("life_factor").get<double>(), r.life.life_factor);
+      EXPECT_EQ(c.at("consumed_life_transient").get<double>(), r.life.consumed_transient);
+      EXPECT_EQ(c.at("life_temperature"), std::string(life::to_string(r.life.temperature)));
       EXPECT_TRUE(c.at("error").is_null());
     } else {
       EXPECT_EQ(c.at("status"), "failed");
@@ -293,17 +301,17 @@ TEST(Pipeline, ZeroContactConductanceIsTheUncoupledModel) {
   opts.pulley_coupling = false;
   const auto uncoupled = cases::run_case(table.cases[1], opts);
   ASSERT_TRUE(coupled.ok && uncoupled.ok);
-  EXPECT_NEAR(coupled.T_steady_C, uncoupled.T_steady_C, 1e-9);
-  ASSERT_EQ(coupled.T_sensor_C.size(), uncoupled.T_sensor_C.size());
-  for (std::size_t i = 0; i < coupled.T_sensor_C.size(); ++i)
-    EXPECT_NEAR(coupled.T_sensor_C[i], uncoupled.T_sensor_C[i], 1e-9);
+  EXPECT_NEAR(coupled.thermal.T_steady_sensor, uncoupled.thermal.T_steady_sensor, 1e-9);
+  ASSERT_EQ(coupled.thermal.T_sensor.size(), uncoupled.thermal.T_sensor.size());
+  for (std::size_t i = 0; i < coupled.thermal.T_sensor.size(); ++i)
+    EXPECT_NEAR(coupled.thermal.T_sensor[i], uncoupled.thermal.T_sensor[i], 1e-9);
   // With contact the pulleys, which take (1 − α) of the friction heat, warm
   // the belt: the coupled steady state is hotter for this loaded case.
   opts.pulley_coupling = true;
   opts.contact_conductance = 500.0;
   const auto with_contact = cases::run_case(table.cases[1], opts);
   ASSERT_TRUE(with_contact.ok);
-  EXPECT_GT(with_contact.coupling_dT_early_C, 0.0);
+  EXPECT_GT(with_contact.thermal.coupling_dT_early, 0.0);
 }
 
 TEST(Pipeline, SettingsErrorsNameTheKey) {
@@ -341,11 +349,11 @@ TEST(Pipeline, SteadyDynamicsEndToEnd) {
     EXPECT_EQ(r.losses.source, "dynamics");
     for (double p : r.losses.external) EXPECT_TRUE(std::isfinite(p) && p > 0.0) << r.id;
     EXPECT_GT(r.losses.internal, 0.0);
-    EXPECT_NE(r.dynamics_report.find("steady state solved"), std::string::npos) << r.dynamics_report;
-    EXPECT_EQ(r.belt_state.x.size(), static_cast<std::size_t>(std::ceil(3.532 / 3e-3)));
+    EXPECT_NE(r.losses.report.find("steady state solved"), std::string::npos) << r.losses.report;
+    EXPECT_EQ(r.losses.belt_state.x.size(), static_cast<std::size_t>(std::ceil(3.532 / 3e-3)));
   }
   EXPECT_GT(results[1].losses.external_total(), 2.0 * results[0].losses.external_total());
-  EXPECT_GT(results[1].T_steady_C, results[0].T_steady_C);
+  EXPECT_GT(C(results[1].thermal.T_steady_sensor), C(results[0].thermal.T_steady_sensor));
 }
 
 // settings.dynamics.method and steady_node_spacing from the case file; a
@@ -450,15 +458,15 @@ TEST(Pipeline, LifeRatesTheChosenTemperature) {
 
   const auto hot = cases::run_case(c, opts);
   ASSERT_TRUE(hot.ok) << hot.error;
-  const double field_max = *std::max_element(hot.steady_field_K.begin(), hot.steady_field_K.end()) - 273.15;
-  const double field_min = *std::min_element(hot.steady_field_K.begin(), hot.steady_field_K.end()) - 273.15;
-  EXPECT_NEAR(hot.T_hotspot_C, field_max, 1e-9);
-  EXPECT_GE(hot.T_hotspot_C, hot.T_steady_C);
-  EXPECT_GT(hot.T_hotspot_C, hot.T_mean_steady_C);
-  EXPECT_GT(hot.T_mean_steady_C, field_min);
-  EXPECT_EQ(hot.life_temperature, "hot_spot");
-  EXPECT_NEAR(hot.life_factor, factor(hot.T_hotspot_C), 1e-12 * factor(hot.T_hotspot_C));
-  EXPECT_NEAR(hot.consumed_life_transient, damage(hot.time_s, hot.T_max_C), 1e-9 * hot.consumed_life_transient);
+  const double field_max = *std::max_element(hot.thermal.steady_field.begin(), hot.thermal.steady_field.end()) - 273.15;
+  const double field_min = *std::min_element(hot.thermal.steady_field.begin(), hot.thermal.steady_field.end()) - 273.15;
+  EXPECT_NEAR(C(hot.thermal.T_steady_hotspot), field_max, 1e-9);
+  EXPECT_GE(C(hot.thermal.T_steady_hotspot), C(hot.thermal.T_steady_sensor));
+  EXPECT_GT(C(hot.thermal.T_steady_hotspot), C(hot.thermal.T_steady_mean));
+  EXPECT_GT(C(hot.thermal.T_steady_mean), field_min);
+  EXPECT_EQ(std::string(life::to_string(hot.life.temperature)), "hot_spot");
+  EXPECT_NEAR(hot.life.life_factor, factor(C(hot.thermal.T_steady_hotspot)), 1e-12 * factor(C(hot.thermal.T_steady_hotspot)));
+  EXPECT_NEAR(hot.life.consumed_transient, damage(hot.thermal.time, Cv(hot.thermal.T_max)), 1e-9 * hot.life.consumed_transient);
 
   // From the case file: temperature: sensor.
   const auto path = (std::filesystem::temp_directory_path() / "vbelt_life_temperature.yaml").string();
@@ -467,18 +475,18 @@ TEST(Pipeline, LifeRatesTheChosenTemperature) {
   ASSERT_EQ(opts.life.temperature, life::LifeTemperature::Sensor);
   const auto sensor = cases::run_case(c, opts);
   ASSERT_TRUE(sensor.ok) << sensor.error;
-  EXPECT_EQ(sensor.life_temperature, "sensor");
-  EXPECT_NEAR(sensor.T_steady_C, hot.T_steady_C, 1e-12);
-  EXPECT_NEAR(sensor.life_factor, factor(sensor.T_steady_C), 1e-12 * factor(sensor.T_steady_C));
-  EXPECT_NEAR(sensor.consumed_life_transient, damage(sensor.time_s, sensor.T_sensor_C),
-              1e-9 * sensor.consumed_life_transient);
-  EXPECT_GT(sensor.life_factor, hot.life_factor);  // the sensor is cooler than the hot spot
+  EXPECT_EQ(std::string(life::to_string(sensor.life.temperature)), "sensor");
+  EXPECT_NEAR(C(sensor.thermal.T_steady_sensor), C(hot.thermal.T_steady_sensor), 1e-12);
+  EXPECT_NEAR(sensor.life.life_factor, factor(C(sensor.thermal.T_steady_sensor)), 1e-12 * factor(C(sensor.thermal.T_steady_sensor)));
+  EXPECT_NEAR(sensor.life.consumed_transient, damage(sensor.thermal.time, Cv(sensor.thermal.T_sensor)),
+              1e-9 * sensor.life.consumed_transient);
+  EXPECT_GT(sensor.life.life_factor, hot.life.life_factor);  // the sensor is cooler than the hot spot
 
   opts.life.temperature = life::LifeTemperature::Mean;
   const auto mean = cases::run_case(c, opts);
   ASSERT_TRUE(mean.ok) << mean.error;
-  EXPECT_NEAR(mean.life_factor, factor(mean.T_mean_steady_C), 1e-12 * factor(mean.T_mean_steady_C));
-  EXPECT_NEAR(mean.consumed_life_transient, damage(mean.time_s, mean.T_mean_C), 1e-9 * mean.consumed_life_transient);
+  EXPECT_NEAR(mean.life.life_factor, factor(C(mean.thermal.T_steady_mean)), 1e-12 * factor(C(mean.thermal.T_steady_mean)));
+  EXPECT_NEAR(mean.life.consumed_transient, damage(mean.thermal.time, Cv(mean.thermal.T_mean)), 1e-9 * mean.life.consumed_transient);
 
   // The summary names the temperature the life rated.
   const auto header = cases::summary_header(table);
@@ -487,7 +495,7 @@ TEST(Pipeline, LifeRatesTheChosenTemperature) {
     ASSERT_NE(std::find(header.begin(), header.end(), col), header.end()) << col;
   auto at = [&](const std::string& col) { return row[std::find(header.begin(), header.end(), col) - header.begin()]; };
   EXPECT_EQ(at("life_temperature"), "sensor");
-  EXPECT_NEAR(std::stod(at("T_hotspot_C")), hot.T_hotspot_C, 1e-6 * hot.T_hotspot_C);
+  EXPECT_NEAR(std::stod(at("T_hotspot_C")), C(hot.thermal.T_steady_hotspot), 1e-6 * C(hot.thermal.T_steady_hotspot));
 
   // A misspelt choice names the place, the key and the allowed values.
   std::ofstream(path) << "drive: x.yaml\nsettings:\n  life: {temperature: hotspot}\ncases: []\n";

@@ -81,7 +81,7 @@ TEST(QuasiStatic, InternalLossesOfThePaperTableV) {
     const auto& c = table.cases[static_cast<std::size_t>(index)];
     const auto st = cases::static_state(c);
     std::vector<double> torque(c.drive.pulleys.size(), 0.0);
-    const auto r = losses::quasi_static(c.drive, st.layout, c.driving_speed, c.tension, torque);
+    const auto r = losses::quasi_static(c.drive, st.rest_layout, c.driving_speed, c.tension, torque);
     EXPECT_NEAR(r.losses.internal, paper, 0.05 * paper) << "case " << c.id;
   }
   // The extreme case (150 N m on driven2) is within the capstan capacity only
@@ -90,7 +90,7 @@ TEST(QuasiStatic, InternalLossesOfThePaperTableV) {
   const auto st = cases::static_state(x);
   std::vector<double> torque(x.drive.pulleys.size(), 0.0);
   torque[x.drive.pulley_index("driven2")] = 150.0;
-  const auto r = losses::quasi_static(x.drive, st.layout, x.driving_speed, x.tension, torque);
+  const auto r = losses::quasi_static(x.drive, st.rest_layout, x.driving_speed, x.tension, torque);
   EXPECT_FALSE(r.gross_slip) << r.message;
   EXPECT_NEAR(r.span_tension[x.drive.pulley_index("driven2")] - r.span_tension[x.drive.pulley_index("tensioner")],
               150.0 / 0.084, 1e-6);

@@ -1,0 +1,62 @@
+// vbeltcore — the drive at rest under a case's tension: the one definition
+// of the installed tension (docs/model/layout.md#what-a-cases-tension-means).
+//
+// At rest every span carries the same tension; the tensioner arm angle (if
+// any) is solved so that the path length equals the belt stretched under it,
+// L(θ) = L0 (1 + T/EA). Two uniform tensions follow from the case's tension
+// value T by its meaning:
+//   rest tension T_r (the drive standing still, the case's rest layout):
+//     slack_span, installed:  T_r = T (at rest the slack span carries the
+//                             tension the tensioner holds);
+//     hub_force:              |F_hub(T_r)| = T on the tensioner pulley, solved
+//                             by fixed-point iteration on the wrap.
+//   installed tension T_i (the uniform tension the belt-chain model is
+//   installed at, its belt length L0 (1 + T_i/EA)):
+//     installed, hub_force:   T_i = T_r;
+//     slack_span:             the length-weighted mean of the loaded span
+//                             tensions (slack span at T, + M_j/r_j across each
+//                             driven pulley; a wrap with the mean of its two
+//                             spans) over the layout at T_i (three fixed-point
+//                             passes from the layout at T), so that the loaded
+//                             running belt keeps the installed belt's length.
+// Without load, or without a tensioner arm (the layout does not depend on
+// the tension), the two layouts coincide.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vbelt/layout/case.hpp"
+#include "vbelt/layout/layout.hpp"
+
+namespace vbelt::layout {
+
+/// Span tensions of the loaded running belt [N], span k from pulley k to
+/// k + 1: the slack span (leaving the driving pulley) at `slack` [N], then
+/// + M_j/r_j across each driven pulley j in the travel direction
+/// (`load_torque` [N m] by pulley name).
+std::vector<double> loaded_span_tensions(const Drive& drive, const std::map<std::string, double>& load_torque,
+                                         double slack);
+
+/// Length-weighted mean of span tensions over `layout`'s path [N]: spans
+/// with their own tension, each wrap with the mean of its two spans.
+double weighted_tension(const Layout& layout, const std::vector<double>& span);
+
+/// The drive at rest and as installed (see above), SI units.
+struct InstalledState {
+  double rest_tension = 0.0;       ///< uniform span tension at rest T_r [N]
+  Layout rest_layout;              ///< geometry at rest under T_r (tensioner solved, if any)
+  double rest_length = 0.0;        ///< stretched belt length under T_r, L0 (1 + T_r/EA) [m]
+  double installed_tension = 0.0;  ///< uniform tension of the installed belt chain T_i [N]
+  Layout installed_layout;         ///< geometry under T_i
+};
+
+/// The rest and installed states of `drive` at the tension value `tension`
+/// [N] read by `meaning`, under `load_torque` [N m] per pulley name. Throws
+/// InvalidInput if hub_force is asked without a tensioner arm, or if the
+/// belt cannot close within the tensioner's travel.
+InstalledState installed_state(const Drive& drive, double tension, cases::TensionMeaning meaning,
+                               const std::map<std::string, double>& load_torque);
+
+}  // namespace vbelt::layout
