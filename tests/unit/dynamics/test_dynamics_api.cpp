@@ -19,6 +19,7 @@
 #include "../../verification/dynamics/two_pulley.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/cases/static_state.hpp"
 
 using namespace vbelt;
 
@@ -323,4 +324,31 @@ TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
   o.progress_interval = 3600.0;
   dynamics::run(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
   EXPECT_TRUE(seen.empty());
+}
+
+// The layout hand-over: a run on the installation the pipeline's layout
+// stage solves equals the run that solves it itself, to the last bit.
+TEST(DynamicsInstallation, HandedOverLayoutGivesTheSameRun) {
+  cases::Case c;
+  c.id = "handover";
+  c.drive = vbelt::testing::two_pulley_drive();
+  c.driving_speed = units::rpm(300);
+  c.load_torque["driven"] = 5.0;
+  c.tension = 300.0;
+  c.tension_meaning = cases::TensionMeaning::SlackSpan;
+  auto o = vbelt::testing::quick_options(40);
+  o.method = dynamics::DynamicsMethod::Steady;
+  o.steady_node_spacing = 0.0;
+  const cases::LayoutResult lay = cases::solve_layout(c);
+  EXPECT_GT(lay.installed_tension, c.tension);  // slack_span under load: the loaded mean
+  const auto own = dynamics::run(c, o);
+  const auto handed = dynamics::run(c.drive, dynamics::operating_point(c), lay.installation(), o);
+  EXPECT_EQ(own.installed_tension, lay.installed_tension);
+  EXPECT_EQ(handed.installed_tension, lay.installed_tension);
+  EXPECT_EQ(handed.average.input_power, own.average.input_power);
+  EXPECT_EQ(handed.average.internal_loss(), own.average.internal_loss());
+  ASSERT_EQ(handed.average.pulleys.size(), own.average.pulleys.size());
+  for (std::size_t j = 0; j < own.average.pulleys.size(); ++j)
+    EXPECT_EQ(handed.average.pulleys[j].external_loss(), own.average.pulleys[j].external_loss()) << j;
+  EXPECT_EQ(handed.final_state.x, own.final_state.x);
 }
