@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vbelt/cases/pipeline.hpp"
+#include "../../verification/dynamics/two_pulley.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 using namespace vbelt;
@@ -62,6 +63,37 @@ TEST(Capacity, Table4CasesPass) {
     ASSERT_GE(r.timings.size(), 2u);
     EXPECT_EQ(r.timings[1].stage, "capacity");
   }
+}
+
+// On a fixed-centre drive a slack_span tension is the slack span's, as in the
+// dynamics (installed at the loaded length-weighted mean): 40 N m on the
+// r = 50 mm driven pulley (+800 N) leaves the slack span at 300 N, a ratio of
+// 3.7 within e^(mu' theta) = 18; the same value read as an installed tension
+// leaves the slack span at 300 N − 800 N × (its share of the loop, 1/2) < 0.
+// Given losses are asked for and absent, so a case past the check fails in
+// stage losses.
+TEST(Capacity, FixedCentreSlackSpanIsTheSlackSpanTension) {
+  cases::Case c;
+  c.id = "fixed";
+  c.drive = vbelt::testing::two_pulley_drive();
+  c.driving_speed = units::rpm(300);
+  c.tension = 300.0;
+  c.load_torque["driven"] = 40.0;
+  cases::PipelineOptions o;
+  o.loss_source = cases::LossSource::Given;
+  c.tension_meaning = cases::TensionMeaning::SlackSpan;
+  auto r = cases::run_case(c, o);
+  EXPECT_EQ(r.failed_stage, "losses") << r.error;
+  EXPECT_GT(r.layout.installed_tension, 300.0 + 0.45 * 800.0);
+  c.tension_meaning = cases::TensionMeaning::Installed;
+  r = cases::run_case(c, o);
+  EXPECT_EQ(r.failed_stage, "capacity") << r.error;
+  EXPECT_NE(r.error.find("installed tension"), std::string::npos) << r.error;
+  c.tension_meaning = cases::TensionMeaning::SlackSpan;
+  c.load_torque["driven"] = 300.0;  // T_tight/T_slack = 21 > 18
+  r = cases::run_case(c, o);
+  EXPECT_EQ(r.failed_stage, "capacity") << r.error;
+  EXPECT_NE(r.error.find("slack-span tension"), std::string::npos) << r.error;
 }
 
 // Inside the thermal stage the pipeline reports the simulated time, rising
