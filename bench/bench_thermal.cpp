@@ -18,6 +18,8 @@
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
 
+#include "../tests/support/table2_belt.hpp"
+
 using namespace vbelt;
 using namespace vbelt::thermal;
 
@@ -53,15 +55,7 @@ Row run(const Mesh& mesh, const HeatLoads& loads, SolverOptions o, int steps) {
 int main(int argc, char** argv) {
   // optional argument: a substring of the mesh names to run ("default", "refined", "P2")
   const std::string only = argc > 1 ? argv[1] : "";
-  BeltSection sec;
-  sec.top_width = 17e-3;
-  sec.height = 13e-3;
-  sec.wedge_angle = units::deg(40);
-  Belt belt;
-  belt.section = sec;
-  belt.conductivity = 0.26;
-  belt.density = 1300;
-  belt.specific_heat = 1900;
+  const Belt belt = test_support::b_section_belt();
   losses::EquivalentLoads l;  // Table VIII, case 5
   l.flank_flux = 432.5;
   l.volumetric_source = 143418.5;
@@ -110,7 +104,7 @@ int main(int argc, char** argv) {
     MeshOptions mo;
     mo.element_size = mc.size;
     mo.order = mc.order;
-    const Mesh mesh = make_section_mesh(sec, belt, mo);
+    const Mesh mesh = make_section_mesh(belt.section, belt, mo);
     // The machine may be shared: repeat and keep the fastest run of each figure.
     const int repeats = mesh.num_nodes() > 50000 ? 1 : 3;
     for (const auto& v : variants) {
@@ -131,7 +125,7 @@ int main(int argc, char** argv) {
   }
   // Adaptive steps (CVODE BDF + CHOLMOD), same 900 s, on the default mesh.
   if (only.empty() || only == "adaptive") {
-    const Mesh mesh = make_section_mesh(sec, belt);
+    const Mesh mesh = make_section_mesh(belt.section, belt);
     TransientOptions t;
     t.duration = 900.0;
     for (double rtol : {1e-4, 1e-6}) {

@@ -50,7 +50,12 @@ std::vector<double> assemble_boundary_load(const Mesh& mesh, int tag, const Scal
   return b;
 }
 
-double integrate(const Mesh& mesh, const std::vector<double>& u) {
+namespace {
+
+// Σ over the triangles' quadrature points of f(u_h(p), p) w |T|: the one
+// loop integrate() and l2_error() share.
+template <class F>
+double quadrature_sum(const Mesh& mesh, const std::vector<double>& u, F f) {
   const auto& q = tri_rule();
   const int npt = mesh.nodes_per_triangle();
   double s = 0.0;
@@ -60,27 +65,23 @@ double integrate(const Mesh& mesh, const std::vector<double>& u) {
       const auto N = shape(mesh.order, q.l[k]);
       double v = 0.0;
       for (int i = 0; i < npt; ++i) v += N[i] * u[t[i]];
-      s += v * q.w[k] * g.area;
+      s += f(v, t, q.l[k]) * q.w[k] * g.area;
     }
   }
   return s;
 }
 
+}  // namespace
+
+double integrate(const Mesh& mesh, const std::vector<double>& u) {
+  return quadrature_sum(mesh, u, [](double v, const auto&, const auto&) { return v; });
+}
+
 double l2_error(const Mesh& mesh, const std::vector<double>& u, const ScalarField& exact) {
-  const auto& q = tri_rule();
-  const int npt = mesh.nodes_per_triangle();
-  double s = 0.0;
-  for (const auto& t : mesh.triangles) {
-    const auto g = tri_geom(mesh, t);
-    for (int k = 0; k < q.n; ++k) {
-      const auto N = shape(mesh.order, q.l[k]);
-      double v = 0.0;
-      for (int i = 0; i < npt; ++i) v += N[i] * u[t[i]];
-      const double d = v - exact(tri_point(mesh, t, q.l[k]));
-      s += d * d * q.w[k] * g.area;
-    }
-  }
-  return std::sqrt(s);
+  return std::sqrt(quadrature_sum(mesh, u, [&](double v, const auto& t, const auto& l) {
+    const double d = v - exact(tri_point(mesh, t, l));
+    return d * d;
+  }));
 }
 
 }  // namespace vbelt::thermal

@@ -21,6 +21,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import checker_cli  # noqa: E402
+
 # Built from pieces so that this file does not match its own rule.
 OUTSIDE_NAME = "DES" + "IGN"
 OUTSIDE_NOTES = re.compile(OUTSIDE_NAME + r"(\s*§|\.md)")
@@ -157,19 +160,8 @@ def self_test():
 
 
 def main(argv):
-    if len(argv) == 2 and argv[1] == "--self-test":
-        return self_test()
-    if len(argv) != 2:
-        print(__doc__)
-        return 2
-    problems = check(os.path.abspath(argv[1]))
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} documentation reference problem(s)")
-        return 1
-    print("documentation references: ok")
-    return 0
+    return checker_cli.run(argv, __doc__, check, self_test, "documentation reference problem(s)",
+                           "documentation references: ok")
 
 
 if __name__ == "__main__":

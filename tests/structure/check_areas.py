@@ -29,6 +29,9 @@ import re
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import checker_cli  # noqa: E402
+
 INCLUDE = re.compile(r'^\s*#\s*include\s*(?:"([^"]+)"|<(vbelt/[^>]+)>)')
 SOURCE_SUFFIXES = (".hpp", ".cpp", ".h", ".hh", ".cc", ".cxx", ".ipp")
 CONSUMER_DIRS = ("python/src", "apps", "bench", "tests")
@@ -230,19 +233,8 @@ def self_test():
 
 
 def main(argv):
-    if len(argv) == 2 and argv[1] == "--self-test":
-        return self_test()
-    if len(argv) != 2:
-        print(__doc__)
-        return 2
-    problems = check(argv[1])
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} include problem(s)")
-        return 1
-    print("no include cycle between areas, no include of another area's detail/")
-    return 0
+    return checker_cli.run(argv, __doc__, check, self_test, "include problem(s)",
+                           "no include cycle between areas, no include of another area's detail/")
 
 
 if __name__ == "__main__":

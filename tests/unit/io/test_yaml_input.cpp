@@ -67,37 +67,40 @@ TEST(YamlInput, ParsesUnitsToSI) {
   EXPECT_NEAR(d.contact.reference_spacing, 1.6 / 200, 1e-15);
 }
 
-TEST(YamlInput, MissingKeyNamesPlace) {
-  const std::string m = error_of(replace(kDrive, "    inertia: 0.02 kg m^2\n", ""));
-  EXPECT_TRUE(std::regex_search(m, std::regex("^drive\\.yaml:11:5: key 'pulleys\\[1\\]': missing required key 'pulleys\\[1\\]\\.inertia'"))) << m;
+// One change to the valid drive and the start of the message it must give:
+// file:line:column, the key path and what is wrong.
+struct BadDrive {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* message;  // a regular expression searched in the message
+};
+
+class YamlBadDrive : public ::testing::TestWithParam<BadDrive> {};
+
+TEST_P(YamlBadDrive, ErrorNamesPlaceKeyAndProblem) {
+  const BadDrive& b = GetParam();
+  const std::string m = error_of(replace(kDrive, b.from, b.to));
+  EXPECT_TRUE(std::regex_search(m, std::regex(b.message))) << m;
 }
 
-TEST(YamlInput, MissingUnitNamesPlace) {
-  const std::string m = error_of(replace(kDrive, "pitch_length: 1600 mm", "pitch_length: 1600"));
-  EXPECT_NE(m.find("drive.yaml:20:17: key 'belt.pitch_length': missing unit"), std::string::npos) << m;
-}
-
-TEST(YamlInput, UnknownUnitNamesPlace) {
-  const std::string m = error_of(replace(kDrive, "EA: 8.4e5 N", "EA: 8.4e5 lbf"));
-  EXPECT_NE(m.find("drive.yaml:21:7: key 'belt.EA': unknown unit 'lbf'"), std::string::npos) << m;
-}
-
-TEST(YamlInput, NegativeRadiusNamesPlace) {
-  const std::string m = error_of(replace(kDrive, "radius: 80 mm", "radius: -80 mm"));
-  EXPECT_NE(m.find("drive.yaml:13:13: key 'pulleys[1].radius': must be > 0, got -80"), std::string::npos) << m;
-}
-
-TEST(YamlInput, UnknownPulleyInRouteNamesPlace) {
-  const std::string m = error_of(replace(kDrive, "route: [a, b]", "route: [a, c]"));
-  EXPECT_NE(m.find("drive.yaml:2:12: key 'route[1]': unknown pulley 'c' in route (pulleys: a, b)"), std::string::npos) << m;
-}
-
-TEST(YamlInput, UnknownKeyAndWrongDimension) {
-  std::string m = error_of(replace(kDrive, "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  colour: red\n"));
-  EXPECT_NE(m.find("drive.yaml:23:3: key 'belt.colour': unknown key 'colour'"), std::string::npos) << m;
-  m = error_of(replace(kDrive, "wedge_angle: 40 deg", "wedge_angle: 40 mm"));
-  EXPECT_NE(m.find("key 'belt.section.wedge_angle': unit 'mm' has dimension m"), std::string::npos) << m;
-}
+INSTANTIATE_TEST_SUITE_P(
+    YamlInput, YamlBadDrive,
+    ::testing::Values(
+        BadDrive{"MissingKey", "    inertia: 0.02 kg m^2\n", "",
+                 "^drive\\.yaml:11:5: key 'pulleys\\[1\\]': missing required key 'pulleys\\[1\\]\\.inertia'"},
+        BadDrive{"MissingUnit", "pitch_length: 1600 mm", "pitch_length: 1600",
+                 "drive\\.yaml:20:17: key 'belt\\.pitch_length': missing unit"},
+        BadDrive{"UnknownUnit", "EA: 8.4e5 N", "EA: 8.4e5 lbf", "drive\\.yaml:21:7: key 'belt\\.EA': unknown unit 'lbf'"},
+        BadDrive{"NegativeRadius", "radius: 80 mm", "radius: -80 mm",
+                 "drive\\.yaml:13:13: key 'pulleys\\[1\\]\\.radius': must be > 0, got -80"},
+        BadDrive{"UnknownPulleyInRoute", "route: [a, b]", "route: [a, c]",
+                 "drive\\.yaml:2:12: key 'route\\[1\\]': unknown pulley 'c' in route \\(pulleys: a, b\\)"},
+        BadDrive{"UnknownKey", "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  colour: red\n",
+                 "drive\\.yaml:23:3: key 'belt\\.colour': unknown key 'colour'"},
+        BadDrive{"WrongDimension", "wedge_angle: 40 deg", "wedge_angle: 40 mm",
+                 "key 'belt\\.section\\.wedge_angle': unit 'mm' has dimension m"}),
+    [](const ::testing::TestParamInfo<BadDrive>& info) { return std::string(info.param.name); });
 
 TEST(YamlInput, SyntaxErrorHasLine) {
   const std::string m = error_of("route: [a, b\npulleys: x\n");

@@ -7,6 +7,8 @@
 #include "vbelt/io/yaml_input.hpp"
 #include "vbelt/layout/layout.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 using namespace vbelt;
 using layout::Circle;
 using units::pi;
@@ -30,9 +32,7 @@ Pulley make_pulley(const std::string& name, double x, double y, double r,
 Drive base_drive() {
   Drive d;
   d.belt.pitch_length = 2.0;
-  d.belt.axial_stiffness = 8.4e5;
-  d.belt.bending_stiffness = 0.08;
-  d.belt.linear_density = 0.6;
+  test_support::set_table2_mechanics(d.belt);
   d.contact.friction_coefficient = 0.3;
   return d;
 }

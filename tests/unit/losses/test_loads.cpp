@@ -9,6 +9,8 @@
 #include "vbelt/core/units.hpp"
 #include "vbelt/losses/loads.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 using namespace vbelt;
 using namespace vbelt::losses;
 
@@ -34,10 +36,7 @@ LoadGeometry b_geometry() {
 TEST(HeatPartition, TablesIAndIIGiveSixPointSixPercent) {
   const double a = heat_partition(0.26, 1300, 1900, 36, 7800, 460);
   EXPECT_NEAR(a, 0.0659, 5e-5);
-  Belt b;
-  b.conductivity = 0.26;
-  b.density = 1300;
-  b.specific_heat = 1900;
+  const Belt b = vbelt::test_support::b_section_belt();
   EXPECT_DOUBLE_EQ(heat_partition(b, PulleyMaterial{}), a);
   EXPECT_NEAR(effusivity(0.26, 1300, 1900), std::sqrt(0.26 * 1300 * 1900), 1e-12);
   EXPECT_THROW(heat_partition(0.0, 1300, 1900, 36, 7800, 460), InvalidInput);

@@ -40,7 +40,9 @@ std::string v22_p1() {
          "$EndElements\n";
 }
 
-std::string v41_p1() {
+// Format 4.1 header, physical names and the entities of the unit square
+// (four boundary curves with their physical tags, one surface).
+std::string v41_header() {
   return std::string("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n") + kNames +
          "$Entities\n0 4 1 0\n"
          "1 0 0 0 1 0 0 1 3 2 1 2\n"
@@ -48,7 +50,11 @@ std::string v41_p1() {
          "3 0 1 0 1 1 0 1 2 2 3 4\n"
          "4 0 0 0 0 1 0 1 1 2 4 1\n"
          "1 0 0 0 1 1 0 1 10 4 1 2 3 4\n"
-         "$EndEntities\n"
+         "$EndEntities\n";
+}
+
+std::string v41_p1() {
+  return v41_header() +
          "$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n$EndNodes\n"
          "$Elements\n5 6 1 6\n"
          "1 1 1 1\n1 1 2\n"
@@ -61,14 +67,7 @@ std::string v41_p1() {
 
 // P2 version (4.1): all nodes in one block of the surface entity.
 std::string v41_p2() {
-  return std::string("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n") + kNames +
-         "$Entities\n0 4 1 0\n"
-         "1 0 0 0 1 0 0 1 3 2 1 2\n"
-         "2 1 0 0 1 1 0 1 1 2 2 3\n"
-         "3 0 1 0 1 1 0 1 2 2 3 4\n"
-         "4 0 0 0 0 1 0 1 1 2 4 1\n"
-         "1 0 0 0 1 1 0 1 10 4 1 2 3 4\n"
-         "$EndEntities\n"
+  return v41_header() +
          "$Nodes\n1 9 1 9\n2 1 0 9\n1\n2\n3\n4\n5\n6\n7\n8\n9\n"
          "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0 0\n1 0.5 0\n0.5 1 0\n0 0.5 0\n0.5 0.5 0\n$EndNodes\n"
          "$Elements\n5 6 1 6\n"

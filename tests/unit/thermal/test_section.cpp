@@ -9,21 +9,14 @@
 #include "vbelt/core/units.hpp"
 #include "vbelt/thermal/section.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 using namespace vbelt;
 using namespace vbelt::thermal;
 
 namespace {
-Belt b_belt(SectionShape shape = SectionShape::V) {
-  Belt b;
-  b.section.shape = shape;
-  b.section.top_width = 17e-3;
-  b.section.height = 13e-3;
-  b.section.wedge_angle = units::deg(40);
-  b.conductivity = 0.26;
-  b.density = 1300;
-  b.specific_heat = 1900;
-  return b;
-}
+using test_support::b_section_belt;
+Belt b_belt(SectionShape shape = SectionShape::V) { return b_section_belt(shape); }
 }  // namespace
 
 TEST(SectionMesh, VBeltAreaAndBoundaryLengthsAreExact) {

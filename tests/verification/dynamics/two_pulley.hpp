@@ -8,6 +8,8 @@
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/layout/drive.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 namespace vbelt::testing {
 
 /// Driving pulley at the origin, driven pulley at (C, 0), both V-grooved
@@ -30,9 +32,7 @@ inline Drive two_pulley_drive(double radius = 0.05, double centre_distance = 0.3
   d.pulleys = {a, b};
   d.travel_sense = 1;
   d.belt.pitch_length = 2 * centre_distance + 2 * units::pi * radius;
-  d.belt.axial_stiffness = 8.4e5;
-  d.belt.bending_stiffness = 0.08;
-  d.belt.linear_density = 0.6;
+  test_support::set_table2_mechanics(d.belt);
   d.belt.axial_damping = 12.0;
   d.belt.bending_damping = 1e-4;
   d.contact.stiffness = 4000.0 * std::pow(1000.0, 1.5);  // 4000 N/mm^1.5

@@ -9,6 +9,8 @@
 #include "vbelt/io/yaml_input.hpp"
 #include "vbelt/losses/quasi_static.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 using namespace vbelt;
 
 namespace {
@@ -30,9 +32,7 @@ Drive two_pulley() {
   }
   d.pulleys = {a, b};
   d.belt.pitch_length = 1.7;
-  d.belt.axial_stiffness = 8.4e5;
-  d.belt.bending_stiffness = 0.08;
-  d.belt.linear_density = 0.6;
+  test_support::set_table2_mechanics(d.belt);
   d.contact.friction_coefficient = 0.3;
   return d;
 }

@@ -20,6 +20,8 @@
 #include "vbelt/thermal/heat_solver.hpp"
 #include "vbelt/thermal/section.hpp"
 
+#include "../../support/table2_belt.hpp"
+
 using namespace vbelt;
 using namespace vbelt::thermal;
 
@@ -36,19 +38,11 @@ HeatLoads robin_all(const Mesh& m, double h, double Ta, double q) {
 }
 
 Mesh b_section_mesh(double size, int order) {
-  BeltSection s;
-  s.top_width = 17e-3;
-  s.height = 13e-3;
-  s.wedge_angle = units::deg(40);
-  Belt b;
-  b.section = s;
-  b.conductivity = 0.26;
-  b.density = 1300;
-  b.specific_heat = 1900;
+  const Belt b = test_support::b_section_belt();
   MeshOptions o;
   o.element_size = size;
   o.order = order;
-  return make_section_mesh(s, b, o);
+  return make_section_mesh(b.section, b, o);
 }
 }  // namespace
 

@@ -1,0 +1,24 @@
+"""Command line shared by the tree checkers under tests/ (docs references,
+include structure, function length): `checker.py ROOT` prints the problems
+found (exit 1 if any, 0 if none) and `checker.py --self-test` runs the
+checker's planted-error test. Usage errors print the checker's docstring and
+exit 2."""
+import os
+
+
+def run(argv, doc, check, self_test, what, ok_message):
+    """argv as sys.argv; check(root) -> list of problem lines; what names a
+    problem in the count line ("include problem(s)")."""
+    if len(argv) == 2 and argv[1] == "--self-test":
+        return self_test()
+    if len(argv) != 2:
+        print(doc)
+        return 2
+    problems = check(os.path.abspath(argv[1]))
+    for p in problems:
+        print(p)
+    if problems:
+        print(f"{len(problems)} {what}")
+        return 1
+    print(ok_message)
+    return 0
