@@ -229,7 +229,10 @@ Drive read_drive(const YAML::Node& root, const std::string& file) {
   if (!route.IsSequence()) r.fail("route", "expected a list of pulley names in the direction of travel");
   std::vector<bool> used(defined.size(), false);
   for (std::size_t k = 0; k < route.size(); ++k) {
-    const std::string name = route[k].as<std::string>();
+    if (!route[k].IsScalar())
+      r.fail_at(route[k], "route[" + std::to_string(k) + "]", "expected a pulley name, got " +
+                                                                  std::string(route[k].IsSequence() ? "a list" : "a mapping"));
+    const std::string name = route[k].Scalar();
     std::size_t found = defined.size();
     for (std::size_t i = 0; i < defined.size(); ++i)
       if (defined[i].name == name) found = i;
@@ -280,13 +283,7 @@ Drive read_drive(const YAML::Node& root, const std::string& file) {
   return d;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open '" + path + "' for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path) { return detail::read_input_file(path); }
 
 }  // namespace
 

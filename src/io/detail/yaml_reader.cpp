@@ -1,5 +1,8 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -76,10 +79,38 @@ void MapReader::fail_at(const YAML::Node& at, const std::string& key, const std:
 
 bool MapReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
+namespace {
+// Levenshtein distance, for "did you mean" on a missing key.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
 YAML::Node MapReader::node(const std::string& key) {
   used_.insert(key);
   YAML::Node n = node_[key];
-  if (!n) fail("", "missing required key '" + key_path(key) + "'");
+  if (!n) {
+    // A misspelt key is the likeliest cause: name it, at its own line.
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (used_.count(k)) continue;
+      if (edit_distance(k, key) <= 2)
+        fail_at(it->first, k, "unknown key '" + k + "': did you mean '" + key + "'? (required key '" +
+                                  key_path(key) + "' is missing)");
+    }
+    fail("", "missing required key '" + key_path(key) + "'");
+  }
   return n;
 }
 
@@ -219,22 +250,153 @@ void MapReader::finish() const {
   }
 }
 
-YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
-    throw InvalidInput(loc, "", "YAML syntax error: " + e.msg);
+namespace {
+
+// Limits of what an input file may hold: far above any real drive or case
+// table (the 4LZ-6A table is 4 kB, its drive 6 kB), far below what would
+// exhaust memory or time.
+constexpr std::size_t kMaxFileBytes = 16u << 20;  // 16 MiB
+constexpr int kMaxDepth = 64;                     // nesting of maps and lists
+constexpr std::size_t kMaxNodes = 1000000;        // nodes visited, aliases expanded
+
+std::string node_kind(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null: return "an empty value";
+    default: return "a value";
   }
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
+// First byte that is not part of valid UTF-8 (or a NUL), as an offset; npos if none.
+std::size_t invalid_utf8(const std::string& s) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    if (c == 0) return i;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    std::uint32_t cp = 0, min = 0;
+    if ((c & 0xE0) == 0xC0) len = 2, cp = c & 0x1F, min = 0x80;
+    else if ((c & 0xF0) == 0xE0) len = 3, cp = c & 0x0F, min = 0x800;
+    else if ((c & 0xF8) == 0xF0) len = 4, cp = c & 0x07, min = 0x10000;
+    else return i;
+    if (i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (b[i + k] & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+SourceLocation offset_location(const std::string& text, std::size_t offset, const std::string& file) {
+  SourceLocation loc{file, 1, 1};
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++loc.line;
+      loc.column = 1;
+    } else {
+      ++loc.column;
+    }
+  }
+  return loc;
+}
+
+// Structural checks every reader relies on: keys are plain values given
+// once per mapping; bounded depth and size (an alias may be expanded many
+// times: the budget counts every visit).
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
+                std::size_t& budget) {
+  if (budget == 0 || --budget == 0)
+    throw InvalidInput(location(n, file), path.empty() ? "<document>" : path,
+                       "the document expands to more than " + std::to_string(kMaxNodes) +
+                           " values (aliases repeated too often?); inputs are limited to that");
+  if (depth > kMaxDepth)
+    throw InvalidInput(location(n, file), path.empty() ? "<document>" : path,
+                       "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, budget);
+  } else if (n.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Node>> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar())
+        throw InvalidInput(location(key, file), path.empty() ? "<document>" : path,
+                           "a key must be a plain name, got " + node_kind(key));
+      const std::string name = key.Scalar();
+      const std::string sub = path.empty() ? name : path + "." + name;
+      for (const auto& [other, at] : seen)
+        if (other == name)
+          throw InvalidInput(location(key, file), sub,
+                             "key '" + name + "' is given twice (first at line " +
+                                 std::to_string(location(at, file).line) + "); give each key once");
+      seen.emplace_back(name, key);
+      check_tree(it->second, file, sub, depth + 1, budget);
+    }
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxFileBytes)
+    throw InvalidInput(SourceLocation{file, 0, 0}, "",
+                       "file is " + std::to_string(text.size() >> 20) + " MiB; input files are limited to " +
+                           std::to_string(kMaxFileBytes >> 20) + " MiB");
+  const std::size_t bad = invalid_utf8(text);
+  if (bad != std::string::npos)
+    throw InvalidInput(offset_location(text, bad, file), "",
+                       "the file is not UTF-8 text (byte " + std::to_string(bad) +
+                           "); save it as UTF-8");
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
+    throw InvalidInput(loc, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
+    throw InvalidInput(loc, "", "YAML error: " + e.msg);
+  }
+  if (docs.empty() || docs[0].IsNull())
+    throw InvalidInput(SourceLocation{file, 1, 1}, "<document>", "the file holds no YAML document (empty?)");
+  if (docs.size() > 1)
+    throw InvalidInput(location(docs[1], file), "<document>",
+                       "a second YAML document ('---') would be ignored; one document per file");
+  std::size_t budget = kMaxNodes;
+  check_tree(docs[0], file, "", 0, budget);
+  return docs[0];
+}
+
+std::string read_input_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (path.empty()) throw IoError("no file name given (empty path)");
+  if (ec || !fs::exists(status)) throw IoError("cannot open '" + path + "' for reading: no such file");
+  if (fs::is_directory(status)) throw IoError("'" + path + "' is a directory, not a file");
+  if (!fs::is_regular_file(status)) throw IoError("'" + path + "' is not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes)
+    throw IoError("'" + path + "' is " + std::to_string(size >> 20) + " MiB; input files are limited to " +
+                  std::to_string(kMaxFileBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open '" + path + "' for reading");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return load_yaml_text(ss.str(), path);
+  if (in.bad()) throw IoError("cannot read '" + path + "'");
+  return ss.str();
 }
+
+YAML::Node load_yaml_file(const std::string& path) { return load_yaml_text(read_input_file(path), path); }
 
 YAML::Node merge_overrides(const YAML::Node& base, const YAML::Node& over, const std::string& file,
                            const std::string& path) {
@@ -245,7 +407,8 @@ YAML::Node merge_overrides(const YAML::Node& base, const YAML::Node& over, const
       const std::string name = it->first.as<std::string>();
       bool found = false;
       for (std::size_t i = 0; i < out.size(); ++i) {
-        if (out[i].IsMap() && out[i]["name"] && out[i]["name"].as<std::string>() == name) {
+        const YAML::Node item = out[i];
+        if (item.IsMap() && item["name"] && item["name"].IsScalar() && item["name"].Scalar() == name) {
           out[i] = merge_overrides(base[i], it->second, file, path + "." + name);
           found = true;
         }

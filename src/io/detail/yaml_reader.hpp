@@ -87,8 +87,15 @@ double quantity_difference_of(const YAML::Node& n, const std::string& file, cons
                               const std::string& si_unit);
 
 /// Parse YAML text, converting parser errors to InvalidInput with the place.
+/// Also refused, each with its place: more than 16 MiB, text that is not
+/// UTF-8, no document or more than one ('---'), a key that is not a plain
+/// value (a list or mapping), a key given twice in one mapping, nesting
+/// deeper than 64 levels, more than 10^6 values once aliases are expanded.
 YAML::Node load_yaml_text(const std::string& text, const std::string& file);
-/// Read and parse a YAML file; IoError if it cannot be read.
+/// The text of an input file: IoError if it is missing, not a regular file
+/// (a directory, a device such as /dev/zero), larger than 16 MiB or unreadable.
+std::string read_input_file(const std::string& path);
+/// read_input_file() + load_yaml_text().
 YAML::Node load_yaml_file(const std::string& path);
 
 /// Deep-merge `over` into a clone of `base`: maps merge key by key; a map
