@@ -380,6 +380,7 @@ cases::CaseTable parse_case_table(const std::string& yaml_text, const std::strin
   table.source_file = name;
   table.title = r.opt_str("title").value_or("");
   const std::string drive_ref = r.str("drive");
+  if (drive_ref.empty()) r.fail("drive", "expected the name of the drive file, got an empty text");
   std::filesystem::path dp(drive_ref);
   if (dp.is_relative()) dp = std::filesystem::path(base_dir) / dp;
   table.drive_file = dp.lexically_normal().string();

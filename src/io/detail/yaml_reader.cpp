@@ -55,6 +55,26 @@ SourceLocation location(const YAML::Node& node, const std::string& file) {
   return loc;
 }
 
+// Where a key of a mapping stands. A mapping merged from defaults or
+// overrides (merge_overrides) has new key nodes without a place: then the
+// value's place (or its first located descendant's) stands for the key,
+// in the file the value came from.
+SourceLocation key_location(const YAML::Node& key, const YAML::Node& value, const std::string& file) {
+  if (!key.Mark().is_null()) return location(key, file);
+  if (!value.Mark().is_null() || (!value.IsMap() && !value.IsSequence())) return location(value, file);
+  if (value.IsMap())
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const SourceLocation loc = key_location(it->first, it->second, file);
+      if (loc.line > 0) return loc;
+    }
+  else
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const SourceLocation loc = key_location(YAML::Node(), value[i], file);
+      if (loc.line > 0) return loc;
+    }
+  return location(value, file);
+}
+
 MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap())
@@ -106,8 +126,9 @@ YAML::Node MapReader::node(const std::string& key) {
       const std::string k = it->first.Scalar();
       if (used_.count(k)) continue;
       if (edit_distance(k, key) <= 2)
-        fail_at(it->first, k, "unknown key '" + k + "': did you mean '" + key + "'? (required key '" +
-                                  key_path(key) + "' is missing)");
+        throw InvalidInput(key_location(it->first, it->second, file_), key_path(k),
+                           "unknown key '" + k + "': did you mean '" + key + "'? (required key '" +
+                               key_path(key) + "' is missing)");
     }
     fail("", "missing required key '" + key_path(key) + "'");
   }
@@ -244,7 +265,7 @@ void MapReader::finish() const {
     if (!used_.count(key)) {
       std::string known;
       for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-      throw InvalidInput(location(it->first, file_), key_path(key),
+      throw InvalidInput(key_location(it->first, it->second, file_), key_path(key),
                          "unknown key '" + key + "' (allowed here: " + known + ")");
     }
   }

@@ -76,6 +76,8 @@ struct BadDrive {
   const char* message;  // a regular expression searched in the message
 };
 
+void PrintTo(const BadDrive& b, std::ostream* os) { *os << b.name; }
+
 class YamlBadDrive : public ::testing::TestWithParam<BadDrive> {};
 
 TEST_P(YamlBadDrive, ErrorNamesPlaceKeyAndProblem) {
@@ -99,8 +101,62 @@ INSTANTIATE_TEST_SUITE_P(
         BadDrive{"UnknownKey", "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  colour: red\n",
                  "drive\\.yaml:23:3: key 'belt\\.colour': unknown key 'colour'"},
         BadDrive{"WrongDimension", "wedge_angle: 40 deg", "wedge_angle: 40 mm",
-                 "key 'belt\\.section\\.wedge_angle': unit 'mm' has dimension m"}),
+                 "key 'belt\\.section\\.wedge_angle': unit 'mm' has dimension m"},
+        // Structure: refused by the loader before any key is read.
+        BadDrive{"ListAsKey", "route: [a, b]\n", "route: [a, b]\n[oops]: 1\n",
+                 "^drive\\.yaml:3:1: key '<document>': a key must be a plain name, got a list"},
+        BadDrive{"MappingAsKey", "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  {a: 1}: 2\n",
+                 "^drive\\.yaml:23:3: key 'belt': a key must be a plain name, got a mapping"},
+        BadDrive{"ListAsRouteItem", "route: [a, b]", "route: [[a, b]]",
+                 "^drive\\.yaml:2:9: key 'route\\[0\\]': expected a pulley name, got a list"},
+        BadDrive{"DuplicateKey", "  EA: 8.4e5 N\n", "  EA: 8.4e5 N\n  EA: 9e5 N\n",
+                 "^drive\\.yaml:22:3: key 'belt\\.EA': key 'EA' is given twice \\(first at line 21\\)"},
+        BadDrive{"DuplicateKeyInListItem", "    radius: 80 mm\n", "    radius: 80 mm\n    radius: 90 mm\n",
+                 "^drive\\.yaml:14:5: key 'pulleys\\[1\\]\\.radius': key 'radius' is given twice"},
+        BadDrive{"SecondDocument", "  friction_coefficient: 0.3\n", "  friction_coefficient: 0.3\n---\nname: x\n",
+                 "^drive\\.yaml:29:1: key '<document>': a second YAML document"},
+        BadDrive{"NotUtf8", "name: test", "name: t\xe9st", "^drive\\.yaml:1:8: the file is not UTF-8 text"},
+        BadDrive{"MisspeltRequiredKey", "    inertia: 0.02 kg m^2\n", "    inertai: 0.02 kg m^2\n",
+                 "^drive\\.yaml:15:5: key 'pulleys\\[1\\]\\.inertai': unknown key 'inertai': did you mean "
+                 "'inertia'\\?"}),
     [](const ::testing::TestParamInfo<BadDrive>& info) { return std::string(info.param.name); });
+
+// Nesting and alias expansion are bounded: an alias bomb (each level
+// repeats the one below ten times: 10^9 values) is refused at once.
+TEST(YamlInput, AliasBombAndDeepNestingAreRefused) {
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 9; ++k) {
+    const std::string prev = "*a" + std::to_string(k - 1);
+    bomb += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [" + prev;
+    for (int i = 1; i < 10; ++i) bomb += ", " + prev;
+    bomb += "]\n";
+  }
+  std::string m = error_of(bomb);
+  EXPECT_NE(m.find("expands to more than 1000000 values"), std::string::npos) << m;
+  const std::string deep = std::string(100, '[') + std::string(100, ']') + "\n";
+  m = error_of("name: " + deep);
+  EXPECT_NE(m.find("nested deeper than 64 levels"), std::string::npos) << m;
+  m = error_of("");
+  EXPECT_NE(m.find("drive.yaml:1:1: key '<document>': the file holds no YAML document"), std::string::npos) << m;
+}
+
+// Files: a device, a folder, an empty name and a missing file are refused
+// by name before anything is read.
+TEST(YamlInput, InputMustBeARegularFile) {
+  auto io_error = [](const std::string& path) -> std::string {
+    try {
+      io::load_drive(path);
+    } catch (const IoError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no IoError for '" << path << "'";
+    return "";
+  };
+  EXPECT_NE(io_error("/dev/zero").find("'/dev/zero' is not a regular file"), std::string::npos);
+  EXPECT_NE(io_error(VBELT_SOURCE_DIR).find("is a directory, not a file"), std::string::npos);
+  EXPECT_NE(io_error("").find("no file name given"), std::string::npos);
+  EXPECT_NE(io_error("/nonexistent/d.yaml").find("no such file"), std::string::npos);
+}
 
 TEST(YamlInput, SyntaxErrorHasLine) {
   const std::string m = error_of("route: [a, b\npulleys: x\n");
@@ -138,6 +194,35 @@ TEST(YamlInput, CaseErrorsAndOverrides) {
       "t.yaml", dir);
   EXPECT_NEAR(t.cases[0].drive.ambient.temperature, 303.15, 1e-9);
   EXPECT_NEAR(t.cases[0].drive.pulleys[t.cases[0].drive.pulley_index("driven2")].radius, 0.085, 1e-12);
+}
+
+// Errors inside defaults and overrides (merged into each case before it is
+// read) still name the case file, line and column of the offending key.
+TEST(YamlInput, MergedDefaultsAndOverridesKeepTheirPlace) {
+  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
+  auto error = [&](const std::string& text) -> std::string {
+    try {
+      io::parse_case_table(text, "t.yaml", dir);
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no error for\n" << text;
+    return "";
+  };
+  std::string m = error("drive: drive_4lz6a.yaml\ndefaults:\n  speeed: 600 rpm\n  tension: 120 N\ncases:\n  - {id: 1}\n");
+  EXPECT_NE(m.find("t.yaml:3:11: key 'cases[0].speeed': unknown key 'speeed': did you mean 'speed'?"),
+            std::string::npos) << m;
+  m = error("drive: drive_4lz6a.yaml\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N, "
+            "overrides: {belt: {section: {heigth: 1 mm}}}}\n");
+  EXPECT_NE(m.find("t.yaml:3:82: key 'belt.section.heigth': unknown key 'heigth'"), std::string::npos) << m;
+  m = error("drive: drive_4lz6a.yaml\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N, torque: {[driven2]: 1 N m}}\n");
+  EXPECT_NE(m.find("t.yaml:3:54: key 'cases[0].torque': a key must be a plain name, got a list"), std::string::npos)
+      << m;
+  m = error("drive: \"\"\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N}\n");
+  EXPECT_NE(m.find("t.yaml:1:8: key 'drive': expected the name of the drive file"), std::string::npos) << m;
+  m = error("drive: /dev/zero\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N}\n");
+  EXPECT_NE(m.find("t.yaml:1:8: key 'drive': cannot read the drive file: '/dev/zero' is not a regular file"),
+            std::string::npos) << m;
 }
 
 // A diameter without its unit: the message names the place and the key and
