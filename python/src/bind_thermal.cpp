@@ -5,11 +5,13 @@
 // Arrays: mesh nodes float64 (n, 2) [m]; triangles int64 (m, 3) for P1 or
 // (m, 6) for P2 (vertices counter-clockwise, then the mid-edge nodes of edges
 // (0,1), (1,2), (2,0)); fields float64 (n,) [K]; histories float64 (k,).
+
 #include <pybind11/functional.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "bindings.hpp"
@@ -45,6 +47,37 @@ void set_nodes(Mesh& m, const py::array_t<double, py::array::c_style | py::array
   for (py::ssize_t i = 0; i < a.shape(0); ++i) m.nodes[i] = {r(i, 0), r(i, 1)};
 }
 
+void set_boundary_edges(Mesh& m, const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 2 || (a.shape(1) != 2 && a.shape(1) != 3))
+    throw py::value_error("boundary_edges must have shape (k, 2) or (k, 3)");
+  auto r = a.unchecked<2>();
+  std::vector<BoundaryEdge> edges(a.shape(0));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    for (py::ssize_t j = 0; j < a.shape(1); ++j) {
+      const std::int64_t v = r(i, j);
+      if (v < -1 || v > std::numeric_limits<int>::max() || (v == -1 && j < 2))
+        throw py::value_error("boundary_edges[" + std::to_string(i) + ", " + std::to_string(j) + "] = " +
+                              std::to_string(v) + ": node indices must be in [0, num_nodes) (-1 only for the mid node)");
+      edges[i].nodes[j] = static_cast<int>(v);
+    }
+    edges[i].tag = static_cast<std::size_t>(i) < m.boundary_edges.size() ? m.boundary_edges[i].tag : 0;
+  }
+  m.boundary_edges = std::move(edges);
+}
+
+void set_boundary_tags(Mesh& m, const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != m.boundary_edges.size())
+    throw py::value_error("boundary_tags must have shape (k,) with k = len(boundary_edges) = " +
+                          std::to_string(m.boundary_edges.size()));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const std::int64_t v = a.at(i);
+    if (v < 0 || v >= static_cast<std::int64_t>(m.tag_names.size()))
+      throw py::value_error("boundary_tags[" + std::to_string(i) + "] = " + std::to_string(v) +
+                            ": must index tag_names (0.." + std::to_string(m.tag_names.size()) + ")");
+    m.boundary_edges[i].tag = static_cast<int>(v);
+  }
+}
+
 void set_triangles(Mesh& m, const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 2 || (a.shape(1) != 3 && a.shape(1) != 6))
     throw py::value_error("triangles must have shape (m, 3) for P1 or (m, 6) for P2");
@@ -52,7 +85,13 @@ void set_triangles(Mesh& m, const py::array_t<std::int64_t, py::array::c_style |
   m.triangles.assign(a.shape(0), {-1, -1, -1, -1, -1, -1});
   auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < a.shape(0); ++i)
-    for (py::ssize_t j = 0; j < a.shape(1); ++j) m.triangles[i][j] = static_cast<int>(r(i, j));
+    for (py::ssize_t j = 0; j < a.shape(1); ++j) {
+      const std::int64_t v = r(i, j);
+      if (v < 0 || v > std::numeric_limits<int>::max())
+        throw py::value_error("triangles[" + std::to_string(i) + ", " + std::to_string(j) + "] = " +
+                              std::to_string(v) + ": node indices must be in [0, num_nodes)");
+      m.triangles[i][j] = static_cast<int>(v);
+    }
   if (m.triangle_material.size() != m.triangles.size()) m.triangle_material.assign(m.triangles.size(), 0);
 }
 
@@ -89,7 +128,7 @@ void bind_mesh(py::module_& m) {
           "Material index per triangle, int64 (m,).")
       .def_readwrite("materials", &Mesh::materials, "Region materials (list, copied).")
       .def_readwrite("tag_names", &Mesh::tag_names, "Boundary tag names (list, copied).")
-      .def_property_readonly(
+      .def_property(
           "boundary_edges",
           [](const Mesh& x) {
             py::array_t<std::int64_t> a({static_cast<py::ssize_t>(x.boundary_edges.size()), py::ssize_t{3}});
@@ -98,15 +137,17 @@ void bind_mesh(py::module_& m) {
               for (int j = 0; j < 3; ++j) r(i, j) = x.boundary_edges[i].nodes[j];
             return a;
           },
-          "Boundary edge nodes, int64 (k, 3): a, b, mid-edge node (-1 for P1).")
-      .def_property_readonly(
+          &set_boundary_edges,
+          "Boundary edge nodes, int64 (k, 3): a, b, mid-edge node (-1 for P1); (k, 2) accepted for P1. "
+          "Setting it keeps the tags of the first k edges (new edges get tag 0).")
+      .def_property(
           "boundary_tags",
           [](const Mesh& x) {
             py::array_t<std::int64_t> a(static_cast<py::ssize_t>(x.boundary_edges.size()));
             for (std::size_t i = 0; i < x.boundary_edges.size(); ++i) a.mutable_at(i) = x.boundary_edges[i].tag;
             return a;
           },
-          "Tag index of each boundary edge, int64 (k,) (into tag_names).")
+          &set_boundary_tags, "Tag index of each boundary edge, int64 (k,) (into tag_names).")
       .def_property_readonly("num_nodes", &Mesh::num_nodes)
       .def_property_readonly("num_triangles", &Mesh::num_triangles)
       .def_property_readonly("nodes_per_triangle", &Mesh::nodes_per_triangle)

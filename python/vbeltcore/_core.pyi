@@ -2138,13 +2138,19 @@ class Mesh:
     @property
     def boundary_edges(self) -> numpy.typing.NDArray[numpy.int64]:
         """
-        Boundary edge nodes, int64 (k, 3): a, b, mid-edge node (-1 for P1).
+        Boundary edge nodes, int64 (k, 3): a, b, mid-edge node (-1 for P1); (k, 2) accepted for P1. Setting it keeps the tags of the first k edges (new edges get tag 0).
         """
+    @boundary_edges.setter
+    def boundary_edges(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.int64]) -> None:
+        ...
     @property
     def boundary_tags(self) -> numpy.typing.NDArray[numpy.int64]:
         """
         Tag index of each boundary edge, int64 (k,) (into tag_names).
         """
+    @boundary_tags.setter
+    def boundary_tags(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.int64]) -> None:
+        ...
     @property
     def materials(self) -> list[Material]:
         """

@@ -267,6 +267,10 @@ TensionerSolution solve_tensioner(const Drive& drive, double target_length) {
 
 Vec2 hub_force(const Layout& layout, std::size_t pulley, double tension) {
   const std::size_t n = layout.path.spans.size();
+  if (pulley >= n)
+    throw InvalidInput("hub_force: pulley index " + std::to_string(pulley) + " outside [0, " + std::to_string(n) +
+                       ") (the layout's pulleys in route order)");
+  if (!std::isfinite(tension)) throw InvalidInput("hub_force: tension must be finite, got " + format_number(tension));
   const Vec2 t_in = layout.path.spans[(pulley + n - 1) % n].direction;
   const Vec2 t_out = layout.path.spans[pulley].direction;
   return tension * (t_out - t_in);

@@ -60,7 +60,9 @@ void HeatLoads::validate(const Mesh& mesh) const {
                        " K, allowed > 0");
   std::set<std::string> seen;
   for (const auto& b : boundaries) {
-    mesh.tag_id(b.tag);
+    if (mesh.boundary_length(mesh.tag_id(b.tag)) <= 0)
+      throw InvalidInput("HeatLoads.boundaries[" + b.tag + "]: the mesh has no boundary edges with tag '" + b.tag +
+                         "', so this load would act nowhere");
     if (!seen.insert(b.tag).second) throw InvalidInput("HeatLoads.boundaries: tag '" + b.tag + "' given twice");
     if (!finite(b.heat_flux))
       throw InvalidInput("HeatLoads.boundaries[" + b.tag + "].heat_flux: got " + std::to_string(b.heat_flux) +
@@ -400,11 +402,16 @@ void HeatSolver::advance(int n) {
 std::vector<double> HeatSolver::solve_steady() {
   auto& I = *impl_;
   bool any = false;
-  for (std::size_t t = 0; t < I.ntags; ++t) any |= I.h[t] + I.hc[t] > 0;
+  // Without heat transfer to the surroundings on some boundary of positive
+  // length (K alone is singular: a constant field is in its null space) the
+  // steady problem has no solution; both CHOLMOD modes would return
+  // round-off garbage (~1e14 K) rather than fail, so it is refused here.
+  for (std::size_t t = 0; t < I.ntags; ++t)
+    any |= I.h[t] + I.hc[t] > 0 && I.mesh.boundary_length(static_cast<int>(t)) > 0;
   if (!any)
     throw FactorizationError(
-        "steady heat problem is singular: no boundary tag has a heat transfer coefficient > 0; "
-        "add convection (Robin) on some boundary");
+        "steady heat problem is singular: no boundary with edges has a heat transfer coefficient or contact "
+        "conductance > 0; add convection (Robin) on some boundary");
   I.update_f();
   const SpMat A = detail::system_matrix(I.a, 0.0, 1.0, I.tag_terms());  // K + Σ h R
   detail::CholmodLLT llt(I.opt);
@@ -415,6 +422,10 @@ std::vector<double> HeatSolver::solve_steady() {
   std::vector<double> x(I.T.size());
   llt.solve(I.f.data(), x.data());
   ++I.stats.num_solves;
+  for (double v : x)
+    if (!std::isfinite(v))
+      throw FactorizationError("steady conduction: the solution is not finite (singular or ill-conditioned system: "
+                               "check the mesh for slivers and the loads for non-finite values)");
   return x;
 }
 

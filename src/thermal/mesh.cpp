@@ -29,13 +29,31 @@ int Mesh::tag_id(const std::string& name) const {
   throw InvalidInput("mesh: unknown boundary tag '" + name + "' (tags: " + known + ")");
 }
 
+void Mesh::check_indices() const {
+  const long nn = static_cast<long>(nodes.size());
+  const int npt = order == 2 ? 6 : 3;
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+    for (int i = 0; i < npt; ++i)
+      if (triangles[k][i] < 0 || triangles[k][i] >= nn)
+        throw InvalidInput("mesh: triangle " + std::to_string(k) + " names node " + std::to_string(triangles[k][i]) +
+                           ", the mesh has nodes [0, " + std::to_string(nn) + ")");
+  for (std::size_t k = 0; k < boundary_edges.size(); ++k)
+    for (int i = 0; i < (order == 2 ? 3 : 2); ++i)
+      if (boundary_edges[k].nodes[i] < 0 || boundary_edges[k].nodes[i] >= nn)
+        throw InvalidInput("mesh: boundary edge " + std::to_string(k) + " names node " +
+                           std::to_string(boundary_edges[k].nodes[i]) + ", the mesh has nodes [0, " +
+                           std::to_string(nn) + ")");
+}
+
 double Mesh::area() const {
+  check_indices();
   double a = 0.0;
   for (const auto& t : triangles) a += signed_area(nodes[t[0]], nodes[t[1]], nodes[t[2]]);
   return a;
 }
 
 double Mesh::boundary_length(int tag) const {
+  check_indices();
   double l = 0.0;
   for (const auto& e : boundary_edges)
     if (e.tag == tag) l += norm(nodes[e.nodes[1]] - nodes[e.nodes[0]]);
@@ -43,6 +61,7 @@ double Mesh::boundary_length(int tag) const {
 }
 
 double Mesh::boundary_length() const {
+  check_indices();
   double l = 0.0;
   for (const auto& e : boundary_edges) l += norm(nodes[e.nodes[1]] - nodes[e.nodes[0]]);
   return l;
@@ -75,18 +94,40 @@ void Mesh::validate() const {
            std::to_string(m.specific_heat));
   const int nn = static_cast<int>(nodes.size());
   const int npt = nodes_per_triangle();
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (!std::isfinite(nodes[i].x) || !std::isfinite(nodes[i].y))
+      fail("node " + std::to_string(i) + " has a non-finite coordinate");
+  // A triangle much smaller than the mesh (a sliver) makes the system
+  // singular in floating point: refuse areas below 1e-12 of the bounding box.
+  const auto bb = bounding_box();
+  const double min_area = 1e-12 * (bb[2] - bb[0]) * (bb[3] - bb[1]);
   for (std::size_t k = 0; k < triangles.size(); ++k) {
     for (int i = 0; i < npt; ++i)
       if (triangles[k][i] < 0 || triangles[k][i] >= nn)
         fail("triangle " + std::to_string(k) + " has node index " + std::to_string(triangles[k][i]) +
              " outside [0, " + std::to_string(nn) + ")");
     const auto& t = triangles[k];
-    if (!(signed_area(nodes[t[0]], nodes[t[1]], nodes[t[2]]) > 0))
+    const double ak = signed_area(nodes[t[0]], nodes[t[1]], nodes[t[2]]);
+    if (!(ak > 0))
       fail("triangle " + std::to_string(k) + " has non-positive area (vertices must be counter-clockwise)");
+    if (ak < min_area)
+      fail("triangle " + std::to_string(k) + " is degenerate: area " + format_number(ak) + " m^2, below 1e-12 of the mesh's bounding box");
     if (triangle_material[k] < 0 || triangle_material[k] >= static_cast<int>(materials.size()))
       fail("triangle " + std::to_string(k) + " has material index " +
            std::to_string(triangle_material[k]) + " outside [0, " + std::to_string(materials.size()) + ")");
   }
+  // Conformity: an edge borders at most two triangles, in opposite
+  // directions (a triangle folded over its neighbours or given twice shares
+  // a directed edge with another one).
+  std::map<std::pair<int, int>, std::size_t> directed;
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+    for (int i = 0; i < 3; ++i) {
+      const std::pair<int, int> e{triangles[k][i], triangles[k][(i + 1) % 3]};
+      const auto [it, fresh] = directed.emplace(e, k);
+      if (!fresh)
+        fail("triangles " + std::to_string(it->second) + " and " + std::to_string(k) + " both run along edge " +
+             std::to_string(e.first) + " -> " + std::to_string(e.second) + " (overlapping or duplicated triangles)");
+    }
   const int nper_edge = order == 1 ? 2 : 3;
   for (std::size_t k = 0; k < boundary_edges.size(); ++k) {
     const auto& e = boundary_edges[k];
@@ -101,6 +142,7 @@ void Mesh::validate() const {
 
 Mesh make_quadratic(const Mesh& linear) {
   if (linear.order != 1) throw InvalidInput("make_quadratic: input mesh must be P1 (order 1)");
+  linear.check_indices();
   Mesh m = linear;
   m.order = 2;
   std::map<std::pair<int, int>, int> mid;
@@ -123,6 +165,8 @@ Mesh make_quadratic(const Mesh& linear) {
 }
 
 PointLocation locate(const Mesh& mesh, Vec2 p, double tolerance) {
+  mesh.check_indices();
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInput("locate: point has a non-finite coordinate");
   PointLocation best;
   double best_violation = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
@@ -160,6 +204,13 @@ std::array<double, 6> shape_weights(const Mesh& mesh, const PointLocation& loc) 
 
 double evaluate(const Mesh& mesh, const std::vector<double>& field, const PointLocation& loc) {
   if (loc.triangle < 0) throw InvalidInput("evaluate: point is outside the mesh");
+  if (loc.triangle >= static_cast<int>(mesh.triangles.size()))
+    throw InvalidInput("evaluate: triangle " + std::to_string(loc.triangle) + " is not in the mesh (" +
+                       std::to_string(mesh.triangles.size()) + " triangles)");
+  if (field.size() != mesh.nodes.size())
+    throw InvalidInput("evaluate: the field has " + std::to_string(field.size()) + " values for " +
+                       std::to_string(mesh.nodes.size()) + " nodes");
+  mesh.check_indices();
   const auto w = shape_weights(mesh, loc);
   const auto& t = mesh.triangles[loc.triangle];
   double v = 0.0;

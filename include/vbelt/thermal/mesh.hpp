@@ -60,9 +60,15 @@ struct Mesh {
   /// Axis-aligned bounding box: {x_min, y_min, x_max, y_max} [m].
   std::array<double, 4> bounding_box() const;
 
-  /// Check indices, orientation (positive area), material properties (> 0)
-  /// and tags; throws InvalidInput naming the first problem.
+  /// Check indices, finite coordinates, orientation (positive area), no
+  /// degenerate triangle (area below 1e-12 of the bounding box), conformity
+  /// (no edge run along twice in one direction: overlapping or duplicated
+  /// triangles), material properties (> 0) and tags; throws InvalidInput
+  /// naming the first problem.
   void validate() const;
+  /// Only the node indices of triangles and boundary edges (cheap; area(),
+  /// boundary_length(), make_quadratic(), locate() and evaluate() call it).
+  void check_indices() const;
 };
 
 /// P2 mesh from a P1 mesh: adds one node at the middle of every edge (shared
