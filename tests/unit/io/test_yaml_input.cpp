@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDrive{"MisspeltRequiredKey", "    inertia: 0.02 kg m^2\n", "    inertai: 0.02 kg m^2\n",
                  "^drive\\.yaml:15:5: key 'pulleys\\[1\\]\\.inertai': unknown key 'inertai': did you mean "
                  "'inertia'\\?"}),
-    [](const ::testing::TestParamInfo<BadDrive>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<BadDrive>& p) { return std::string(p.param.name); });
 
 // Nesting and alias expansion are bounded: an alias bomb (each level
 // repeats the one below ten times: 10^9 values) is refused at once.
