@@ -59,6 +59,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -67,6 +68,7 @@
 #include "dynamics/detail/cycle_counter.hpp"
 #include "dynamics/detail/result.hpp"
 #include "dynamics/detail/setup.hpp"
+#include "dynamics/detail/steady_check.hpp"
 #include "numerics/sundials.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -322,6 +324,7 @@ struct LevelSolver {
   ProgressThrottle throttle;
   long jacobians = 0;
   std::string failure;  ///< what the last failed attempt reported
+  int last_flag = 0;    ///< KINSol's flag of the last attempt
   static constexpr double fnorm_tol = 1e-9;
 
   LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
@@ -403,6 +406,7 @@ struct LevelSolver {
     check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
     check(KINSetErrHandlerFn(mem, silent_error_handler, nullptr), "KINSetErrHandlerFn");
     const int flag = KINSol(mem, zv.get(), KIN_LINESEARCH, us.get(), fs.get());
+    last_flag = flag;
     data.guard.rethrow(flag);
     long it = 0;
     KINGetNumNonlinSolvIters(mem, &it);
@@ -411,7 +415,7 @@ struct LevelSolver {
     KINGetFuncNorm(mem, &fnorm);
     // a line search that cannot improve on an iterate that already meets a
     // slightly looser tolerance has converged (round-off floor)
-    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL) && fnorm < 100.0 * fnorm_tol)) {
+    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) && fnorm < 100.0 * fnorm_tol)) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
@@ -444,7 +448,7 @@ struct LevelSolver {
     return std::sqrt(s2);
   }
 
-  // Pseudo-transient continuation from z_start (see solve_level); true
+  // Pseudo-transient continuation from z_start (see the globalization notes above); true
   // once a plain Newton solve has converged.
   bool pseudo_transient(const std::vector<double>& z_start) {
     std::vector<double>& z = L.z;
@@ -481,10 +485,7 @@ struct LevelSolver {
   }
 };
 
-// Solve one level: Newton (KINSOL), and pseudo-transient continuation if
-// Newton stalls. Throws SolverError if neither converges within the budget.
-//
-// Globalization. Newton from a good guess converges in 10–30 iterations.
+// Globalization (solve_steady below). Newton from a good guess converges in 10–30 iterations.
 // Where it stalls (the statically seated placement can be far from the
 // steady state: Table II's c_p is ~200× the critical damping of a seated
 // node, so in steady running the damper carries much of the entry's
@@ -497,20 +498,6 @@ struct LevelSolver {
 // plain Newton solve is tried after every step (12 iterations), until one
 // succeeds. No time accuracy is needed, only a path along which every step
 // is well posed.
-void solve_level(Level& L, long max_iters, const ProgressCallback& progress, double progress_interval) {
-  const std::vector<double> z_start = L.z;
-  LevelSolver solver(L, max_iters, progress, progress_interval);
-  solver.set_ptc_scale();
-  bool ok = solver.attempt(std::min<long>(max_iters, 40));
-  if (!ok) ok = solver.pseudo_transient(z_start);
-  if (!ok)
-    throw SolverError("steady belt-chain solve failed on the " + std::to_string(L.P.N) + "-node chain: " +
-                          solver.failure + " (" + std::to_string(L.ptc_steps) + " pseudo-transient steps, " +
-                          std::to_string(L.iterations) + " Newton iterations in all)",
-                      0.0,
-                      "raise steady_max_iterations, refine the chain (smaller steady_node_spacing), a larger "
-                      "stiction_velocity, or the time-domain model (dynamics method: transient)");
-}
 
 // Capstan check of the loads (Euler–Eytelwein with the effective tensions):
 // the belt can pass at most T_tight/T_slack = e^(μ'θ) over a wrap of angle
@@ -603,6 +590,208 @@ CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options
   return detail::cycle_averages(m, mt, eta.bending);
 }
 
+// ---- physical check, load continuation, gross slip -----------------------------
+
+// The check's view of the solved level (after steady_averages on it).
+detail::SteadyCheckState check_state(const Level& Lv, const CycleAverages& a) {
+  const ChainModel& m = Lv.S.model;
+  const double* y = Lv.P.y.data();
+  const std::size_t np = m.pulleys.size();
+  const double vd = m.driving_speed * m.pulleys[static_cast<std::size_t>(m.driving)].radius;
+  detail::SteadyCheckState st;
+  st.pulleys.resize(np);
+  for (std::size_t j = 0; j < np; ++j) {
+    auto& p = st.pulleys[j];
+    p.name = m.pulleys[j].name;
+    p.omega = m.pulleys[j].sense * m.omega(static_cast<int>(j), 0.0, y);
+    p.kinematic_omega = vd / m.pulleys[j].radius;
+    p.slip = a.pulleys[j].slip;
+  }
+  std::vector<int> pulley;
+  std::vector<double> normal, friction, slip;
+  m.contact_state(0.0, y, pulley, normal, friction, slip);
+  const int N = Lv.P.N;
+  std::vector<double> sum_n(np, 0.0), sum_t(np, 0.0);
+  for (int i = 0; i < N; ++i) {
+    const int j = pulley[static_cast<std::size_t>(i)];
+    if (j < 0 || !(normal[static_cast<std::size_t>(i)] > 0.0)) continue;
+    const double T = std::min(m.element_tension(y, i), m.element_tension(y, i == 0 ? N - 1 : i - 1));
+    auto& p = st.pulleys[static_cast<std::size_t>(j)];
+    p.min_contact_tension = std::min(p.min_contact_tension, T);
+    sum_n[static_cast<std::size_t>(j)] += normal[static_cast<std::size_t>(i)];
+    sum_t[static_cast<std::size_t>(j)] += friction[static_cast<std::size_t>(i)];
+  }
+  for (std::size_t j = 0; j < np; ++j)
+    if (sum_n[j] > 0.0) st.pulleys[j].friction_utilisation = std::abs(sum_t[j]) / (m.pulleys[j].friction * sum_n[j]);
+  st.input_power = a.input_power;
+  st.energy_residual = a.energy_residual;
+  st.output_and_losses = a.input_power - a.energy_residual;
+  return st;
+}
+
+// Averages and physical check of the level's solution L.z (at the load
+// torques its model carries).
+struct Evaluation {
+  CycleAverages average;
+  detail::SteadyCheckState check;
+  std::string violation;  ///< "" if the state passes the check
+};
+
+Evaluation evaluate(const Drive& drive, const DynamicsOptions& options, Level& Lv,
+                    const detail::HysteresisFactors& eta) {
+  Lv.P.to_state(Lv.z.data());
+  Lv.S.model.update_candidates(Lv.P.y.data());
+  Evaluation e;
+  e.average = steady_averages(drive, options, Lv, eta);
+  e.check = check_state(Lv, e.average);
+  e.violation = detail::steady_check(e.check);
+  return e;
+}
+
+// Newton (KINSOL) from L.z with at most iters iterations. An iterate taken
+// at the round-off floor when the iteration cap was reached gets one more
+// solve (at most 12 iterations) toward the full tolerance; if that fails
+// the floor iterate is kept.
+bool newton(LevelSolver& solver, long iters) {
+  if (!solver.attempt(iters)) return false;
+  if (solver.last_flag == KIN_MAXITER_REACHED) solver.attempt(12);
+  return true;
+}
+
+void set_load_fraction(ChainModel& m, const std::vector<double>& full, double s) {
+  for (std::size_t j = 0; j < m.pulleys.size(); ++j) m.pulleys[j].load_torque = s * full[j];
+}
+
+// Continuation in the load torques: every load scaled by s from 0 (the
+// unloaded running state, solved from z_unloaded) to 1, each step solved by
+// Newton from the secant predictor through the last two solutions (the
+// last solution on the first step) and accepted only if it passes the
+// physical check. Step control: Δs starts at 1/4, doubles after a step
+// that took at most 5 Newton iterations, halves after a failed one (at
+// most 12 iterations per step); the continuation stalls below Δs = 1/100
+// or when the level's iteration count reaches budget. On return the model
+// carries the loads of the last accepted state (fraction `reached`) and
+// L.z is that state.
+struct Continuation {
+  bool solved = false;
+  bool started = false;  ///< the unloaded state was solved
+  double reached = 0.0;  ///< load fraction of the last accepted state
+  int steps = 0;         ///< load steps tried (the unloaded solve not counted)
+  std::string failure;   ///< what the last failed step reported
+};
+
+Continuation continue_load(LevelSolver& solver, Level& L, const std::vector<double>& z_unloaded, long budget,
+                           const std::function<std::string()>& accept) {
+  constexpr double ds_first = 0.25, ds_min = 1e-3;
+  constexpr long step_iterations = 20, easy_step = 5;
+  ChainModel& m = L.S.model;
+  std::vector<double> full;
+  for (const auto& p : m.pulleys) full.push_back(p.load_torque);
+  Continuation c;
+  auto try_solve = [&](long iters) {
+    const long left = budget - L.iterations;
+    if (left <= 0) {
+      c.failure = "the iteration budget is spent";
+      return false;
+    }
+    if (!newton(solver, std::min(iters, left))) {
+      c.failure = solver.failure;
+      return false;
+    }
+    const std::string why = accept();
+    if (!why.empty()) c.failure = "a non-physical state: " + why;
+    return why.empty();
+  };
+  set_load_fraction(m, full, 0.0);
+  L.z = z_unloaded;
+  if (!try_solve(40)) return c;
+  c.started = true;
+  double s = 0.0, s_prev = -1.0, ds = ds_first;
+  std::vector<double> z_s = L.z, z_prev;
+  while (s < 1.0 && ds >= ds_min && L.iterations < budget) {
+    const double s_try = std::min(1.0, s + ds);
+    set_load_fraction(m, full, s_try);
+    L.z = z_s;
+    if (s_prev >= 0.0)
+      for (std::size_t k = 0; k < L.z.size(); ++k) L.z[k] += (s_try - s) / (s - s_prev) * (z_s[k] - z_prev[k]);
+    const long before = L.iterations;
+    ++c.steps;
+    if (try_solve(step_iterations)) {
+      z_prev = z_s;
+      s_prev = s;
+      z_s = L.z;
+      s = s_try;
+      if (L.iterations - before <= easy_step) ds *= 2.0;
+    } else {
+      ds *= 0.5;
+    }
+  }
+  set_load_fraction(m, full, s);
+  L.z = z_s;
+  c.reached = s;
+  c.solved = s >= 1.0;
+  return c;
+}
+
+// Gross-slip diagnosis of the last state e solved by the continuation, at
+// load fraction s, when it stalls short of the full load. On every wrap:
+// the friction utilisation u = |Σ F_t|/(μ' Σ F_n) (→ 1 when the whole wrap
+// slides: the branch of steady states ends there, at the friction
+// capacity), and the capstan view with the effective tensions T − ρ_l V²
+// of its spans: T_tight/T_slack against e^(μ'θ) (θ the static wrap; the
+// bending stiffness lifts the belt off near the tangent points, so the
+// arc that grips is shorter and the model's capacity somewhat lower), and
+// the ratio the full loads would need with the wrap's mean effective
+// tension held and its tension difference scaled by 1/s (ΔT = M/r is
+// linear in the loads). Gross slip on the pulley with u ≥ 0.98, else on
+// the one whose full-load need exceeds e^(μ'θ) most; "" if neither.
+std::string gross_slip_at(const Level& Lv, const Evaluation& e, double s, double total_torque,
+                          const std::string& torque_name) {
+  constexpr double sliding = 0.98;
+  const ChainModel& m = Lv.S.model;
+  const CycleAverages& a = e.average;
+  const std::size_t np = m.pulleys.size();
+  if (a.span_tension.size() != np || e.check.pulleys.size() != np || !(s > 0.0)) return "";
+  const double V = m.driving_speed * m.pulleys[static_cast<std::size_t>(m.driving)].radius;
+  const double Tc = m.node_mass / m.rest_length * V * V;
+  int pick = -1;
+  double score = 0.0, ratio = 0.0, capacity = 0.0, need = 0.0;
+  bool by_utilisation = false;
+  for (std::size_t j = 0; j < np; ++j) {
+    const double Tin = a.span_tension[(j + np - 1) % np] - Tc, Tout = a.span_tension[j] - Tc;
+    const double hi = std::max(Tin, Tout), lo = std::min(Tin, Tout);
+    const double cap = std::exp(m.pulleys[j].friction * m.pulleys[j].wrap_angle);
+    const double mean = 0.5 * (hi + lo), half = 0.5 * (hi - lo) / s;
+    const double nd = mean - half > 0.0 ? (mean + half) / (mean - half) : std::numeric_limits<double>::infinity();
+    const double u = e.check.pulleys[j].friction_utilisation;
+    const bool slides = u >= sliding;
+    const double sc = slides ? 10.0 + u : nd / cap;  // sliding wraps first
+    if (!(slides || nd > cap) || sc <= score) continue;
+    pick = static_cast<int>(j);
+    score = sc;
+    ratio = lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
+    capacity = cap;
+    need = nd;
+    by_utilisation = slides;
+  }
+  if (pick < 0) return "";
+  const auto& p = m.pulleys[static_cast<std::size_t>(pick)];
+  std::ostringstream os;
+  os.precision(3);
+  os << "on '" << p.name << "': the last state solved (" << std::setprecision(4) << s * total_torque << " of "
+     << total_torque << " N m " << torque_name << ") " << std::setprecision(3);
+  if (by_utilisation)
+    os << "uses " << 100.0 * e.check.pulleys[static_cast<std::size_t>(pick)].friction_utilisation
+       << " % of the friction μ'ΣF_n of its wrap (the whole wrap slides), ";
+  os << "with T_t/T_s = " << ratio << " against e^(μ'θ) = " << capacity << " over its " << p.wrap_angle * 180.0 / units::pi
+     << "° static wrap; the full load needs T_t/T_s ≈ ";
+  if (std::isfinite(need))
+    os << need;
+  else
+    os << "∞ (no slack-side tension left)";
+  return os.str();
+}
+
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
@@ -614,28 +803,97 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
     const double L = drive.belt.pitch_length > 0 ? drive.belt.pitch_length : layout::compute_layout(drive).path.length;
     N = std::max(N, static_cast<int>(std::ceil(L / options.steady_node_spacing)));
   }
+  // No steady state exists beyond the friction capacity: say so if the
+  // loads ask for more than the capstan ratio of a wrap.
+  const std::string slip_advice =
+      "lower the load torque or raise the tension; the time-domain model (method transient) shows the slipping drive";
   auto level = std::make_unique<Level>();
   try {
     init_level(drive, op, options, N, *level);
-    solve_level(*level, options.steady_max_iterations, options.progress, options.progress_interval);
   } catch (const SolverError& e) {
-    // No steady state exists beyond the friction capacity: say so if the
-    // loads ask for more than the capstan ratio of a wrap.
     const std::string gross = level->S.model.pulleys.empty() ? "" : gross_slip_estimate(level->S, op);
     if (gross.empty()) throw;
-    throw SolverError("no steady running state: " + gross, 0.0,
-                      "lower the load torque or raise the tension; the time-domain model (method transient) "
-                      "shows the slipping drive");
+    throw SolverError("no steady running state: " + gross, 0.0, slip_advice);
   }
   Level& Lv = *level;
   ChainModel& m = Lv.S.model;
+  const detail::HysteresisFactors eta = detail::hysteresis_factors(options, detail::begin_result(drive, op, Lv.S), Lv.S);
+  auto accept = [&] { return evaluate(drive, options, Lv, eta).violation; };
+  const long budget = options.steady_max_iterations;
+
+  // 1. Newton from the loaded running state; 2. if it fails or finds a
+  // non-physical root, continuation in the load torques from the unloaded
+  // running state; 3. if that stalls short of the full load without the
+  // capstan limit in sight, pseudo-transient continuation from the loaded
+  // start with the iterations left (see the globalization notes above).
+  const std::vector<double> z_start = Lv.z;
+  LevelSolver solver(Lv, budget, options.progress, options.progress_interval);
+  solver.set_ptc_scale();
+  std::string route;  // how the state was reached, for the message
+  bool ok = newton(solver, std::min<long>(budget, 40));
+  std::string direct = ok ? accept() : solver.failure;
+  if (ok && !direct.empty()) direct = "a non-physical state: " + direct;
+  ok = ok && direct.empty();
+  if (!ok) {
+    std::vector<double> z_unloaded;
+    {
+      OperatingPoint op0 = op;
+      for (auto& [name, torque] : op0.load_torque) torque = 0.0;
+      Level L0;
+      init_level(drive, op0, options, N, L0);
+      z_unloaded = L0.z;
+    }
+    std::vector<double> full;
+    for (const auto& p : m.pulleys) full.push_back(p.load_torque);
+    const Continuation c = continue_load(solver, Lv, z_unloaded, budget, accept);
+    double total = 0.0;
+    std::string torque_name;
+    for (const auto& [name, torque] : op.load_torque)
+      if (torque != 0.0) {
+        total += torque;
+        torque_name += (torque_name.empty() ? "on '" : "+'") + name + "'";
+      }
+    ok = c.solved;
+    std::ostringstream cont;
+    cont << "continuation in the load reached " << c.reached * total << " of " << total << " N m in " << c.steps
+         << " steps";
+    if (ok) {
+      route = "; Newton from the loaded start: " + direct + ", solved by " + cont.str();
+    } else {
+      // the capstan limit of the last state solved, or the a-priori one
+      // where a tensioner holds the slack span
+      std::string gross;
+      if (c.started && c.reached > 0.0)
+        gross = gross_slip_at(Lv, evaluate(drive, options, Lv, eta), c.reached, total, torque_name);
+      set_load_fraction(m, full, 1.0);
+      if (gross.empty()) gross = gross_slip_estimate(Lv.S, op);
+      if (!gross.empty())
+        throw SolverError("no steady running state: the loads exceed the friction capacity (gross slip): " + gross +
+                              " (" + cont.str() + ", " + std::to_string(Lv.iterations) + " Newton iterations)",
+                          0.0, slip_advice);
+      const std::string cont_failure = c.failure;
+      ok = solver.pseudo_transient(z_start);
+      std::string ptc = ok ? accept() : solver.failure;
+      if (ok && !ptc.empty()) ptc = "a non-physical state: " + ptc;
+      ok = ok && ptc.empty();
+      if (!ok)
+        throw SolverError("steady belt-chain solve failed on the " + std::to_string(N) + "-node chain: Newton from the loaded start: " + direct + "; " + cont.str() +
+                              " (last step: " + cont_failure + "); pseudo-transient continuation: " + ptc + " (" +
+                              std::to_string(Lv.ptc_steps) + " pseudo-transient steps, " +
+                              std::to_string(Lv.iterations) + " Newton iterations in all)",
+                          0.0,
+                          "raise steady_max_iterations, refine the chain (smaller steady_node_spacing), a larger "
+                          "stiction_velocity, or the time-domain model (dynamics method: transient)");
+      route = "; Newton from the loaded start: " + direct + ", " + cont.str() + ", solved by pseudo-transient continuation";
+    }
+  }
 
   // ---- results ---------------------------------------------------------------
   Lv.P.to_state(Lv.z.data());
   const double* y = Lv.P.y.data();
   m.update_candidates(y);
   DynamicsResult res = detail::begin_result(drive, op, Lv.S);
-  res.average = steady_averages(drive, options, Lv, detail::hysteresis_factors(options, res, Lv.S));
+  res.average = steady_averages(drive, options, Lv, eta);
 
   DynamicsReport& rep = res.report;
   rep.status = SteadyStatus::Settled;
@@ -646,6 +904,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   std::ostringstream msg;
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
   if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
+  msg << route;
   detail::finish_result(res, m, 0.0, y, msg.str(), wall0);
   return res;
 }

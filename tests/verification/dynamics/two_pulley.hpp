@@ -45,6 +45,23 @@ inline Drive two_pulley_drive(double radius = 0.05, double centre_distance = 0.3
   return d;
 }
 
+/// A fixed-centre drive with flat pulleys and no tensioner: driving pulley
+/// of 133.5 mm pitch diameter at the origin, driven one of 168 mm at
+/// (700 mm, 0), μ = 0.3, Table II belt (EA 8.4e5 N, EI 0.08 N m², 0.6
+/// kg/m), counter-clockwise. Its wraps: θ = π ∓ 2 asin((R − r)/C) = 3.092
+/// rad on the driving pulley and 3.190 rad on the driven one.
+inline Drive fixed_centre_drive() {
+  Drive d = two_pulley_drive(0.5 * 0.1335, 0.7, 0.3);
+  d.name = "fixed-centre flat drive";
+  for (auto& p : d.pulleys) {
+    p.groove = GrooveType::Flat;
+    p.inertia = 0.1;
+  }
+  d.pulleys[1].radius = 0.5 * 0.168;
+  d.belt.pitch_length = 1.874;  // the open-belt path, 2 C cos α + π (R + r) + 2 α (R − r)
+  return d;
+}
+
 /// Options for short test runs (reduced N, short ramp, few revolutions).
 inline dynamics::DynamicsOptions quick_options(int nodes = 40) {
   dynamics::DynamicsOptions o;

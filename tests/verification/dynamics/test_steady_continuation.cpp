@@ -1,0 +1,81 @@
+// The steady solver on a fixed-centre drive near its friction capacity:
+// every transmissible load is solved on the physical branch (the belt runs
+// forward, the driven pulley at its kinematic speed less the creep), and a
+// load beyond the capacity is a gross-slip error naming the pulley, within
+// a bounded number of Newton iterations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "two_pulley.hpp"
+#include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/dynamics/dynamics.hpp"
+
+using namespace vbelt;
+using namespace vbelt::testing;
+
+namespace {
+
+dynamics::DynamicsOptions steady_options() {
+  dynamics::DynamicsOptions o;
+  o.num_nodes = 20;  // the 3 mm spacing sets N (625 nodes)
+  o.steady_node_spacing = 3e-3;
+  return o;
+}
+
+}  // namespace
+
+// fixed_centre_drive() at 600 rpm, 120 N installed. Running, the belt is
+// held tauter than installed (bending lift-off at the tangent points: ~255
+// N per span unloaded), and the friction capacity of the 3 mm chain is
+// ~17.97 N m on the driven pulley (the driving pulley's wrap slides
+// entirely there). From the loaded start Newton alone fails at these loads
+// or, at 15 N m, finds a root on which the belt runs backwards; the load
+// continuation from the unloaded state solves them all. Asserted: the
+// driven pulley turns forward within 1 % of its kinematic speed Ω r_d/r
+// (creep 0.07–0.35 %), the output power M ω is positive, the span tension
+// difference times r is M within 3 % (the excess is the damper dissipation
+// of the driven wrap over the belt speed, ~2 %), and the energy balance
+// closes within 0.5 % of the input.
+TEST(SteadyContinuation, FixedCentreDriveSolvesUpToItsCapacity) {
+  const Drive d = fixed_centre_drive();
+  const double r = d.pulleys[1].radius;
+  const double kinematic = units::rpm(600) * d.pulleys[0].radius / r;
+  for (const double M : {14.0, 15.0, 16.0, 17.0, 17.9}) {
+    const auto res = dynamics::solve_steady(d, loaded_point(600, M, 120.0), steady_options());
+    ASSERT_EQ(res.report.status, dynamics::SteadyStatus::Settled) << M << " N m: " << res.report.message;
+    const auto& a = res.average;
+    const auto& driven = a.pulleys[1];
+    EXPECT_GT(driven.output_power, 0.0) << M << " N m";
+    EXPECT_NEAR(driven.output_power, M * driven.speed, 1e-9 * M * driven.speed) << M << " N m";
+    EXPECT_NEAR(driven.speed, kinematic, 0.01 * kinematic) << M << " N m";
+    EXPECT_GT(driven.slip, 0.0) << M << " N m";
+    EXPECT_NEAR(std::abs(a.span_tension[1] - a.span_tension[0]) * r, M, 0.03 * M) << M << " N m";
+    EXPECT_LT(std::abs(a.energy_residual), 0.005 * a.input_power) << M << " N m: residual " << a.energy_residual;
+  }
+}
+
+// Beyond the capacity (22 N m: with the running belt's mean effective
+// tension ~275 N the driving wrap would need T_t/T_s ≈ 3.0 against e^(μθ)
+// = 2.53) there is no steady state: a SolverError says gross slip, names
+// the driving pulley and gives the capstan ratios; it comes within 300
+// Newton iterations (continuation to the capacity and the stall there;
+// ~140 used), not at the end of the default 2000.
+TEST(SteadyContinuation, BeyondTheCapacityIsGrossSlipOnFixedCentres) {
+  const Drive d = fixed_centre_drive();
+  auto o = steady_options();
+  o.steady_max_iterations = 300;
+  try {
+    const auto res = dynamics::solve_steady(d, loaded_point(600, 22.0, 120.0), o);
+    FAIL() << "22 N m is beyond the friction capacity; got: " << res.report.message;
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("gross slip"), std::string::npos) << m;
+    EXPECT_NE(m.find("'driving'"), std::string::npos) << m;
+    EXPECT_NE(m.find("T_t/T_s"), std::string::npos) << m;
+    EXPECT_NE(m.find("e^(μ'θ)"), std::string::npos) << m;
+    EXPECT_EQ(m.find("steady_max_iterations"), std::string::npos) << m;
+  }
+}
