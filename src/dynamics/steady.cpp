@@ -668,21 +668,26 @@ void set_load_fraction(ChainModel& m, const std::vector<double>& full, double s)
 // last solution on the first step) and accepted only if it passes the
 // physical check. Step control: Δs starts at 1/4, doubles after a step
 // that took at most 5 Newton iterations, halves after a failed one (at
-// most 12 iterations per step); the continuation stalls below Δs = 1/100
-// or when the level's iteration count reaches budget. On return the model
+// most 20 iterations per step); the continuation stalls below Δs = 1/1000
+// or when the level's iteration count reaches budget. Where Newton fails
+// on the unloaded state at the full speed, that state is first reached by
+// the same continuation in the driving speed, from a quarter of it.
+// unloaded(f): the start (the running state of setup) of the unloaded
+// drive at the fraction f of the driving speed. On return the model
 // carries the loads of the last accepted state (fraction `reached`) and
 // L.z is that state.
 struct Continuation {
   bool solved = false;
   bool started = false;  ///< the unloaded state was solved
   double reached = 0.0;  ///< load fraction of the last accepted state
-  int steps = 0;         ///< load steps tried (the unloaded solve not counted)
+  int steps = 0;         ///< continuation steps tried (the first solves not counted)
+  int speed_steps = 0;   ///< of them, in the driving speed
   std::string failure;   ///< what the last failed step reported
 };
 
-Continuation continue_load(LevelSolver& solver, Level& L, const std::vector<double>& z_unloaded, long budget,
-                           const std::function<std::string()>& accept) {
-  constexpr double ds_first = 0.25, ds_min = 1e-3;
+Continuation continue_load(LevelSolver& solver, Level& L, const std::function<std::vector<double>(double)>& unloaded,
+                           long budget, const std::function<std::string()>& accept) {
+  constexpr double ds_first = 0.25, ds_min = 1e-3, speed_start = 0.25;
   constexpr long step_iterations = 20, easy_step = 5;
   ChainModel& m = L.S.model;
   std::vector<double> full;
@@ -702,34 +707,53 @@ Continuation continue_load(LevelSolver& solver, Level& L, const std::vector<doub
     if (!why.empty()) c.failure = "a non-physical state: " + why;
     return why.empty();
   };
-  set_load_fraction(m, full, 0.0);
-  L.z = z_unloaded;
-  if (!try_solve(40)) return c;
-  c.started = true;
-  double s = 0.0, s_prev = -1.0, ds = ds_first;
-  std::vector<double> z_s = L.z, z_prev;
-  while (s < 1.0 && ds >= ds_min && L.iterations < budget) {
-    const double s_try = std::min(1.0, s + ds);
-    set_load_fraction(m, full, s_try);
+  // from the solved state L.z at parameter 0 toward 1 (set puts the
+  // parameter into the model); the fraction reached, L.z its state
+  auto march = [&](const std::function<void(double)>& set) {
+    double s = 0.0, s_prev = -1.0, ds = ds_first;
+    std::vector<double> z_s = L.z, z_prev;
+    while (s < 1.0 && ds >= ds_min && L.iterations < budget) {
+      const double s_try = std::min(1.0, s + ds);
+      set(s_try);
+      L.z = z_s;
+      if (s_prev >= 0.0)
+        for (std::size_t k = 0; k < L.z.size(); ++k) L.z[k] += (s_try - s) / (s - s_prev) * (z_s[k] - z_prev[k]);
+      const long before = L.iterations;
+      ++c.steps;
+      if (try_solve(step_iterations)) {
+        z_prev = z_s;
+        s_prev = s;
+        z_s = L.z;
+        s = s_try;
+        if (L.iterations - before <= easy_step) ds *= 2.0;
+      } else {
+        ds *= 0.5;
+      }
+    }
+    set(s);
     L.z = z_s;
-    if (s_prev >= 0.0)
-      for (std::size_t k = 0; k < L.z.size(); ++k) L.z[k] += (s_try - s) / (s - s_prev) * (z_s[k] - z_prev[k]);
-    const long before = L.iterations;
-    ++c.steps;
-    if (try_solve(step_iterations)) {
-      z_prev = z_s;
-      s_prev = s;
-      z_s = L.z;
-      s = s_try;
-      if (L.iterations - before <= easy_step) ds *= 2.0;
-    } else {
-      ds *= 0.5;
+    return s;
+  };
+  set_load_fraction(m, full, 0.0);
+  L.z = unloaded(1.0);
+  if (!try_solve(40)) {
+    const double speed = m.driving_speed;
+    auto set_speed = [&](double f) { m.driving_speed = speed * (speed_start + (1.0 - speed_start) * f); };
+    set_speed(0.0);
+    L.z = unloaded(speed_start);
+    const int before = c.steps;
+    const bool slow = try_solve(40);
+    const double reached = slow ? march(set_speed) : 0.0;
+    c.speed_steps = c.steps - before;
+    m.driving_speed = speed;
+    if (reached < 1.0) {
+      if (slow) c.failure += " (continuation in the speed from the unloaded state at a quarter of it)";
+      return c;
     }
   }
-  set_load_fraction(m, full, s);
-  L.z = z_s;
-  c.reached = s;
-  c.solved = s >= 1.0;
+  c.started = true;
+  c.reached = march([&](double s) { set_load_fraction(m, full, s); });
+  c.solved = c.reached >= 1.0;
   return c;
 }
 
@@ -835,17 +859,17 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   if (ok && !direct.empty()) direct = "a non-physical state: " + direct;
   ok = ok && direct.empty();
   if (!ok) {
-    std::vector<double> z_unloaded;
-    {
+    auto unloaded = [&](double speed_fraction) {
       OperatingPoint op0 = op;
       for (auto& [name, torque] : op0.load_torque) torque = 0.0;
+      op0.driving_speed *= speed_fraction;
       Level L0;
       init_level(drive, op0, options, N, L0);
-      z_unloaded = L0.z;
-    }
+      return L0.z;
+    };
     std::vector<double> full;
     for (const auto& p : m.pulleys) full.push_back(p.load_torque);
-    const Continuation c = continue_load(solver, Lv, z_unloaded, budget, accept);
+    const Continuation c = continue_load(solver, Lv, unloaded, budget, accept);
     double total = 0.0;
     std::string torque_name;
     for (const auto& [name, torque] : op.load_torque)
@@ -855,8 +879,11 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
       }
     ok = c.solved;
     std::ostringstream cont;
-    cont << "continuation in the load reached " << c.reached * total << " of " << total << " N m in " << c.steps
-         << " steps";
+    if (c.speed_steps > 0) cont << "continuation in the driving speed (" << c.speed_steps << " steps)";
+    if (c.speed_steps > 0 && total > 0.0) cont << " and ";
+    if (total > 0.0 || c.speed_steps == 0)
+      cont << "continuation in the load reached " << c.reached * total << " of " << total << " N m in "
+           << c.steps - c.speed_steps << " steps";
     if (ok) {
       route = "; Newton from the loaded start: " + direct + ", solved by " + cont.str();
     } else {

@@ -79,3 +79,29 @@ TEST(SteadyContinuation, BeyondTheCapacityIsGrossSlipOnFixedCentres) {
     EXPECT_EQ(m.find("steady_max_iterations"), std::string::npos) << m;
   }
 }
+
+// At 3000 rpm (V = 10.5 m/s, ρ_l V² = 66 N) Newton fails on the unloaded
+// drive itself from the start of setup; the unloaded state is reached by
+// continuation in the driving speed from 750 rpm, then the load (10 N m)
+// by continuation in the load. Asserted: the physical branch (driven
+// pulley forward within 1 % of kinematic, span tension difference × r = M
+// within 10 %: the damper dissipation of the driven wrap over the belt
+// speed grows with the speed, 8.8 % here; energy balance within 0.5 %) in at most 200 Newton
+// iterations (~100 used; pseudo-transient continuation from the loaded
+// start took 820 for the same state).
+TEST(SteadyContinuation, HighSpeedIsReachedByContinuationInSpeed) {
+  const Drive d = fixed_centre_drive();
+  const double r = d.pulleys[1].radius, M = 10.0;
+  const double kinematic = units::rpm(3000) * d.pulleys[0].radius / r;
+  auto o = steady_options();
+  o.steady_max_iterations = 200;
+  const auto res = dynamics::solve_steady(d, loaded_point(3000, M, 120.0), o);
+  ASSERT_EQ(res.report.status, dynamics::SteadyStatus::Settled) << res.report.message;
+  const auto& a = res.average;
+  EXPECT_GT(a.pulleys[1].output_power, 0.0);
+  EXPECT_NEAR(a.pulleys[1].speed, kinematic, 0.01 * kinematic);
+  EXPECT_NEAR(std::abs(a.span_tension[1] - a.span_tension[0]) * r, M, 0.10 * M);
+  EXPECT_GT(std::abs(a.span_tension[1] - a.span_tension[0]) * r, M);
+  EXPECT_LT(std::abs(a.energy_residual), 0.005 * a.input_power) << "residual " << a.energy_residual;
+  EXPECT_LE(res.report.num_newton_iterations, 200);
+}
