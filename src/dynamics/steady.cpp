@@ -38,7 +38,10 @@
 // rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z, factored by KLU.
 // Initial guess: the loaded running state of the time-domain start
 // (initial_loaded: torque-balance span tensions, creep-theory wraps). If
-// Newton stalls from there, pseudo-transient continuation (see below).
+// Newton stalls from there or finds a non-physical root, continuation in
+// the load torques (and the driving speed) from the unloaded running
+// state, then pseudo-transient continuation (see solve_steady). Every
+// reported state passes the physical check of detail/steady_check.hpp.
 // Resolution: the chain has max(num_nodes, L/steady_node_spacing) nodes. A
 // fixed mesh must resolve the entry and exit of every wrap, where the
 // contact force rises and falls over a few millimetres (the foundation
@@ -414,8 +417,11 @@ struct LevelSolver {
     double fnorm = 0.0;
     KINGetFuncNorm(mem, &fnorm);
     // a line search that cannot improve on an iterate that already meets a
-    // slightly looser tolerance has converged (round-off floor)
-    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) && fnorm < 100.0 * fnorm_tol)) {
+    // slightly looser tolerance, or an iterate that meets it when the
+    // iteration cap stops it, has converged (round-off floor; solve_steady
+    // polishes the latter, see newton())
+    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) &&
+                      fnorm < 100.0 * fnorm_tol)) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
@@ -485,11 +491,12 @@ struct LevelSolver {
   }
 };
 
-// Globalization (solve_steady below). Newton from a good guess converges in 10–30 iterations.
-// Where it stalls (the statically seated placement can be far from the
-// steady state: Table II's c_p is ~200× the critical damping of a seated
-// node, so in steady running the damper carries much of the entry's
-// contact force and the belt seats over a long arc), pseudo-transient
+// Globalization, the last resort of solve_steady (below). Newton from a
+// good guess converges in 10–30 iterations. Where it stalls (the
+// statically seated placement can be far from the steady state: Table
+// II's c_p is ~200× the critical damping of a seated node, so in steady
+// running the damper carries much of the entry's contact force and the
+// belt seats over a long arc), pseudo-transient
 // continuation: backward-Euler steps of the relaxation D ż = F(z) in a
 // pseudo-time τ (D the residual scale over the unknown scale, so that Δτ
 // is dimensionless; none on the gauge row), each solved by KINSOL, Δτ
@@ -807,8 +814,8 @@ std::string gross_slip_at(const Level& Lv, const Evaluation& e, double s, double
   if (by_utilisation)
     os << "uses " << 100.0 * e.check.pulleys[static_cast<std::size_t>(pick)].friction_utilisation
        << " % of the friction μ'ΣF_n of its wrap (the whole wrap slides), ";
-  os << "with T_t/T_s = " << ratio << " against e^(μ'θ) = " << capacity << " over its " << p.wrap_angle * 180.0 / units::pi
-     << "° static wrap; the full load needs T_t/T_s ≈ ";
+  os << "with T_t/T_s = " << ratio << " against e^(μ'θ) = " << capacity << " over its "
+     << p.wrap_angle * 180.0 / units::pi << "° static wrap; the full load needs T_t/T_s ≈ ";
   if (std::isfinite(need))
     os << need;
   else
@@ -841,7 +848,8 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   }
   Level& Lv = *level;
   ChainModel& m = Lv.S.model;
-  const detail::HysteresisFactors eta = detail::hysteresis_factors(options, detail::begin_result(drive, op, Lv.S), Lv.S);
+  const detail::HysteresisFactors eta =
+      detail::hysteresis_factors(options, detail::begin_result(drive, op, Lv.S), Lv.S);
   auto accept = [&] { return evaluate(drive, options, Lv, eta).violation; };
   const long budget = options.steady_max_iterations;
 
@@ -904,14 +912,16 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
       if (ok && !ptc.empty()) ptc = "a non-physical state: " + ptc;
       ok = ok && ptc.empty();
       if (!ok)
-        throw SolverError("steady belt-chain solve failed on the " + std::to_string(N) + "-node chain: Newton from the loaded start: " + direct + "; " + cont.str() +
+        throw SolverError("steady belt-chain solve failed on the " + std::to_string(N) +
+                              "-node chain: Newton from the loaded start: " + direct + "; " + cont.str() +
                               " (last step: " + cont_failure + "); pseudo-transient continuation: " + ptc + " (" +
                               std::to_string(Lv.ptc_steps) + " pseudo-transient steps, " +
                               std::to_string(Lv.iterations) + " Newton iterations in all)",
                           0.0,
                           "raise steady_max_iterations, refine the chain (smaller steady_node_spacing), a larger "
                           "stiction_velocity, or the time-domain model (dynamics method: transient)");
-      route = "; Newton from the loaded start: " + direct + ", " + cont.str() + ", solved by pseudo-transient continuation";
+      route = "; Newton from the loaded start: " + direct + ", " + cont.str() +
+              ", solved by pseudo-transient continuation";
     }
   }
 

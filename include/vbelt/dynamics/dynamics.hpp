@@ -320,7 +320,12 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {
 /// chain, elements, contact and friction laws in an Eulerian description
 /// (nodes fixed on the path, the material flowing through them at the
 /// reference rate v; see src/dynamics/steady.cpp for the equations), solved
-/// by Newton's method (KINSOL, sparse KLU) from the loaded running state.
+/// by Newton's method (KINSOL, sparse KLU) from the loaded running state,
+/// or where that fails by continuation in the load torques (and the
+/// driving speed) from the unloaded running state. Every reported state
+/// passes a physical check: each pulley turns in the drive's sense with
+/// |slip| ≤ 0.05, the belt is in tension on the wraps, the power balance
+/// closes to 5 %.
 /// There is no node-passing (chordal) excitation, so the losses converge
 /// smoothly with N. Uses num_nodes, the contact, friction, tensioner and
 /// hysteresis options and steady_max_iterations; the integrator options do
@@ -328,7 +333,9 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {
 /// the material around the loop), the belt state, no time history; the
 /// report counts num_newton_iterations, num_ptc_steps, num_residual_evals
 /// and num_jac_evals (the time stepper's counters stay 0). Throws
-/// SolverError naming the Newton failure if it does not converge.
+/// SolverError naming the Newton failure or the failed check if it does
+/// not converge, and gross slip (the pulley, T_t/T_s against e^(μ'θ))
+/// beyond the friction capacity.
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 /// Same, for a case.
 DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options = {});

@@ -291,7 +291,11 @@ TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
 
   seen.clear();
   o.method = dynamics::DynamicsMethod::Steady;
+  // 150 nodes exactly (6 mm): at the 40 of the time stepping above (23 mm)
+  // the steady state's power balance misses by ~70 % and the solver's
+  // physical check refuses it
   o.steady_node_spacing = 0.0;
+  o.num_nodes = 150;
   const auto s = dynamics::run(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
   ASSERT_EQ(s.report.status, dynamics::SteadyStatus::Settled) << s.report.message;
   ASSERT_GE(seen.size(), 2u);
