@@ -30,7 +30,8 @@ dynamics::DynamicsOptions steady_options() {
 // fixed_centre_drive() at 600 rpm, 120 N installed. Running, the belt is
 // held tauter than installed (bending lift-off at the tangent points: ~255
 // N per span unloaded), and the friction capacity of the 3 mm chain is
-// ~17.97 N m on the driven pulley (the driving pulley's wrap slides
+// ≈ 18 N m on the driven pulley (17.97–18.22 N m, by the rest length the
+// start placement gives the belt; the driving pulley's wrap slides
 // entirely there). From the loaded start Newton alone fails at these loads
 // or, at 15 N m, finds a root on which the belt runs backwards; the load
 // continuation from the unloaded state solves them all. Asserted: the
@@ -61,8 +62,8 @@ TEST(SteadyContinuation, FixedCentreDriveSolvesUpToItsCapacity) {
 // tension ~275 N the driving wrap would need T_t/T_s ≈ 3.0 against e^(μθ)
 // = 2.53) there is no steady state: a SolverError says gross slip, names
 // the driving pulley and gives the capstan ratios; it comes within 300
-// Newton iterations (continuation to the capacity and the stall there;
-// ~140 used), not at the end of the default 2000.
+// Newton iterations (continuation to the capacity and the stall there:
+// 245 used), not at the end of the default 2000.
 TEST(SteadyContinuation, BeyondTheCapacityIsGrossSlipOnFixedCentres) {
   const Drive d = fixed_centre_drive();
   auto o = steady_options();
