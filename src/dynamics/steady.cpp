@@ -54,7 +54,6 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -76,8 +75,6 @@ namespace vbelt::dynamics {
 namespace {
 
 using detail::ChainModel;
-using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, long long>;
-using Triplet = Eigen::Triplet<double, long long>;
 
 namespace sun = numerics::sundials;
 
@@ -101,7 +98,6 @@ struct SteadyProblem {
   // pseudo-transient term −D (z − z_k)/Δτ (inv_dtau = 0: plain steady problem)
   double inv_dtau = 0.0;
   std::vector<double> zk, dscale;
-  SpMat select;  ///< picks and scales the residual rows of ẏ (built on first use)
 
   void to_state(const double* z) {
     const int n = m->size();
@@ -145,71 +141,162 @@ struct SteadyProblem {
         F[k] -= dscale[static_cast<std::size_t>(k)] * (z[k] - zk[static_cast<std::size_t>(k)]) * inv_dtau;
   }
 
-  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective terms, as a compressed CSC.
-  SpMat jacobian(const double* z) {
-    ++num_jacobians;
-    to_state(z);
-    m->update_candidates(y.data());
-    const int n = m->size();
-    jac.assign(static_cast<std::size_t>(m->nnz()), 0.0);
-    m->jacobian(0.0, y.data(), jac.data());
-    const Eigen::Map<const SpMat> Jy(n, n, m->nnz(), m->col_ptr.data(), m->row_idx.data(), jac.data());
-    const double v = z[iv()];
-    std::vector<Triplet> t;
-    t.reserve(static_cast<std::size_t>(10 * N + 4));
+  // ---- Jacobian ∂F/∂z ------------------------------------------------------
+  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective, gauge and pseudo-time terms,
+  // S the row selection and scaling (node mass, inertias). Its pattern is
+  // fixed (that of the model's ∂ẏ/∂y, which holds every possible contact),
+  // so it is built once, together with the chain-rule map: every product
+  // term S_r (∂ẏ/∂y)_{r',y} (∂y/∂z)_{y,c} as (slot of (r, c), slot of
+  // (r', y) in the model Jacobian, entry of ∂y/∂z). An evaluation is then
+  // one pass over that list: no sparse products, no allocation, and the
+  // linear solver keeps its symbolic analysis for the whole solve.
+  std::vector<long long> jz_col_ptr, jz_row_idx;  ///< CSC pattern of ∂F/∂z (nz × nz)
+  struct Term {
+    long long slot, model_slot;
+    int dyz;  ///< entry of ∂y/∂z
+    double scale;
+  };
+  std::vector<Term> terms;
+  std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
+  std::vector<double> dyz_val;        ///< their values at the current z
+  std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
+  long long jz_nnz() const { return static_cast<long long>(jz_row_idx.size()); }
+
+  // values of ∂y/∂z at z, in the order of dyz_y / dyz_z (the order of add_dyz below)
+  template <class F>
+  void for_each_dyz(const double* z, F&& add) const {
+    const double v = z ? z[iv()] : 0.0;
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        t.emplace_back(m->iq(i) + c, 2 * i + c, 1.0);
-        t.emplace_back(m->iu(i) + c, 2 * b + c, v / (2.0 * l0));
-        t.emplace_back(m->iu(i) + c, 2 * a + c, -v / (2.0 * l0));
-        t.emplace_back(m->iu(i) + c, iv(), (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0));
+        add(m->iq(i) + c, 2 * i + c, 1.0);
+        add(m->iu(i) + c, 2 * b + c, v / (2.0 * l0));
+        add(m->iu(i) + c, 2 * a + c, -v / (2.0 * l0));
+        add(m->iu(i) + c, iv(), z ? (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0) : 0.0);
       }
     }
-    for (int k = 0; k < nf; ++k) t.emplace_back(4 * N + k, iw(k), 1.0);
-    if (m->has_arm) t.emplace_back(m->itheta(), ith(), 1.0);
-    SpMat Dyz(n, nz);
-    Dyz.setFromTriplets(t.begin(), t.end());
-    if (select.rows() == 0) {
-      // row selection and scaling of the residual rows (constant)
-      t.clear();
-      for (int i = 0; i < N; ++i)
-        for (int c = 0; c < 2; ++c) t.emplace_back(2 * i + c, m->iu(i) + c, m->node_mass);
-      for (const auto& p : m->pulleys)
-        if (p.state >= 0) t.emplace_back(iw(p.state - 4 * N), p.state, p.inertia);
-      if (m->has_arm) t.emplace_back(ith(), m->itheta_dot(), m->arm_inertia);
-      select.resize(nz, n);
-      select.setFromTriplets(t.begin(), t.end());
-    }
-    const double mass = m->node_mass;
-    SpMat Jz = select * (Jy * Dyz);
-    // advective acceleration −m v² D2 q / l0² and the gauge row
-    t.clear();
+    for (int k = 0; k < nf; ++k) add(4 * N + k, iw(k), 1.0);
+    if (m->has_arm) add(m->itheta(), ith(), 1.0);
+  }
+  // the terms added to S J_y D_yz, in the order of extra_slot: advective
+  // acceleration −m v² D2 q / l0² and its v-derivative, the gauge row, the
+  // pseudo-time diagonal
+  template <class F>
+  void for_each_extra(const double* z, F&& add) const {
+    const double v = z ? z[iv()] : 0.0, mass = m->node_mass;
     const double c2 = mass * v * v / (l0 * l0);
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        t.emplace_back(2 * i + c, 2 * b + c, -c2);
-        t.emplace_back(2 * i + c, 2 * i + c, 2.0 * c2);
-        t.emplace_back(2 * i + c, 2 * a + c, -c2);
-        const double d2 = z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c];
-        t.emplace_back(2 * i + c, iv(), -2.0 * mass * v * d2 / (l0 * l0));
-        t.emplace_back(iv(), 2 * i + c, t0[static_cast<std::size_t>(2 * i + c)] / N);
+        add(2 * i + c, 2 * b + c, -c2);
+        add(2 * i + c, 2 * i + c, 2.0 * c2);
+        add(2 * i + c, 2 * a + c, -c2);
+        const double d2 = z ? z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c] : 0.0;
+        add(2 * i + c, iv(), -2.0 * mass * v * d2 / (l0 * l0));
+        add(iv(), 2 * i + c, t0[static_cast<std::size_t>(2 * i + c)] / N);
       }
     }
-    for (int k = 0; k < nz; ++k) t.emplace_back(k, k, -dscale[static_cast<std::size_t>(k)] * inv_dtau);
-    SpMat extra(nz, nz);
-    extra.setFromTriplets(t.begin(), t.end());
-    SpMat J = Jz + extra;
-    J.makeCompressed();
-    return J;
+    for (int k = 0; k < nz; ++k) add(k, k, dscale.empty() ? 0.0 : -dscale[static_cast<std::size_t>(k)] * inv_dtau);
+  }
+
+  // the pattern of ∂F/∂z and the chain-rule map (once per level)
+  void build_jacobian_map() {
+    const int n = m->size();
+    // residual row of each state: node accelerations, pulley and arm rates
+    std::vector<int> zrow(static_cast<std::size_t>(n), -1);
+    std::vector<double> rscale(static_cast<std::size_t>(n), 0.0);
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < 2; ++c) {
+        zrow[static_cast<std::size_t>(m->iu(i) + c)] = 2 * i + c;
+        rscale[static_cast<std::size_t>(m->iu(i) + c)] = m->node_mass;
+      }
+    for (const auto& p : m->pulleys)
+      if (p.state >= 0) {
+        zrow[static_cast<std::size_t>(p.state)] = iw(p.state - 4 * N);
+        rscale[static_cast<std::size_t>(p.state)] = p.inertia;
+      }
+    if (m->has_arm) {
+      zrow[static_cast<std::size_t>(m->itheta_dot())] = ith();
+      rscale[static_cast<std::size_t>(m->itheta_dot())] = m->arm_inertia;
+    }
+    // ∂y/∂z by row (y index)
+    dyz_y.clear();
+    dyz_z.clear();
+    for_each_dyz(nullptr, [&](int yi, int zc, double) {
+      dyz_y.push_back(yi);
+      dyz_z.push_back(zc);
+    });
+    dyz_val.assign(dyz_y.size(), 0.0);
+    std::vector<std::vector<int>> dyz_of(static_cast<std::size_t>(n));
+    for (std::size_t e = 0; e < dyz_y.size(); ++e) dyz_of[static_cast<std::size_t>(dyz_y[e])].push_back(static_cast<int>(e));
+    // product terms, first with their (row, column) in ∂F/∂z
+    struct Raw {
+      int row, col;
+      long long model_slot;
+      int dyz;
+      double scale;
+    };
+    std::vector<Raw> raw;
+    std::vector<std::vector<int>> cols(static_cast<std::size_t>(nz));
+    for (int yc = 0; yc < n; ++yc)
+      for (long long s = m->col_ptr[static_cast<std::size_t>(yc)]; s < m->col_ptr[static_cast<std::size_t>(yc) + 1]; ++s) {
+        const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
+        if (zrow[yr] < 0) continue;
+        for (int e : dyz_of[static_cast<std::size_t>(yc)]) {
+          raw.push_back({zrow[yr], dyz_z[static_cast<std::size_t>(e)], s, e, rscale[yr]});
+          cols[static_cast<std::size_t>(dyz_z[static_cast<std::size_t>(e)])].push_back(zrow[yr]);
+        }
+      }
+    std::vector<std::pair<int, int>> extra;  // (row, col)
+    for_each_extra(nullptr, [&](int r, int c, double) {
+      extra.emplace_back(r, c);
+      cols[static_cast<std::size_t>(c)].push_back(r);
+    });
+    jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
+    jz_row_idx.clear();
+    for (int c = 0; c < nz; ++c) {
+      auto& v = cols[static_cast<std::size_t>(c)];
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      jz_row_idx.insert(jz_row_idx.end(), v.begin(), v.end());
+      jz_col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(jz_row_idx.size());
+    }
+    auto slot = [&](int r, int c) {
+      const auto b = jz_row_idx.begin() + jz_col_ptr[static_cast<std::size_t>(c)];
+      const auto e = jz_row_idx.begin() + jz_col_ptr[static_cast<std::size_t>(c) + 1];
+      return static_cast<long long>(std::lower_bound(b, e, static_cast<long long>(r)) - jz_row_idx.begin());
+    };
+    terms.clear();
+    terms.reserve(raw.size());
+    for (const auto& t : raw) terms.push_back({slot(t.row, t.col), t.model_slot, t.dyz, t.scale});
+    // in slot order: the evaluation then writes the values in sequence
+    std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+      return a.slot != b.slot ? a.slot < b.slot : a.model_slot < b.model_slot;
+    });
+    extra_slot.clear();
+    for (const auto& [r, c] : extra) extra_slot.push_back(slot(r, c));
+  }
+
+  // ∂F/∂z at z into the values of the pattern jz_col_ptr / jz_row_idx
+  void jacobian(const double* z, double* values) {
+    ++num_jacobians;
+    if (jz_col_ptr.empty()) build_jacobian_map();
+    to_state(z);
+    m->update_candidates(y.data());
+    jac.resize(static_cast<std::size_t>(m->nnz()));  // jacobian() fills all of it
+    m->jacobian(0.0, y.data(), jac.data());
+    std::size_t e = 0;
+    for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
+    std::fill(values, values + jz_nnz(), 0.0);
+    for (const Term& t : terms)
+      values[t.slot] += t.scale * jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
+    std::size_t k = 0;
+    for_each_extra(z, [&](int, int, double val) { values[extra_slot[k++]] += val; });
   }
 };
 
 struct KinsolData {
   SteadyProblem* problem = nullptr;
-  SUNLinearSolver ls = nullptr;
-  sunindextype last_nnz = -1;
   sun::CallbackGuard guard;  ///< keeps what the callbacks throw
   std::function<void()> on_jacobian;  ///< after each Jacobian (one per Newton iteration)
 };
@@ -231,27 +318,18 @@ int residual_cb(N_Vector z, N_Vector F, void* user) {
 int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
   auto* d = static_cast<KinsolData*>(user);
   return d->guard([&] {
-    const SpMat A = d->problem->jacobian(N_VGetArrayPointer(z));
-    const auto nnz = static_cast<sunindextype>(A.nonZeros());
-    if (SUNSparseMatrix_NNZ(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
+    SteadyProblem& P = *d->problem;
+    if (SUNSparseMatrix_NNZ(J) < P.jz_nnz()) return -1;  // sized for the pattern in LevelSolver
+    // the fixed pattern (KLU keeps its symbolic analysis), then the values
     sunindextype* cp = SUNSparseMatrix_IndexPointers(J);
     sunindextype* ri = SUNSparseMatrix_IndexValues(J);
-    double* val = SUNSparseMatrix_Data(J);
-    for (Eigen::Index c = 0; c <= A.cols(); ++c) cp[c] = static_cast<sunindextype>(A.outerIndexPtr()[c]);
-    for (sunindextype k = 0; k < nnz; ++k) {
-      ri[k] = static_cast<sunindextype>(A.innerIndexPtr()[k]);
-      val[k] = A.valuePtr()[k];
-    }
-    // a changed pattern needs a new symbolic factorization
-    if (d->last_nnz >= 0 && nnz != d->last_nnz &&
-        SUNLinSol_KLUReInit(d->ls, J, SUNSparseMatrix_NNZ(J), SUNKLU_REINIT_FULL) != 0)
-      return -1;
-    d->last_nnz = nnz;
+    std::copy(P.jz_col_ptr.begin(), P.jz_col_ptr.end(), cp);
+    std::copy(P.jz_row_idx.begin(), P.jz_row_idx.end(), ri);
+    P.jacobian(N_VGetArrayPointer(z), SUNSparseMatrix_Data(J));
     if (d->on_jacobian) d->on_jacobian();
     return 0;
   });
 }
-
 
 // One chain resolution: its setup, the steady problem and its solution.
 struct Level {
@@ -323,6 +401,7 @@ struct LevelSolver {
   long jacobians = 0;
   std::string failure;  ///< what the last failed attempt reported
   static constexpr double fnorm_tol = 1e-9;
+  static constexpr double klu_pivot_tolerance = 1e-6;
 
   LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
       : L(level), m(level.S.model), P(level.P), max_iters(iterations), ctx(sun::make_context()),
@@ -332,12 +411,22 @@ struct LevelSolver {
     fs.reset(N_VNew_Serial(P.nz, *ctx));
     if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
     set_scales();
-    J.reset(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
+    if (P.jz_col_ptr.empty()) P.build_jacobian_map();
+    J.reset(SUNSparseMatrix(P.nz, P.nz, P.jz_nnz(), CSC_MAT, *ctx));
     if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
     LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
     if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    // KLU's default partial-pivoting threshold (1e-3) leaves the diagonal
+    // for off-diagonal pivots in the contact rows (the friction slope
+    // μ' F_N / v_s makes their ω and velocity entries large against the
+    // row-scaled diagonal), and the pivots then fill U almost densely (on
+    // the 4LZ-6A at 3 mm: 0.9e6 entries against 4.6e4 with diagonal
+    // pivots, 40 ms against 1 ms per factorization). A small threshold
+    // keeps the diagonal where it is not negligible; a zero diagonal (the
+    // gauge row) still pivots, and SUNDIALS refactors with a full pivot
+    // search whenever the refactored matrix's condition estimate is poor.
+    SUNLinSol_KLUGetCommon(LS.get())->tol = klu_pivot_tolerance;
     data.problem = &P;
-    data.ls = LS.get();
     data.on_jacobian = [this] { on_jacobian(); };
   }
   LevelSolver(const LevelSolver&) = delete;
@@ -403,6 +492,7 @@ struct LevelSolver {
     check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
     check(KINSetErrHandlerFn(mem, silent_error_handler, nullptr), "KINSetErrHandlerFn");
     const int flag = KINSol(mem, zv.get(), KIN_LINESEARCH, us.get(), fs.get());
+
     data.guard.rethrow(flag);
     long it = 0;
     KINGetNumNonlinSolvIters(mem, &it);
