@@ -451,30 +451,71 @@ struct Placement {
     const double half = std::atan(0.5 * lc / rho);
     return NodeAt{c + (rho / std::cos(half) / R) * (pt.position - c), lc};
   }
-  // the nodes marched at chord l; > 0: chord too long
+  // Root of f on [lo, hi] with f(lo) < 0 < f(hi), by the Illinois variant
+  // of regula falsi (superlinear, always bracketed), to |f| ≤ ftol or a
+  // bracket of a few ulps; 8 evaluations or fewer where 50 bisections
+  // gave the same root to round-off.
+  template <class F>
+  static double illinois(F&& f, double lo, double hi, double flo, double fhi, double ftol) {
+    if (!(flo < 0 && fhi > 0)) {  // not bracketed: bisection to an end (the caller's checks report it)
+      for (int it = 0; it < 50; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (f(mid) > 0 ? hi : lo) = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+    int side = 0;
+    double x = 0.5 * (lo + hi);
+    for (int it = 0; it < 200; ++it) {
+      x = (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);  // round-off at a tiny bracket
+      const double fx = f(x);
+      if (std::abs(fx) <= ftol || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(x)) return x;
+      if (fx < 0) {
+        lo = x;
+        flo = fx;
+        if (side == -1) fhi *= 0.5;
+        side = -1;
+      } else {
+        hi = x;
+        fhi = fx;
+        if (side == 1) flo *= 0.5;
+        side = 1;
+      }
+    }
+    return x;
+  }
+  // the nodes marched at chord l; > 0: chord too long. Each node is the
+  // point beyond the previous one whose distance to it is the local chord:
+  // the root of |x(s) − x0| − l_c(s) on (s0, s0 + 2l], bracketed first
+  // tightly around the free-span estimate s0 + l_c(s0).
   double march(double l) {
     arc[0] = 0.5 * guess;
     for (int i = 1; i <= N; ++i) {
       const double s0 = arc[static_cast<std::size_t>(i) - 1];
-      const Vec2 x0 = node_at(s0, l).position;
-      double lo = s0, hi = s0 + 2.0 * l;
-      for (int it = 0; it < 50; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        const NodeAt nd = node_at(mid, l);
-        (norm(nd.position - x0) < nd.chord ? lo : hi) = mid;
+      const NodeAt n0 = node_at(s0, l);
+      const Vec2 x0 = n0.position;
+      auto gap = [&](double s) {
+        const NodeAt nd = node_at(s, l);
+        return norm(nd.position - x0) - nd.chord;
+      };
+      double lo = s0, hi = s0 + 2.0 * l, flo = -n0.chord, fhi = gap(hi);
+      const double est = s0 + n0.chord, d = 0.02 * l;
+      const double fa = gap(est - d), fb = gap(est + d);
+      if (fa < 0 && fb > 0) {
+        lo = est - d;
+        flo = fa;
+        hi = est + d;
+        fhi = fb;
       }
-      arc[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
+      arc[static_cast<std::size_t>(i)] = illinois(gap, lo, hi, flo, fhi, 1e-14 * l);
     }
     return arc[static_cast<std::size_t>(N)] - arc[0] - L;
   }
   // the chord that closes the loop, the node positions and path points
   void place() {
-    double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
-    for (int it = 0; it < 50; ++it) {
-      const double mid = 0.5 * (lo_l + hi_l);
-      (march(mid) > 0 ? hi_l : lo_l) = mid;
-    }
-    chord = 0.5 * (lo_l + hi_l);
+    const double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
+    chord = illinois([&](double l) { return march(l); }, lo_l, hi_l, march(lo_l), march(hi_l), 1e-10 * guess);
     const double gap = march(chord);
     pos.resize(static_cast<std::size_t>(N));
     for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;

@@ -219,7 +219,7 @@ struct SteadyProblem {
       zrow[static_cast<std::size_t>(m->itheta_dot())] = ith();
       rscale[static_cast<std::size_t>(m->itheta_dot())] = m->arm_inertia;
     }
-    // ∂y/∂z by row (y index)
+    // ∂y/∂z and the extra terms by column (z index)
     dyz_y.clear();
     dyz_z.clear();
     for_each_dyz(nullptr, [&](int yi, int zc, double) {
@@ -227,54 +227,74 @@ struct SteadyProblem {
       dyz_z.push_back(zc);
     });
     dyz_val.assign(dyz_y.size(), 0.0);
-    std::vector<std::vector<int>> dyz_of(static_cast<std::size_t>(n));
-    for (std::size_t e = 0; e < dyz_y.size(); ++e) dyz_of[static_cast<std::size_t>(dyz_y[e])].push_back(static_cast<int>(e));
-    // product terms, first with their (row, column) in ∂F/∂z
-    struct Raw {
-      int row, col;
-      long long model_slot;
-      int dyz;
-      double scale;
-    };
-    std::vector<Raw> raw;
-    std::vector<std::vector<int>> cols(static_cast<std::size_t>(nz));
-    for (int yc = 0; yc < n; ++yc)
-      for (long long s = m->col_ptr[static_cast<std::size_t>(yc)]; s < m->col_ptr[static_cast<std::size_t>(yc) + 1]; ++s) {
-        const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
-        if (zrow[yr] < 0) continue;
-        for (int e : dyz_of[static_cast<std::size_t>(yc)]) {
-          raw.push_back({zrow[yr], dyz_z[static_cast<std::size_t>(e)], s, e, rscale[yr]});
-          cols[static_cast<std::size_t>(dyz_z[static_cast<std::size_t>(e)])].push_back(zrow[yr]);
-        }
-      }
-    std::vector<std::pair<int, int>> extra;  // (row, col)
+    std::vector<int> dyz_ptr(static_cast<std::size_t>(nz) + 1, 0), dyz_of(dyz_y.size());
+    for (int zc : dyz_z) ++dyz_ptr[static_cast<std::size_t>(zc) + 1];
+    std::vector<int> extra_row, extra_ptr(static_cast<std::size_t>(nz) + 1, 0), extra_of;
     for_each_extra(nullptr, [&](int r, int c, double) {
-      extra.emplace_back(r, c);
-      cols[static_cast<std::size_t>(c)].push_back(r);
+      extra_row.push_back(r);
+      ++extra_ptr[static_cast<std::size_t>(c) + 1];
     });
+    for (int c = 0; c < nz; ++c) {
+      dyz_ptr[static_cast<std::size_t>(c) + 1] += dyz_ptr[static_cast<std::size_t>(c)];
+      extra_ptr[static_cast<std::size_t>(c) + 1] += extra_ptr[static_cast<std::size_t>(c)];
+    }
+    {
+      std::vector<int> fill(dyz_ptr.begin(), dyz_ptr.end() - 1);
+      for (std::size_t e = 0; e < dyz_z.size(); ++e) dyz_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(dyz_z[e])]++)] = static_cast<int>(e);
+      extra_of.resize(extra_row.size());
+      fill.assign(extra_ptr.begin(), extra_ptr.end() - 1);
+      std::size_t k = 0;
+      for_each_extra(nullptr, [&](int, int c, double) { extra_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(k++); });
+    }
+    // column by column (Gustavson's symbolic product): the rows reached
+    // through the model columns of ∂y/∂z's entries and the extra terms,
+    // then the terms with their slots
     jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
     jz_row_idx.clear();
-    for (int c = 0; c < nz; ++c) {
-      auto& v = cols[static_cast<std::size_t>(c)];
-      std::sort(v.begin(), v.end());
-      v.erase(std::unique(v.begin(), v.end()), v.end());
-      jz_row_idx.insert(jz_row_idx.end(), v.begin(), v.end());
-      jz_col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(jz_row_idx.size());
-    }
-    auto slot = [&](int r, int c) {
-      const auto b = jz_row_idx.begin() + jz_col_ptr[static_cast<std::size_t>(c)];
-      const auto e = jz_row_idx.begin() + jz_col_ptr[static_cast<std::size_t>(c) + 1];
-      return static_cast<long long>(std::lower_bound(b, e, static_cast<long long>(r)) - jz_row_idx.begin());
-    };
+    jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
     terms.clear();
-    terms.reserve(raw.size());
-    for (const auto& t : raw) terms.push_back({slot(t.row, t.col), t.model_slot, t.dyz, t.scale});
-    // in slot order: the evaluation then writes the values in sequence
-    std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
-      return a.slot != b.slot ? a.slot < b.slot : a.model_slot < b.model_slot;
-    });
-    extra_slot.clear();
-    for (const auto& [r, c] : extra) extra_slot.push_back(slot(r, c));
+    terms.reserve(static_cast<std::size_t>(2 * m->nnz()));
+    extra_slot.assign(extra_row.size(), -1);
+    std::vector<int> mark(static_cast<std::size_t>(nz), -1);
+    std::vector<long long> pos(static_cast<std::size_t>(nz), -1);
+    std::vector<int> rows;
+    for (int c = 0; c < nz; ++c) {
+      rows.clear();
+      auto visit = [&](int r) {
+        if (mark[static_cast<std::size_t>(r)] != c) {
+          mark[static_cast<std::size_t>(r)] = c;
+          rows.push_back(r);
+        }
+      };
+      for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(dyz_of[static_cast<std::size_t>(q)])]);
+        for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
+          const int r = zrow[static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)])];
+          if (r >= 0) visit(r);
+        }
+      }
+      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q)
+        visit(extra_row[static_cast<std::size_t>(extra_of[static_cast<std::size_t>(q)])]);
+      std::sort(rows.begin(), rows.end());
+      for (int r : rows) {
+        pos[static_cast<std::size_t>(r)] = static_cast<long long>(jz_row_idx.size());
+        jz_row_idx.push_back(r);
+      }
+      jz_col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(jz_row_idx.size());
+      for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const int e = dyz_of[static_cast<std::size_t>(q)];
+        const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(e)]);
+        for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
+          const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
+          const int r = zrow[yr];
+          if (r >= 0) terms.push_back({pos[static_cast<std::size_t>(r)], s, e, rscale[yr]});
+        }
+      }
+      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const int k = extra_of[static_cast<std::size_t>(q)];
+        extra_slot[static_cast<std::size_t>(k)] = pos[static_cast<std::size_t>(extra_row[static_cast<std::size_t>(k)])];
+      }
+    }
   }
 
   // ∂F/∂z at z into the values of the pattern jz_col_ptr / jz_row_idx
