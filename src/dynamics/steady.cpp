@@ -422,6 +422,9 @@ struct LevelSolver {
   std::string failure;  ///< what the last failed attempt reported
   static constexpr double fnorm_tol = 1e-9;
   static constexpr double klu_pivot_tolerance = 1e-6;
+  static constexpr double ptc_step_reduction = 1e-2;
+  static constexpr long newton_chunk = 20;
+  double last_fnorm = 0.0;  ///< scaled residual (l2) at the end of the last attempt  ///< per pseudo-time step, of the steady residual at its start
 
   LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
       : L(level), m(level.S.model), P(level.P), max_iters(iterations), ctx(sun::make_context()),
@@ -493,9 +496,11 @@ struct LevelSolver {
     throttle.report(info);
   }
 
-  // One KINSOL solve from L.z with at most iters Newton iterations; on
-  // success L.z is the solution, else failure says why.
-  bool attempt(long iters) {
+  // One KINSOL solve from L.z with at most iters Newton iterations to the
+  // scaled residual tol; on success L.z is the solution, else failure says
+  // why (and with keep_last L.z is the last iterate if the iteration limit
+  // stopped it).
+  bool attempt(long iters, double tol = fnorm_tol, bool keep_last = false) {
     std::vector<double>& z = L.z;
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
     sun::KinsolPtr kin(KINCreate(*ctx));
@@ -506,7 +511,7 @@ struct LevelSolver {
     check(KINSetUserData(mem, &data), "KINSetUserData");
     check(KINSetLinearSolver(mem, LS.get(), J.get()), "KINSetLinearSolver");
     check(KINSetJacFn(mem, jacobian_cb), "KINSetJacFn");
-    check(KINSetFuncNormTol(mem, fnorm_tol), "KINSetFuncNormTol");
+    check(KINSetFuncNormTol(mem, tol), "KINSetFuncNormTol");
     check(KINSetScaledStepTol(mem, 1e-13), "KINSetScaledStepTol");
     check(KINSetNumMaxIters(mem, std::max(1L, iters)), "KINSetNumMaxIters");
     check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
@@ -519,16 +524,43 @@ struct LevelSolver {
     L.iterations += it;
     double fnorm = 0.0;
     KINGetFuncNorm(mem, &fnorm);
+    last_fnorm = fnorm;
     // a line search that cannot improve on an iterate that already meets a
     // slightly looser tolerance has converged (round-off floor)
-    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL) && fnorm < 100.0 * fnorm_tol)) {
+    if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL) && fnorm < 100.0 * tol)) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
     }
+    if (keep_last && flag == KIN_MAXITER_REACHED && std::isfinite(fnorm)) {
+      const double* r = N_VGetArrayPointer(zv.get());
+      std::copy(r, r + P.nz, z.begin());
+    }
     std::ostringstream os;
     os << " (scaled residual " << fnorm << ")";
     failure = sun::describe(sun::Solver::Kinsol, "KINSol", flag, static_cast<double>(it), os.str());
+    return false;
+  }
+
+  // Plain Newton from L.z: 40 iterations, then on in chunks of
+  // newton_chunk iterations while each chunk at least halves the scaled
+  // residual (a slow but steady approach, as at high load, where the
+  // stick–slip transitions of the friction law move a little per
+  // iteration: the extreme case of Table IV needs 42 iterations), at most
+  // budget iterations in all. True once converged; else L.z is back at its
+  // start.
+  bool newton(long budget) {
+    const std::vector<double> start = L.z;
+    double prev = scaled_norm(L.z);
+    long used = 0;
+    while (used < budget) {
+      const long before = L.iterations;
+      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), fnorm_tol, true)) return true;
+      used += L.iterations - before;
+      if (L.iterations == before || !(last_fnorm < 0.5 * prev)) break;
+      prev = last_fnorm;
+    }
+    L.z = start;
     return false;
   }
 
@@ -611,7 +643,7 @@ void solve_level(Level& L, long max_iters, const ProgressCallback& progress, dou
   const std::vector<double> z_start = L.z;
   LevelSolver solver(L, max_iters, progress, progress_interval);
   solver.set_ptc_scale();
-  bool ok = solver.attempt(std::min<long>(max_iters, 40));
+  bool ok = solver.newton(std::min<long>(max_iters, 150));
   if (!ok) ok = solver.pseudo_transient(z_start);
   if (!ok)
     throw SolverError("steady belt-chain solve failed on the " + std::to_string(L.P.N) + "-node chain: " +
@@ -713,6 +745,74 @@ CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options
   return detail::cycle_averages(m, mt, eta.bending);
 }
 
+// Slips 1 − |ω_j| r_j/(|ω_d| r_d) of the solved level (speeds from z).
+std::vector<double> level_slips(const Level& Lv) {
+  const ChainModel& m = Lv.S.model;
+  const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
+  const double wd = std::abs(m.driving_omega(0.0));
+  std::vector<double> slip;
+  for (const auto& p : m.pulleys) {
+    const double w = p.state >= 0 ? std::abs(Lv.z[static_cast<std::size_t>(Lv.P.iw(p.state - 4 * Lv.P.N))]) : wd;
+    slip.push_back(1.0 - w * p.radius / (wd * pd.radius));
+  }
+  return slip;
+}
+
+// Slip refinement. The slips converge slowly with the node spacing h:
+// the fixed mesh's material velocity, the central difference
+// v (q_{i+1} − q_{i−1})/(2 l0), sees a wrap of radius R at sin φ/φ of its
+// rate (φ ≈ h/R the turning angle per node), and the other O(h²) terms of
+// the discretization add to it, so that the slips, which are differences
+// of the pulley speeds of order 1e-4..1e-3, are off by c (h/R)² terms of
+// the same order (on the 4LZ-6A, case 7, at 3 mm: driven2 0.00067 against
+// 0.00086 converged, the unloaded idler 0.00003 against 0.00039, and the
+// wrong sign at 6 mm). The convergence is clean second order (6 to 0.75 mm),
+// so the slips are extrapolated (Richardson, order 2) from the solved level
+// and a second one with 1.5× the nodes, started from the first one's
+// solution: s = s_f + (s_f − s_c)/(r² − 1), r = N_f/N_c; within 2 % of
+// the converged values there (tests/verification/dynamics/
+// test_steady_slip_refinement.cpp). Only the slips are extrapolated: the
+// speeds, torques, powers and losses are those of the solved level. Returns
+// the fine level's node count, 0 if its solve failed (the slips are then
+// those of the solved level).
+int refine_slips(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options, const Level& coarse,
+                 std::vector<double>& slip, long& iterations) {
+  const int Nc = coarse.P.N;
+  const int Nf = static_cast<int>(std::lround(1.5 * Nc));
+  slip = level_slips(coarse);
+  auto fine = std::make_unique<Level>();
+  try {
+    init_level(drive, op, options, Nf, *fine);
+    // start: the coarse chain at the fine nodes' path positions (node i of
+    // an N-node chain sits near the path coordinate (i + 1/2) L/N), by
+    // Catmull–Rom interpolation along the coarse nodes (periodic)
+    SteadyProblem& Pf = fine->P;
+    const std::vector<double>& zc = coarse.z;
+    auto qc = [&](int i, int c) { return zc[static_cast<std::size_t>(2 * (((i % Nc) + Nc) % Nc) + c)]; };
+    for (int k = 0; k < Nf; ++k) {
+      const double t = (k + 0.5) * Nc / Nf - 0.5;
+      const int i = static_cast<int>(std::floor(t));
+      const double f = t - i;
+      for (int c = 0; c < 2; ++c) {
+        const double p0 = qc(i - 1, c), p1 = qc(i, c), p2 = qc(i + 1, c), p3 = qc(i + 2, c);
+        fine->z[static_cast<std::size_t>(2 * k + c)] =
+            p1 + 0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
+      }
+    }
+    fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
+    for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
+    if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
+    solve_level(*fine, options.steady_max_iterations, options.progress, options.progress_interval);
+  } catch (const SolverError&) {
+    return 0;
+  }
+  iterations = fine->iterations;
+  const std::vector<double> sf = level_slips(*fine);
+  const double r = static_cast<double>(Nf) / Nc;
+  for (std::size_t j = 0; j < slip.size(); ++j) slip[j] = sf[j] + (sf[j] - slip[j]) / (r * r - 1.0);
+  return Nf;
+}
+
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
@@ -756,6 +856,16 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   std::ostringstream msg;
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
   if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
+  if (options.steady_node_spacing > 0) {
+    std::vector<double> slip;
+    long fine_iterations = 0;
+    const int Nf = refine_slips(drive, op, options, Lv, slip, fine_iterations);
+    for (std::size_t j = 0; j < slip.size() && j < res.average.pulleys.size(); ++j) res.average.pulleys[j].slip = slip[j];
+    if (Nf > 0)
+      msg << "; slips extrapolated with a " << Nf << "-node solve (" << fine_iterations << " Newton iterations)";
+    else
+      msg << "; slips unrefined (the finer solve failed)";
+  }
   detail::finish_result(res, m, 0.0, y, msg.str(), wall0);
   return res;
 }

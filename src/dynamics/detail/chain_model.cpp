@@ -99,25 +99,29 @@ struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
   double normal = 0.0, tangential = 0.0, slip = 0.0;  ///< F_N, F_t along t, v_t
 };
+// The contact law at one point of the belt surface: position (px, py),
+// material velocity (bvx, bvy), pulley speed om, arm angle th and rate thd;
+// the point carries the Gauss weight of its piece. Outputs: force on the
+// belt point (f[0], f[1]), torque on the pulley (f[2]), moment on the arm
+// (f[3]). contact() below spreads the force on the piece's three nodes;
+// the Jacobian differentiates this function in its 7 inputs only and
+// applies the (linear) spreading itself.
 template <class S>
-bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const ChainModel::ContactPoint& g, S out[8],
-             ContactPower* pw) {
+bool contact_at(const ChainModel& m, const PulleyModel& p, const S& px, const S& py, const S& bvx, const S& bvy,
+                const S& om, const S& th, const S& thd, double weight, S f[4], ContactPower* pw) {
   S cx, cy, cdx, cdy;
   if (p.on_arm) {
-    const S ct = cos(in[13]), st = sin(in[13]);
+    const S ct = cos(th), st = sin(th);
     cx = m.pivot.x + m.arm_length * ct;
     cy = m.pivot.y + m.arm_length * st;
-    cdx = -m.arm_length * st * in[14];
-    cdy = m.arm_length * ct * in[14];
+    cdx = -m.arm_length * st * thd;
+    cdy = m.arm_length * ct * thd;
   } else {
     cx = p.centre.x;
     cy = p.centre.y;
     cdx = 0.0;
     cdy = 0.0;
   }
-  const double w0 = g.w0, w1 = g.w1, w2 = g.w2, weight = g.weight;
-  const S px = w0 * in[0] + w1 * in[2] + w2 * in[4];
-  const S py = w0 * in[1] + w1 * in[3] + w2 * in[5];
   const S rx = px - cx, ry = py - cy;
   const S dist = sqrt(rx * rx + ry * ry);
   const S delta = p.radius - dist;
@@ -140,8 +144,8 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
   }
   const S nx = rx / dist, ny = ry / dist;
   const S tx = -ny, ty = nx;
-  const S vx = w0 * in[6] + w1 * in[8] + w2 * in[10] - cdx;
-  const S vy = w0 * in[7] + w1 * in[9] + w2 * in[11] - cdy;
+  const S vx = bvx - cdx;
+  const S vy = bvy - cdy;
   const S delta_dot = -(vx * nx + vy * ny);
   const S elastic = weight * m.contact_stiffness * contact_power(delta_pos, m.contact_exponent);
   S step;
@@ -157,23 +161,19 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
   // smooth max(raw, 0): no adhesion while separating, without a kink
   const S soft = 0.1 * elastic;
   const S normal = 0.5 * (raw + sqrt(raw * raw + soft * soft));
-  const S vt = vx * tx + vy * ty - in[12] * dist;
+  const S vt = vx * tx + vy * ty - om * dist;
   const double vs = m.stiction_velocity;
   const S tangential = -p.friction * normal * vt / sqrt(vt * vt + vs * vs);
   const S fx = normal * nx + tangential * tx;
   const S fy = normal * ny + tangential * ty;
-  out[0] = w0 * fx;
-  out[1] = w0 * fy;
-  out[2] = w1 * fx;
-  out[3] = w1 * fy;
-  out[4] = w2 * fx;
-  out[5] = w2 * fy;
-  out[6] = -dist * tangential;
+  f[0] = fx;
+  f[1] = fy;
+  f[2] = -dist * tangential;
   if (p.on_arm) {
     // moment about the pivot of the force on the pulley, −F, at its centre
-    out[7] = -((cx - m.pivot.x) * fy - (cy - m.pivot.y) * fx);
+    f[3] = -((cx - m.pivot.x) * fy - (cy - m.pivot.y) * fx);
   } else {
-    out[7] = 0.0;
+    f[3] = 0.0;
   }
   if (pw) {
     pw->friction = -value(tangential) * value(vt);
@@ -185,6 +185,26 @@ bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const Chain
     // matters): ∫ g k δ^e dδ = elastic δ⁺/(e + 1)
     pw->potential = value(elastic) * value(delta_pos) / (m.contact_exponent + 1.0);
   }
+  return true;
+}
+template <class S>
+bool contact(const ChainModel& m, const PulleyModel& p, const S* in, const ChainModel::ContactPoint& g, S out[8],
+             ContactPower* pw) {
+  const double w0 = g.w0, w1 = g.w1, w2 = g.w2;
+  const S px = w0 * in[0] + w1 * in[2] + w2 * in[4];
+  const S py = w0 * in[1] + w1 * in[3] + w2 * in[5];
+  const S bvx = w0 * in[6] + w1 * in[8] + w2 * in[10];
+  const S bvy = w0 * in[7] + w1 * in[9] + w2 * in[11];
+  S f[4];
+  if (!contact_at(m, p, px, py, bvx, bvy, in[12], in[13], in[14], g.weight, f, pw)) return false;
+  out[0] = w0 * f[0];
+  out[1] = w0 * f[1];
+  out[2] = w1 * f[0];
+  out[3] = w1 * f[1];
+  out[4] = w2 * f[0];
+  out[5] = w2 * f[1];
+  out[6] = f[2];
+  out[7] = f[3];
   return true;
 }
 
@@ -591,8 +611,12 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         for (int k = 0; k < 12; ++k)
           values[sl[(2 * a + r) * 12 + k]] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
   }
-  // contacts: inputs q u of the piece's three nodes, ω, θ, θ̇ (see contact())
-  using DC = Dual<kContactInputs>;
+  // contacts: the law at each point differentiated in its own inputs
+  // (position, material velocity, ω, θ, θ̇: contact_at()), spread over the
+  // piece's three nodes with the B-spline weights (chain rule of contact()),
+  // summed over the points into the piece's block (inputs and outputs as in
+  // contact()), then added at its slots
+  using DC = Dual<7>;
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
@@ -602,29 +626,50 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     for (int r = 0; r < 6; ++r) scale[r] = inv_m;
     scale[6] = 1.0 / p.inertia;
     scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
+    const DC om_d = p.state < 0 ? DC(om) : DC::variable(om, 4);
+    const DC th_d = DC::variable(theta, 5), thd_d = DC::variable(theta_dot, 6);
     for (int i : candidates[j]) {
       int idx[3];
       piece_nodes(*this, i, idx);
       double inv[kContactInputs];
       gather(*this, idx, om, theta, theta_dot, y, inv);
-      DC in[kContactInputs];
-      for (int k = 0; k < kContactInputs; ++k) in[k] = DC::variable(inv[k], k);
-      if (p.state < 0) in[12] = DC(om);
+      double block[kContactOutputs][kContactInputs] = {};
+      bool any = false;
+      for (const auto& g : contact_quadrature) {
+        const double w[3] = {g.w0, g.w1, g.w2};
+        const DC px = DC::variable(w[0] * inv[0] + w[1] * inv[2] + w[2] * inv[4], 0);
+        const DC py = DC::variable(w[0] * inv[1] + w[1] * inv[3] + w[2] * inv[5], 1);
+        const DC bvx = DC::variable(w[0] * inv[6] + w[1] * inv[8] + w[2] * inv[10], 2);
+        const DC bvy = DC::variable(w[0] * inv[7] + w[1] * inv[9] + w[2] * inv[11], 3);
+        DC f[4];
+        if (!contact_at(*this, p, px, py, bvx, bvy, om_d, th_d, thd_d, g.weight, f, nullptr)) continue;
+        any = true;
+        // output rows: node a's force w_a f, the torque f[2], the arm moment f[3]
+        for (int r = 0; r < kContactOutputs; ++r) {
+          const DC& fr = r < 6 ? f[r % 2] : f[r - 4];
+          const double wr = r < 6 ? w[r / 2] : 1.0;
+          double* row = block[r];
+          for (int b = 0; b < 3; ++b) {
+            const double wb = wr * w[b];
+            row[2 * b] += wb * fr.d[0];
+            row[2 * b + 1] += wb * fr.d[1];
+            row[6 + 2 * b] += wb * fr.d[2];
+            row[6 + 2 * b + 1] += wb * fr.d[3];
+          }
+          row[12] += wr * fr.d[4];
+          row[13] += wr * fr.d[5];
+          row[14] += wr * fr.d[6];
+        }
+      }
+      if (!any) continue;
       const long long* sl =
           &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
                           kContactInputs];
-      for (const auto& g : contact_quadrature) {
-        DC out[kContactOutputs];
-        if (!contact<DC>(*this, p, in, g, out, nullptr)) continue;
-        for (int r = 0; r < kContactOutputs; ++r) {
-          for (int k = 0; k < kContactInputs; ++k) {
-            const long long sk = sl[r * kContactInputs + k];
-            if (sk < 0) continue;
-            const double v = out[r].d[static_cast<std::size_t>(k)];
-            if (v != 0.0) values[sk] += v * scale[r];
-          }
+      for (int r = 0; r < kContactOutputs; ++r)
+        for (int k = 0; k < kContactInputs; ++k) {
+          const long long sk = sl[r * kContactInputs + k];
+          if (sk >= 0 && block[r][k] != 0.0) values[sk] += block[r][k] * scale[r];
         }
-      }
     }
   }
   if (has_arm) {
