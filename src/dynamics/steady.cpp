@@ -35,7 +35,9 @@
 // holds up to the O(l0²) consistency of the central differences in the
 // element power; the residual is reported.
 // Solver: KINSOL (Newton with line search) on the sparse Jacobian, chain
-// rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z, factored by KLU.
+// rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z (pattern and chain-rule
+// map built once per chain), factored by KLU (symbolic analysis once per
+// chain, a pivot threshold that keeps the diagonal).
 // Initial guess: the loaded running state of the time-domain start
 // (initial_loaded: torque-balance span tensions, creep-theory wraps). If
 // Newton stalls from there, pseudo-transient continuation (see below).
@@ -47,7 +49,9 @@
 // 4LZ-6A, case 7, the external loss is 24.2 / 15.1 / 13.8 / 13.5 / 13.4 W at
 // 400 / 800 / 1178 / 1600 / 1766 nodes (about third order), the internal one
 // 276 / 267 / 266 / 266 / 266 W. The default 3 mm spacing (1178 nodes there)
-// costs ~0.5 s per case.
+// costs ~0.1 s per case (docs/dynamics.md, cost). The pulley slips converge
+// more slowly (second order, off by 20–90 % at 3 mm) and are extrapolated
+// from a second, 1.5× finer solve (refine_slips()).
 #include <kinsol/kinsol.h>
 #include <kinsol/kinsol_ls.h>
 #include <nvector/nvector_serial.h>
