@@ -779,8 +779,10 @@ std::vector<double> level_slips(const Level& Lv) {
 // speeds, torques, powers and losses are those of the solved level. Returns
 // the fine level's node count, 0 if its solve failed (the slips are then
 // those of the solved level).
-int refine_slips(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options, const Level& coarse,
-                 std::vector<double>& slip, long& iterations) {
+// (Not inlined: inlined into solve_steady, GCC 12 takes the Level's
+// default contact quadrature for uninitialized, -Wmaybe-uninitialized.)
+[[gnu::noinline]] int refine_slips(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options,
+                                   const Level& coarse, std::vector<double>& slip, long& iterations) {
   const int Nc = coarse.P.N;
   const int Nf = static_cast<int>(std::lround(1.5 * Nc));
   slip = level_slips(coarse);
