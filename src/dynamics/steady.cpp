@@ -808,7 +808,9 @@ std::vector<double> level_slips(const Level& Lv) {
     fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
     for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
     if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
-    solve_level(*fine, options.steady_max_iterations, options.progress, options.progress_interval);
+    // from that start it converges in 5–60 iterations on the Table IV
+    // cases; a budget of 200 keeps a failing one cheap
+    solve_level(*fine, std::min(options.steady_max_iterations, 200), options.progress, options.progress_interval);
   } catch (const SolverError&) {
     return 0;
   }
