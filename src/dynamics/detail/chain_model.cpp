@@ -429,7 +429,9 @@ void ChainModel::finalize() {
       for (int r = 0; r < kContactOutputs; ++r)
         for (int k = 0; k < kContactInputs; ++k)
           if (crows[r] >= 0 && ccols[k] >= 0)
-            contact_slots_[base + static_cast<std::size_t>(r * kContactInputs + k)] = slot(crows[r], ccols[k]);
+            contact_slots_[base + static_cast<std::size_t>(r * kContactInputs + k)] =
+                r < 6 && k < 12 ? bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)]  // the same block
+                                : slot(crows[r], ccols[k]);
     }
   }
 }
