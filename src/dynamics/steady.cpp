@@ -35,7 +35,9 @@
 // holds up to the O(l0²) consistency of the central differences in the
 // element power; the residual is reported.
 // Solver: KINSOL (Newton with line search) on the sparse Jacobian, chain
-// rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z, factored by KLU.
+// rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z (pattern and chain-rule
+// map built once per chain), factored by KLU (symbolic analysis once per
+// chain, a pivot threshold that keeps the diagonal).
 // Initial guess: the loaded running state of the time-domain start
 // (initial_loaded: torque-balance span tensions, creep-theory wraps). If
 // Newton stalls from there or finds a non-physical root, continuation in
@@ -50,14 +52,15 @@
 // 4LZ-6A, case 7, the external loss is 24.2 / 15.1 / 13.8 / 13.5 / 13.4 W at
 // 400 / 800 / 1178 / 1600 / 1766 nodes (about third order), the internal one
 // 276 / 267 / 266 / 266 / 266 W. The default 3 mm spacing (1178 nodes there)
-// costs ~0.5 s per case.
+// costs ~0.1 s per case (docs/dynamics.md, cost). The pulley slips converge
+// more slowly (second order, off by 20–90 % at 3 mm) and are extrapolated
+// from a second, 1.5× finer solve (refine_slips()).
 #include <kinsol/kinsol.h>
 #include <kinsol/kinsol_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -81,8 +84,6 @@ namespace vbelt::dynamics {
 namespace {
 
 using detail::ChainModel;
-using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, long long>;
-using Triplet = Eigen::Triplet<double, long long>;
 
 namespace sun = numerics::sundials;
 
@@ -106,7 +107,6 @@ struct SteadyProblem {
   // pseudo-transient term −D (z − z_k)/Δτ (inv_dtau = 0: plain steady problem)
   double inv_dtau = 0.0;
   std::vector<double> zk, dscale;
-  SpMat select;  ///< picks and scales the residual rows of ẏ (built on first use)
 
   void to_state(const double* z) {
     const int n = m->size();
@@ -150,71 +150,182 @@ struct SteadyProblem {
         F[k] -= dscale[static_cast<std::size_t>(k)] * (z[k] - zk[static_cast<std::size_t>(k)]) * inv_dtau;
   }
 
-  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective terms, as a compressed CSC.
-  SpMat jacobian(const double* z) {
-    ++num_jacobians;
-    to_state(z);
-    m->update_candidates(y.data());
-    const int n = m->size();
-    jac.assign(static_cast<std::size_t>(m->nnz()), 0.0);
-    m->jacobian(0.0, y.data(), jac.data());
-    const Eigen::Map<const SpMat> Jy(n, n, m->nnz(), m->col_ptr.data(), m->row_idx.data(), jac.data());
-    const double v = z[iv()];
-    std::vector<Triplet> t;
-    t.reserve(static_cast<std::size_t>(10 * N + 4));
+  // ---- Jacobian ∂F/∂z ------------------------------------------------------
+  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective, gauge and pseudo-time terms,
+  // S the row selection and scaling (node mass, inertias). Its pattern is
+  // fixed (that of the model's ∂ẏ/∂y, which holds every possible contact),
+  // so it is built once, together with the chain-rule map: every product
+  // term S_r (∂ẏ/∂y)_{r',y} (∂y/∂z)_{y,c} as (slot of (r, c), slot of
+  // (r', y) in the model Jacobian, entry of ∂y/∂z). An evaluation is then
+  // one pass over that list: no sparse products, no allocation, and the
+  // linear solver keeps its symbolic analysis for the whole solve.
+  std::vector<long long> jz_col_ptr, jz_row_idx;  ///< CSC pattern of ∂F/∂z (nz × nz)
+  struct Term {
+    long long slot, model_slot;
+    int dyz;  ///< entry of ∂y/∂z
+    double scale;
+  };
+  std::vector<Term> terms;
+  std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
+  std::vector<double> dyz_val;        ///< their values at the current z
+  std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
+  long long jz_nnz() const { return static_cast<long long>(jz_row_idx.size()); }
+
+  // values of ∂y/∂z at z, in the order of dyz_y / dyz_z (the order of add_dyz below)
+  template <class F>
+  void for_each_dyz(const double* z, F&& add) const {
+    const double v = z ? z[iv()] : 0.0;
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        t.emplace_back(m->iq(i) + c, 2 * i + c, 1.0);
-        t.emplace_back(m->iu(i) + c, 2 * b + c, v / (2.0 * l0));
-        t.emplace_back(m->iu(i) + c, 2 * a + c, -v / (2.0 * l0));
-        t.emplace_back(m->iu(i) + c, iv(), (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0));
+        add(m->iq(i) + c, 2 * i + c, 1.0);
+        add(m->iu(i) + c, 2 * b + c, v / (2.0 * l0));
+        add(m->iu(i) + c, 2 * a + c, -v / (2.0 * l0));
+        add(m->iu(i) + c, iv(), z ? (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0) : 0.0);
       }
     }
-    for (int k = 0; k < nf; ++k) t.emplace_back(4 * N + k, iw(k), 1.0);
-    if (m->has_arm) t.emplace_back(m->itheta(), ith(), 1.0);
-    SpMat Dyz(n, nz);
-    Dyz.setFromTriplets(t.begin(), t.end());
-    if (select.rows() == 0) {
-      // row selection and scaling of the residual rows (constant)
-      t.clear();
-      for (int i = 0; i < N; ++i)
-        for (int c = 0; c < 2; ++c) t.emplace_back(2 * i + c, m->iu(i) + c, m->node_mass);
-      for (const auto& p : m->pulleys)
-        if (p.state >= 0) t.emplace_back(iw(p.state - 4 * N), p.state, p.inertia);
-      if (m->has_arm) t.emplace_back(ith(), m->itheta_dot(), m->arm_inertia);
-      select.resize(nz, n);
-      select.setFromTriplets(t.begin(), t.end());
-    }
-    const double mass = m->node_mass;
-    SpMat Jz = select * (Jy * Dyz);
-    // advective acceleration −m v² D2 q / l0² and the gauge row
-    t.clear();
+    for (int k = 0; k < nf; ++k) add(4 * N + k, iw(k), 1.0);
+    if (m->has_arm) add(m->itheta(), ith(), 1.0);
+  }
+  // the terms added to S J_y D_yz, in the order of extra_slot: advective
+  // acceleration −m v² D2 q / l0² and its v-derivative, the gauge row, the
+  // pseudo-time diagonal
+  template <class F>
+  void for_each_extra(const double* z, F&& add) const {
+    const double v = z ? z[iv()] : 0.0, mass = m->node_mass;
     const double c2 = mass * v * v / (l0 * l0);
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        t.emplace_back(2 * i + c, 2 * b + c, -c2);
-        t.emplace_back(2 * i + c, 2 * i + c, 2.0 * c2);
-        t.emplace_back(2 * i + c, 2 * a + c, -c2);
-        const double d2 = z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c];
-        t.emplace_back(2 * i + c, iv(), -2.0 * mass * v * d2 / (l0 * l0));
-        t.emplace_back(iv(), 2 * i + c, t0[static_cast<std::size_t>(2 * i + c)] / N);
+        add(2 * i + c, 2 * b + c, -c2);
+        add(2 * i + c, 2 * i + c, 2.0 * c2);
+        add(2 * i + c, 2 * a + c, -c2);
+        const double d2 = z ? z[2 * b + c] - 2.0 * z[2 * i + c] + z[2 * a + c] : 0.0;
+        add(2 * i + c, iv(), -2.0 * mass * v * d2 / (l0 * l0));
+        add(iv(), 2 * i + c, t0[static_cast<std::size_t>(2 * i + c)] / N);
       }
     }
-    for (int k = 0; k < nz; ++k) t.emplace_back(k, k, -dscale[static_cast<std::size_t>(k)] * inv_dtau);
-    SpMat extra(nz, nz);
-    extra.setFromTriplets(t.begin(), t.end());
-    SpMat J = Jz + extra;
-    J.makeCompressed();
-    return J;
+    for (int k = 0; k < nz; ++k) add(k, k, dscale.empty() ? 0.0 : -dscale[static_cast<std::size_t>(k)] * inv_dtau);
+  }
+
+  // the pattern of ∂F/∂z and the chain-rule map (once per level)
+  void build_jacobian_map() {
+    const int n = m->size();
+    // residual row of each state: node accelerations, pulley and arm rates
+    std::vector<int> zrow(static_cast<std::size_t>(n), -1);
+    std::vector<double> rscale(static_cast<std::size_t>(n), 0.0);
+    for (int i = 0; i < N; ++i)
+      for (int c = 0; c < 2; ++c) {
+        zrow[static_cast<std::size_t>(m->iu(i) + c)] = 2 * i + c;
+        rscale[static_cast<std::size_t>(m->iu(i) + c)] = m->node_mass;
+      }
+    for (const auto& p : m->pulleys)
+      if (p.state >= 0) {
+        zrow[static_cast<std::size_t>(p.state)] = iw(p.state - 4 * N);
+        rscale[static_cast<std::size_t>(p.state)] = p.inertia;
+      }
+    if (m->has_arm) {
+      zrow[static_cast<std::size_t>(m->itheta_dot())] = ith();
+      rscale[static_cast<std::size_t>(m->itheta_dot())] = m->arm_inertia;
+    }
+    // ∂y/∂z and the extra terms by column (z index)
+    dyz_y.clear();
+    dyz_z.clear();
+    for_each_dyz(nullptr, [&](int yi, int zc, double) {
+      dyz_y.push_back(yi);
+      dyz_z.push_back(zc);
+    });
+    dyz_val.assign(dyz_y.size(), 0.0);
+    std::vector<int> dyz_ptr(static_cast<std::size_t>(nz) + 1, 0), dyz_of(dyz_y.size());
+    for (int zc : dyz_z) ++dyz_ptr[static_cast<std::size_t>(zc) + 1];
+    std::vector<int> extra_row, extra_ptr(static_cast<std::size_t>(nz) + 1, 0), extra_of;
+    for_each_extra(nullptr, [&](int r, int c, double) {
+      extra_row.push_back(r);
+      ++extra_ptr[static_cast<std::size_t>(c) + 1];
+    });
+    for (int c = 0; c < nz; ++c) {
+      dyz_ptr[static_cast<std::size_t>(c) + 1] += dyz_ptr[static_cast<std::size_t>(c)];
+      extra_ptr[static_cast<std::size_t>(c) + 1] += extra_ptr[static_cast<std::size_t>(c)];
+    }
+    {
+      std::vector<int> fill(dyz_ptr.begin(), dyz_ptr.end() - 1);
+      for (std::size_t e = 0; e < dyz_z.size(); ++e) dyz_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(dyz_z[e])]++)] = static_cast<int>(e);
+      extra_of.resize(extra_row.size());
+      fill.assign(extra_ptr.begin(), extra_ptr.end() - 1);
+      std::size_t k = 0;
+      for_each_extra(nullptr, [&](int, int c, double) { extra_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(k++); });
+    }
+    // column by column (Gustavson's symbolic product): the rows reached
+    // through the model columns of ∂y/∂z's entries and the extra terms,
+    // then the terms with their slots
+    jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
+    jz_row_idx.clear();
+    jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
+    terms.clear();
+    terms.reserve(static_cast<std::size_t>(2 * m->nnz()));
+    extra_slot.assign(extra_row.size(), -1);
+    std::vector<int> mark(static_cast<std::size_t>(nz), -1);
+    std::vector<long long> pos(static_cast<std::size_t>(nz), -1);
+    std::vector<int> rows;
+    for (int c = 0; c < nz; ++c) {
+      rows.clear();
+      auto visit = [&](int r) {
+        if (mark[static_cast<std::size_t>(r)] != c) {
+          mark[static_cast<std::size_t>(r)] = c;
+          rows.push_back(r);
+        }
+      };
+      for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(dyz_of[static_cast<std::size_t>(q)])]);
+        for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
+          const int r = zrow[static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)])];
+          if (r >= 0) visit(r);
+        }
+      }
+      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q)
+        visit(extra_row[static_cast<std::size_t>(extra_of[static_cast<std::size_t>(q)])]);
+      std::sort(rows.begin(), rows.end());
+      for (int r : rows) {
+        pos[static_cast<std::size_t>(r)] = static_cast<long long>(jz_row_idx.size());
+        jz_row_idx.push_back(r);
+      }
+      jz_col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(jz_row_idx.size());
+      for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const int e = dyz_of[static_cast<std::size_t>(q)];
+        const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(e)]);
+        for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
+          const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
+          const int r = zrow[yr];
+          if (r >= 0) terms.push_back({pos[static_cast<std::size_t>(r)], s, e, rscale[yr]});
+        }
+      }
+      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
+        const int k = extra_of[static_cast<std::size_t>(q)];
+        extra_slot[static_cast<std::size_t>(k)] = pos[static_cast<std::size_t>(extra_row[static_cast<std::size_t>(k)])];
+      }
+    }
+  }
+
+  // ∂F/∂z at z into the values of the pattern jz_col_ptr / jz_row_idx
+  void jacobian(const double* z, double* values) {
+    ++num_jacobians;
+    if (jz_col_ptr.empty()) build_jacobian_map();
+    to_state(z);
+    m->update_candidates(y.data());
+    jac.resize(static_cast<std::size_t>(m->nnz()));  // jacobian() fills all of it
+    m->jacobian(0.0, y.data(), jac.data());
+    std::size_t e = 0;
+    for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
+    std::fill(values, values + jz_nnz(), 0.0);
+    for (const Term& t : terms)
+      values[t.slot] += t.scale * jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
+    std::size_t k = 0;
+    for_each_extra(z, [&](int, int, double val) { values[extra_slot[k++]] += val; });
   }
 };
 
 struct KinsolData {
   SteadyProblem* problem = nullptr;
-  SUNLinearSolver ls = nullptr;
-  sunindextype last_nnz = -1;
   sun::CallbackGuard guard;  ///< keeps what the callbacks throw
   std::function<void()> on_jacobian;  ///< after each Jacobian (one per Newton iteration)
 };
@@ -236,27 +347,18 @@ int residual_cb(N_Vector z, N_Vector F, void* user) {
 int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
   auto* d = static_cast<KinsolData*>(user);
   return d->guard([&] {
-    const SpMat A = d->problem->jacobian(N_VGetArrayPointer(z));
-    const auto nnz = static_cast<sunindextype>(A.nonZeros());
-    if (SUNSparseMatrix_NNZ(J) < nnz && SUNSparseMatrix_Reallocate(J, nnz) != 0) return -1;
+    SteadyProblem& P = *d->problem;
+    if (SUNSparseMatrix_NNZ(J) < P.jz_nnz()) return -1;  // sized for the pattern in LevelSolver
+    // the fixed pattern (KLU keeps its symbolic analysis), then the values
     sunindextype* cp = SUNSparseMatrix_IndexPointers(J);
     sunindextype* ri = SUNSparseMatrix_IndexValues(J);
-    double* val = SUNSparseMatrix_Data(J);
-    for (Eigen::Index c = 0; c <= A.cols(); ++c) cp[c] = static_cast<sunindextype>(A.outerIndexPtr()[c]);
-    for (sunindextype k = 0; k < nnz; ++k) {
-      ri[k] = static_cast<sunindextype>(A.innerIndexPtr()[k]);
-      val[k] = A.valuePtr()[k];
-    }
-    // a changed pattern needs a new symbolic factorization
-    if (d->last_nnz >= 0 && nnz != d->last_nnz &&
-        SUNLinSol_KLUReInit(d->ls, J, SUNSparseMatrix_NNZ(J), SUNKLU_REINIT_FULL) != 0)
-      return -1;
-    d->last_nnz = nnz;
+    std::copy(P.jz_col_ptr.begin(), P.jz_col_ptr.end(), cp);
+    std::copy(P.jz_row_idx.begin(), P.jz_row_idx.end(), ri);
+    P.jacobian(N_VGetArrayPointer(z), SUNSparseMatrix_Data(J));
     if (d->on_jacobian) d->on_jacobian();
     return 0;
   });
 }
-
 
 // One chain resolution: its setup, the steady problem and its solution.
 struct Level {
@@ -330,6 +432,10 @@ struct LevelSolver {
   std::string failure;  ///< what the last failed attempt reported
   int last_flag = 0;    ///< KINSol's flag of the last attempt
   static constexpr double fnorm_tol = 1e-9;
+  static constexpr double klu_pivot_tolerance = 1e-6;
+  static constexpr double ptc_step_reduction = 1e-2;
+  static constexpr long newton_chunk = 20;
+  double last_fnorm = 0.0;  ///< scaled residual (l2) at the end of the last attempt  ///< per pseudo-time step, of the steady residual at its start
 
   LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
       : L(level), m(level.S.model), P(level.P), max_iters(iterations), ctx(sun::make_context()),
@@ -339,12 +445,22 @@ struct LevelSolver {
     fs.reset(N_VNew_Serial(P.nz, *ctx));
     if (!zv || !us || !fs) throw SolverError("N_VNew_Serial failed", 0.0, "out of memory?");
     set_scales();
-    J.reset(SUNSparseMatrix(P.nz, P.nz, 40LL * P.nz, CSC_MAT, *ctx));
+    if (P.jz_col_ptr.empty()) P.build_jacobian_map();
+    J.reset(SUNSparseMatrix(P.nz, P.nz, P.jz_nnz(), CSC_MAT, *ctx));
     if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
     LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
     if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    // KLU's default partial-pivoting threshold (1e-3) leaves the diagonal
+    // for off-diagonal pivots in the contact rows (the friction slope
+    // μ' F_N / v_s makes their ω and velocity entries large against the
+    // row-scaled diagonal), and the pivots then fill U almost densely (on
+    // the 4LZ-6A at 3 mm: 0.9e6 entries against 4.6e4 with diagonal
+    // pivots, 40 ms against 1 ms per factorization). A small threshold
+    // keeps the diagonal where it is not negligible; a zero diagonal (the
+    // gauge row) still pivots, and SUNDIALS refactors with a full pivot
+    // search whenever the refactored matrix's condition estimate is poor.
+    SUNLinSol_KLUGetCommon(LS.get())->tol = klu_pivot_tolerance;
     data.problem = &P;
-    data.ls = LS.get();
     data.on_jacobian = [this] { on_jacobian(); };
   }
   LevelSolver(const LevelSolver&) = delete;
@@ -391,9 +507,11 @@ struct LevelSolver {
     throttle.report(info);
   }
 
-  // One KINSOL solve from L.z with at most iters Newton iterations; on
-  // success L.z is the solution, else failure says why.
-  bool attempt(long iters) {
+  // One KINSOL solve from L.z with at most iters Newton iterations to the
+  // scaled residual tol; on success L.z is the solution, else failure says
+  // why (and with keep_last L.z is the last iterate if the iteration limit
+  // stopped it).
+  bool attempt(long iters, double tol = fnorm_tol, bool keep_last = false) {
     std::vector<double>& z = L.z;
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
     sun::KinsolPtr kin(KINCreate(*ctx));
@@ -404,7 +522,7 @@ struct LevelSolver {
     check(KINSetUserData(mem, &data), "KINSetUserData");
     check(KINSetLinearSolver(mem, LS.get(), J.get()), "KINSetLinearSolver");
     check(KINSetJacFn(mem, jacobian_cb), "KINSetJacFn");
-    check(KINSetFuncNormTol(mem, fnorm_tol), "KINSetFuncNormTol");
+    check(KINSetFuncNormTol(mem, tol), "KINSetFuncNormTol");
     check(KINSetScaledStepTol(mem, 1e-13), "KINSetScaledStepTol");
     check(KINSetNumMaxIters(mem, std::max(1L, iters)), "KINSetNumMaxIters");
     check(KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls");  // exact Newton: a Jacobian every iteration
@@ -417,19 +535,46 @@ struct LevelSolver {
     L.iterations += it;
     double fnorm = 0.0;
     KINGetFuncNorm(mem, &fnorm);
+    last_fnorm = fnorm;
     // a line search that cannot improve on an iterate that already meets a
     // slightly looser tolerance, or an iterate that meets it when the
     // iteration cap stops it, has converged (round-off floor; solve_steady
     // polishes the latter, see newton())
     if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) &&
-                      fnorm < 100.0 * fnorm_tol)) {
+                      fnorm < 100.0 * tol)) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
     }
+    if (keep_last && flag == KIN_MAXITER_REACHED && std::isfinite(fnorm)) {
+      const double* r = N_VGetArrayPointer(zv.get());
+      std::copy(r, r + P.nz, z.begin());
+    }
     std::ostringstream os;
     os << " (scaled residual " << fnorm << ")";
     failure = sun::describe(sun::Solver::Kinsol, "KINSol", flag, static_cast<double>(it), os.str());
+    return false;
+  }
+
+  // Plain Newton from L.z: 40 iterations, then on in chunks of
+  // newton_chunk iterations while each chunk at least halves the scaled
+  // residual (a slow but steady approach, as at high load, where the
+  // stick–slip transitions of the friction law move a little per
+  // iteration: the extreme case of Table IV needs 42 iterations), at most
+  // budget iterations in all. True once converged; else L.z is back at its
+  // start.
+  bool newton(long budget) {
+    const std::vector<double> start = L.z;
+    double prev = scaled_norm(L.z);
+    long used = 0;
+    while (used < budget) {
+      const long before = L.iterations;
+      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), fnorm_tol, true)) return true;
+      used += L.iterations - before;
+      if (L.iterations == before || !(last_fnorm < 0.5 * prev)) break;
+      prev = last_fnorm;
+    }
+    L.z = start;
     return false;
   }
 
@@ -661,7 +806,7 @@ Evaluation evaluate(const Drive& drive, const DynamicsOptions& options, Level& L
 // solve (at most 12 iterations) toward the full tolerance; if that fails
 // the floor iterate is kept.
 bool newton(LevelSolver& solver, long iters) {
-  if (!solver.attempt(iters)) return false;
+  if (!solver.newton(iters)) return false;
   if (solver.last_flag == KIN_MAXITER_REACHED) solver.attempt(12);
   return true;
 }
@@ -824,6 +969,83 @@ std::string gross_slip_at(const Level& Lv, const Evaluation& e, double s, double
   return os.str();
 }
 
+// Slips 1 − |ω_j| r_j/(|ω_d| r_d) of the solved level (speeds from z).
+std::vector<double> level_slips(const Level& Lv) {
+  const ChainModel& m = Lv.S.model;
+  const auto& pd = m.pulleys[static_cast<std::size_t>(m.driving)];
+  const double wd = std::abs(m.driving_omega(0.0));
+  std::vector<double> slip;
+  for (const auto& p : m.pulleys) {
+    const double w = p.state >= 0 ? std::abs(Lv.z[static_cast<std::size_t>(Lv.P.iw(p.state - 4 * Lv.P.N))]) : wd;
+    slip.push_back(1.0 - w * p.radius / (wd * pd.radius));
+  }
+  return slip;
+}
+
+// Slip refinement. The slips converge slowly with the node spacing h:
+// the fixed mesh's material velocity, the central difference
+// v (q_{i+1} − q_{i−1})/(2 l0), sees a wrap of radius R at sin φ/φ of its
+// rate (φ ≈ h/R the turning angle per node), and the other O(h²) terms of
+// the discretization add to it, so that the slips, which are differences
+// of the pulley speeds of order 1e-4..1e-3, are off by c (h/R)² terms of
+// the same order (on the 4LZ-6A, case 7, at 3 mm: driven2 0.00067 against
+// 0.00086 converged, the unloaded idler 0.00003 against 0.00039, and the
+// wrong sign at 6 mm). The convergence is clean second order (6 to 0.75 mm),
+// so the slips are extrapolated (Richardson, order 2) from the solved level
+// and a second one with 1.5× the nodes, started from the first one's
+// solution: s = s_f + (s_f − s_c)/(r² − 1), r = N_f/N_c; within 2 % of
+// the converged values there (tests/verification/dynamics/
+// test_steady_slip_refinement.cpp). Only the slips are extrapolated: the
+// speeds, torques, powers and losses are those of the solved level. Returns
+// the fine level's node count, 0 if its solve failed (the slips are then
+// those of the solved level).
+// (Not inlined: inlined into solve_steady, GCC 12 takes the Level's
+// default contact quadrature for uninitialized, -Wmaybe-uninitialized.)
+[[gnu::noinline]] int refine_slips(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                                   const DynamicsOptions& options, const Level& coarse, std::vector<double>& slip,
+                                   long& iterations) {
+  const int Nc = coarse.P.N;
+  const int Nf = static_cast<int>(std::lround(1.5 * Nc));
+  slip = level_slips(coarse);
+  auto fine = std::make_unique<Level>();
+  try {
+    init_level(drive, op, installed, options, Nf, *fine);
+    // start: the coarse chain at the fine nodes' path positions (node i of
+    // an N-node chain sits near the path coordinate (i + 1/2) L/N), by
+    // Catmull–Rom interpolation along the coarse nodes (periodic)
+    SteadyProblem& Pf = fine->P;
+    const std::vector<double>& zc = coarse.z;
+    auto qc = [&](int i, int c) { return zc[static_cast<std::size_t>(2 * (((i % Nc) + Nc) % Nc) + c)]; };
+    for (int k = 0; k < Nf; ++k) {
+      const double t = (k + 0.5) * Nc / Nf - 0.5;
+      const int i = static_cast<int>(std::floor(t));
+      const double f = t - i;
+      for (int c = 0; c < 2; ++c) {
+        const double p0 = qc(i - 1, c), p1 = qc(i, c), p2 = qc(i + 1, c), p3 = qc(i + 2, c);
+        fine->z[static_cast<std::size_t>(2 * k + c)] =
+            p1 + 0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
+      }
+    }
+    fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
+    for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
+    if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
+    // from that start it converges in 5–60 iterations on the Table IV
+    // cases; a budget of 200 keeps a failing one cheap
+    const long budget = std::min(options.steady_max_iterations, 200);
+    const std::vector<double> start = fine->z;
+    LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
+    solver.set_ptc_scale();
+    if (!solver.newton(budget) && !solver.pseudo_transient(start)) return 0;
+  } catch (const SolverError&) {
+    return 0;
+  }
+  iterations = fine->iterations;
+  const std::vector<double> sf = level_slips(*fine);
+  const double r = static_cast<double>(Nf) / Nc;
+  for (std::size_t j = 0; j < slip.size(); ++j) slip[j] = sf[j] + (sf[j] - slip[j]) / (r * r - 1.0);
+  return Nf;
+}
+
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
@@ -950,6 +1172,16 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
   if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
   msg << route;
+  if (options.steady_node_spacing > 0) {
+    std::vector<double> slip;
+    long fine_iterations = 0;
+    const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations);
+    for (std::size_t j = 0; j < slip.size() && j < res.average.pulleys.size(); ++j) res.average.pulleys[j].slip = slip[j];
+    if (Nf > 0)
+      msg << "; slips extrapolated with a " << Nf << "-node solve (" << fine_iterations << " Newton iterations)";
+    else
+      msg << "; slips unrefined (the finer solve failed)";
+  }
   detail::finish_result(res, m, 0.0, y, msg.str(), wall0);
   return res;
 }
