@@ -23,15 +23,18 @@ environment with Exudyn and numpy, e.g.
     /usr/bin/python3 -m venv /tmp/exuvenv
     /tmp/exuvenv/bin/pip install exudyn==1.13.6 numpy
 
-Run from the source tree (about 15 min on one core; the Exudyn runs are the
-slow part):
+Run from the source tree (vbeltcore's side takes about 2 min, each Exudyn
+load case 5-7 min of one core):
 
     PYTHONPATH=build/python nice -n 10 /tmp/exuvenv/bin/python \\
         tests/verification/external/exudyn_two_pulley.py --out /tmp/exudyn_cmp
 
---part ours|exudyn|table runs one side only (the other side's results are
-read from --out) or only prints the table. Results: <out>/ours.json,
-<out>/exudyn.json; the comparison table is printed in Markdown.
+--part ours|exudyn|table runs one side only (the Exudyn side reads
+vbeltcore's results, ours.json, from --out: the rest tension to match) or
+only prints the table; --cases m10 runs some Exudyn load cases only (to run
+them in parallel processes; written to exudyn_<ids>.json, merged for the
+table). Results: <out>/ours.json, <out>/exudyn*.json; the comparison table
+is printed in Markdown.
 """
 from __future__ import annotations
 
@@ -136,9 +139,10 @@ class ExudynParams:
     # T/r (9.4e7 N/m^2, mean of both pulleys); Exudyn's contactStiffness is
     # per segment: k' times the segment length.
     contact_stiffness_per_length = 9.4e7       # [N/m^2]
-    contact_damping_per_length = 2.6e6         # [N s/m^2] vbeltcore's c_p per metre at the seat depth
-    friction_stiffness_per_length = 1e9        # [N/m^2] stick spring (tension transfer length sqrt(EA/k) = 29 mm)
-    friction_damping_per_length = 5e4          # [N s/m^2] stick damper
+    contact_damping_per_length = 1e5           # [N s/m^2] (vbeltcore's c_p per metre, 2.6e6, with a stick spring
+    #                                            of 1e9 N/m^2 jammed the run at 600 rpm)
+    friction_stiffness_per_length = 1e8        # [N/m^2] stick spring (tension transfer length sqrt(EA/k) = 92 mm)
+    friction_damping_per_length = 1e4          # [N s/m^2] stick damper
     step = 1e-4                                # [s]
     spectral_radius = 0.5                      # generalized-alpha rho_inf
     settle = 0.05                              # [s] at rest after the static solution
@@ -270,6 +274,7 @@ def static_settings():
     ss.staticSolver.newton.numericalDifferentiation.minimumCoordinateSize = 1
     ss.staticSolver.newton.numericalDifferentiation.relativeEpsilon = 1e-5
     ss.staticSolver.verboseMode = 0
+    ss.solutionSettings.writeSolutionToFile = False
     return ss
 
 
@@ -427,7 +432,8 @@ def load_exudyn(out: Path) -> dict:
 # comparison table
 # --------------------------------------------------------------------------
 def table(ours: dict, exu: dict) -> str:
-    rows = ["| load | quantity | Exudyn | ours steady | diff | ours transient | diff |", "|---|---|---|---|---|---|---|"]
+    rows = ["| load | quantity | Exudyn | ours steady | diff | ours transient | diff | ours steady, c_p matched | diff "
+            "| ours transient, c_p matched | diff |", "|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def rel(a, b):
         return f"{(a - b) / abs(b) * 100:+.2f} %" if b else "—"
@@ -437,24 +443,23 @@ def table(ours: dict, exu: dict) -> str:
         e = exu["cases"].get(cid)
         if e is None:
             continue
-        st, tr = ours["cases"][cid]["steady"], ours["cases"][cid]["transient"]
+        runs = [ours["cases"][cid]["steady"], ours["cases"][cid]["transient"],
+                ours["cases"][cid + "_cd"]["steady"], ours["cases"][cid + "_cd"]["transient"]]
         # span 0 driving->driven is the slack span, span 1 driven->driving the tight one
         q = [
-            ("tight-span tension [N]", e["tight_N"], st["span_tension_N"][1], tr["span_tension_N"][1], "{:.1f}"),
-            ("slack-span tension [N]", e["slack_N"], st["span_tension_N"][0], tr["span_tension_N"][0], "{:.1f}"),
-            ("tight − slack [N]", e["tight_N"] - e["slack_N"], st["span_tension_N"][1] - st["span_tension_N"][0],
-             tr["span_tension_N"][1] - tr["span_tension_N"][0], "{:.1f}"),
-            ("driven speed [rad/s]", e["driven_speed_rad_s"], st["pulleys"]["driven"]["speed_rad_s"],
-             tr["pulleys"]["driven"]["speed_rad_s"], "{:.4f}"),
-            ("slip [1e-4]", 1e4 * e["slip"], 1e4 * st["pulleys"]["driven"]["slip"],
-             1e4 * tr["pulleys"]["driven"]["slip"], "{:.2f}"),
-            ("input − output power [W]", e["loss_W"], st["input_power_W"] - st["output_power_W"],
-             tr["input_power_W"] - tr["output_power_W"], "{:.2f}"),
+            ("tight-span tension [N]", e["tight_N"], [r["span_tension_N"][1] for r in runs], "{:.1f}"),
+            ("slack-span tension [N]", e["slack_N"], [r["span_tension_N"][0] for r in runs], "{:.1f}"),
+            ("tight − slack [N]", e["tight_N"] - e["slack_N"],
+             [r["span_tension_N"][1] - r["span_tension_N"][0] for r in runs], "{:.1f}"),
+            ("driven speed [rad/s]", e["driven_speed_rad_s"], [r["pulleys"]["driven"]["speed_rad_s"] for r in runs],
+             "{:.4f}"),
+            ("slip [1e-4]", 1e4 * e["slip"], [1e4 * r["pulleys"]["driven"]["slip"] for r in runs], "{:.2f}"),
+            ("input − output power [W]", e["loss_W"], [r["input_power_W"] - r["output_power_W"] for r in runs],
+             "{:.2f}"),
         ]
-        for name, a, b, c, f in q:
-            diff_b = "" if "slip" in name else rel(b, a)
-            diff_c = "" if "slip" in name else rel(c, a)
-            rows.append(f"| {torque} N m | {name} | {f.format(a)} | {f.format(b)} | {diff_b} | {f.format(c)} | {diff_c} |")
+        for name, a, bs, f in q:
+            cells = " | ".join(f"{f.format(b)} | {'' if 'slip' in name else rel(b, a)}" for b in bs)
+            rows.append(f"| {torque} N m | {name} | {f.format(a)} | {cells} |")
     return "\n".join(rows)
 
 
