@@ -33,8 +33,11 @@ load case 5-7 min of one core):
 vbeltcore's results, ours.json, from --out: the rest tension to match) or
 only prints the table; --cases m10 runs some Exudyn load cases only (to run
 them in parallel processes; written to exudyn_<ids>.json, merged for the
-table). Results: <out>/ours.json, <out>/exudyn*.json; the comparison table
-is printed in Markdown.
+table). --elements, --step, --spectral-radius change the Exudyn model's
+resolution (the checks of the verification page, e.g. --part exudyn
+--cases m10 --elements 200; written to exudyn_var-*.json, not tabled).
+Results: <out>/ours.json, <out>/exudyn*.json; the comparison table is
+printed in Markdown.
 """
 from __future__ import annotations
 
@@ -407,6 +410,11 @@ def run_exudyn(out: Path, ours: dict, p: ExudynParams, cases: list[str]) -> dict
            "rest_N": rest, "secant": hist, "params": {k: getattr(p, k) for k in dir(p) if not k.startswith("_")},
            "T_installed_300_rest_N": exudyn_rest_tension(300.0, p), "cases": {}}
     name = "exudyn.json" if cases == RUNNING else "exudyn_" + "_".join(cases) + ".json"
+    base = ExudynParams()
+    variant = [f"{k}{getattr(p, k):g}" for k in ("n_elements", "step", "spectral_radius")
+               if getattr(p, k) != getattr(base, k)]
+    if variant:  # a resolution check: kept out of the comparison table
+        name = name.replace("exudyn", "exudyn_var-" + "-".join(variant), 1)
     for cid in cases:
         omega, torque = ours["cases"][cid]["driving_speed_rad_s"], ours["cases"][cid]["load_torque_Nm"]
         r = run_exudyn_case(T_pre, omega, torque, p)
@@ -419,7 +427,7 @@ def run_exudyn(out: Path, ours: dict, p: ExudynParams, cases: list[str]) -> dict
 
 def load_exudyn(out: Path) -> dict:
     """exudyn.json, completed by the cases of exudyn_<ids>.json (runs of some cases only)."""
-    files = sorted(out.glob("exudyn*.json"))
+    files = sorted(f for f in out.glob("exudyn*.json") if "_var-" not in f.name)
     if not files:
         raise SystemExit(f"no Exudyn results in {out}")
     res = json.loads(files[0].read_text())
@@ -475,8 +483,13 @@ def main() -> int:
     ap.add_argument("--out", type=Path, default=Path("exudyn_comparison"))
     ap.add_argument("--part", choices=["all", "ours", "exudyn", "table"], default="all")
     ap.add_argument("--cases", default=",".join(RUNNING), help="Exudyn: running cases to compute (ids)")
+    ap.add_argument("--elements", type=int, default=ExudynParams.n_elements, help="Exudyn: ANCF elements")
+    ap.add_argument("--step", type=float, default=ExudynParams.step, help="Exudyn: time step [s]")
+    ap.add_argument("--spectral-radius", type=float, default=ExudynParams.spectral_radius,
+                    help="Exudyn: generalized-alpha rho_inf")
     a = ap.parse_args()
     p = ExudynParams()
+    p.n_elements, p.step, p.spectral_radius = a.elements, a.step, a.spectral_radius
     ours = run_ours(a.out) if a.part in ("all", "ours") else json.loads((a.out / "ours.json").read_text())
     if a.part in ("all", "exudyn"):
         run_exudyn(a.out, ours, p, a.cases.split(","))
