@@ -340,7 +340,7 @@ TEST(DynamicsInstallation, HandedOverLayoutGivesTheSameRun) {
   c.load_torque["driven"] = 5.0;
   c.tension = 300.0;
   c.tension_meaning = cases::TensionMeaning::SlackSpan;
-  auto o = vbelt::testing::quick_options(40);
+  auto o = vbelt::testing::quick_options(150);  // 6 mm: a 40-node chain misses the power balance by ~70 % and is refused
   o.method = dynamics::DynamicsMethod::Steady;
   o.steady_node_spacing = 0.0;
   const cases::LayoutResult lay = cases::solve_layout(c);
