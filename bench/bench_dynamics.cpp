@@ -5,34 +5,56 @@
 // Prints wall seconds per simulated second, step and Jacobian counts, the
 // linear-solve share, and the cycle-averaged results.
 //   bench_dynamics [num_nodes=200] [drive.yaml] [speed_rpm=600] [torque_Nm=30] [key=value ...]
-// Overrides for sensitivity studies (SI units): contact_damping=<N s/m>,
-// stiction_velocity=<m/s>, rtol=<->, atol_velocity=<m/s>,
-// max_revolutions=<n> (e.g. 3 for a short run that reports "not settled"),
-// loaded=1 (start from the loaded running state, DynamicsOptions::initial_loaded),
-// steady=1 (the steady solver, dynamics::solve_steady, instead of time
-// stepping; spacing=<m> its node spacing, default 3e-3; the node count
-// argument is then a lower bound).
+// Overrides for sensitivity studies: key=value with any key of
+// `settings.dynamics` (docs/input_format.md, `belt_sim --list-settings`),
+// read and validated as there; a bare number is in the key's SI unit
+// (rtol=1e-7, stiction_velocity=5e-4, atol_velocity=1e-4, contact_points=4,
+// steady_node_spacing=2mm). max_revolutions=<n> (e.g. 3 for a short run that
+// reports "not settled") also lowers min_revolutions below it. Bench-only
+// keys: contact_damping=<N s/m> (the drive's c_p), loaded=1 (=
+// initial_loaded=true), steady=1 (= method=steady, the steady solver
+// dynamics::solve_steady; the node count argument is then a lower bound),
+// spacing=<m> (= steady_node_spacing).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "vbelt/core/units.hpp"
+#include "vbelt/core/error.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/io/settings.hpp"
 #include "vbelt/io/yaml_input.hpp"
+
+namespace {
+
+/// "dynamics.<key>=<value>" for a bench override: a bare number of a
+/// quantity gets the table's SI unit. Throws InvalidInput for unknown keys.
+std::string assignment(const std::string& key, const std::string& value) {
+  const auto* info = vbelt::cases::find_setting("dynamics." + key);
+  if (!info) throw vbelt::InvalidInput("unknown override '" + key + "' (keys of settings.dynamics, or "
+                                       "contact_damping, loaded, steady, spacing)");
+  std::string v = value;
+  char* end = nullptr;
+  std::strtod(v.c_str(), &end);
+  if (info->kind == vbelt::FieldKind::Quantity && info->unit != "1" && end != v.c_str() && *end == '\0')
+    v += " " + info->unit;
+  return info->key + "=" + v;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace vbelt;
   std::vector<std::string> pos;
-  std::map<std::string, double> kv;
+  std::map<std::string, std::string> kv;
   for (int i = 1; i < argc; ++i) {
     const char* eq = std::strchr(argv[i], '=');
     if (eq)
-      kv[std::string(argv[i], static_cast<std::size_t>(eq - argv[i]))] = std::atof(eq + 1);
+      kv[std::string(argv[i], static_cast<std::size_t>(eq - argv[i]))] = eq + 1;
     else
       pos.emplace_back(argv[i]);
   }
@@ -40,47 +62,47 @@ int main(int argc, char** argv) {
   const std::string file = pos.size() > 1 ? pos[1] : std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml";
   const double rpm = pos.size() > 2 ? std::atof(pos[2].c_str()) : 600.0;
   const double torque = pos.size() > 3 ? std::atof(pos[3].c_str()) : 30.0;
-  const std::string known[] = {"contact_damping", "stiction_velocity", "rtol", "atol_velocity", "max_revolutions",
-                               "loaded", "steady", "spacing"};
-  for (const auto& [k, v] : kv) {
-    if (std::find(std::begin(known), std::end(known), k) != std::end(known)) continue;
-    std::string list;
-    for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
-    std::fprintf(stderr, "bench_dynamics: unknown override '%s' (known: %s)\n", k.c_str(), list.c_str());
-    return 2;
-  }
+  const std::map<std::string, std::string> aliases = {
+      {"loaded", "initial_loaded"}, {"steady", "method"}, {"spacing", "steady_node_spacing"}};
   try {
     Drive drive = io::load_drive(file);
-    if (kv.count("contact_damping")) drive.contact.damping = kv["contact_damping"];
     dynamics::OperatingPoint op;
     op.driving_speed = units::rpm(rpm);
     op.load_torque["driven2"] = torque;
     op.tension = 120.0;
     op.tension_meaning = cases::TensionMeaning::SlackSpan;
-    dynamics::DynamicsOptions opt;
+    cases::PipelineOptions base;  // carries the dynamics options through the settings reader
+    dynamics::DynamicsOptions& opt = base.dynamics;
     opt.num_nodes = nodes;
-    opt.record_histories = false;
-    opt.initial_spin = true;
-    opt.contact_on_wraps_only = true;
-    if (kv.count("stiction_velocity")) opt.stiction_velocity = kv["stiction_velocity"];
-    if (kv.count("rtol")) opt.rtol = kv["rtol"];
-    if (kv.count("loaded")) opt.initial_loaded = kv["loaded"] != 0.0;
-    if (kv.count("atol_velocity")) opt.atol_velocity = kv["atol_velocity"];
-    if (kv.count("max_revolutions")) {
-      opt.max_revolutions = static_cast<int>(kv["max_revolutions"]);
-      opt.min_revolutions = std::min(opt.min_revolutions, opt.max_revolutions - 1);
+    opt.integrator.record_histories = false;
+    opt.integrator.initial_spin = true;
+    opt.contact.wraps_only = true;
+    std::vector<std::string> set;
+    for (const auto& [k, v] : kv) {
+      if (k == "contact_damping") {
+        drive.contact.damping = std::atof(v.c_str());
+        continue;
+      }
+      const auto alias = aliases.find(k);
+      if (alias == aliases.end()) {
+        set.push_back(assignment(k, v));
+      } else if (k == "spacing") {
+        set.push_back(assignment(alias->second, v));
+      } else if (std::atof(v.c_str()) != 0.0) {
+        set.push_back(assignment(alias->second, k == "steady" ? "steady" : "true"));
+      }
+      if (k == "max_revolutions")
+        set.push_back("dynamics.min_revolutions=" +
+                      std::to_string(std::max(1, std::min(opt.integrator.min_revolutions, std::atoi(v.c_str()) - 1))));
     }
-    const bool steady = kv.count("steady") && kv["steady"] != 0.0;
-    if (steady) {
-      opt.method = dynamics::DynamicsMethod::Steady;
-      if (kv.count("spacing")) opt.steady_node_spacing = kv["spacing"];
-    }
+    base = cases::apply_settings(set, base);
+    const bool steady = opt.method == dynamics::DynamicsMethod::Steady;
     const auto r = dynamics::run(drive, op, opt);
     const auto& rep = r.report;
     const auto& a = r.average;
     std::printf("4LZ-6A, %d nodes, %.0f rpm, %.1f N m on driven2, 120 N slack span, c_p %.3g N s/m, v_s %.3g m/s\n",
                 nodes, rpm, torque, drive.contact.damping,
-                opt.stiction_velocity > 0 ? opt.stiction_velocity : drive.contact.stiction_velocity);
+                opt.contact.stiction_velocity > 0 ? opt.contact.stiction_velocity : drive.contact.stiction_velocity);
     std::printf("status: %s (%s)\n", to_string(rep.status), rep.message.c_str());
     if (steady) {
       std::printf("steady solver: %zu nodes, %.3f s wall, %ld Newton iterations (%d pseudo-transient steps), "
@@ -112,6 +134,9 @@ int main(int argc, char** argv) {
                 a.tension_hysteresis_loss, a.arm_loss, a.energy_rate, a.energy_residual,
                 100 * a.energy_residual / a.input_power);
     std::printf("tensioner angle %.3f deg, force %.1f N\n", a.tensioner_angle * 180 / units::pi, a.tensioner_force);
+  } catch (const InvalidInput& e) {
+    std::fprintf(stderr, "bench_dynamics: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dynamics: %s\n", e.what());
     return 1;

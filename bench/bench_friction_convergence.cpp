@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   try {
     for (int k = 0; k < levels; ++k, vs *= 0.5) {
       auto o = testing::quick_options(nodes);
-      o.stiction_velocity = vs;
+      o.contact.stiction_velocity = vs;
       const auto r = dynamics::simulate(d, testing::loaded_point(300, 10.0, 300.0), o);
       const auto& a = r.average;
       const double e0 = a.pulleys[0].external_loss(), e1 = a.pulleys[1].external_loss();

@@ -3,7 +3,7 @@
 // V/VI heat sources (AVL Excite TD results carried in the case file).
 // Not a test: each case runs from rest to steady state.
 //   bench_table4_losses [num_nodes=200] [max_revolutions=12] [case_table.yaml] [case ids...]
-// Runs start with the drive at speed (DynamicsOptions::initial_spin, load
+// Runs start with the drive at speed (IntegratorOptions::initial_spin, load
 // torques ramped); set VBELT_FROM_REST=1 to start from rest instead, and
 // VBELT_WRAPS_ONLY=1 to restrict contact to the wrap arcs.
 #include <chrono>
@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
     const auto table = io::load_case_table(file);
     dynamics::DynamicsOptions opt;
     opt.num_nodes = nodes;
-    opt.record_histories = false;
-    opt.max_revolutions = max_revolutions;
-    opt.initial_spin = std::getenv("VBELT_FROM_REST") == nullptr;  // see DynamicsOptions::initial_spin
-    opt.contact_on_wraps_only = std::getenv("VBELT_WRAPS_ONLY") != nullptr;
+    opt.integrator.record_histories = false;
+    opt.integrator.max_revolutions = max_revolutions;
+    opt.integrator.initial_spin = std::getenv("VBELT_FROM_REST") == nullptr;  // see IntegratorOptions::initial_spin
+    opt.contact.wraps_only = std::getenv("VBELT_WRAPS_ONLY") != nullptr;
     std::printf("%s, %d nodes. External friction per pulley and internal loss [W]: "
                 "dynamics (dyn) / paper Tables V-VI (ref)\n",
                 table.title.c_str(), nodes);

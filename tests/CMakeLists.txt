@@ -15,7 +15,7 @@ if(VBELT_BUILD_APPS)
   add_test(NAME cli/bad_input_names_place COMMAND ${expect} 2
     "bad_radius.yaml.*:[0-9]+:[0-9]+: key 'pulleys\\[[0-9]\\]\\.pitch_diameter': must be > 0"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.yaml)
-  add_test(NAME cli/list_settings COMMAND ${expect} 0 "dynamics\\.steady_node_spacing` \\| `0\\.003 m`"
+  add_test(NAME cli/list_settings COMMAND ${expect} 0 "dynamics\\.steady_node_spacing` \\| `steady\\.node_spacing` \\| m \\| `0\\.003 m`"
     $<TARGET_FILE:belt_sim> --list-settings)
   add_test(NAME cli/missing_file COMMAND ${expect} 2 "does not exist|File does not exist"
     $<TARGET_FILE:belt_sim> --case /nonexistent.yaml)
@@ -28,6 +28,17 @@ if(VBELT_BUILD_APPS)
     --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady -q)
   add_test(NAME cli/bad_dynamics_method COMMAND ${expect} 2 "dynamics-method"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --dynamics-method fast)
+  # --set and the convenience flags go through the settings reader and the table ranges
+  # (--node-spacing in mm: 200 mm is outside [0, 0.1] m).
+  add_test(NAME cli/set_checks_range COMMAND ${expect} 2 "DynamicsOptions\\.rtol: got 0\\.5, allowed \\(0, 0\\.01\\]"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only --set dynamics.rtol=0.5)
+  add_test(NAME cli/set_unknown_key COMMAND ${expect} 2 "--set dynamics\\.nodes=30: unknown key 'dynamics\\.nodes'"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only --set dynamics.nodes=30)
+  add_test(NAME cli/node_spacing_in_mm COMMAND ${expect} 2 "steady_node_spacing: got 0\\.2, allowed \\[0, 0\\.1\\] m"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only --node-spacing 200)
+  add_test(NAME cli/set_accepts_units COMMAND ${expect} 0 "driving"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only
+    --set dynamics.steady_node_spacing=2mm --set life.halving_interval=8K --mesh-size 0.4)
   # thermal_run: the series of 10 intervals (11 snapshots) and belt_sim's column names in history.csv.
   set(thermal_run_short --case 5 --duration 20 --dt 2 --mesh-size 1)
   add_test(NAME cli/thermal_run_series COMMAND ${expect} 0 "field\\.pvd \\(11 snapshots\\)"
@@ -54,7 +65,8 @@ if(VBELT_BUILD_APPS)
     --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload -q)
   set_tests_properties(cli/capacity_fails_fast PROPERTIES TIMEOUT 20)
   set_tests_properties(cli/help cli/list_settings cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
-    cli/steady_dynamics cli/bad_dynamics_method cli/thermal_run_series cli/thermal_run_history_columns
+    cli/steady_dynamics cli/bad_dynamics_method cli/set_checks_range cli/set_unknown_key cli/node_spacing_in_mm
+    cli/set_accepts_units cli/thermal_run_series cli/thermal_run_history_columns
     cli/progress_dynamics cli/progress_thermal cli/quiet_no_progress cli/capacity_fails_fast
     PROPERTIES LABELS regression)
 endif()

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <string>
@@ -17,8 +19,10 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
+#include "vbelt/io/settings.hpp"
 #include "vbelt/io/yaml_input.hpp"
 
 namespace {
@@ -97,15 +101,74 @@ class StatusLine {
   std::map<std::string, std::string> running_;
 };
 
+// The convenience flags: each sets one key of the `settings:` tables (its
+// help, unit, default and range come from there), as --set <key>=<value>
+// would; a bare number is taken in `unit` (the table's SI unit when empty).
+struct Shortcut {
+  const char* flag;
+  const char* key;
+  const char* unit;
+  const char* note;
+};
+constexpr Shortcut kShortcuts[] = {
+    {"--losses", "losses", "", ""},
+    {"--profile", "load_profile", "", ""},
+    {"--duration", "duration", "", ""},
+    {"--time-step", "time_step", "", ""},
+    {"--mesh-size", "element_size", "mm", ""},
+    {"--order", "element_order", "", ""},
+    {"--dynamics-method", "dynamics.method", "", " (steady: about a second per case; transient: tens of seconds)"},
+    {"--nodes", "dynamics.num_nodes", "", " (steady: lower bound, see --node-spacing)"},
+    {"--node-spacing", "dynamics.steady_node_spacing", "mm", " (N = max(nodes, L/spacing))"},
+    {"--max-revolutions", "dynamics.max_revolutions", "", ""},
+};
+
+/// "[0.01, 5] mm" from the table's SI range, in `unit`.
+std::string range_in(const vbelt::cases::SettingInfo& info, const std::string& unit) {
+  vbelt::FieldRange r = info.range;
+  if (std::isfinite(r.min)) r.min = vbelt::units::from_si(r.min, unit);
+  if (std::isfinite(r.max)) r.max = vbelt::units::from_si(r.max, unit);
+  const std::string t = r.str();
+  return t == "any" ? t : t + " " + unit;
+}
+
+std::string shortcut_help(const Shortcut& s) {
+  const auto* info = vbelt::cases::find_setting(s.key);
+  if (!info) throw std::logic_error(std::string("belt_sim: no settings key ") + s.key);
+  std::string unit = *s.unit ? s.unit : (info->unit == "1" ? "" : info->unit);
+  std::string h = info->help + s.note;
+  if (info->kind == vbelt::FieldKind::Quantity && !unit.empty()) {
+    h += " [" + unit + "]; allowed " + range_in(*info, unit) + ", default " +
+         vbelt::format_number(vbelt::units::to_si(info->default_text, info->unit) /
+                              vbelt::units::to_si("1 " + unit, info->unit)) +
+         " " + unit;
+  } else {
+    h += "; allowed " + info->allowed_text + ", default " + info->default_text;
+  }
+  return h + " (= --set " + info->key + "=...)";
+}
+
+/// "key=value" for a shortcut's value: a bare number gets the flag's unit.
+std::string shortcut_assignment(const Shortcut& s, const std::string& value) {
+  const auto* info = vbelt::cases::find_setting(s.key);
+  std::string v = value;
+  if (info->kind == vbelt::FieldKind::Quantity && info->unit != "1") {
+    char* end = nullptr;
+    std::strtod(v.c_str(), &end);
+    if (end != v.c_str() && *end == '\0') v += std::string(" ") + (*s.unit ? s.unit : info->unit.c_str());
+  }
+  return std::string(s.key) + "=" + v;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"belt_sim: V-belt drive layout, power losses, temperature field and life for a case table"};
-  std::string case_file, out_dir = "results", losses, profile, compare_file, dyn_method;
+  std::string case_file, out_dir = "results", compare_file;
   int jobs = 1;
   bool quiet = false, layout_only = false, no_coupling = false;
-  std::optional<double> duration, time_step, mesh_size_mm, spacing_mm;
-  std::optional<int> order, nodes, max_revolutions;
+  std::vector<std::string> set_args;
+  std::map<std::string, std::string> shortcut_values;  // flag -> value
   app.set_version_flag("--version", vbelt::version_string(), "print the version (and git revision) and exit");
   app.add_flag_callback(
       "--list-settings",
@@ -122,41 +185,27 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   app.add_flag("--layout-only", layout_only, "print the layout table of each case and stop");
-  app.add_option("--losses", losses,
-                 "loss source: dynamics (belt-chain model), given (values in the case file) or quasi_static "
-                 "(creep theory + hysteresis model, milliseconds per case)")
-      ->check(CLI::IsMember({"dynamics", "given", "quasi_static"}));
-  app.add_option("--profile", profile, "thermal load profile: physical (default) or paper (Table VIII quirks)")
-      ->check(CLI::IsMember({"physical", "paper"}));
-  app.add_option("--duration", duration, "transient duration [s] (default 900)")->check(CLI::PositiveNumber);
-  app.add_option("--time-step", time_step, "transient time step [s] (default 1)")->check(CLI::PositiveNumber);
-  app.add_option("--mesh-size", mesh_size_mm, "section mesh element size [mm] (default 0.5)")
-      ->check(CLI::Range(0.01, 5.0));
-  app.add_option("--order", order, "finite element order 1 or 2 (default 1)")->check(CLI::IsMember({1, 2}));
-  app.add_option("--dynamics-method", dyn_method,
-                 "with --losses dynamics: steady (the steady running state solved directly, about a second per "
-                 "case) or transient (time stepping to steady state, tens of seconds per case)")
-      ->check(CLI::IsMember({"steady", "transient"}));
-  app.add_option("--nodes", nodes,
-                 "belt nodes of the dynamics model (transient: default 200; steady: lower bound, see "
-                 "--node-spacing)")
-      ->check(CLI::Range(20, 20000));
-  app.add_option("--node-spacing", spacing_mm,
-                 "steady dynamics: largest node spacing [mm] (default " +
-                     vbelt::format_number(vbelt::dynamics::DynamicsOptions{}.steady_node_spacing * 1e3) +
-                     "; N = max(nodes, L/spacing))")
-      ->check(CLI::Range(0.1, 100.0));
-  app.add_option("--max-revolutions", max_revolutions,
-                 "dynamics: give up settling after this many belt revolutions (default 12)")
-      ->check(CLI::Range(1, 1000));
-  app.add_flag("--no-pulley-coupling", no_coupling, "uncoupled paper model: no heat exchange with the pulleys");
+  app.add_option("--set", set_args,
+                 "set a `settings:` key, <key>=<value with unit> (repeatable): e.g. --set duration=600s "
+                 "--set dynamics.steady_node_spacing='2 mm' --set life.model=arrhenius; keys and ranges: "
+                 "--list-settings")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  for (const auto& sc : kShortcuts) {
+    auto* opt = app.add_option(sc.flag, shortcut_values[sc.flag], shortcut_help(sc));
+    const auto* info = vbelt::cases::find_setting(sc.key);
+    if (info->kind == vbelt::FieldKind::Choice) opt->check(CLI::IsMember(info->choices));
+  }
+  app.add_flag("--no-pulley-coupling", no_coupling,
+               "uncoupled paper model: no heat exchange with the pulleys (= --set pulley_coupling=false)");
   app.add_option("--compare", compare_file, "reference YAML (e.g. data/paper_reference.yaml): print our Tables "
                                             "V/VI/VIII analogues next to the paper's")
       ->check(CLI::ExistingFile);
   app.footer(
       "Settings: a case table may hold `settings:` (losses, load_profile, duration, time_step, element_size,\n"
       "element_order, pulley_coupling, contact_conductance, dynamics: {...}, life: {..., temperature});\n"
-      "command-line options override them. Every value in input files carries its unit (e.g. '133.5 mm').\n"
+      "command-line options (--set and the flags above) override them, read and checked like the file's.\n"
+      "Every value in input files carries its unit (e.g. '133.5 mm').\n"
       "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
   try {
     app.parse(argc, argv);
@@ -169,21 +218,12 @@ int main(int argc, char** argv) {
   try {
     table = io::load_case_table(case_file);
     opts = cases::read_settings(case_file);
-    if (!losses.empty())
-      opts.loss_source = losses == "given"          ? cases::LossSource::Given
-                         : losses == "quasi_static" ? cases::LossSource::QuasiStatic
-                                                    : cases::LossSource::Dynamics;
-    if (!profile.empty()) opts.load_profile = profile;
-    if (duration) opts.duration = *duration;
-    if (time_step) opts.time_step = *time_step;
-    if (mesh_size_mm) opts.element_size = *mesh_size_mm * 1e-3;
-    if (order) opts.element_order = *order;
-    if (nodes) opts.dynamics.num_nodes = *nodes;
-    if (!dyn_method.empty()) opts.dynamics.method = dynamics::parse_dynamics_method(dyn_method);
-    if (spacing_mm) opts.dynamics.steady_node_spacing = *spacing_mm * 1e-3;
-    if (max_revolutions) opts.dynamics.max_revolutions = *max_revolutions;
-    if (no_coupling) opts.pulley_coupling = false;
-    opts.validate();
+    std::vector<std::string> assignments;
+    for (const auto& sc : kShortcuts)
+      if (app.count(sc.flag)) assignments.push_back(shortcut_assignment(sc, shortcut_values[sc.flag]));
+    if (no_coupling) assignments.push_back("pulley_coupling=false");
+    assignments.insert(assignments.end(), set_args.begin(), set_args.end());
+    opts = cases::apply_settings(assignments, opts);
   } catch (const Error& e) {
     std::cerr << "belt_sim: " << e.what() << "\n";
     return 2;

@@ -11,6 +11,11 @@ namespace {
 using namespace vbelt::dynamics;
 using namespace pybind11::literals;
 
+template <class T>
+struct type_tag {
+  using type = T;
+};
+
 py::array_t<double> rows_array(const std::vector<std::vector<double>>& rows) {
   const auto n = static_cast<py::ssize_t>(rows.size());
   const py::ssize_t k = n ? static_cast<py::ssize_t>(rows[0].size()) : 0;
@@ -60,9 +65,34 @@ void init_dynamics(py::module_& m) {
       .value("STEADY", DynamicsMethod::Steady)
       .finalize();
 
+  // The groups of DynamicsOptions (integrator, contact, tensioner,
+  // hysteresis, steady), each with its table's properties under the member
+  // names; DynamicsOptions itself has every field also under its flat key.
+  auto group = [&m](auto tag, const char* cls_name, const char* doc, const auto& fields) {
+    using G = typename decltype(tag)::type;
+    py::class_<G> g(m, cls_name, doc);
+    def_kwargs_init<G>(g);
+    def_option_fields(g, fields, OptionNames::Member);
+    g.def("copy", [](const G& x) { return G(x); });
+  };
+  group(type_tag<IntegratorOptions>{}, "IntegratorOptions",
+        "Time stepping of simulate(): CVODE settings, start state, run length, settling test.",
+        integrator_option_fields());
+  group(type_tag<ContactOptions>{}, "ContactOptions", "Belt-pulley contact and friction.", contact_option_fields());
+  group(type_tag<TensionerOptions>{}, "TensionerOptions", "Tensioner arm pivot friction and travel stops.",
+        tensioner_option_fields());
+  group(type_tag<HysteresisOptions>{}, "HysteresisOptions",
+        "Hysteresis model eta = eta0 (f/f0)^n and its cycle-counting thresholds.", hysteresis_option_fields());
+  group(type_tag<SteadyOptions>{}, "SteadyOptions", "The steady solver solve_steady().", steady_option_fields());
+
   py::class_<DynamicsOptions> o(m, "DynamicsOptions", "Options of the dynamic simulation (SI).");
   def_kwargs_init<DynamicsOptions>(o);
   def_option_fields(o, vbelt::dynamics::dynamics_option_fields());
+  o.def_readwrite("integrator", &DynamicsOptions::integrator, "IntegratorOptions (time stepping of simulate()).")
+      .def_readwrite("contact", &DynamicsOptions::contact, "ContactOptions.")
+      .def_readwrite("tensioner", &DynamicsOptions::tensioner, "TensionerOptions.")
+      .def_readwrite("hysteresis", &DynamicsOptions::hysteresis, "HysteresisOptions.")
+      .def_readwrite("steady", &DynamicsOptions::steady, "SteadyOptions (solve_steady()).");
   o.def_readwrite("method", &DynamicsOptions::method,
                   "How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).")
       .def("validate", &DynamicsOptions::validate, "InvalidInputError naming the field, value and range.");

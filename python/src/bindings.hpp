@@ -85,45 +85,64 @@ void def_kwargs_init(Class& cls) {
           "Create with default values; keyword arguments set fields of the same name.");
 }
 
+/// Python attribute of a table entry: the YAML key (or python_name) for the
+/// table of a top-level options class, the member name for a group struct's
+/// own table (IntegratorOptions.points of key `contact_points`).
+enum class OptionNames { Key, Member };
+
 /// A read/write property per numeric and bool descriptor of `fields` (the
-/// options tables, vbelt/core/options.hpp), named like the field, with the
-/// help line, unit, allowed range and default in the docstring. Choice
-/// fields are bound by hand (their Python type is the enum). Sets
-/// `__option_fields__` to the tuple of every table field's attribute name.
+/// options tables, vbelt/core/options.hpp), with the help line, unit,
+/// allowed range and default in the docstring (and, for an entry of a group,
+/// where it sits). Choice fields are bound by hand (their Python type is the
+/// enum). Adds the static methods `_fields()`, the tuple of every table
+/// field's attribute name in table order, and `_field_info()`, one dict per
+/// entry (attribute, key, group, member, kind, unit, allowed, default, help).
 template <class S, class Class>
-void def_option_fields(Class& cls, const std::vector<vbelt::FieldDescriptor<S>>& fields) {
-  static std::deque<std::string> docs;  // pybind11 keeps the pointers
-  py::list names;
+void def_option_fields(Class& cls, const std::vector<vbelt::FieldDescriptor<S>>& fields,
+                       OptionNames naming = OptionNames::Key) {
+  static std::deque<std::string> strings;  // pybind11 keeps the pointers; the tables are static
+  py::list names, info;
   for (const auto& f : fields) {
-    names.append(f.attribute());
+    strings.push_back(naming == OptionNames::Key ? f.attribute() : f.member);
+    const char* name = strings.back().c_str();
+    names.append(name);
+    static const char* kinds[] = {"quantity", "integer", "bool", "choice"};
+    info.append(py::dict(py::arg("attribute") = name, py::arg("key") = f.name, py::arg("group") = f.group,
+                         py::arg("member") = f.member, py::arg("kind") = kinds[static_cast<int>(f.kind)],
+                         py::arg("unit") = f.unit, py::arg("allowed") = f.allowed_text(),
+                         py::arg("default") = f.default_text(), py::arg("help") = f.help));
     if (f.kind == vbelt::FieldKind::Choice) continue;
     std::string doc = f.help;
     if (!doc.empty()) doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
     if (f.kind == vbelt::FieldKind::Quantity) doc += " [" + (f.unit == "1" ? std::string("-") : f.unit) + "]";
     doc += "; allowed " + f.allowed_text() + ", default " + f.default_text() + ".";
-    docs.push_back(doc);
-    const char* d = docs.back().c_str();
-    const char* name = f.attribute().c_str();  // the tables are static
+    if (!f.group.empty()) doc += " Also ." + f.group + "." + f.member + ".";
+    if (naming == OptionNames::Member && f.member != f.name) doc += " Key `" + f.name + "`.";
+    strings.push_back(doc);
+    const char* d = strings.back().c_str();
     switch (f.kind) {
       case vbelt::FieldKind::Quantity: {
         auto m = f.real;
-        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, double v) { s.*m = v; }, d);
+        cls.def_property(name, [m](const S& s) { return m(s); }, [m](S& s, double v) { m(s) = v; }, d);
         break;
       }
       case vbelt::FieldKind::Integer: {
         auto m = f.integer;
-        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, int v) { s.*m = v; }, d);
+        cls.def_property(name, [m](const S& s) { return m(s); }, [m](S& s, int v) { m(s) = v; }, d);
         break;
       }
       case vbelt::FieldKind::Bool: {
         auto m = f.flag;
-        cls.def_property(name, [m](const S& s) { return s.*m; }, [m](S& s, bool v) { s.*m = v; }, d);
+        cls.def_property(name, [m](const S& s) { return m(s); }, [m](S& s, bool v) { m(s) = v; }, d);
         break;
       }
       case vbelt::FieldKind::Choice: break;
     }
   }
-  cls.attr("__option_fields__") = py::tuple(names);
+  py::tuple t(names);
+  cls.def_static("_fields", [t]() { return t; }, "Attribute names of the option fields, in table order.");
+  cls.def_static("_field_info", [info]() { return info; },
+                 "One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.");
 }
 
 /// 1-D float64 array copied from a vector.

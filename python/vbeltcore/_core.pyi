@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseList', 'CaseResult', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LifeModel', 'LifeOptions', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'StaticState', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -1905,9 +1905,18 @@ class LifeOptions:
     Options of the life model.
     """
     __hash__: typing.ClassVar[None] = None
-    __option_fields__: typing.ClassVar[tuple] = ('model', 'reference_temperature', 'reference_life', 'halving_interval', 'activation_energy', 'temperature')
     def __repr__(self) -> str:
         ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
     def to_dict(self) -> dict[str, typing.Any]:
         """
         Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
@@ -3065,20 +3074,29 @@ class DynamicsMethod(enum.Enum):
     @classmethod
     def __new__(cls, value):
         ...
-class DynamicsOptions:
+class IntegratorOptions:
     """
-    Options of the dynamic simulation (SI).
+    Time stepping of simulate(): CVODE settings, start state, run length, settling test.
     """
     __hash__: typing.ClassVar[None] = None
-    __option_fields__: typing.ClassVar[tuple] = ('method', 'num_nodes', 'steady_node_spacing', 'steady_max_iterations', 'rtol', 'atol_position', 'atol_velocity', 'max_step', 'max_order', 'max_nonlin_iters', 'nonlin_conv_coef', 'lsetup_frequency', 'jac_eval_frequency', 'output_interval', 'ramp_time', 'settle_time', 'max_revolutions', 'min_revolutions', 'steady_tolerance', 'stiction_velocity', 'arm_stiction_rate', 'tensioner_friction_torque', 'contact_points', 'contact_margin', 'contact_on_wraps_only', 'wrap_margin_angle', 'stop_stiffness', 'stop_damping', 'reference_spacing', 'hysteresis_eta0', 'hysteresis_f0', 'hysteresis_n', 'hysteresis_tension_eta', 'curvature_threshold', 'strain_threshold', 'initial_spin', 'initial_loaded', 'record_histories', 'progress_interval')
     def __repr__(self) -> str:
         ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
     def to_dict(self) -> dict[str, typing.Any]:
         """
         Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
         """
     @classmethod
-    def from_dict(cls, data: dict[str, typing.Any]) -> DynamicsOptions:
+    def from_dict(cls, data: dict[str, typing.Any]) -> IntegratorOptions:
         """
         Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
         """
@@ -3088,17 +3106,7 @@ class DynamicsOptions:
         """
         Create with default values; keyword arguments set fields of the same name.
         """
-    def validate(self) -> None:
-        """
-        InvalidInputError naming the field, value and range.
-        """
-    @property
-    def arm_stiction_rate(self) -> float:
-        """
-        Regularization rate of the tensioner pivot friction [rad/s]; allowed (0, 10) rad/s, default 0.1 rad/s.
-        """
-    @arm_stiction_rate.setter
-    def arm_stiction_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def copy(self) -> IntegratorOptions:
         ...
     @property
     def atol_position(self) -> float:
@@ -3115,70 +3123,6 @@ class DynamicsOptions:
         """
     @atol_velocity.setter
     def atol_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def contact_margin(self) -> float:
-        """
-        Broad-phase contact margin [m]; allowed (0, 0.1) m, default 0.002 m.
-        """
-    @contact_margin.setter
-    def contact_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def contact_on_wraps_only(self) -> bool:
-        """
-        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle; allowed true, false, default false.
-        """
-    @contact_on_wraps_only.setter
-    def contact_on_wraps_only(self, arg1: bool) -> None:
-        ...
-    @property
-    def contact_points(self) -> int:
-        """
-        Gauss points per contact piece; allowed [1, 6], default 6.
-        """
-    @contact_points.setter
-    def contact_points(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def curvature_threshold(self) -> float:
-        """
-        Reversal threshold of the curvature cycle counter [m^-1]; allowed > 0 m^-1, default 0.5 m^-1.
-        """
-    @curvature_threshold.setter
-    def curvature_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hysteresis_eta0(self) -> float:
-        """
-        Hysteresis loss factor at f0 (0 disables the model) [-]; allowed [0, 2), default 0.179.
-        """
-    @hysteresis_eta0.setter
-    def hysteresis_eta0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hysteresis_f0(self) -> float:
-        """
-        Hysteresis reference frequency [Hz]; allowed > 0 Hz, default 1 Hz.
-        """
-    @hysteresis_f0.setter
-    def hysteresis_f0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hysteresis_n(self) -> float:
-        """
-        Hysteresis frequency exponent [-]; allowed (-3, 3), default 0.476.
-        """
-    @hysteresis_n.setter
-    def hysteresis_n(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hysteresis_tension_eta(self) -> float:
-        """
-        Loss factor of tension cycles; < 0: the bending one [-]; allowed < 2, default -1.
-        """
-    @hysteresis_tension_eta.setter
-    def hysteresis_tension_eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_loaded(self) -> bool:
@@ -3245,14 +3189,6 @@ class DynamicsOptions:
     def max_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def method(self) -> DynamicsMethod:
-        """
-        How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).
-        """
-    @method.setter
-    def method(self, arg0: DynamicsMethod) -> None:
-        ...
-    @property
     def min_revolutions(self) -> int:
         """
         Revolutions after the ramp before settling is tested, < max_revolutions; allowed >= 1, default 2.
@@ -3269,28 +3205,12 @@ class DynamicsOptions:
     def nonlin_conv_coef(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def num_nodes(self) -> int:
-        """
-        Belt nodes N; allowed [20, 100000], default 200.
-        """
-    @num_nodes.setter
-    def num_nodes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def output_interval(self) -> float:
         """
         Sampling interval of the time histories and the hysteresis model [s]; allowed (0, 0.05] s, default 5e-04 s.
         """
     @output_interval.setter
     def output_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def progress_interval(self) -> float:
-        """
-        Wall time between progress reports [s]; allowed >= 0 s, default 0.2 s.
-        """
-    @progress_interval.setter
-    def progress_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ramp_time(self) -> float:
@@ -3309,14 +3229,6 @@ class DynamicsOptions:
     def record_histories(self, arg1: bool) -> None:
         ...
     @property
-    def reference_spacing(self) -> float:
-        """
-        Node spacing k_c and c_p belong to; 0: the drive's, else L0/200 [m]; allowed >= 0 m, default 0 m.
-        """
-    @reference_spacing.setter
-    def reference_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def rtol(self) -> float:
         """
         CVODE relative tolerance [-]; allowed (0, 0.01], default 1e-06.
@@ -3333,28 +3245,70 @@ class DynamicsOptions:
     def settle_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def steady_max_iterations(self) -> int:
-        """
-        Steady solver: Newton iterations in all; allowed [1, 100000], default 2000.
-        """
-    @steady_max_iterations.setter
-    def steady_max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def steady_node_spacing(self) -> float:
-        """
-        Steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly) [m]; allowed [0, 0.1] m, default 0.003 m.
-        """
-    @steady_node_spacing.setter
-    def steady_node_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def steady_tolerance(self) -> float:
         """
         Relative change of cycle averages between revolutions [-]; allowed (0, 1), default 0.005.
         """
     @steady_tolerance.setter
     def steady_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ContactOptions:
+    """
+    Belt-pulley contact and friction.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> ContactOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> ContactOptions:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        Broad-phase contact margin [m]; allowed (0, 0.1) m, default 0.002 m. Key `contact_margin`.
+        """
+    @margin.setter
+    def margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points(self) -> int:
+        """
+        Gauss points per contact piece; allowed [1, 6], default 6. Key `contact_points`.
+        """
+    @points.setter
+    def points(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reference_spacing(self) -> float:
+        """
+        Node spacing k_c and c_p belong to; 0: the drive's, else L0/200 [m]; allowed >= 0 m, default 0 m.
+        """
+    @reference_spacing.setter
+    def reference_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stiction_velocity(self) -> float:
@@ -3363,6 +3317,72 @@ class DynamicsOptions:
         """
     @stiction_velocity.setter
     def stiction_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wrap_margin_angle(self) -> float:
+        """
+        Margin of the contact wrap arcs [rad]; allowed [0, 3.14159) rad, default 0.35 rad.
+        """
+    @wrap_margin_angle.setter
+    def wrap_margin_angle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wraps_only(self) -> bool:
+        """
+        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle; allowed true, false, default false. Key `contact_on_wraps_only`.
+        """
+    @wraps_only.setter
+    def wraps_only(self, arg1: bool) -> None:
+        ...
+class TensionerOptions:
+    """
+    Tensioner arm pivot friction and travel stops.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> TensionerOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> TensionerOptions:
+        ...
+    @property
+    def arm_stiction_rate(self) -> float:
+        """
+        Regularization rate of the tensioner pivot friction [rad/s]; allowed (0, 10) rad/s, default 0.1 rad/s.
+        """
+    @arm_stiction_rate.setter
+    def arm_stiction_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def friction_torque(self) -> float:
+        """
+        Pivot Coulomb torque; < 0: the drive's tensioner.friction_torque [N m]; allowed any, default -1 N m. Key `tensioner_friction_torque`.
+        """
+    @friction_torque.setter
+    def friction_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_damping(self) -> float:
@@ -3380,6 +3400,72 @@ class DynamicsOptions:
     @stop_stiffness.setter
     def stop_stiffness(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class HysteresisOptions:
+    """
+    Hysteresis model eta = eta0 (f/f0)^n and its cycle-counting thresholds.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> HysteresisOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> HysteresisOptions:
+        ...
+    @property
+    def curvature_threshold(self) -> float:
+        """
+        Reversal threshold of the curvature cycle counter [m^-1]; allowed > 0 m^-1, default 0.5 m^-1.
+        """
+    @curvature_threshold.setter
+    def curvature_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def eta0(self) -> float:
+        """
+        Hysteresis loss factor at f0 (0 disables the model) [-]; allowed [0, 2), default 0.179. Key `hysteresis_eta0`.
+        """
+    @eta0.setter
+    def eta0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def f0(self) -> float:
+        """
+        Hysteresis reference frequency [Hz]; allowed > 0 Hz, default 1 Hz. Key `hysteresis_f0`.
+        """
+    @f0.setter
+    def f0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> float:
+        """
+        Hysteresis frequency exponent [-]; allowed (-3, 3), default 0.476. Key `hysteresis_n`.
+        """
+    @n.setter
+    def n(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def strain_threshold(self) -> float:
         """
@@ -3389,9 +3475,439 @@ class DynamicsOptions:
     def strain_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def tension_eta(self) -> float:
+        """
+        Loss factor of tension cycles; < 0: the bending one [-]; allowed < 2, default -1. Key `hysteresis_tension_eta`.
+        """
+    @tension_eta.setter
+    def tension_eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SteadyOptions:
+    """
+    The steady solver solve_steady().
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> SteadyOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> SteadyOptions:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        """
+        Steady solver: Newton iterations in all; allowed [1, 100000], default 2000. Key `steady_max_iterations`.
+        """
+    @max_iterations.setter
+    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def node_spacing(self) -> float:
+        """
+        Steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly) [m]; allowed [0, 0.1] m, default 0.003 m. Key `steady_node_spacing`.
+        """
+    @node_spacing.setter
+    def node_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DynamicsOptions:
+    """
+    Options of the dynamic simulation (SI).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> DynamicsOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def validate(self) -> None:
+        """
+        InvalidInputError naming the field, value and range.
+        """
+    @property
+    def arm_stiction_rate(self) -> float:
+        """
+        Regularization rate of the tensioner pivot friction [rad/s]; allowed (0, 10) rad/s, default 0.1 rad/s. Also .tensioner.arm_stiction_rate.
+        """
+    @arm_stiction_rate.setter
+    def arm_stiction_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atol_position(self) -> float:
+        """
+        Absolute tolerance of node positions (and the arm angle in rad) [m]; allowed (0, 0.001] m, default 1e-08 m. Also .integrator.atol_position.
+        """
+    @atol_position.setter
+    def atol_position(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atol_velocity(self) -> float:
+        """
+        Absolute tolerance of node and pulley velocities [m/s]; allowed (0, 1] m/s, default 3e-05 m/s. Also .integrator.atol_velocity.
+        """
+    @atol_velocity.setter
+    def atol_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact(self) -> ContactOptions:
+        """
+        ContactOptions.
+        """
+    @contact.setter
+    def contact(self, arg0: ContactOptions) -> None:
+        ...
+    @property
+    def contact_margin(self) -> float:
+        """
+        Broad-phase contact margin [m]; allowed (0, 0.1) m, default 0.002 m. Also .contact.margin.
+        """
+    @contact_margin.setter
+    def contact_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_on_wraps_only(self) -> bool:
+        """
+        Restrict contact to each pulley's static wrap arc +- wrap_margin_angle; allowed true, false, default false. Also .contact.wraps_only.
+        """
+    @contact_on_wraps_only.setter
+    def contact_on_wraps_only(self, arg1: bool) -> None:
+        ...
+    @property
+    def contact_points(self) -> int:
+        """
+        Gauss points per contact piece; allowed [1, 6], default 6. Also .contact.points.
+        """
+    @contact_points.setter
+    def contact_points(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def curvature_threshold(self) -> float:
+        """
+        Reversal threshold of the curvature cycle counter [m^-1]; allowed > 0 m^-1, default 0.5 m^-1. Also .hysteresis.curvature_threshold.
+        """
+    @curvature_threshold.setter
+    def curvature_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis(self) -> HysteresisOptions:
+        """
+        HysteresisOptions.
+        """
+    @hysteresis.setter
+    def hysteresis(self, arg0: HysteresisOptions) -> None:
+        ...
+    @property
+    def hysteresis_eta0(self) -> float:
+        """
+        Hysteresis loss factor at f0 (0 disables the model) [-]; allowed [0, 2), default 0.179. Also .hysteresis.eta0.
+        """
+    @hysteresis_eta0.setter
+    def hysteresis_eta0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_f0(self) -> float:
+        """
+        Hysteresis reference frequency [Hz]; allowed > 0 Hz, default 1 Hz. Also .hysteresis.f0.
+        """
+    @hysteresis_f0.setter
+    def hysteresis_f0(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_n(self) -> float:
+        """
+        Hysteresis frequency exponent [-]; allowed (-3, 3), default 0.476. Also .hysteresis.n.
+        """
+    @hysteresis_n.setter
+    def hysteresis_n(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hysteresis_tension_eta(self) -> float:
+        """
+        Loss factor of tension cycles; < 0: the bending one [-]; allowed < 2, default -1. Also .hysteresis.tension_eta.
+        """
+    @hysteresis_tension_eta.setter
+    def hysteresis_tension_eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_loaded(self) -> bool:
+        """
+        With initial_spin: start from the loaded running state; allowed true, false, default false. Also .integrator.initial_loaded.
+        """
+    @initial_loaded.setter
+    def initial_loaded(self, arg1: bool) -> None:
+        ...
+    @property
+    def initial_spin(self) -> bool:
+        """
+        Start with the belt and pulleys at the nominal speeds; allowed true, false, default false. Also .integrator.initial_spin.
+        """
+    @initial_spin.setter
+    def initial_spin(self, arg1: bool) -> None:
+        ...
+    @property
+    def integrator(self) -> IntegratorOptions:
+        """
+        IntegratorOptions (time stepping of simulate()).
+        """
+    @integrator.setter
+    def integrator(self, arg0: IntegratorOptions) -> None:
+        ...
+    @property
+    def jac_eval_frequency(self) -> int:
+        """
+        Steps between Jacobian evaluations, >= lsetup_frequency; allowed >= 1, default 10. Also .integrator.jac_eval_frequency.
+        """
+    @jac_eval_frequency.setter
+    def jac_eval_frequency(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lsetup_frequency(self) -> int:
+        """
+        Steps between linear-solver setups; allowed >= 1, default 5. Also .integrator.lsetup_frequency.
+        """
+    @lsetup_frequency.setter
+    def lsetup_frequency(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_nonlin_iters(self) -> int:
+        """
+        Newton iterations per step before CVODE cuts the step; allowed [1, 50], default 3. Also .integrator.max_nonlin_iters.
+        """
+    @max_nonlin_iters.setter
+    def max_nonlin_iters(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_order(self) -> int:
+        """
+        Maximum BDF order; allowed [1, 5], default 2. Also .integrator.max_order.
+        """
+    @max_order.setter
+    def max_order(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_revolutions(self) -> int:
+        """
+        Belt revolutions after the ramp before giving up (NotSettled); allowed [2, 10000], default 12. Also .integrator.max_revolutions.
+        """
+    @max_revolutions.setter
+    def max_revolutions(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_step(self) -> float:
+        """
+        Maximum internal step [s]; allowed (0, 0.1] s, default 0.002 s. Also .integrator.max_step.
+        """
+    @max_step.setter
+    def max_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def method(self) -> DynamicsMethod:
+        """
+        How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).
+        """
+    @method.setter
+    def method(self, arg0: DynamicsMethod) -> None:
+        ...
+    @property
+    def min_revolutions(self) -> int:
+        """
+        Revolutions after the ramp before settling is tested, < max_revolutions; allowed >= 1, default 2. Also .integrator.min_revolutions.
+        """
+    @min_revolutions.setter
+    def min_revolutions(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nonlin_conv_coef(self) -> float:
+        """
+        Newton convergence coefficient (CVodeSetNonlinConvCoef) [-]; allowed (0, 1], default 0.1. Also .integrator.nonlin_conv_coef.
+        """
+    @nonlin_conv_coef.setter
+    def nonlin_conv_coef(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def num_nodes(self) -> int:
+        """
+        Belt nodes N; allowed [20, 100000], default 200.
+        """
+    @num_nodes.setter
+    def num_nodes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def output_interval(self) -> float:
+        """
+        Sampling interval of the time histories and the hysteresis model [s]; allowed (0, 0.05] s, default 5e-04 s. Also .integrator.output_interval.
+        """
+    @output_interval.setter
+    def output_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def progress_interval(self) -> float:
+        """
+        Wall time between progress reports [s]; allowed >= 0 s, default 0.2 s.
+        """
+    @progress_interval.setter
+    def progress_interval(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ramp_time(self) -> float:
+        """
+        Duration of the smooth speed/torque ramp from rest [s]; allowed (0, 100] s, default 0.3 s. Also .integrator.ramp_time.
+        """
+    @ramp_time.setter
+    def ramp_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_histories(self) -> bool:
+        """
+        Keep the time histories; allowed true, false, default true. Also .integrator.record_histories.
+        """
+    @record_histories.setter
+    def record_histories(self, arg1: bool) -> None:
+        ...
+    @property
+    def reference_spacing(self) -> float:
+        """
+        Node spacing k_c and c_p belong to; 0: the drive's, else L0/200 [m]; allowed >= 0 m, default 0 m. Also .contact.reference_spacing.
+        """
+    @reference_spacing.setter
+    def reference_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rtol(self) -> float:
+        """
+        CVODE relative tolerance [-]; allowed (0, 0.01], default 1e-06. Also .integrator.rtol.
+        """
+    @rtol.setter
+    def rtol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def settle_time(self) -> float:
+        """
+        Time at rest before the ramp starts (contact seating) [s]; allowed [0, 10] s, default 0.05 s. Also .integrator.settle_time.
+        """
+    @settle_time.setter
+    def settle_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady(self) -> SteadyOptions:
+        """
+        SteadyOptions (solve_steady()).
+        """
+    @steady.setter
+    def steady(self, arg0: SteadyOptions) -> None:
+        ...
+    @property
+    def steady_max_iterations(self) -> int:
+        """
+        Steady solver: Newton iterations in all; allowed [1, 100000], default 2000. Also .steady.max_iterations.
+        """
+    @steady_max_iterations.setter
+    def steady_max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady_node_spacing(self) -> float:
+        """
+        Steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly) [m]; allowed [0, 0.1] m, default 0.003 m. Also .steady.node_spacing.
+        """
+    @steady_node_spacing.setter
+    def steady_node_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steady_tolerance(self) -> float:
+        """
+        Relative change of cycle averages between revolutions [-]; allowed (0, 1), default 0.005. Also .integrator.steady_tolerance.
+        """
+    @steady_tolerance.setter
+    def steady_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stiction_velocity(self) -> float:
+        """
+        Friction regularization velocity; <= 0: the drive's contact.stiction_velocity [m/s]; allowed < 1 m/s, default -1 m/s. Also .contact.stiction_velocity.
+        """
+    @stiction_velocity.setter
+    def stiction_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_damping(self) -> float:
+        """
+        Tensioner travel-stop damping [N m s/rad]; allowed >= 0 N m s/rad, default 50 N m s/rad. Also .tensioner.stop_damping.
+        """
+    @stop_damping.setter
+    def stop_damping(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_stiffness(self) -> float:
+        """
+        Tensioner travel-stop penalty stiffness [N m/rad]; allowed > 0 N m/rad, default 10000 N m/rad. Also .tensioner.stop_stiffness.
+        """
+    @stop_stiffness.setter
+    def stop_stiffness(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def strain_threshold(self) -> float:
+        """
+        Reversal threshold of the strain cycle counter [-]; allowed > 0, default 2e-05. Also .hysteresis.strain_threshold.
+        """
+    @strain_threshold.setter
+    def strain_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tensioner(self) -> TensionerOptions:
+        """
+        TensionerOptions.
+        """
+    @tensioner.setter
+    def tensioner(self, arg0: TensionerOptions) -> None:
+        ...
+    @property
     def tensioner_friction_torque(self) -> float:
         """
-        Pivot Coulomb torque; < 0: the drive's tensioner.friction_torque [N m]; allowed any, default -1 N m.
+        Pivot Coulomb torque; < 0: the drive's tensioner.friction_torque [N m]; allowed any, default -1 N m. Also .tensioner.friction_torque.
         """
     @tensioner_friction_torque.setter
     def tensioner_friction_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3399,7 +3915,7 @@ class DynamicsOptions:
     @property
     def wrap_margin_angle(self) -> float:
         """
-        Margin of the contact wrap arcs [rad]; allowed [0, 3.14159) rad, default 0.35 rad.
+        Margin of the contact wrap arcs [rad]; allowed [0, 3.14159) rad, default 0.35 rad. Also .contact.wrap_margin_angle.
         """
     @wrap_margin_angle.setter
     def wrap_margin_angle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4155,9 +4671,18 @@ class PipelineOptions:
     Options of the whole study (the `settings:` of a case table; belt_sim's options).
     """
     __hash__: typing.ClassVar[None] = None
-    __option_fields__: typing.ClassVar[tuple] = ('loss_source', 'load_profile', 'duration', 'settle', 'max_duration', 'time_step', 'element_size', 'element_order', 'pulley_coupling', 'contact_conductance', 'default_face_width', 'early_window', 'snapshot_intervals', 'progress_interval')
     def __repr__(self) -> str:
         ...
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
     def to_dict(self) -> dict[str, typing.Any]:
         """
         Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).

@@ -34,22 +34,8 @@ FIELDS: dict[type, tuple[str, ...]] = {
                  "given_losses", "drive"),
     _core.CaseTable: ("source_file", "drive_file", "title", "cases"),
     _core.PowerLosses: ("pulley_names", "external", "internal", "source"),
-    _core.LifeOptions: ("model", "reference_temperature", "reference_life", "halving_interval",
-                        "activation_energy", "temperature"),
     _core.DutyPoint: ("name", "temperature", "duration"),
     _core.Circle: ("centre", "signed_radius", "name"),
-    _core.PipelineOptions: ("loss_source", "load_profile", "dynamics", "duration", "settle",
-                            "max_duration", "time_step", "element_size", "element_order", "pulley_coupling",
-                            "contact_conductance", "default_face_width", "early_window", "progress_interval", "life"),
-    _core.DynamicsOptions: ("num_nodes", "rtol", "atol_position", "atol_velocity", "max_step", "max_order",
-                            "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency", "jac_eval_frequency",
-                            "output_interval", "ramp_time", "settle_time", "max_revolutions", "min_revolutions",
-                            "steady_tolerance", "stiction_velocity", "arm_stiction_rate", "tensioner_friction_torque",
-                            "contact_points", "contact_margin", "stop_stiffness", "stop_damping", "reference_spacing",
-                            "hysteresis_eta0", "hysteresis_f0", "hysteresis_n", "hysteresis_tension_eta",
-                            "curvature_threshold", "strain_threshold", "contact_on_wraps_only", "wrap_margin_angle",
-                            "initial_spin", "initial_loaded", "record_histories", "method", "steady_node_spacing",
-                            "steady_max_iterations"),
     _core.OperatingPoint: ("driving_speed", "load_torque", "tension", "tension_meaning"),
     _core.Material: ("name", "conductivity", "density", "specific_heat"),
     _core.MeshOptions: ("element_size", "order"),
@@ -63,6 +49,16 @@ FIELDS: dict[type, tuple[str, ...]] = {
     _core.LoadProfile: ("name", "apply_alpha", "speed_factor", "belt_length", "friction_width", "section_area",
                         "alpha", "convection"),
 }
+
+# The options classes take their fields from their C++ field tables
+# (``_fields()``, vbelt/core/options.hpp): DynamicsOptions with the flat
+# `settings.dynamics` keys, its groups (IntegratorOptions, ...) with their
+# member names; PipelineOptions adds its nested option objects.
+_OPTION_GROUPS = (_core.IntegratorOptions, _core.ContactOptions, _core.TensionerOptions, _core.HysteresisOptions,
+                  _core.SteadyOptions)
+for _cls in (_core.LifeOptions, _core.DynamicsOptions) + _OPTION_GROUPS:
+    FIELDS[_cls] = tuple(_cls._fields())
+FIELDS[_core.PipelineOptions] = tuple(_core.PipelineOptions._fields()) + ("dynamics", "life")
 
 # Type of nested fields that hold bound objects (or lists of them).
 NESTED: dict[tuple[type, str], type] = {

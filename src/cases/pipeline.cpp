@@ -182,12 +182,12 @@ nlohmann::json fields_json(const S& o, const std::vector<FieldDescriptor<S>>& fi
     switch (f.kind) {
       case FieldKind::Quantity:
         if (f.unit == "1")
-          j[f.name] = o.*f.real;
+          j[f.name] = f.real(o);
         else
           j[f.name] = f.text(o);
         break;
-      case FieldKind::Integer: j[f.name] = o.*f.integer; break;
-      case FieldKind::Bool: j[f.name] = o.*f.flag; break;
+      case FieldKind::Integer: j[f.name] = f.integer(o); break;
+      case FieldKind::Bool: j[f.name] = f.flag(o); break;
       case FieldKind::Choice: j[f.name] = f.get_choice(o); break;
     }
   }

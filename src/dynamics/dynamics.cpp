@@ -59,104 +59,10 @@ DynamicsMethod parse_dynamics_method(const std::string& s) {
   throw InvalidInput("dynamics method: got '" + s + "', allowed transient, steady");
 }
 
-namespace {
-
-void check_range(bool ok, const std::string& field, double v, const std::string& range) {
-  if (!ok) throw InvalidInput("DynamicsOptions." + field + ": got " + format_number(v) + ", allowed " + range);
-}
-
-}  // namespace
-
-const std::vector<FieldDescriptor<DynamicsOptions>>& dynamics_option_fields() {
-  using O = DynamicsOptions;
-  static const std::vector<FieldDescriptor<O>> fields = {
-      choice_field<O, DynamicsMethod>("method", &O::method,
-                                      {{"transient", DynamicsMethod::Transient}, {"steady", DynamicsMethod::Steady}},
-                                      "how the pipeline reaches the steady state: time stepping or the steady solver"),
-      integer_field<O>("num_nodes", &O::num_nodes, closed(20, 100000), "belt nodes N"),
-      quantity_field<O>("steady_node_spacing", &O::steady_node_spacing, "m", closed(0, 0.1),
-                        "steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly)"),
-      integer_field<O>("steady_max_iterations", &O::steady_max_iterations, closed(1, 100000),
-                       "steady solver: Newton iterations in all"),
-      quantity_field<O>("rtol", &O::rtol, "1", left_open(0, 1e-2), "CVODE relative tolerance"),
-      quantity_field<O>("atol_position", &O::atol_position, "m", left_open(0, 1e-3),
-                        "absolute tolerance of node positions (and the arm angle in rad)"),
-      quantity_field<O>("atol_velocity", &O::atol_velocity, "m/s", left_open(0, 1),
-                        "absolute tolerance of node and pulley velocities"),
-      quantity_field<O>("max_step", &O::max_step, "s", left_open(0, 0.1), "maximum internal step"),
-      integer_field<O>("max_order", &O::max_order, closed(1, 5), "maximum BDF order"),
-      integer_field<O>("max_nonlin_iters", &O::max_nonlin_iters, closed(1, 50),
-                       "Newton iterations per step before CVODE cuts the step"),
-      quantity_field<O>("nonlin_conv_coef", &O::nonlin_conv_coef, "1", left_open(0, 1),
-                        "Newton convergence coefficient (CVodeSetNonlinConvCoef)"),
-      integer_field<O>("lsetup_frequency", &O::lsetup_frequency, at_least(1), "steps between linear-solver setups"),
-      integer_field<O>("jac_eval_frequency", &O::jac_eval_frequency, at_least(1),
-                       "steps between Jacobian evaluations, >= lsetup_frequency"),
-      quantity_field<O>("output_interval", &O::output_interval, "s", left_open(0, 0.05),
-                        "sampling interval of the time histories and the hysteresis model"),
-      quantity_field<O>("ramp_time", &O::ramp_time, "s", left_open(0, 100),
-                        "duration of the smooth speed/torque ramp from rest"),
-      quantity_field<O>("settle_time", &O::settle_time, "s", closed(0, 10),
-                        "time at rest before the ramp starts (contact seating)"),
-      integer_field<O>("max_revolutions", &O::max_revolutions, closed(2, 10000),
-                       "belt revolutions after the ramp before giving up (NotSettled)"),
-      integer_field<O>("min_revolutions", &O::min_revolutions, at_least(1),
-                       "revolutions after the ramp before settling is tested, < max_revolutions"),
-      quantity_field<O>("steady_tolerance", &O::steady_tolerance, "1", open(0, 1),
-                        "relative change of cycle averages between revolutions"),
-      quantity_field<O>("stiction_velocity", &O::stiction_velocity, "m/s", below(1),
-                        "friction regularization velocity; <= 0: the drive's contact.stiction_velocity"),
-      quantity_field<O>("arm_stiction_rate", &O::arm_stiction_rate, "rad/s", open(0, 10),
-                        "regularization rate of the tensioner pivot friction"),
-      quantity_field<O>("tensioner_friction_torque", &O::tensioner_friction_torque, "N m", any_value(),
-                        "pivot Coulomb torque; < 0: the drive's tensioner.friction_torque"),
-      integer_field<O>("contact_points", &O::contact_points, closed(1, 6), "Gauss points per contact piece"),
-      quantity_field<O>("contact_margin", &O::contact_margin, "m", open(0, 0.1), "broad-phase contact margin"),
-      bool_field<O>("contact_on_wraps_only", &O::contact_on_wraps_only,
-                    "restrict contact to each pulley's static wrap arc +- wrap_margin_angle"),
-      quantity_field<O>("wrap_margin_angle", &O::wrap_margin_angle, "rad", right_open(0, 3.14159),
-                        "margin of the contact wrap arcs"),
-      quantity_field<O>("stop_stiffness", &O::stop_stiffness, "N m/rad", above(0),
-                        "tensioner travel-stop penalty stiffness"),
-      quantity_field<O>("stop_damping", &O::stop_damping, "N m s/rad", at_least(0), "tensioner travel-stop damping"),
-      quantity_field<O>("reference_spacing", &O::reference_spacing, "m", at_least(0),
-                        "node spacing k_c and c_p belong to; 0: the drive's, else L0/200"),
-      quantity_field<O>("hysteresis_eta0", &O::hysteresis_eta0, "1", right_open(0, 2),
-                        "hysteresis loss factor at f0 (0 disables the model)"),
-      quantity_field<O>("hysteresis_f0", &O::hysteresis_f0, "Hz", above(0), "hysteresis reference frequency"),
-      quantity_field<O>("hysteresis_n", &O::hysteresis_n, "1", open(-3, 3), "hysteresis frequency exponent"),
-      quantity_field<O>("hysteresis_tension_eta", &O::hysteresis_tension_eta, "1", below(2),
-                        "loss factor of tension cycles; < 0: the bending one"),
-      quantity_field<O>("curvature_threshold", &O::curvature_threshold, "m^-1", above(0),
-                        "reversal threshold of the curvature cycle counter"),
-      quantity_field<O>("strain_threshold", &O::strain_threshold, "1", above(0),
-                        "reversal threshold of the strain cycle counter"),
-      bool_field<O>("initial_spin", &O::initial_spin, "start with the belt and pulleys at the nominal speeds"),
-      bool_field<O>("initial_loaded", &O::initial_loaded,
-                    "with initial_spin: start from the loaded running state"),
-      bool_field<O>("record_histories", &O::record_histories, "keep the time histories"),
-      quantity_field<O>("progress_interval", &O::progress_interval, "s", at_least(0),
-                        "wall time between progress reports"),
-  };
-  return fields;
-}
-
-void DynamicsOptions::validate() const {
-  validate_fields(*this, dynamics_option_fields(), "DynamicsOptions");
-  // Cross-field rules.
-  check_range(jac_eval_frequency >= lsetup_frequency, "jac_eval_frequency", jac_eval_frequency, ">= lsetup_frequency");
-  if (initial_loaded && !initial_spin)
-    throw InvalidInput("dynamics options: initial_loaded = true needs initial_spin = true (the loaded "
-                       "tension distribution is that of the running belt)");
-  check_range(min_revolutions < max_revolutions, "min_revolutions", min_revolutions, "[1, max_revolutions)");
-  check_range(steady_node_spacing == 0 || steady_node_spacing >= 1e-4, "steady_node_spacing", steady_node_spacing,
-              "0 (use num_nodes) or [1e-4, 0.1] m");
-}
-
 double hysteresis_loss_factor(const DynamicsOptions& o, double belt_speed, double belt_length) {
   const double f = std::abs(belt_speed) / belt_length;
-  if (o.hysteresis_eta0 <= 0.0 || f <= 0.0) return 0.0;
-  return o.hysteresis_eta0 * std::pow(f / o.hysteresis_f0, o.hysteresis_n);
+  if (o.hysteresis.eta0 <= 0.0 || f <= 0.0) return 0.0;
+  return o.hysteresis.eta0 * std::pow(f / o.hysteresis.f0, o.hysteresis.n);
 }
 
 OperatingPoint operating_point(const cases::Case& c) {
@@ -320,12 +226,12 @@ void model_parameters(const SetupInputs& in, const layout::Layout& lay, ChainMod
   m.axial_damping = belt.axial_damping;
   m.contact_exponent = drive.contact.exponent;
   m.damping_depth = drive.contact.damping_depth > 0 ? drive.contact.damping_depth : 1e-4;
-  m.stiction_velocity = o.stiction_velocity > 0 ? o.stiction_velocity : drive.contact.stiction_velocity;
+  m.stiction_velocity = o.contact.stiction_velocity > 0 ? o.contact.stiction_velocity : drive.contact.stiction_velocity;
   require(m.stiction_velocity > 0, "stiction velocity must be > 0: got " + format_number(m.stiction_velocity) + " m/s");
   m.driving = static_cast<int>(in.d);
   m.driving_speed = op.driving_speed;
-  m.settle_time = o.settle_time;
-  m.ramp_time = o.ramp_time;
+  m.settle_time = o.integrator.settle_time;
+  m.ramp_time = o.integrator.ramp_time;
   const double V = op.driving_speed * drive.pulleys[in.d].radius;
   double r_min = std::numeric_limits<double>::max();
   for (std::size_t j = 0; j < in.np; ++j) {
@@ -346,9 +252,9 @@ void model_parameters(const SetupInputs& in, const layout::Layout& lay, ChainMod
     m.pulleys.push_back(pm);
     r_min = std::min(r_min, p.radius);
   }
-  m.set_contact_points(o.contact_points);
-  m.wrap_margin = o.contact_on_wraps_only ? o.wrap_margin_angle : -1.0;
-  m.contact_margin = std::max(o.contact_margin, std::pow(2.0 * V * o.max_step, 2) / (2.0 * r_min));
+  m.set_contact_points(o.contact.points);
+  m.wrap_margin = o.contact.wraps_only ? o.contact.wrap_margin_angle : -1.0;
+  m.contact_margin = std::max(o.contact.margin, std::pow(2.0 * V * o.integrator.max_step, 2) / (2.0 * r_min));
 }
 
 // Step 3: the nodes on the path. On a wrap the segments are tangent to the
@@ -381,7 +287,7 @@ struct Placement {
   Placement(const SetupInputs& inputs, const layout::Layout& layout, double T_installed, ChainModel& model)
       : in(inputs), lay(layout), T_inst(T_installed), m(model), N(inputs.o.num_nodes),
         EA(inputs.drive.belt.axial_stiffness), V(inputs.op.driving_speed * inputs.drive.pulleys[inputs.d].radius),
-        L(layout.path.length), guess(L / N), loaded(inputs.o.initial_spin && inputs.o.initial_loaded),
+        L(layout.path.length), guess(L / N), loaded(inputs.o.integrator.initial_spin && inputs.o.integrator.initial_loaded),
         arc(static_cast<std::size_t>(N) + 1) {}
 
   // Seated radius ρ = R − seat of a piece of chord l on a pulley of radius R
@@ -391,7 +297,7 @@ struct Placement {
   // grooves: ~10 µm on every wrap, i.e. +60 N of span tension on the
   // 4LZ-6A, which the heavily damped tensioner arm takes seconds to shed).
   double seat_tension(double T_local) const {
-    return in.o.initial_spin ? std::max(T_local - in.drive.belt.linear_density * V * V, 0.05 * T_local) : T_local;
+    return in.o.integrator.initial_spin ? std::max(T_local - in.drive.belt.linear_density * V * V, 0.05 * T_local) : T_local;
   }
   // On a drive without tensioner the shift can make the slack span's start
   // tension negative under a large load (T_inst − ΔT/2 < 0; the running belt
@@ -507,12 +413,12 @@ void tensioner_parameters(const SetupInputs& in, const layout::Layout& lay, doub
   m.arm_length = t.arm_length;
   m.arm_inertia = std::max(t.mass, 1e-3) * t.arm_length * t.arm_length;
   m.arm_stiffness = t.torsional_stiffness;
-  m.arm_friction = o.tensioner_friction_torque >= 0 ? o.tensioner_friction_torque : t.friction_torque;
-  m.arm_stiction_rate = o.arm_stiction_rate;
+  m.arm_friction = o.tensioner.friction_torque >= 0 ? o.tensioner.friction_torque : t.friction_torque;
+  m.arm_stiction_rate = o.tensioner.arm_stiction_rate;
   m.arm_min = t.angle_min;
   m.arm_max = t.angle_max;
-  m.stop_stiffness = o.stop_stiffness;
-  m.stop_damping = o.stop_damping;
+  m.stop_stiffness = o.tensioner.stop_stiffness;
+  m.stop_damping = o.tensioner.stop_damping;
   m.arm_reference = *lay.tensioner_angle;
   // belt moment on the arm at the target state
   const std::size_t ia = (ja + np - 1) % np;
@@ -542,7 +448,7 @@ void initial_state(const SetupInputs& in, const Placement& P, std::vector<double
     y0[static_cast<std::size_t>(m.iq(i) + 1)] = P.pos[static_cast<std::size_t>(i)].y;
   }
   if (in.arm) y0[static_cast<std::size_t>(m.itheta())] = *lay.tensioner_angle;
-  if (!in.o.initial_spin) return;
+  if (!in.o.integrator.initial_spin) return;
   // Belt already running, pulleys at the matching speeds; only the load
   // torques ramp. The polygon runs as it would in steady rolling without
   // creep: one node passes per angular pitch φ_j = 2 atan(l/(2ρ_j)) of
@@ -610,7 +516,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   // 2. model parameters
   ChainModel& m = S.model;
   model_parameters(in, lay, m);
-  const double l_ref = o.reference_spacing > 0 ? o.reference_spacing
+  const double l_ref = o.contact.reference_spacing > 0 ? o.contact.reference_spacing
                        : drive.contact.reference_spacing > 0 ? drive.contact.reference_spacing
                                                              : belt.pitch_length / 200.0;
 
@@ -632,7 +538,7 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
   m.finalize();
 
   // 5. initial state
-  if (o.initial_spin) {
+  if (o.integrator.initial_spin) {
     m.settle_time = 0.0;
     m.spin_start = true;
     if (P.loaded) m.ramp_time = 0.0;
@@ -896,9 +802,9 @@ struct Integrator {
     y->ops->nvwrmsnorm = detail::wrms_norm;
     std::copy(S.y0.begin(), S.y0.end(), N_VGetArrayPointer(y.get()));
     double* av = N_VGetArrayPointer(atol.get());
-    for (int k = 0; k < n; ++k) av[k] = o.atol_velocity;
-    for (int k = 0; k < 2 * N; ++k) av[k] = o.atol_position;
-    if (m.has_arm) av[m.itheta()] = o.atol_position / m.arm_length;
+    for (int k = 0; k < n; ++k) av[k] = o.integrator.atol_velocity;
+    for (int k = 0; k < 2 * N; ++k) av[k] = o.integrator.atol_position;
+    if (m.has_arm) av[m.itheta()] = o.integrator.atol_position / m.arm_length;
     for (int k = m.iquad(); k < n; ++k) av[k] = 1e12;  // energy integrals: no error control
     m.update_candidates(S.y0.data());
     cb.model = &m;
@@ -953,19 +859,19 @@ struct Integrator {
     if (!cvode) throw SolverError("CVodeCreate failed", 0.0, "out of memory?");
     void* mem = cvode.get();
     sun::check(sun::Solver::Cvode, CVodeInit(mem, rhs_cb, 0.0, y.get()), "CVodeInit", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSVtolerances(mem, o.rtol, atol.get()), "CVodeSVtolerances", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSVtolerances(mem, o.integrator.rtol, atol.get()), "CVodeSVtolerances", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetUserData(mem, &cb), "CVodeSetUserData", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetLinearSolver(mem, LS.get(), A.get()), "CVodeSetLinearSolver", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetLinSysFn(mem, linsys_cb), "CVodeSetLinSysFn", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetMaxStep(mem, o.integrator.max_step), "CVodeSetMaxStep", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet", 0.0);
     sun::check(sun::Solver::Cvode, CVodeSetInitStep(mem, 1e-6), "CVodeSetInitStep", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
-    sun::check(sun::Solver::Cvode, CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetMaxNonlinIters(mem, o.integrator.max_nonlin_iters), "CVodeSetMaxNonlinIters", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetNonlinConvCoef(mem, o.integrator.nonlin_conv_coef), "CVodeSetNonlinConvCoef", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetMaxOrd(mem, o.integrator.max_order), "CVodeSetMaxOrd", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetLSetupFrequency(mem, o.integrator.lsetup_frequency), "CVodeSetLSetupFrequency", 0.0);
+    sun::check(sun::Solver::Cvode, CVodeSetJacEvalFrequency(mem, o.integrator.jac_eval_frequency), "CVodeSetJacEvalFrequency", 0.0);
   }
 };
 
@@ -983,12 +889,12 @@ struct SampleGrid {
 SampleGrid sample_grid(const DynamicsResult& res, const ChainModel& m, const DynamicsOptions& o) {
   SampleGrid g;
   g.T_rev = res.revolution_period;
-  g.per_rev = std::max(4, static_cast<int>(std::ceil(g.T_rev / o.output_interval)));
+  g.per_rev = std::max(4, static_cast<int>(std::ceil(g.T_rev / o.integrator.output_interval)));
   g.dt = g.T_rev / g.per_rev;
   g.t_ramped = m.settle_time + m.ramp_time;  // (the setup zeroes what the start skips)
   g.i0 = static_cast<long>(std::ceil(g.t_ramped / g.dt - 1e-9));
   // generous end: the belt's actual speed differs from the nominal one
-  g.i_end = g.i0 + static_cast<long>(1.5 * (o.max_revolutions + 1)) * g.per_rev;
+  g.i_end = g.i0 + static_cast<long>(1.5 * (o.integrator.max_revolutions + 1)) * g.per_rev;
   g.t_end = g.i_end * g.dt;
   return g;
 }
@@ -1027,9 +933,9 @@ struct Sampler {
       : o(opt), S(setup), m(setup.model), g(grid), np(m.pulleys.size()), ns(setup.span_mid.size()),
         N(m.num_nodes), n(m.size()), r_d(m.pulleys[static_cast<std::size_t>(m.driving)].radius), eta(factors),
         EI(drive.belt.bending_stiffness), EA(drive.belt.axial_stiffness), H(res.history), rep(res.report) {
-    curv.init(static_cast<std::size_t>(N), o.curvature_threshold);
-    strain.init(static_cast<std::size_t>(N), o.strain_threshold);
-    if (o.record_histories) {
+    curv.init(static_cast<std::size_t>(N), o.hysteresis.curvature_threshold);
+    strain.init(static_cast<std::size_t>(N), o.hysteresis.strain_threshold);
+    if (o.integrator.record_histories) {
       H.span_tension.assign(ns, {});
       H.pulley_speed.assign(np, {});
       H.slip.assign(np, {});
@@ -1131,7 +1037,7 @@ struct Sampler {
       arm_angle = yv[m.itheta()];
       arm_force = norm(m.pulley_force(yv, m.arm_pulley, t));
     }
-    if (o.record_histories) record(t, yv, tens, speed, slip, arm_angle, arm_force, ref);
+    if (o.integrator.record_histories) record(t, yv, tens, speed, slip, arm_angle, arm_force, ref);
     if (i > g.i0) {
       for (std::size_t k = 0; k < ns; ++k) sums.tension[k] += tens[k];
       for (std::size_t j = 0; j < np; ++j) {
@@ -1202,13 +1108,13 @@ struct Sampler {
     const int r = static_cast<int>(revs.size());
     rep.revolutions = r;
     if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2]);
-    if (settled_at < 0 && r >= std::max(2, o.min_revolutions) && rep.max_relative_change < o.steady_tolerance) {
+    if (settled_at < 0 && r >= std::max(2, o.integrator.min_revolutions) && rep.max_relative_change < o.integrator.steady_tolerance) {
       settled_at = r;
       settle_change = rep.max_relative_change;
     }
     if (settled_at >= 0 && r >= settled_at + 1) finished = true;
     // settled at the cap: still average over one more revolution
-    if (r >= o.max_revolutions && settled_at < 0) finished = true;
+    if (r >= o.integrator.max_revolutions && settled_at < 0) finished = true;
   }
 };
 
@@ -1223,10 +1129,10 @@ void report_progress(ProgressThrottle& throttle, double t, double t_nominal_end,
   char buf[160];
   if (rep.revolutions >= 2)
     std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d, change %.3g",
-                  t, t_nominal_end, rep.revolutions, o.max_revolutions, rep.max_relative_change);
+                  t, t_nominal_end, rep.revolutions, o.integrator.max_revolutions, rep.max_relative_change);
   else
     std::snprintf(buf, sizeof buf, "t = %.3f s simulated (at most %.3f s), %d revolutions of at most %d", t,
-                  t_nominal_end, rep.revolutions, o.max_revolutions);
+                  t_nominal_end, rep.revolutions, o.integrator.max_revolutions);
   info.text = buf;
   throttle.report(info);
 }
@@ -1247,7 +1153,7 @@ double integrate(Integrator& in, ChainModel& m, const Setup& S, const SampleGrid
   const std::string hint =
       "try a smaller max_step, a larger stiction_velocity, looser rtol/atol, or fewer nodes";
   ProgressThrottle throttle(o.progress, o.progress_interval);
-  const double t_nominal_end = g.t_ramped + (o.max_revolutions + 1) * g.T_rev;
+  const double t_nominal_end = g.t_ramped + (o.integrator.max_revolutions + 1) * g.T_rev;
   while (!smp.finished) {
     const int flag = CVode(mem, g.t_end, in.y.get(), &t, CV_ONE_STEP);
     in.cb.guard.rethrow(flag);
@@ -1320,7 +1226,7 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
   } else {
     rep.status = SteadyStatus::NotSettled;
     msg << "not settled after " << rep.revolutions << " revolutions: last change between revolutions "
-        << rep.max_relative_change << " > tolerance " << o.steady_tolerance
+        << rep.max_relative_change << " > tolerance " << o.integrator.steady_tolerance
         << "; averages are those of the last revolution";
   }
   if (!partial && marks.size() >= 2) {

@@ -265,8 +265,8 @@ struct Level {
 // Set up the N-node chain and its initial guess, the loaded running state.
 void init_level(const Drive& drive, const OperatingPoint& op, DynamicsOptions o, int N, Level& L) {
   o.num_nodes = N;
-  o.initial_spin = true;
-  o.initial_loaded = true;
+  o.integrator.initial_spin = true;
+  o.integrator.initial_loaded = true;
   detail::setup_drive(drive, op, o, L.S);
   ChainModel& m = L.S.model;
   SteadyProblem& P = L.P;
@@ -577,8 +577,8 @@ CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options
   // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).
   {
     detail::CycleCounter ck, ce;
-    ck.init(1, options.curvature_threshold);
-    ce.init(1, options.strain_threshold);
+    ck.init(1, options.hysteresis.curvature_threshold);
+    ce.init(1, options.hysteresis.strain_threshold);
     double sk = 0.0, se = 0.0;
     for (int pass = 0; pass < 2; ++pass)
       for (int i = 0; i < N; ++i) {
@@ -610,14 +610,14 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   options.validate();
   detail::check_operating_point(drive, op);
   int N = options.num_nodes;
-  if (options.steady_node_spacing > 0) {
+  if (options.steady.node_spacing > 0) {
     const double L = drive.belt.pitch_length > 0 ? drive.belt.pitch_length : layout::compute_layout(drive).path.length;
-    N = std::max(N, static_cast<int>(std::ceil(L / options.steady_node_spacing)));
+    N = std::max(N, static_cast<int>(std::ceil(L / options.steady.node_spacing)));
   }
   auto level = std::make_unique<Level>();
   try {
     init_level(drive, op, options, N, *level);
-    solve_level(*level, options.steady_max_iterations, options.progress, options.progress_interval);
+    solve_level(*level, options.steady.max_iterations, options.progress, options.progress_interval);
   } catch (const SolverError& e) {
     // No steady state exists beyond the friction capacity: say so if the
     // loads ask for more than the capstan ratio of a wrap.

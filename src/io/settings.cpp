@@ -67,20 +67,83 @@ void PipelineOptions::validate() const {
 
 namespace {
 
+
 template <class S>
-void markdown_rows(std::string& out, const std::vector<FieldDescriptor<S>>& fields, const std::string& prefix) {
-  for (const auto& f : fields)
-    out += "| `" + prefix + f.name + "` | `" + f.default_text() + "` | " + f.allowed_text() + " | " + f.help + " |\n";
+void add_info(std::vector<SettingInfo>& out, const std::vector<FieldDescriptor<S>>& fields,
+              const std::string& section) {
+  for (const auto& f : fields) {
+    SettingInfo i;
+    i.key = section.empty() ? f.name : section + "." + f.name;
+    i.section = section;
+    i.name = f.name;
+    i.group = f.group;
+    i.member = f.member;
+    i.kind = f.kind;
+    i.unit = f.unit;
+    i.temperature_difference = f.temperature_difference;
+    i.range = f.range;
+    i.choices = f.choices;
+    i.default_text = f.default_text();
+    i.allowed_text = f.allowed_text();
+    i.help = f.help;
+    out.push_back(std::move(i));
+  }
 }
 
 }  // namespace
 
-std::string settings_markdown() {
-  std::string out = "| key | default | allowed | meaning |\n|---|---|---|---|\n";
-  markdown_rows(out, pipeline_option_fields(), "");
-  markdown_rows(out, dynamics::dynamics_option_fields(), "dynamics.");
-  markdown_rows(out, life::life_option_fields(), "life.");
+std::vector<SettingInfo> settings_info() {
+  std::vector<SettingInfo> out;
+  add_info(out, pipeline_option_fields(), "");
+  add_info(out, dynamics::dynamics_option_fields(), "dynamics");
+  add_info(out, life::life_option_fields(), "life");
   return out;
+}
+
+const SettingInfo* find_setting(const std::string& key) {
+  static const std::vector<SettingInfo> all = settings_info();
+  for (const auto& i : all)
+    if (i.key == key) return &i;
+  return nullptr;
+}
+
+std::string settings_markdown() {
+  std::string out = "| key | group | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& i : settings_info()) {
+    const std::string unit = i.kind == FieldKind::Quantity ? (i.unit == "1" ? "-" : i.unit) : "";
+    const std::string group = i.group.empty() ? "" : "`" + i.group + "." + i.member + "`";
+    out += "| `" + i.key + "` | " + group + " | " + unit + " | `" + i.default_text + "` | " + i.allowed_text +
+           " | " + i.help + " |\n";
+  }
+  return out;
+}
+
+PipelineOptions apply_settings(const std::vector<std::string>& assignments, PipelineOptions o) {
+  for (const auto& a : assignments) {
+    const auto eq = a.find('=');
+    const std::string label = "--set " + a;
+    if (eq == std::string::npos || eq == 0)
+      throw InvalidInput(label + ": expected <key>=<value>, e.g. dynamics.steady_node_spacing=2 mm");
+    const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
+    const SettingInfo* info = find_setting(key);
+    if (!info) {
+      std::string keys;
+      for (const auto& i : settings_info()) keys += (keys.empty() ? "" : ", ") + i.key;
+      throw InvalidInput(label + ": unknown key '" + key + "' (keys: " + keys + ")");
+    }
+    YAML::Node root(YAML::NodeType::Map);
+    if (info->section.empty())
+      root[info->name] = value;
+    else
+      root[info->section][info->name] = value;
+    io::detail::read_settings_fields(root, label, o);
+  }
+  try {
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("--set: " + std::string(e.what()));
+  }
+  return o;
 }
 
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
@@ -107,13 +170,13 @@ void read_fields(MapReader& r, const std::vector<FieldDescriptor<S>>& fields, S&
       case FieldKind::Quantity:
         if (auto v = f.temperature_difference ? r.opt_quantity_difference(f.name, f.unit)
                                               : r.opt_quantity(f.name, f.unit))
-          o.*f.real = *v;
+          f.real(o) = *v;
         break;
       case FieldKind::Integer:
-        if (auto v = r.opt_integer(f.name)) o.*f.integer = *v;
+        if (auto v = r.opt_integer(f.name)) f.integer(o) = *v;
         break;
       case FieldKind::Bool:
-        if (auto v = r.opt_bool(f.name)) o.*f.flag = *v;
+        if (auto v = r.opt_bool(f.name)) f.flag(o) = *v;
         break;
       case FieldKind::Choice:
         if (auto v = r.opt_choice(f.name, f.choices)) f.set_choice(o, *v);
@@ -124,7 +187,11 @@ void read_fields(MapReader& r, const std::vector<FieldDescriptor<S>>& fields, S&
 
 }  // namespace
 
-PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions o) {
+namespace {
+
+/// Read the keys of `settings` into `o` (no validation); returns the place of
+/// the block for messages.
+SourceLocation read_all_fields(const YAML::Node& settings, const std::string& case_file, PipelineOptions& o) {
   MapReader r(settings, case_file, "settings");
   read_fields(r, cases::pipeline_option_fields(), o);
   if (auto dn = r.opt_node("dynamics")) {
@@ -138,10 +205,21 @@ PipelineOptions read_settings_node(const YAML::Node& settings, const std::string
     lr.finish();
   }
   r.finish();
+  return r.where();
+}
+
+}  // namespace
+
+void read_settings_fields(const YAML::Node& settings, const std::string& source, PipelineOptions& o) {
+  read_all_fields(settings, source, o);
+}
+
+PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions o) {
+  const SourceLocation where = read_all_fields(settings, case_file, o);
   try {
     o.validate();
   } catch (const InvalidInput& e) {
-    throw InvalidInput(r.where(), "settings", e.what());
+    throw InvalidInput(where, "settings", e.what());
   }
   return o;
 }

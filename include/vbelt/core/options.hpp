@@ -4,9 +4,15 @@
 // Each options struct has one table, declared next to the struct and defined
 // next to its validate(): one FieldDescriptor per settable field, giving
 //   name     the YAML key of the `settings:` block (= the field name, except
-//            where the input format spells it otherwise, e.g. `losses`),
-//   member   a pointer to the field (double / int / bool), or for a choice
-//            the get/set pair between the field and its spelling,
+//            where the input format spells it otherwise, e.g. `losses`, or
+//            where the field sits in a sub-struct: `steady_node_spacing` is
+//            DynamicsOptions::steady.node_spacing),
+//   group    the sub-struct member holding the field ("" for the struct
+//            itself) and `member`, the field's name inside it,
+//   ref      an accessor of the field (double / int / bool; FieldRef, made
+//            from a pointer to member or, for a sub-struct's table lifted
+//            into the outer one by lift_fields(), the chain of two), or for a
+//            choice the get/set pair between the field and its spelling,
 //   kind     quantity (with the SI unit string its value is read in, "1" for
 //            dimensionless; a temperature *difference* is flagged so that the
 //            reader takes K only), integer, bool or choice (with the names),
@@ -88,16 +94,41 @@ inline FieldRange above(double a) { return {a, std::numeric_limits<double>::infi
 inline FieldRange below(double b) { return {-std::numeric_limits<double>::infinity(), b, true, false}; }
 inline FieldRange any_value() { return {}; }
 
+/// Access to a field of type T inside an S: a pointer to a member of S, or a
+/// chain through a sub-struct (within()). Not for inner loops (one
+/// std::function call per access); the solvers read the struct directly.
+template <class S, class T>
+class FieldRef {
+ public:
+  FieldRef() = default;
+  FieldRef(T S::*m) : ref_([m](S& s) -> T& { return s.*m; }) {}  // NOLINT: implicit by design
+  explicit FieldRef(std::function<T&(S&)> f) : ref_(std::move(f)) {}
+  explicit operator bool() const { return static_cast<bool>(ref_); }
+  T& operator()(S& s) const { return ref_(s); }
+  const T& operator()(const S& s) const { return ref_(const_cast<S&>(s)); }  // read only
+  /// The same field reached from an Outer holding the S in `outer`.
+  template <class Outer>
+  FieldRef<Outer, T> within(S Outer::*outer) const {
+    auto r = ref_;
+    return FieldRef<Outer, T>([outer, r](Outer& o) -> T& { return r(o.*outer); });
+  }
+
+ private:
+  std::function<T&(S&)> ref_;
+};
+
 /// One settable field of the options struct S.
 template <class S>
 struct FieldDescriptor {
   std::string name;                     ///< YAML key (and Python attribute unless python_name is set)
+  std::string group;                    ///< sub-struct member holding the field ("": S itself)
+  std::string member;                   ///< field name inside the group's struct (= name when group is "")
   FieldKind kind = FieldKind::Quantity;
   std::string unit;                     ///< Quantity: SI unit string ("1": dimensionless)
   bool temperature_difference = false;  ///< Quantity: read as a difference (K only, no degC/degF)
-  double S::*real = nullptr;            ///< Quantity
-  int S::*integer = nullptr;            ///< Integer
-  bool S::*flag = nullptr;              ///< Bool
+  FieldRef<S, double> real;             ///< Quantity
+  FieldRef<S, int> integer;             ///< Integer
+  FieldRef<S, bool> flag;               ///< Bool
   std::vector<std::string> choices;     ///< Choice: allowed spellings
   std::function<std::string(const S&)> get_choice;         ///< Choice
   std::function<void(S&, const std::string&)> set_choice;  ///< Choice (given one of `choices`)
@@ -110,9 +141,9 @@ struct FieldDescriptor {
   /// Quantity / Integer / Bool value as a double.
   double number(const S& s) const {
     switch (kind) {
-      case FieldKind::Quantity: return s.*real;
-      case FieldKind::Integer: return s.*integer;
-      case FieldKind::Bool: return (s.*flag) ? 1.0 : 0.0;
+      case FieldKind::Quantity: return real(s);
+      case FieldKind::Integer: return integer(s);
+      case FieldKind::Bool: return flag(s) ? 1.0 : 0.0;
       case FieldKind::Choice: break;
     }
     return 0.0;
@@ -121,15 +152,17 @@ struct FieldDescriptor {
   std::string text(const S& s) const {
     switch (kind) {
       case FieldKind::Quantity:
-        return unit == "1" ? exact_number(s.*real) : exact_number(s.*real) + " " + unit;
-      case FieldKind::Integer: return std::to_string(s.*integer);
-      case FieldKind::Bool: return (s.*flag) ? "true" : "false";
+        return unit == "1" ? exact_number(real(s)) : exact_number(real(s)) + " " + unit;
+      case FieldKind::Integer: return std::to_string(integer(s));
+      case FieldKind::Bool: return flag(s) ? "true" : "false";
       case FieldKind::Choice: return get_choice(s);
     }
     return "";
   }
   /// The default, from a default-constructed S.
   std::string default_text() const { return text(S{}); }
+  /// Python attribute inside the group's struct.
+  const std::string& group_attribute() const { return group.empty() ? attribute() : member; }
   /// Allowed values: the range with its unit, or the choices.
   std::string allowed_text() const {
     if (kind == FieldKind::Bool) return "true, false";
@@ -149,6 +182,7 @@ FieldDescriptor<S> quantity_field(std::string name, double S::*m, std::string un
                                   std::string help) {
   FieldDescriptor<S> d;
   d.name = std::move(name);
+  d.member = d.name;
   d.kind = FieldKind::Quantity;
   d.unit = std::move(unit);
   d.real = m;
@@ -169,6 +203,7 @@ template <class S>
 FieldDescriptor<S> integer_field(std::string name, int S::*m, FieldRange range, std::string help) {
   FieldDescriptor<S> d;
   d.name = std::move(name);
+  d.member = d.name;
   d.kind = FieldKind::Integer;
   d.integer = m;
   d.range = range;
@@ -180,6 +215,7 @@ template <class S>
 FieldDescriptor<S> bool_field(std::string name, bool S::*m, std::string help) {
   FieldDescriptor<S> d;
   d.name = std::move(name);
+  d.member = d.name;
   d.kind = FieldKind::Bool;
   d.flag = m;
   d.help = std::move(help);
@@ -193,6 +229,7 @@ FieldDescriptor<S> choice_field(std::string name, T S::*m, std::vector<std::pair
                                 std::string help) {
   FieldDescriptor<S> d;
   d.name = std::move(name);
+  d.member = d.name;
   d.kind = FieldKind::Choice;
   for (const auto& v : values) d.choices.push_back(v.first);
   d.get_choice = [m, values](const S& s) {
@@ -210,6 +247,57 @@ FieldDescriptor<S> choice_field(std::string name, T S::*m, std::vector<std::pair
   };
   d.help = std::move(help);
   return d;
+}
+
+/// A field of a sub-struct whose YAML key differs from its member name
+/// (e.g. key `contact_points`, member ContactOptions::points).
+template <class D>
+D keyed(std::string key, D d) {
+  d.name = std::move(key);
+  return d;
+}
+
+/// The table `fields` of the sub-struct Sub, as entries of the table of the
+/// Outer that holds it in `outer` (its member named `group`): same keys,
+/// kinds, units, ranges and help, accessors chained through `outer`.
+template <class Outer, class Sub>
+std::vector<FieldDescriptor<Outer>> lift_fields(Sub Outer::*outer, const std::string& group,
+                                                const std::vector<FieldDescriptor<Sub>>& fields) {
+  std::vector<FieldDescriptor<Outer>> out;
+  for (const auto& f : fields) {
+    FieldDescriptor<Outer> d;
+    d.name = f.name;
+    d.group = group;
+    d.member = f.member;
+    d.kind = f.kind;
+    d.unit = f.unit;
+    d.temperature_difference = f.temperature_difference;
+    if (f.real) d.real = f.real.within(outer);
+    if (f.integer) d.integer = f.integer.within(outer);
+    if (f.flag) d.flag = f.flag.within(outer);
+    d.choices = f.choices;
+    if (f.get_choice) {
+      auto g = f.get_choice;
+      d.get_choice = [outer, g](const Outer& o) { return g(o.*outer); };
+    }
+    if (f.set_choice) {
+      auto st = f.set_choice;
+      d.set_choice = [outer, st](Outer& o, const std::string& t) { st(o.*outer, t); };
+    }
+    d.range = f.range;
+    d.help = f.help;
+    d.python_name = f.python_name;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+/// The entry of `fields` with YAML key `name` (nullptr: none).
+template <class S>
+const FieldDescriptor<S>* find_field(const std::vector<FieldDescriptor<S>>& fields, const std::string& name) {
+  for (const auto& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
 }
 
 /// Check every table field of `s` against its range / choices; throws

@@ -81,10 +81,9 @@ const char* to_string(DynamicsMethod m);
 /// "transient" or "steady"; throws InvalidInput naming the allowed values.
 DynamicsMethod parse_dynamics_method(const std::string& s);
 
-/// Options of the dynamic simulation. Every field has a default; validate()
-/// throws vbelt::InvalidInput naming the field, its value and the allowed range.
-struct DynamicsOptions {
-  int num_nodes = 200;              ///< belt nodes N [-], >= 20
+/// Time stepping of simulate(): CVODE's settings, the start state, the run
+/// length and the settling test (solve_steady uses none of them).
+struct IntegratorOptions {
   double rtol = 1e-6;               ///< CVODE relative tolerance [-]
   double atol_position = 1e-8;      ///< absolute tolerance of node positions and arm angle [m], [rad]
   /// Absolute tolerance of node and pulley velocities [m/s], [rad/s]. 3e-5
@@ -108,43 +107,6 @@ struct DynamicsOptions {
   int max_revolutions = 12;         ///< give up (status NotSettled) after this many belt revolutions after the ramp (one more when the criterion is first met at the cap)
   int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
   double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
-  double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
-  /// Regularization rate ω_s of the tensioner pivot friction [rad/s]. Below
-  /// ω_s the friction acts as a viscous damper M_c/ω_s, which stands for the
-  /// Coulomb friction dithered by the arm's vibration: the spring then holds
-  /// the slack-span tension on average. On the 4LZ-6A (M_c = 20 N m) 0.1
-  /// rad/s gives 200 N m s/rad and an arm time constant of ~0.2 s; the
-  /// running belt is longer than the layout path (bending stiffness lifts it
-  /// off near every tangent point, tens of newtons of span tension on a belt
-  /// with EA = 8.4e5 N), and at 1e-2 rad/s the arm needed ~15 revolutions to
-  /// take that up. Much smaller values lock the arm where it starts.
-  double arm_stiction_rate = 0.1;
-  double tensioner_friction_torque = -1.0; ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
-  /// Gauss points per contact piece (the B-spline piece of one node, see the
-  /// model notes above) [-], 1..6. The contact damper loss is the slowest to
-  /// converge: on the 4LZ-6A, case 7, 200 nodes, it is 8.3 / 13.3 / 15.4 /
-  /// 16.1 / 16.2 / 16.3 W with 1..6 points (friction 1.52–1.56 W from 2 on).
-  /// More points also smooth the contact force as a node passes, so CVODE
-  /// takes fewer steps (155 k with 2 points, 108 k with 6 over 2 s).
-  int contact_points = 6;
-  double contact_margin = 2e-3;     ///< broad-phase margin: a contact piece is a candidate when one of its points comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
-  /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
-  /// (false: every piece with every pulley). On the reconstructed 4LZ-6A
-  /// layout the span tensioner→driven2 passes ~1 mm inside driven1's pitch
-  /// circle; with contact everywhere it rides on driven1 and the friction
-  /// there raises the tensioner's outgoing span tension.
-  bool contact_on_wraps_only = false;
-  double wrap_margin_angle = 0.35;  ///< [rad] (20°)
-  double stop_stiffness = 1e4;      ///< tensioner travel-stop penalty stiffness [N m/rad]
-  double stop_damping = 50.0;       ///< tensioner travel-stop damping [N m s/rad]
-  double reference_spacing = 0.0;   ///< node spacing the drive's k_c and c_p belong to [m]; 0: drive.contact.reference_spacing, else L0/200
-  // Hysteresis model (docs/model/losses.md): η = eta0 (f/f0)^n, f the belt revolution frequency.
-  double hysteresis_eta0 = 0.179;   ///< loss factor at f0 [-] (0 disables the model)
-  double hysteresis_f0 = 1.0;       ///< reference frequency [Hz]
-  double hysteresis_n = 0.476;      ///< frequency exponent [-]
-  double hysteresis_tension_eta = -1.0; ///< loss factor of tension cycles [-]; < 0: same η as bending
-  double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
-  double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
   /// Start with the belt and all pulleys running at the nominal speeds (the
   /// driving speed held from t = 0, only the load torques ramp over
   /// ramp_time). Skips the slow friction spin-up of heavy idlers (the 4LZ-6A
@@ -163,20 +125,89 @@ struct DynamicsOptions {
   /// revolutions from the uniform state).
   bool initial_loaded = false;
   bool record_histories = true;     ///< keep the time histories (cycle averages are always computed)
+};
+
+/// Belt–pulley contact and friction (both solvers).
+struct ContactOptions {
+  /// Gauss points per contact piece (the B-spline piece of one node, see the
+  /// model notes above) [-], 1..6. The contact damper loss is the slowest to
+  /// converge: on the 4LZ-6A, case 7, 200 nodes, it is 8.3 / 13.3 / 15.4 /
+  /// 16.1 / 16.2 / 16.3 W with 1..6 points (friction 1.52–1.56 W from 2 on).
+  /// More points also smooth the contact force as a node passes, so CVODE
+  /// takes fewer steps (155 k with 2 points, 108 k with 6 over 2 s).
+  int points = 6;
+  double margin = 2e-3;             ///< broad-phase margin: a contact piece is a candidate when one of its points comes within R + margin of a pulley centre (raised to cover one max_step of travel) [m]
+  /// Restrict contact to each pulley's static wrap arc ± wrap_margin_angle
+  /// (false: every piece with every pulley). On the reconstructed 4LZ-6A
+  /// layout the span tensioner→driven2 passes ~1 mm inside driven1's pitch
+  /// circle; with contact everywhere it rides on driven1 and the friction
+  /// there raises the tensioner's outgoing span tension.
+  bool wraps_only = false;
+  double wrap_margin_angle = 0.35;  ///< [rad] (20°)
+  double stiction_velocity = -1.0;  ///< regularization velocity v_s [m/s]; <= 0: use drive.contact.stiction_velocity
+  double reference_spacing = 0.0;   ///< node spacing the drive's k_c and c_p belong to [m]; 0: drive.contact.reference_spacing, else L0/200
+};
+
+/// Tensioner arm: pivot friction and travel stops (both solvers).
+struct TensionerOptions {
+  /// Regularization rate ω_s of the tensioner pivot friction [rad/s]. Below
+  /// ω_s the friction acts as a viscous damper M_c/ω_s, which stands for the
+  /// Coulomb friction dithered by the arm's vibration: the spring then holds
+  /// the slack-span tension on average. On the 4LZ-6A (M_c = 20 N m) 0.1
+  /// rad/s gives 200 N m s/rad and an arm time constant of ~0.2 s; the
+  /// running belt is longer than the layout path (bending stiffness lifts it
+  /// off near every tangent point, tens of newtons of span tension on a belt
+  /// with EA = 8.4e5 N), and at 1e-2 rad/s the arm needed ~15 revolutions to
+  /// take that up. Much smaller values lock the arm where it starts.
+  double arm_stiction_rate = 0.1;
+  double friction_torque = -1.0;    ///< pivot Coulomb torque [N m]; < 0: use drive.tensioner.friction_torque
+  double stop_stiffness = 1e4;      ///< travel-stop penalty stiffness [N m/rad]
+  double stop_damping = 50.0;       ///< travel-stop damping [N m s/rad]
+};
+
+/// Bending/tension hysteresis model (docs/model/losses.md): η = eta0
+/// (f/f0)^n, f the belt revolution frequency; cycle counting thresholds.
+struct HysteresisOptions {
+  double eta0 = 0.179;              ///< loss factor at f0 [-] (0 disables the model)
+  double f0 = 1.0;                  ///< reference frequency [Hz]
+  double n = 0.476;                 ///< frequency exponent [-]
+  double tension_eta = -1.0;        ///< loss factor of tension cycles [-]; < 0: same η as bending
+  double curvature_threshold = 0.5; ///< reversal threshold of the curvature cycle counter [1/m]
+  double strain_threshold = 2e-5;   ///< reversal threshold of the strain cycle counter [-]
+};
+
+/// The steady solver solve_steady().
+struct SteadyOptions {
+  /// Largest node spacing along the belt [m]; the chain gets
+  /// max(num_nodes, L/node_spacing) nodes (0: num_nodes exactly).
+  double node_spacing = 3e-3;
+  /// Newton iterations allowed in all (direct attempt and pseudo-transient
+  /// continuation) [-].
+  int max_iterations = 2000;
+};
+
+/// Options of the dynamic simulation, grouped by what they set: integrator
+/// (time stepping of simulate()), contact, tensioner, hysteresis, steady
+/// (solve_steady()), and the few that concern every run. Every field has a
+/// default; validate() throws vbelt::InvalidInput naming the field, its
+/// value and the allowed range. The keys of `settings.dynamics` stay flat
+/// (`steady_node_spacing`, `contact_points`, `rtol`, ...):
+/// dynamics_option_fields() maps each key to its member.
+struct DynamicsOptions {
   /// How the pipeline (cases) reaches the steady state: Transient runs
   /// simulate() (time stepping from the start state, revolution averages),
   /// Steady runs solve_steady() (the steady state solved directly).
   DynamicsMethod method = DynamicsMethod::Transient;
-  /// solve_steady: largest node spacing along the belt [m]; the chain gets
-  /// max(num_nodes, L/steady_node_spacing) nodes (0: num_nodes exactly).
-  double steady_node_spacing = 3e-3;
-  /// solve_steady: Newton iterations allowed in all (direct attempt and
-  /// pseudo-transient continuation) [-].
-  int steady_max_iterations = 2000;
+  int num_nodes = 200;              ///< belt nodes N [-], >= 20
+  IntegratorOptions integrator;
+  ContactOptions contact;
+  TensionerOptions tensioner;
+  HysteresisOptions hysteresis;
+  SteadyOptions steady;
   /// Progress inside the run, at most once per progress_interval of wall
   /// time (empty: none): stage "dynamics", simulated time [s] of at most
   /// the time max_revolutions take (transient), or Newton iterations of at
-  /// most steady_max_iterations (steady).
+  /// most steady.max_iterations (steady).
   ProgressCallback progress;
   double progress_interval = 0.2;   ///< wall time between progress reports [s]
 
@@ -184,8 +215,17 @@ struct DynamicsOptions {
   void validate() const;
 };
 
-/// The field table of DynamicsOptions (vbelt/core/options.hpp): every field
-/// but `progress`; keys of `settings.dynamics`. A new field must be added here.
+/// The field tables of the groups (vbelt/core/options.hpp); key = the flat
+/// YAML key of `settings.dynamics`, member = the field of the group struct.
+const std::vector<FieldDescriptor<IntegratorOptions>>& integrator_option_fields();
+const std::vector<FieldDescriptor<ContactOptions>>& contact_option_fields();
+const std::vector<FieldDescriptor<TensionerOptions>>& tensioner_option_fields();
+const std::vector<FieldDescriptor<HysteresisOptions>>& hysteresis_option_fields();
+const std::vector<FieldDescriptor<SteadyOptions>>& steady_option_fields();
+/// The field table of DynamicsOptions: its own fields (but `progress`) and
+/// those of every group, lifted (FieldDescriptor::group names the group);
+/// keys of `settings.dynamics`. A new field must be added to its group's
+/// table (or here for a top-level one).
 const std::vector<FieldDescriptor<DynamicsOptions>>& dynamics_option_fields();
 
 enum class SteadyStatus { Settled, NotSettled };
@@ -322,8 +362,8 @@ DynamicsResult simulate(const cases::Case& c, const DynamicsOptions& options = {
 /// reference rate v; see src/dynamics/steady.cpp for the equations), solved
 /// by Newton's method (KINSOL, sparse KLU) from the loaded running state.
 /// There is no node-passing (chordal) excitation, so the losses converge
-/// smoothly with N. Uses num_nodes, the contact, friction, tensioner and
-/// hysteresis options and steady_max_iterations; the integrator options do
+/// smoothly with N. Uses num_nodes and the contact, tensioner, hysteresis
+/// and steady groups of the options; the integrator group does
 /// not apply. Returns the averages of the steady state (period: one pass of
 /// the material around the loop), the belt state, no time history; the
 /// report counts num_newton_iterations, num_ptc_steps, num_residual_evals

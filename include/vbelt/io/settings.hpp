@@ -61,6 +61,37 @@ const std::vector<FieldDescriptor<PipelineOptions>>& pipeline_option_fields();
 /// --list-settings` prints it, and a test checks that the docs hold it.
 std::string settings_markdown();
 
+/// One key of the `settings:` block, from the three field tables, spelled as
+/// `belt_sim --set` and the docs table spell it: "duration",
+/// "dynamics.steady_node_spacing", "life.model".
+struct SettingInfo {
+  std::string key;                    ///< "<section>.<name>" or "<name>" (PipelineOptions' own fields)
+  std::string section;                ///< "", "dynamics" or "life"
+  std::string name;                   ///< key inside the section (the YAML key)
+  std::string group;                  ///< DynamicsOptions group holding the field ("": none)
+  std::string member;                 ///< the field's name inside its struct or group
+  FieldKind kind = FieldKind::Quantity;
+  std::string unit;                   ///< Quantity: SI unit ("1": dimensionless)
+  bool temperature_difference = false;
+  FieldRange range;                   ///< Quantity, Integer
+  std::vector<std::string> choices;   ///< Choice
+  std::string default_text;           ///< the default as the input format spells it ("0.003 m")
+  std::string allowed_text;           ///< range with unit, or the choices
+  std::string help;
+};
+/// Every key of the three tables (settings:, then dynamics., then life.).
+std::vector<SettingInfo> settings_info();
+/// The entry of settings_info() with `key` (nullptr: none).
+const SettingInfo* find_setting(const std::string& key);
+
+/// Apply `key=value` assignments (`belt_sim --set`): key as in
+/// settings_info(), value as in the `settings:` block (with its unit:
+/// "dynamics.steady_node_spacing=2 mm", "duration=600 s", "life.model=arrhenius").
+/// Read by the same reader as the YAML block (unknown keys, units and choices
+/// checked there), then validated as a whole (ranges and cross-field rules);
+/// later assignments win. Throws InvalidInput naming the assignment.
+PipelineOptions apply_settings(const std::vector<std::string>& assignments, PipelineOptions base);
+
 /// Read `settings:` of a case-table file (keys = field names, with units);
 /// unknown keys are errors. Fields not given keep `base`'s values.
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions base = {});

@@ -19,7 +19,7 @@ DynamicsResult begin_result(const Drive& drive, const OperatingPoint& op, const 
 HysteresisFactors hysteresis_factors(const DynamicsOptions& o, const DynamicsResult& res, const Setup& S) {
   HysteresisFactors h;
   h.bending = hysteresis_loss_factor(o, res.belt_speed, S.belt_length);
-  h.tension = o.hysteresis_tension_eta >= 0 ? o.hysteresis_tension_eta : h.bending;
+  h.tension = o.hysteresis.tension_eta >= 0 ? o.hysteresis.tension_eta : h.bending;
   return h;
 }
 

@@ -30,7 +30,7 @@ struct MeanTerms {
 };
 
 /// Loss factors of the hysteresis model [-]: η of the curvature part, and
-/// that of the strain part (options.hysteresis_tension_eta, or η if < 0).
+/// that of the strain part (options.hysteresis.tension_eta, or η if < 0).
 struct HysteresisFactors {
   double bending = 0.0, tension = 0.0;
 };

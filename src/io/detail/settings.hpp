@@ -15,4 +15,9 @@ namespace vbelt::io::detail {
 cases::PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file,
                                           cases::PipelineOptions base);
 
+/// The keys of a `settings:` mapping read into `o`, without validation (for
+/// cases::apply_settings, which validates once after all assignments).
+/// `source` names the input in messages.
+void read_settings_fields(const YAML::Node& settings, const std::string& source, cases::PipelineOptions& o);
+
 }  // namespace vbelt::io::detail

@@ -48,18 +48,18 @@ template <class S>
 bool set_other(const FieldDescriptor<S>& f, S& s) {
   switch (f.kind) {
     case FieldKind::Quantity: {
-      const double v = other_value(f, s.*f.real);
+      const double v = other_value(f, f.real(s));
       if (std::isnan(v)) return false;
-      s.*f.real = v;
+      f.real(s) = v;
       return true;
     }
     case FieldKind::Integer: {
-      const double v = other_value(f, s.*f.integer);
+      const double v = other_value(f, f.integer(s));
       if (std::isnan(v)) return false;
-      s.*f.integer = static_cast<int>(v);
+      f.integer(s) = static_cast<int>(v);
       return true;
     }
-    case FieldKind::Bool: s.*f.flag = !(s.*f.flag); return true;
+    case FieldKind::Bool: f.flag(s) = !(f.flag(s)); return true;
     case FieldKind::Choice:
       for (const auto& c : f.choices)
         if (c != f.get_choice(s)) {
@@ -117,7 +117,7 @@ void check_round_trips(const std::vector<FieldDescriptor<S>>& fields, Part part,
     cases::PipelineOptions o;
     S& s = part(o);
     ASSERT_TRUE(set_other(f, s));
-    if (f.name == "initial_loaded") o.dynamics.initial_spin = true;  // cross-field rule
+    if (f.name == "initial_loaded") o.dynamics.integrator.initial_spin = true;  // cross-field rule
     ASSERT_NO_THROW(o.validate());
     ASSERT_FALSE(same(f, s, S{}));
     auto back = round_trip(o, table + "_" + f.name);
@@ -138,11 +138,22 @@ TEST(OptionsTables, ListTheExpectedFields) {
                 "method", "num_nodes", "steady_node_spacing", "steady_max_iterations", "rtol", "atol_position",
                 "atol_velocity", "max_step", "max_order", "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency",
                 "jac_eval_frequency", "output_interval", "ramp_time", "settle_time", "max_revolutions",
-                "min_revolutions", "steady_tolerance", "stiction_velocity", "arm_stiction_rate",
-                "tensioner_friction_torque", "contact_points", "contact_margin", "contact_on_wraps_only",
-                "wrap_margin_angle", "stop_stiffness", "stop_damping", "reference_spacing", "hysteresis_eta0",
-                "hysteresis_f0", "hysteresis_n", "hysteresis_tension_eta", "curvature_threshold", "strain_threshold",
-                "initial_spin", "initial_loaded", "record_histories", "progress_interval"}));
+                "min_revolutions", "steady_tolerance", "initial_spin", "initial_loaded", "record_histories",
+                "contact_points", "contact_margin", "contact_on_wraps_only", "wrap_margin_angle", "stiction_velocity",
+                "reference_spacing", "arm_stiction_rate", "tensioner_friction_torque", "stop_stiffness",
+                "stop_damping", "hysteresis_eta0", "hysteresis_f0", "hysteresis_n", "hysteresis_tension_eta",
+                "curvature_threshold", "strain_threshold", "progress_interval"}));
+  // The group and member each flat key maps to (where it differs from the key).
+  std::vector<std::string> grouped;
+  for (const auto& f : dynamics::dynamics_option_fields())
+    if (!f.group.empty() && f.member != f.name) grouped.push_back(f.name + "->" + f.group + "." + f.member);
+  EXPECT_EQ(grouped, (std::vector<std::string>{
+                         "steady_node_spacing->steady.node_spacing", "steady_max_iterations->steady.max_iterations",
+                         "contact_points->contact.points", "contact_margin->contact.margin",
+                         "contact_on_wraps_only->contact.wraps_only",
+                         "tensioner_friction_torque->tensioner.friction_torque", "hysteresis_eta0->hysteresis.eta0",
+                         "hysteresis_f0->hysteresis.f0", "hysteresis_n->hysteresis.n",
+                         "hysteresis_tension_eta->hysteresis.tension_eta"}));
   EXPECT_EQ(names(life::life_option_fields()),
             (std::vector<std::string>{"model", "reference_temperature", "reference_life", "halving_interval",
                                       "activation_energy", "temperature"}));
@@ -170,9 +181,9 @@ TEST(OptionsTables, ValidateRejectsValuesOutsideTheTableRange) {
       if (!std::isfinite(bad)) continue;
       dynamics::DynamicsOptions o;
       if (f.kind == FieldKind::Quantity)
-        o.*f.real = bad;
+        f.real(o) = bad;
       else
-        o.*f.integer = static_cast<int>(bad);
+        f.integer(o) = static_cast<int>(bad);
       try {
         o.validate();
         ADD_FAILURE() << f.name << " = " << bad << " accepted";

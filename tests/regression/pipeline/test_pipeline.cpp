@@ -332,7 +332,7 @@ TEST(Pipeline, SteadyDynamicsEndToEnd) {
   auto opts = cases::read_settings(data("two_cases.yaml"));
   opts.loss_source = cases::LossSource::Dynamics;
   opts.dynamics.method = dynamics::DynamicsMethod::Steady;
-  opts.dynamics.contact_on_wraps_only = true;
+  opts.dynamics.contact.wraps_only = true;
   opts.duration = 100.0;
   const auto results = cases::run_table(table, opts, 2);
   ASSERT_EQ(results.size(), 2u);
@@ -357,7 +357,7 @@ TEST(Pipeline, DynamicsMethodSetting) {
                          "cases: []\n";
   const auto o = cases::read_settings(path);
   EXPECT_EQ(o.dynamics.method, dynamics::DynamicsMethod::Steady);
-  EXPECT_DOUBLE_EQ(o.dynamics.steady_node_spacing, 4e-3);
+  EXPECT_DOUBLE_EQ(o.dynamics.steady.node_spacing, 4e-3);
   std::ofstream(path) << "drive: x.yaml\nsettings:\n  dynamics: {method: stedy}\ncases: []\n";
   try {
     cases::read_settings(path);
@@ -393,7 +393,7 @@ TEST(Pipeline, SummaryJsonRecordsVersionRevisionAndSettings) {
   opts.time_step = 2.0;
   opts.settle = false;
   opts.element_size = 0.8e-3;
-  opts.dynamics.steady_node_spacing = 2.5e-3;
+  opts.dynamics.steady.node_spacing = 2.5e-3;
   opts.life.halving_interval = 8.0;
   opts.life.model = life::LifeModel::Arrhenius;
   opts.life.temperature = life::LifeTemperature::Mean;

@@ -37,15 +37,15 @@ TEST(DynamicsOptions, ValidateNamesFieldValueAndRange) {
     EXPECT_NE(msg.find("[20, 100000]"), std::string::npos) << msg;
   }
   o = {};
-  o.steady_tolerance = 0.0;
+  o.integrator.steady_tolerance = 0.0;
   EXPECT_THROW(o.validate(), InvalidInput);
   o = {};
-  o.min_revolutions = o.max_revolutions;
+  o.integrator.min_revolutions = o.integrator.max_revolutions;
   EXPECT_THROW(o.validate(), InvalidInput);
   o = {};
-  o.initial_loaded = true;  // needs initial_spin
+  o.integrator.initial_loaded = true;  // needs initial_spin
   EXPECT_THROW(o.validate(), InvalidInput);
-  o.initial_spin = true;
+  o.integrator.initial_spin = true;
   EXPECT_NO_THROW(o.validate());
 }
 
@@ -72,7 +72,7 @@ TEST(DynamicsHysteresis, LossFactorMatchesCalibrationPoints) {
   EXPECT_NEAR(dynamics::hysteresis_loss_factor(o, units::rpm(300) * r, L), 0.14, 0.005);
   EXPECT_NEAR(dynamics::hysteresis_loss_factor(o, units::rpm(1100) * r, L), 0.26, 0.008);
   dynamics::DynamicsOptions off;
-  off.hysteresis_eta0 = 0.0;
+  off.hysteresis.eta0 = 0.0;
   EXPECT_EQ(dynamics::hysteresis_loss_factor(off, 5.0, L), 0.0);
 }
 
@@ -259,9 +259,9 @@ TEST(ContactDecayLength, StringAndBeamLimits) {
 TEST(ContactDecayLength, CoarseChainIsReported) {
   const Drive d = vbelt::testing::two_pulley_drive(0.1);
   auto o = vbelt::testing::quick_options(30);
-  o.initial_spin = true;
-  o.max_revolutions = 2;
-  o.min_revolutions = 1;
+  o.integrator.initial_spin = true;
+  o.integrator.max_revolutions = 2;
+  o.integrator.min_revolutions = 1;
   const auto r = dynamics::simulate(d, vbelt::testing::loaded_point(300, 0.0, 300.0), o);
   EXPECT_GT(r.node_spacing, 2.0 * r.contact_decay_length);
   EXPECT_NE(r.report.message.find("under-resolved"), std::string::npos) << r.report.message;
@@ -275,7 +275,7 @@ TEST(ContactDecayLength, CoarseChainIsReported) {
 TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
   const Drive d = vbelt::testing::two_pulley_drive();
   auto o = vbelt::testing::quick_options();
-  o.max_revolutions = 4;
+  o.integrator.max_revolutions = 4;
   std::vector<ProgressInfo> seen;
   o.progress = [&](const ProgressInfo& info) { seen.push_back(info); };
   o.progress_interval = 0.0;
@@ -291,13 +291,13 @@ TEST(DynamicsProgress, ReportsIncreaseToTheEnd) {
 
   seen.clear();
   o.method = dynamics::DynamicsMethod::Steady;
-  o.steady_node_spacing = 0.0;
+  o.steady.node_spacing = 0.0;
   const auto s = dynamics::run(d, vbelt::testing::loaded_point(300, 1.0, 300), o);
   ASSERT_EQ(s.report.status, dynamics::SteadyStatus::Settled) << s.report.message;
   ASSERT_GE(seen.size(), 2u);
   for (std::size_t i = 0; i < seen.size(); ++i) {
     EXPECT_DOUBLE_EQ(seen[i].current, static_cast<double>(i + 1));
-    EXPECT_DOUBLE_EQ(seen[i].target, static_cast<double>(o.steady_max_iterations));
+    EXPECT_DOUBLE_EQ(seen[i].target, static_cast<double>(o.steady.max_iterations));
   }
   EXPECT_EQ(seen.front().unit, "iterations");
   // The steady solver's report counts its own work, and the time stepper's

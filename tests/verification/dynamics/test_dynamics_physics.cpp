@@ -51,9 +51,9 @@ TEST(DynamicsPhysics, FreeSpinConservesEnergy) {
   d.belt.bending_damping = 0.0;
   d.contact.damping = 0.0;
   auto o = quick_options(30);
-  o.initial_spin = true;
-  o.max_revolutions = 2;
-  o.min_revolutions = 1;
+  o.integrator.initial_spin = true;
+  o.integrator.max_revolutions = 2;
+  o.integrator.min_revolutions = 1;
   const auto r = dynamics::simulate(d, loaded_point(1500, 0.0, 300.0), o);
   const auto& a = r.average;
   ASSERT_GT(a.energy_start, 0.0);
@@ -99,7 +99,7 @@ TEST(DynamicsPhysics, CapstanLimitOfSlipOnset) {
   const double mu_eff = mu / std::sin(0.5 * units::deg(38.0));
   const double capstan = std::exp(mu_eff * units::pi);
   auto o = quick_options(40);
-  o.max_revolutions = 4;
+  o.integrator.max_revolutions = 4;
   const auto below = dynamics::simulate(d, loaded_point(300, 8.0, 300.0), o);
   const auto& a = below.average;
   const double tight = a.span_tension[1], slack = a.span_tension[0];
@@ -108,7 +108,7 @@ TEST(DynamicsPhysics, CapstanLimitOfSlipOnset) {
   EXPECT_LT(std::abs(a.pulleys[1].slip), 0.01);
   EXPECT_LT(tight / slack, capstan);
 
-  o.max_revolutions = 3;
+  o.integrator.max_revolutions = 3;
   const double overload = 1.5 * capacity;
   const auto above = dynamics::simulate(d, loaded_point(300, overload, 300.0), o);
   const auto& b = above.average;
@@ -143,9 +143,9 @@ void expect_external_losses_within(const dynamics::DynamicsResult& coarse, const
 TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
   const Drive d = two_pulley_drive();
   auto o = quick_options(40);
-  o.stiction_velocity = 1e-3;
+  o.contact.stiction_velocity = 1e-3;
   const auto coarse = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
-  o.stiction_velocity = 5e-4;
+  o.contact.stiction_velocity = 5e-4;
   const auto fine = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
   expect_external_losses_within(coarse, fine, 0.02, "1 mm/s", "0.5 mm/s");
 }
@@ -158,9 +158,9 @@ TEST(DynamicsPhysics, FrictionLossesConvergeWithRegularization) {
 TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
   const Drive d = two_pulley_drive();
   auto o = quick_options(40);
-  ASSERT_EQ(o.contact_points, 6);
+  ASSERT_EQ(o.contact.points, 6);
   const auto fine = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
-  o.contact_points = 5;
+  o.contact.points = 5;
   const auto coarse = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
   expect_external_losses_within(coarse, fine, 0.02, "5 points", "6 points");
   EXPECT_NEAR(coarse.average.internal_loss(), fine.average.internal_loss(), 0.01 * fine.average.internal_loss());
@@ -189,7 +189,7 @@ TEST(DynamicsPhysics, LossesConvergeWithContactQuadrature) {
 TEST(DynamicsPhysics, CreepSpeedLossMatchesElasticTheory) {
   const Drive d = creep_test_drive();
   auto o = quick_options(240);
-  o.stiction_velocity = 1e-4;
+  o.contact.stiction_velocity = 1e-4;
   const auto r = dynamics::simulate(d, loaded_point(600, 10.0, 300.0), o);
   ASSERT_EQ(r.report.status, dynamics::SteadyStatus::Settled) << r.report.message;
   const double expected = creep_theory_slip(d, r, 600);
@@ -251,10 +251,10 @@ TEST(DynamicsPhysics, ExternalLossesIndependentOfNodeCount) {
 TEST(DynamicsPhysics, LoadedStartReachesTheSameSteadyState) {
   const Drive d = two_pulley_drive();
   auto o = quick_options(40);
-  o.initial_spin = true;
+  o.integrator.initial_spin = true;
   const auto cold = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
-  o.initial_loaded = true;
-  o.record_histories = true;
+  o.integrator.initial_loaded = true;
+  o.integrator.record_histories = true;
   const auto warm = dynamics::simulate(d, loaded_point(300, 10.0, 300.0), o);
   ASSERT_EQ(cold.report.status, dynamics::SteadyStatus::Settled) << cold.report.message;
   ASSERT_EQ(warm.report.status, dynamics::SteadyStatus::Settled) << warm.report.message;
@@ -273,9 +273,9 @@ TEST(DynamicsPhysics, ParallelRunsAreIndependent) {
   Drive d = two_pulley_drive();
   d.contact.friction_coefficient = 0.0;
   auto o = quick_options(30);
-  o.initial_spin = true;
-  o.max_revolutions = 2;
-  o.min_revolutions = 1;
+  o.integrator.initial_spin = true;
+  o.integrator.max_revolutions = 2;
+  o.integrator.min_revolutions = 1;
   const auto op = loaded_point(1500, 0.0, 300.0);
   dynamics::DynamicsResult r1, r2;
   std::thread t1([&] { r1 = dynamics::simulate(d, op, o); });

@@ -22,7 +22,7 @@ namespace {
 dynamics::DynamicsOptions steady_options(double spacing = 3e-3) {
   dynamics::DynamicsOptions o;
   o.num_nodes = 20;  // the spacing sets N
-  o.steady_node_spacing = spacing;
+  o.steady.node_spacing = spacing;
   return o;
 }
 
@@ -61,7 +61,7 @@ TEST(SteadyPhysics, TorqueAndEnergyBalance) {
 TEST(SteadyPhysics, CreepMatchesElasticTheory) {
   const Drive d = creep_test_drive();
   auto o = steady_options();
-  o.stiction_velocity = 1e-4;
+  o.contact.stiction_velocity = 1e-4;
   const auto r = dynamics::solve_steady(d, loaded_point(600, 10.0, 300.0), o);
   const double expected = creep_theory_slip(d, r, 600);
   EXPECT_NEAR(r.average.pulleys[1].slip, expected, 0.05 * expected);
@@ -119,7 +119,7 @@ TEST(SteadyPhysics, AgreesWithTheTimeDomainModel) {
 TEST(SteadyPhysics, LoadedFourPulleyDriveWithTensioner) {
   const auto table = io::load_case_table(std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml");
   auto o = steady_options();
-  o.contact_on_wraps_only = true;
+  o.contact.wraps_only = true;
   for (const auto& c : table.cases) {
     if (c.id != "10" && c.id != "extreme") continue;
     const auto r = dynamics::solve_steady(c, o);
@@ -146,8 +146,8 @@ TEST(SteadyPhysics, GrossSlipIsReported) {
   ASSERT_EQ(c.id, "10");
   c.load_torque["driven2"] = 400.0;
   auto o = steady_options(6e-3);
-  o.contact_on_wraps_only = true;
-  o.steady_max_iterations = 60;
+  o.contact.wraps_only = true;
+  o.steady.max_iterations = 60;
   try {
     dynamics::solve_steady(c, o);
     FAIL() << "400 N m cannot be transmitted";
@@ -162,10 +162,10 @@ TEST(SteadyPhysics, GrossSlipIsReported) {
 TEST(SteadyPhysics, ErrorsNameWhatAndWhatToTry) {
   const Drive d = two_pulley_drive(0.1);
   auto o = steady_options();
-  o.steady_node_spacing = -1.0;
+  o.steady.node_spacing = -1.0;
   EXPECT_THROW(dynamics::solve_steady(d, loaded_point(300, 10.0, 300.0), o), InvalidInput);
   o = steady_options();
-  o.steady_max_iterations = 1;
+  o.steady.max_iterations = 1;
   try {
     dynamics::solve_steady(d, loaded_point(300, 10.0, 300.0), o);
     FAIL() << "one Newton iteration cannot converge";

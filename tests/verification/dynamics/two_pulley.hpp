@@ -49,11 +49,11 @@ inline Drive two_pulley_drive(double radius = 0.05, double centre_distance = 0.3
 inline dynamics::DynamicsOptions quick_options(int nodes = 40) {
   dynamics::DynamicsOptions o;
   o.num_nodes = nodes;
-  o.ramp_time = 0.1;
-  o.settle_time = 0.02;
-  o.max_revolutions = 8;
-  o.min_revolutions = 2;
-  o.record_histories = false;
+  o.integrator.ramp_time = 0.1;
+  o.integrator.settle_time = 0.02;
+  o.integrator.max_revolutions = 8;
+  o.integrator.min_revolutions = 2;
+  o.integrator.record_histories = false;
   return o;
 }
 
