@@ -24,10 +24,19 @@
 // every table key (and rejects others), and the effective settings recorded
 // in summary.json are written from the same table.
 //
+// The same tables drive `belt_sim --set <key>=<value>` and its convenience
+// flags (cases::apply_settings), bench_dynamics' overrides, the Python
+// properties (python/src/bindings.hpp def_option_fields; _dicts.py takes the
+// field lists from `_fields()`) and the docs settings table
+// (cases::settings_markdown, `belt_sim --list-settings`).
+//
 // A NEW FIELD of an options struct must be added to its table (otherwise it
 // is neither read, validated nor recorded);
-// tests/regression/pipeline/test_options_tables.cpp
-// lists the expected names, so a forgotten entry shows up there.
+// tests/regression/pipeline/test_options_tables.cpp lists the expected
+// names, and test_options_complete.cpp counts the members of the group
+// structs and LifeOptions against their tables and checks every key's help,
+// range, --set path and docs row (tests/python/test_options_tables.py its
+// Python property), so a forgotten entry shows up there.
 //
 // Why a plain C++17 table and not a macro or reflection library: C++17 has no
 // reflection over data members; the libraries packaged in Debian that offer
