@@ -373,8 +373,8 @@ struct Level {
 void init_level(const Drive& drive, const OperatingPoint& op, const Installation& installed, DynamicsOptions o,
                 int N, Level& L) {
   o.num_nodes = N;
-  o.initial_spin = true;
-  o.initial_loaded = true;
+  o.integrator.initial_spin = true;
+  o.integrator.initial_loaded = true;
   detail::setup_drive(drive, op, installed, o, L.S);
   ChainModel& m = L.S.model;
   SteadyProblem& P = L.P;
@@ -717,8 +717,8 @@ CycleAverages steady_averages(const Drive& drive, const DynamicsOptions& options
   // belt: N × (π/2) η EI l0 Σ Δκ², per second × v/(N l0).
   {
     detail::CycleCounter ck, ce;
-    ck.init(1, options.curvature_threshold);
-    ce.init(1, options.strain_threshold);
+    ck.init(1, options.hysteresis.curvature_threshold);
+    ce.init(1, options.hysteresis.strain_threshold);
     double sk = 0.0, se = 0.0;
     for (int pass = 0; pass < 2; ++pass)
       for (int i = 0; i < N; ++i) {
@@ -1031,7 +1031,7 @@ std::vector<double> level_slips(const Level& Lv) {
     if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
     // from that start it converges in 5–60 iterations on the Table IV
     // cases; a budget of 200 keeps a failing one cheap
-    const long budget = std::min(options.steady_max_iterations, 200);
+    const long budget = std::min(options.steady.max_iterations, 200);
     const std::vector<double> start = fine->z;
     LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
     solver.set_ptc_scale();
@@ -1060,9 +1060,9 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   options.validate();
   detail::check_operating_point(drive, op);
   int N = options.num_nodes;
-  if (options.steady_node_spacing > 0) {
+  if (options.steady.node_spacing > 0) {
     const double L = drive.belt.pitch_length > 0 ? drive.belt.pitch_length : layout::compute_layout(drive).path.length;
-    N = std::max(N, static_cast<int>(std::ceil(L / options.steady_node_spacing)));
+    N = std::max(N, static_cast<int>(std::ceil(L / options.steady.node_spacing)));
   }
   // No steady state exists beyond the friction capacity: say so if the
   // loads ask for more than the capstan ratio of a wrap.
@@ -1081,7 +1081,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   const detail::HysteresisFactors eta =
       detail::hysteresis_factors(options, detail::begin_result(drive, op, Lv.S), Lv.S);
   auto accept = [&] { return evaluate(drive, options, Lv, eta).violation; };
-  const long budget = options.steady_max_iterations;
+  const long budget = options.steady.max_iterations;
 
   // 1. Newton from the loaded running state; 2. if it fails or finds a
   // non-physical root, continuation in the load torques from the unloaded
@@ -1172,7 +1172,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
   if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
   msg << route;
-  if (options.steady_node_spacing > 0) {
+  if (options.steady.node_spacing > 0) {
     std::vector<double> slip;
     long fine_iterations = 0;
     const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations);

@@ -21,7 +21,7 @@ namespace {
 dynamics::DynamicsOptions steady_options() {
   dynamics::DynamicsOptions o;
   o.num_nodes = 20;  // the 3 mm spacing sets N (625 nodes)
-  o.steady_node_spacing = 3e-3;
+  o.steady.node_spacing = 3e-3;
   return o;
 }
 
@@ -67,7 +67,7 @@ TEST(SteadyContinuation, FixedCentreDriveSolvesUpToItsCapacity) {
 TEST(SteadyContinuation, BeyondTheCapacityIsGrossSlipOnFixedCentres) {
   const Drive d = fixed_centre_drive();
   auto o = steady_options();
-  o.steady_max_iterations = 300;
+  o.steady.max_iterations = 300;
   try {
     const auto res = dynamics::solve_steady(d, loaded_point(600, 22.0, 120.0), o);
     FAIL() << "22 N m is beyond the friction capacity; got: " << res.report.message;
@@ -95,7 +95,7 @@ TEST(SteadyContinuation, HighSpeedIsReachedByContinuationInSpeed) {
   const double r = d.pulleys[1].radius, M = 10.0;
   const double kinematic = units::rpm(3000) * d.pulleys[0].radius / r;
   auto o = steady_options();
-  o.steady_max_iterations = 200;
+  o.steady.max_iterations = 200;
   const auto res = dynamics::solve_steady(d, loaded_point(3000, M, 120.0), o);
   ASSERT_EQ(res.report.status, dynamics::SteadyStatus::Settled) << res.report.message;
   const auto& a = res.average;

@@ -23,7 +23,7 @@ namespace {
 dynamics::DynamicsOptions steady_at(double spacing) {
   dynamics::DynamicsOptions o;
   o.num_nodes = 20;  // the spacing sets N
-  o.steady_node_spacing = spacing;
+  o.steady.node_spacing = spacing;
   return o;
 }
 
@@ -41,11 +41,11 @@ TEST(SteadySlipRefinement, DefaultSpacingSlipsWithinFivePercentOfConverged) {
   op.tension = 120.0;
   op.tension_meaning = cases::TensionMeaning::SlackSpan;
   const dynamics::DynamicsOptions defaults;
-  ASSERT_DOUBLE_EQ(defaults.steady_node_spacing, 3e-3);
+  ASSERT_DOUBLE_EQ(defaults.steady.node_spacing, 3e-3);
   // as in data/table4.yaml: contact on the wrap arcs (the span tensioner ->
   // driven2 passes inside driven1's pitch circle in this layout)
-  auto coarse_o = steady_at(defaults.steady_node_spacing), fine_o = steady_at(1e-3);
-  coarse_o.contact_on_wraps_only = fine_o.contact_on_wraps_only = true;
+  auto coarse_o = steady_at(defaults.steady.node_spacing), fine_o = steady_at(1e-3);
+  coarse_o.contact.wraps_only = fine_o.contact.wraps_only = true;
   const auto coarse = dynamics::solve_steady(d, op, coarse_o);
   const auto fine = dynamics::solve_steady(d, op, fine_o);
   ASSERT_EQ(coarse.average.pulleys.size(), fine.average.pulleys.size());
@@ -68,7 +68,7 @@ TEST(SteadySlipRefinement, DefaultSpacingSlipsWithinFivePercentOfConverged) {
 TEST(SteadySlipRefinement, CreepDriveSlipWithinThreePercentOfConverged) {
   const Drive d = creep_test_drive();
   auto coarse_o = steady_at(3e-3), fine_o = steady_at(1e-3);
-  coarse_o.stiction_velocity = fine_o.stiction_velocity = 1e-4;
+  coarse_o.contact.stiction_velocity = fine_o.contact.stiction_velocity = 1e-4;
   const auto op = loaded_point(600, 10.0, 300.0);
   const double coarse = dynamics::solve_steady(d, op, coarse_o).average.pulleys[1].slip;
   const double fine = dynamics::solve_steady(d, op, fine_o).average.pulleys[1].slip;

@@ -66,11 +66,11 @@ inline Drive fixed_centre_drive() {
 inline dynamics::DynamicsOptions quick_options(int nodes = 40) {
   dynamics::DynamicsOptions o;
   o.num_nodes = nodes;
-  o.ramp_time = 0.1;
-  o.settle_time = 0.02;
-  o.max_revolutions = 8;
-  o.min_revolutions = 2;
-  o.record_histories = false;
+  o.integrator.ramp_time = 0.1;
+  o.integrator.settle_time = 0.02;
+  o.integrator.max_revolutions = 8;
+  o.integrator.min_revolutions = 2;
+  o.integrator.record_histories = false;
   return o;
 }
 
