@@ -169,16 +169,22 @@ std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions&
 
 namespace {
 
+// The summary's pulley columns come from the first case's drive.
+const Drive& first_drive(const CaseTable& table) {
+  if (table.cases.empty()) throw InvalidInput("case table '" + table.source_file + "' has no cases");
+  return table.cases.front().drive;
+}
+
 std::vector<std::string> driven_names(const CaseTable& table) {
   std::vector<std::string> names;
-  for (const auto& p : table.cases.front().drive.pulleys)
+  for (const auto& p : first_drive(table).pulleys)
     if (p.role == PulleyRole::Driven) names.push_back(p.name);
   return names;
 }
 
 std::vector<std::string> pulley_names(const CaseTable& table) {
   std::vector<std::string> names;
-  for (const auto& p : table.cases.front().drive.pulleys) names.push_back(p.name);
+  for (const auto& p : first_drive(table).pulleys) names.push_back(p.name);
   return names;
 }
 
@@ -282,6 +288,9 @@ std::vector<std::string> summary_row(const CaseTable& table, const CaseRecord& r
 
 void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results) {
   namespace fs = std::filesystem;
+  if (results.size() != table.cases.size())
+    throw InvalidInput("write_results: " + std::to_string(results.size()) + " results for the " +
+                       std::to_string(table.cases.size()) + " cases of the table (one per case, in table order)");
   io::CsvTable summary;
   summary.header = summary_header(table);
   nlohmann::json j;

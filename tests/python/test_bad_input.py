@@ -77,3 +77,12 @@ def test_hub_force_with_a_pulley_index_out_of_range(data_dir):
         vb.hub_force(layout, 10**6, 100.0)
     with pytest.raises(vb.InvalidInputError, match="tension must be finite"):
         vb.hub_force(layout, 0, float("nan"))
+
+
+def test_summary_of_an_empty_table_is_an_error(tmp_path):
+    table = vb.CaseTable()
+    with pytest.raises(vb.InvalidInputError, match="has no cases"):
+        vb.summary_header(table)
+    with pytest.raises(vb.InvalidInputError, match="has no cases"):
+        vb.write_results(str(tmp_path / "out"), table, [])
+    assert not (tmp_path / "out").exists()
