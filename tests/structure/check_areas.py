@@ -232,10 +232,6 @@ def self_test():
     return 0
 
 
-def main(argv):
-    return checker_cli.run(argv, __doc__, check, self_test, "include problem(s)",
-                           "no include cycle between areas, no include of another area's detail/")
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(checker_cli.run(sys.argv, __doc__, check, self_test, "include problem(s)",
+                           "no include cycle between areas, no include of another area's detail/"))
