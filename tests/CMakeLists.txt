@@ -20,12 +20,12 @@ if(VBELT_BUILD_APPS)
   add_test(NAME cli/missing_file COMMAND ${expect} 2 "does not exist|File does not exist"
     $<TARGET_FILE:belt_sim> --case /nonexistent.yaml)
   add_test(NAME cli/bad_case_fails_alone COMMAND ${expect} 1 "case 'too_tight' failed in stage layout"
-    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad -q)
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad --overwrite -q)
   add_test(NAME cli/layout_table COMMAND ${expect} 0 "total pitch length 3532\\.50 mm"
     $<TARGET_FILE:belt_sim> --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --layout-only)
   add_test(NAME cli/steady_dynamics COMMAND ${expect} 0 "2 cases \\(0 failed\\)"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases_steady.yaml --dynamics-method steady
-    --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady -q)
+    --node-spacing 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_steady --overwrite -q)
   add_test(NAME cli/bad_dynamics_method COMMAND ${expect} 2 "dynamics-method"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --dynamics-method fast)
   # --set and the convenience flags go through the settings reader and the table ranges
@@ -51,23 +51,37 @@ if(VBELT_BUILD_APPS)
   set(progress_args --case ${CMAKE_CURRENT_SOURCE_DIR}/data/progress_transient.yaml)
   add_test(NAME cli/progress_dynamics COMMAND ${expect} 0
     "^\\[ *[0-9.]+ s\\] case a +dynamics +[0-9]+%: t = [0-9.]+ s simulated \\(at most [0-9.]+ s\\), [0-9]+ revolutions"
-    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_dyn)
+    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_dyn --overwrite)
   add_test(NAME cli/progress_thermal COMMAND ${expect} 0
     "^\\[ *[0-9.]+ s\\] case a +thermal +[0-9]+%: coupled section: t = [0-9]+ s simulated"
-    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_th)
+    $<TARGET_FILE:belt_sim> ${progress_args} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_th --overwrite)
   add_test(NAME cli/quiet_no_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_absent.sh 0
     "simulated|done|\\[ *[0-9.]+ s\\]" $<TARGET_FILE:belt_sim> ${progress_args} -q
-    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_q)
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_q --overwrite)
   # Beyond the friction capacity a case fails at once, naming the pulley.
   add_test(NAME cli/capacity_fails_fast COMMAND ${expect} 1
     "case 'heavy' failed in stage capacity: .*on pulley '[a-z0-9]+'.*e\\^\\(mu' theta\\)"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/overload.yaml
-    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload -q)
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload --overwrite -q)
   set_tests_properties(cli/capacity_fails_fast PROPERTIES TIMEOUT 20)
+  # The output folder: a case id naming a path outside --out is refused at
+  # input; --out '' is an error; an --out holding an earlier run needs
+  # --resume or --overwrite (tests/python/test_output_safety.py runs them).
+  add_test(NAME cli/case_id_escaping_refused COMMAND ${expect} 2
+    "escaping_id\\.yaml:7:[0-9]+: key 'cases\\[0\\]\\.id': case id 'x/\\.\\./\\.\\./\\.\\./escaped' contains '\\.\\.'"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/escaping_id.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_escaping -q)
+  add_test(NAME cli/empty_out_refused COMMAND ${expect} 2 "--out: the output folder name is empty"
+    sh -c "\"\$@\" --out ''" sh $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml -q)
+  add_test(NAME cli/resume_excludes_overwrite COMMAND ${expect} 2 "--resume excludes --overwrite|excludes"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --resume --overwrite -q)
+  add_test(NAME cli/reused_out_refused COMMAND ${expect} 2 "holds an earlier run.*--resume.*--overwrite"
+    sh -c "\"\$@\" --overwrite >/dev/null; \"\$@\""
+    sh $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_reused -q)
   set_tests_properties(cli/help cli/list_settings cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
     cli/steady_dynamics cli/bad_dynamics_method cli/set_checks_range cli/set_unknown_key cli/node_spacing_in_mm
     cli/set_accepts_units cli/thermal_run_series cli/thermal_run_history_columns
     cli/progress_dynamics cli/progress_thermal cli/quiet_no_progress cli/capacity_fails_fast
+    cli/case_id_escaping_refused cli/empty_out_refused cli/resume_excludes_overwrite cli/reused_out_refused
     PROPERTIES LABELS regression)
 endif()
 

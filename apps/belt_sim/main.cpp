@@ -6,17 +6,21 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
+#include "vbelt/cases/results_writer.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
@@ -26,6 +30,20 @@
 #include "vbelt/io/yaml_input.hpp"
 
 namespace {
+
+// SIGINT/SIGTERM: the handler only records the signal; the run polls it
+// between stages and inside the long stages (run_table's stop request).
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseRecord>& results) {
   using vbelt::units::to_celsius;
@@ -169,7 +187,7 @@ int main(int argc, char** argv) {
   CLI::App app{"belt_sim: V-belt drive layout, power losses, temperature field and life for a case table"};
   std::string case_file, out_dir = "results", compare_file;
   int jobs = 1;
-  bool quiet = false, layout_only = false, no_coupling = false;
+  bool quiet = false, layout_only = false, no_coupling = false, resume = false, overwrite = false;
   std::vector<std::string> set_args;
   std::map<std::string, std::string> shortcut_values;  // flag -> value
   app.set_version_flag("--version", vbelt::version_string(), "print the version (and git revision) and exit");
@@ -183,7 +201,15 @@ int main(int argc, char** argv) {
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, case_<id>/...)")->capture_default_str();
+  app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, run.log, case_<id>/...)")
+      ->capture_default_str()
+      ->check([](const std::string& v) { return v.empty() ? std::string("the output folder name is empty") : std::string(); });
+  auto* resume_flag = app.add_flag("--resume", resume,
+                                   "keep the complete cases of an earlier run in --out whose inputs and settings are "
+                                   "unchanged (case_<id>/case.json), run the others");
+  app.add_flag("--overwrite", overwrite,
+               "replace an earlier run in --out (removes its case_<id>/ folders that carry belt_sim's marker)")
+      ->excludes(resume_flag);
   app.add_option("--jobs,-j", jobs, "cases run in parallel (results identical to a serial run)")->capture_default_str()
       ->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
@@ -209,7 +235,10 @@ int main(int argc, char** argv) {
       "element_order, pulley_coupling, contact_conductance, dynamics: {...}, life: {..., temperature});\n"
       "command-line options (--set and the flags above) override them, read and checked like the file's.\n"
       "Every value in input files carries its unit (e.g. '133.5 mm').\n"
-      "Exit status: 0 all cases ran, 1 a case failed, 2 bad input or usage.");
+      "Each case is written to --out as it ends (summary.csv/json rewritten, unfinished cases 'pending');\n"
+      "an --out holding an earlier run needs --resume or --overwrite.\n"
+      "Exit status: 0 all cases ran, 1 a case failed, 2 bad input, usage or output error,\n"
+      "130 interrupted by SIGINT, 143 by SIGTERM (the finished cases are kept).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -269,7 +298,9 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof buf, "[%7.1f s] case %-8s %-16s (case %.1f s)\n", total, id.c_str(), stage.c_str(),
                   case_elapsed);
     log += buf;  // run_table serialises progress calls
-    if (stage.rfind("life", 0) == 0 || stage.find("FAILED") != std::string::npos) status.remove(id);
+    if (stage.rfind("life", 0) == 0 || stage.find("FAILED") != std::string::npos ||
+        stage.find("cancelled") != std::string::npos)
+      status.remove(id);
     if (!quiet) status.print(buf);
   };
   cases::StageProgress stage_progress = [&](const std::string& id, const ProgressInfo& info, double case_elapsed) {
@@ -288,17 +319,82 @@ int main(int argc, char** argv) {
     log += buf;
     if (!quiet && !status.active()) std::fputs(buf, stderr);
   };
-  std::vector<cases::CaseRecord> results;
+  // The output folder: checked before any case runs, then written case by
+  // case (case_<id>/, then both summaries with the rows so far).
+  std::unique_ptr<cases::ResultsWriter> writer;
   try {
-    results = cases::run_table(table, opts, jobs, progress, stage_progress);
-    status.clear();
-    cases::write_results(out_dir, table, results);
+    writer = std::make_unique<cases::ResultsWriter>(
+        out_dir, table, opts,
+        resume ? cases::OutputReuse::Resume : overwrite ? cases::OutputReuse::Overwrite : cases::OutputReuse::Refuse);
   } catch (const Error& e) {
-    status.clear();
     std::cerr << "belt_sim: " << e.what() << "\n";
     return 2;
   }
+  for (const auto& p : writer->removed()) log += "removed the stale folder " + p + "\n";
+  // The cases to run: all but those kept from the earlier run.
+  cases::CaseTable todo = table;
+  todo.cases.clear();
+  std::vector<std::size_t> todo_index;
+  for (std::size_t i = 0; i < table.cases.size(); ++i) {
+    if (writer->kept(i)) {
+      const std::string line = "case " + table.cases[i].id + ": kept from the earlier run\n";
+      log += line;
+      if (!quiet) status.print(line.c_str());
+      continue;
+    }
+    todo.cases.push_back(table.cases[i]);
+    todo_index.push_back(i);
+  }
+  const std::string log_file = out_dir + "/run.log";
+  cases::CaseDone case_done = [&](std::size_t k, const cases::CaseRecord& r) {
+    writer->case_done(todo_index.at(k), r);  // serialised with the progress callbacks
+    log += "case " + r.id + (r.ok ? " written" : " failed (summary row written)") + "\n";
+    io::write_file_atomic(log_file, log + "(run in progress)\n");
+  };
+  install_signal_handlers();
+  const cases::StopRequested stop = [] { return g_signal != 0; };
+  std::vector<cases::CaseRecord> results;
+  try {
+    if (!todo.cases.empty()) results = cases::run_table(todo, opts, jobs, progress, stage_progress, case_done, stop);
+    status.clear();
+  } catch (const Error& e) {
+    status.clear();
+    std::cerr << "belt_sim: " << e.what() << "\n";
+    log += "ERROR: " + std::string(e.what()) + "\n";
+    try {
+      io::write_file_atomic(log_file, log);
+    } catch (const Error&) {
+    }
+    std::cerr << "belt_sim: " << writer->finished() << " of " << table.cases.size() << " cases finished are kept in "
+              << out_dir << "/ (summary.csv marks the others pending)\n";
+    return 2;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (g_signal != 0) {
+    // Stopped: the finished cases are on disk; say which.
+    const int sig = g_signal;
+    std::string kept, pending;
+    for (std::size_t i = 0; i < table.cases.size(); ++i) {
+      bool done = writer->kept(i);
+      for (std::size_t k = 0; k < todo_index.size(); ++k)
+        if (todo_index[k] == i && k < results.size() && !results[k].cancelled) done = true;
+      (done ? kept : pending) += (done ? kept : pending).empty() ? table.cases[i].id : " " + table.cases[i].id;
+    }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "belt_sim: interrupted by %s after %.1f s: kept %zu of %zu cases in %s/ (%s); not finished "
+                  "(pending in summary.csv): %s; rerun with --resume to complete\n",
+                  sig == SIGINT ? "SIGINT" : "SIGTERM", wall, writer->finished(), table.cases.size(), out_dir.c_str(),
+                  kept.empty() ? "none" : kept.c_str(), pending.empty() ? "none" : pending.c_str());
+    std::fputs(buf, stderr);
+    log += buf;
+    try {
+      io::write_file_atomic(log_file, log);
+    } catch (const Error& e) {
+      std::cerr << "belt_sim: " << e.what() << "\n";
+    }
+    return 128 + sig;
+  }
   print_summary(table, results);
   int failed = 0;
   for (const auto& r : results)
@@ -309,23 +405,28 @@ int main(int argc, char** argv) {
       std::cerr << "belt_sim: " << r.error << "\n";
       log += "FAILED: " + r.error + "\n";
     }
-  log += std::to_string(results.size()) + " cases, " + std::to_string(failed) + " failed, " +
-         std::to_string(wall) + " s wall\n";
+  const std::size_t n_kept = table.cases.size() - todo.cases.size();
+  log += std::to_string(table.cases.size()) + " cases, " + std::to_string(failed) + " failed, " +
+         (n_kept ? std::to_string(n_kept) + " kept from the earlier run, " : std::string()) + std::to_string(wall) +
+         " s wall\n";
   try {
-    io::write_file_atomic(out_dir + "/run.log", log);
+    io::write_file_atomic(log_file, log);
   } catch (const Error& e) {
     std::cerr << "belt_sim: " << e.what() << "\n";
     return 2;
   }
-  if (!compare_file.empty()) {
+  if (!compare_file.empty() && todo.cases.empty()) {
+    std::cout << "\n--compare: every case was kept from the earlier run; nothing run to compare\n";
+  } else if (!compare_file.empty()) {
     try {
-      std::cout << "\n" << cases::compare_report(compare_file, table, results);
+      std::cout << "\n" << cases::compare_report(compare_file, todo, results);
     } catch (const Error& e) {
       std::cerr << "belt_sim: --compare: " << e.what() << "\n";
       return 2;
     }
   }
-  std::printf("\n%zu cases (%d failed) in %.1f s wall; results in %s/ (summary.csv, summary.json, run.log, case_<id>/)\n",
-              results.size(), failed, wall, out_dir.c_str());
+  std::printf("\n%zu cases (%d failed%s) in %.1f s wall; results in %s/ (summary.csv, summary.json, run.log, case_<id>/)\n",
+              table.cases.size(), failed, n_kept ? (", " + std::to_string(n_kept) + " kept").c_str() : "", wall,
+              out_dir.c_str());
   return failed ? 1 : 0;
 }

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "detail/results.hpp"
 #include "detail/stages.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/units.hpp"
@@ -60,8 +61,17 @@ CaseInputs case_inputs(const Case& c) {
 
 }  // namespace
 
+namespace {
+
+/// Thrown inside a case when a stop is requested.
+struct Cancelled : Error {
+  Cancelled() : Error("cancelled (stop requested)") {}
+};
+
+}  // namespace
+
 CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
-                    const StageProgress& stage_progress) {
+                    const StageProgress& stage_progress, const StopRequested& stop) {
   options.validate();
   CaseRecord r;
   r.id = c.id;
@@ -72,10 +82,14 @@ CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progres
   auto mark = [&](const std::string& s, Clock::time_point t0) {
     r.timings.push_back({s, seconds_since(t0)});
     if (progress) progress(c.id, s + " done", seconds_since(t_case));
+    if (stop && stop()) throw Cancelled();
   };
   ProgressCallback inside;
-  if (stage_progress)
-    inside = [&](const ProgressInfo& info) { stage_progress(c.id, info, seconds_since(t_case)); };
+  if (stage_progress || stop)
+    inside = [&](const ProgressInfo& info) {
+      if (stop && stop()) throw Cancelled();
+      if (stage_progress) stage_progress(c.id, info, seconds_since(t_case));
+    };
   // Each stage's result goes forward as an argument; the record only keeps them.
   try {
     auto t0 = Clock::now();
@@ -112,13 +126,20 @@ CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progres
     stage = "life";
     t0 = Clock::now();
     r.life = compute_life(thermal, options.life);
-    mark(stage, t0);
+    r.timings.push_back({stage, seconds_since(t0)});
     r.ok = true;
+    if (progress) progress(c.id, stage + " done", seconds_since(t_case));
   } catch (const std::exception& e) {
     r.ok = false;
     r.failed_stage = stage;
-    r.error = "case '" + c.id + "' failed in stage " + stage + ": " + e.what();
-    if (progress) progress(c.id, stage + " FAILED", seconds_since(t_case));
+    r.cancelled = stop && stop();
+    if (r.cancelled) {
+      r.error = "case '" + c.id + "' cancelled in stage " + stage;
+      if (progress) progress(c.id, stage + " cancelled", seconds_since(t_case));
+    } else {
+      r.error = "case '" + c.id + "' failed in stage " + stage + ": " + e.what();
+      if (progress) progress(c.id, stage + " FAILED", seconds_since(t_case));
+    }
   }
   return r;
 }
@@ -130,7 +151,8 @@ double case_cost_estimate(const Case& c) {
 }
 
 std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
-                                  const Progress& progress, const StageProgress& stage_progress) {
+                                  const Progress& progress, const StageProgress& stage_progress,
+                                  const CaseDone& case_done, const StopRequested& stop) {
   options.validate();
   require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
   std::vector<CaseRecord> results(table.cases.size());
@@ -155,15 +177,40 @@ std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions&
   }
   if (jobs > 1)
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::exception_ptr done_error;  // the first exception of case_done (under progress_mutex)
+  std::atomic<bool> done_failed{false};
+  const StopRequested stopping = [&] { return stop && stop(); };
   auto worker = [&] {
-    for (std::size_t k = next++; k < order.size(); k = next++)
-      results[order[k]] = run_case(table.cases[order[k]], options, guarded, guarded_stage);
+    for (std::size_t k = next++; k < order.size(); k = next++) {
+      const std::size_t i = order[k];
+      if (done_failed || stopping()) {
+        CaseRecord r;  // never started
+        r.id = table.cases[i].id;
+        r.options = options;
+        r.inputs = case_inputs(table.cases[i]);
+        r.cancelled = true;
+        r.error = "case '" + r.id + "' not run (stopped before it started)";
+        results[i] = std::move(r);
+        continue;
+      }
+      results[i] = run_case(table.cases[i], options, guarded, guarded_stage, stop ? stopping : StopRequested());
+      if (!case_done || results[i].cancelled) continue;
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (done_failed) continue;
+      try {
+        case_done(i, results[i]);
+      } catch (...) {
+        done_error = std::current_exception();
+        done_failed = true;
+      }
+    }
   };
   const int n = std::min<int>(jobs, static_cast<int>(table.cases.size()));
   std::vector<std::thread> threads;
   for (int k = 1; k < n; ++k) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  if (done_error) std::rethrow_exception(done_error);
   return results;
 }
 
@@ -280,10 +327,9 @@ std::vector<std::string> summary_row(const CaseTable& table, const CaseRecord& r
   return row;
 }
 
-void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results) {
-  namespace fs = std::filesystem;
-  io::CsvTable summary;
-  summary.header = summary_header(table);
+namespace detail {
+
+nlohmann::json summary_document(const CaseTable& table) {
   nlohmann::json j;
   j["case_file"] = table.source_file;
   j["drive_file"] = table.drive_file;
@@ -291,58 +337,77 @@ void write_results(const std::string& dir, const CaseTable& table, const std::ve
   j["vbeltcore_version"] = version();
   j["git_revision"] = *git_revision() != '\0' ? nlohmann::json(git_revision()) : nlohmann::json(nullptr);
   j["cases"] = nlohmann::json::array();
-  for (const auto& r : results) {
-    nlohmann::json jr;
-    for (const auto& [key, v] : summary_values(table, r)) {
-      if (const double* d = std::get_if<double>(&v))
-        jr[key] = std::isfinite(*d) ? nlohmann::json(*d) : nlohmann::json(nullptr);
-      else if (const std::string* s = std::get_if<std::string>(&v))
-        jr[key] = *s;
-      else
-        jr[key] = nullptr;
+  return j;
+}
+
+nlohmann::json summary_entry(const CaseTable& table, const CaseRecord& r) {
+  nlohmann::json jr;
+  for (const auto& [key, v] : summary_values(table, r)) {
+    if (const double* d = std::get_if<double>(&v))
+      jr[key] = std::isfinite(*d) ? nlohmann::json(*d) : nlohmann::json(nullptr);
+    else if (const std::string* s = std::get_if<std::string>(&v))
+      jr[key] = *s;
+    else
+      jr[key] = nullptr;
+  }
+  nlohmann::json timings;
+  for (const auto& t : r.timings) timings[t.stage] = t.seconds;
+  jr["stage_seconds"] = timings;
+  if (!r.losses.report.empty()) jr["dynamics_report"] = r.losses.report;
+  jr["settings"] = settings_json(r.options);
+  return jr;
+}
+
+nlohmann::json options_json(const PipelineOptions& o) { return settings_json(o); }
+
+void write_case_files(const std::string& cdir, const CaseRecord& r) {
+  const ThermalResult& th = r.thermal;
+  const auto C = [](const std::vector<double>& kelvin) {
+    std::vector<double> c(kelvin.size());
+    std::transform(kelvin.begin(), kelvin.end(), c.begin(), [](double v) { return units::to_celsius(v); });
+    return c;
+  };
+  std::vector<std::string> header = {"time_s", "T_max_C", "T_mean_C", "T_sensor_C"};
+  std::vector<std::vector<double>> cols = {th.time, C(th.T_max), C(th.T_mean), C(th.T_sensor)};
+  for (std::size_t k = 0; k < th.pulley_T.size(); ++k) {
+    header.push_back("T_pulley_" + th.pulley_names[k] + "_C");
+    cols.push_back(C(th.pulley_T[k]));
+  }
+  io::write_columns_csv(cdir + "/temperature.csv", header, cols);
+  io::CsvTable lt;
+  lt.header = {"source", "kind", "pulley", "power_W"};
+  for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
+    lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
+  lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
+  io::write_file_atomic(cdir + "/losses.csv", lt.str());
+  if (const auto& b = r.losses.belt_state; !b.x.empty()) {
+    io::CsvTable bt;
+    bt.header = {"node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m", "contact_pulley",
+                 "normal_force_N", "friction_force_N", "slip_velocity_m_s"};
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      const int on = b.contact_pulley[i];
+      bt.add_row({std::to_string(i), io::number(b.x[i]), io::number(b.y[i]), io::number(b.vx[i]), io::number(b.vy[i]),
+                  io::number(b.tension[i]), io::number(b.curvature[i]),
+                  on >= 0 ? r.losses.belt_state_pulleys[static_cast<std::size_t>(on)] : std::string(),
+                  io::number(b.normal_force[i]), io::number(b.friction_force[i]), io::number(b.slip_velocity[i])});
     }
-    nlohmann::json timings;
-    for (const auto& t : r.timings) timings[t.stage] = t.seconds;
-    jr["stage_seconds"] = timings;
-    if (!r.losses.report.empty()) jr["dynamics_report"] = r.losses.report;
-    jr["settings"] = settings_json(r.options);
-    j["cases"].push_back(jr);
+    io::write_file_atomic(cdir + "/belt_state.csv", bt.str());
+  }
+  write_field(cdir, r.thermal);
+}
+
+}  // namespace detail
+
+void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results) {
+  namespace fs = std::filesystem;
+  io::CsvTable summary;
+  summary.header = summary_header(table);
+  nlohmann::json j = detail::summary_document(table);
+  for (const auto& r : results) {
+    j["cases"].push_back(detail::summary_entry(table, r));
     summary.add_row(summary_row(table, r));
     if (!r.ok) continue;
-    const std::string cdir = (fs::path(dir) / ("case_" + r.id)).string();
-    const ThermalResult& th = r.thermal;
-    const auto C = [](const std::vector<double>& kelvin) {
-      std::vector<double> c(kelvin.size());
-      std::transform(kelvin.begin(), kelvin.end(), c.begin(), [](double v) { return units::to_celsius(v); });
-      return c;
-    };
-    std::vector<std::string> header = {"time_s", "T_max_C", "T_mean_C", "T_sensor_C"};
-    std::vector<std::vector<double>> cols = {th.time, C(th.T_max), C(th.T_mean), C(th.T_sensor)};
-    for (std::size_t k = 0; k < th.pulley_T.size(); ++k) {
-      header.push_back("T_pulley_" + th.pulley_names[k] + "_C");
-      cols.push_back(C(th.pulley_T[k]));
-    }
-    io::write_columns_csv(cdir + "/temperature.csv", header, cols);
-    io::CsvTable lt;
-    lt.header = {"source", "kind", "pulley", "power_W"};
-    for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
-      lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
-    lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
-    io::write_file_atomic(cdir + "/losses.csv", lt.str());
-    if (const auto& b = r.losses.belt_state; !b.x.empty()) {
-      io::CsvTable bt;
-      bt.header = {"node", "x_m", "y_m", "vx_m_s", "vy_m_s", "tension_N", "curvature_1_m", "contact_pulley",
-                   "normal_force_N", "friction_force_N", "slip_velocity_m_s"};
-      for (std::size_t i = 0; i < b.x.size(); ++i) {
-        const int on = b.contact_pulley[i];
-        bt.add_row({std::to_string(i), io::number(b.x[i]), io::number(b.y[i]), io::number(b.vx[i]), io::number(b.vy[i]),
-                    io::number(b.tension[i]), io::number(b.curvature[i]),
-                    on >= 0 ? r.losses.belt_state_pulleys[static_cast<std::size_t>(on)] : std::string(),
-                    io::number(b.normal_force[i]), io::number(b.friction_force[i]), io::number(b.slip_velocity[i])});
-      }
-      io::write_file_atomic(cdir + "/belt_state.csv", bt.str());
-    }
-    detail::write_field(cdir, r.thermal);
+    detail::write_case_files((fs::path(dir) / ("case_" + r.id)).string(), r);
   }
   io::write_file_atomic((fs::path(dir) / "summary.csv").string(), summary.str());
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");

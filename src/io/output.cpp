@@ -1,9 +1,13 @@
 #include "vbelt/io/output.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -13,33 +17,48 @@ namespace vbelt::io {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
+  if (path.empty()) throw IoError("cannot write a file with an empty name");
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
     if (ec) throw IoError("cannot create folder '" + target.parent_path().string() + "': " + ec.message());
   }
+  // The one write-to-temporary-then-rename in the library: a temporary in the
+  // target's folder (same file system, so the rename is atomic), written,
+  // fsync'ed, renamed into place; removed on every failure path, so a failed
+  // write leaves no file behind and the earlier file (if any) intact.
   std::random_device rd;
-  const fs::path tmp = target.string() + ".tmp" + std::to_string(rd());
-  // The one write-to-temporary-then-rename in the library: the temporary is
-  // removed on every failure path, so a failed write leaves no file behind.
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw IoError("cannot open '" + tmp.string() + "' for writing");
+  const std::string tmp = target.string() + ".tmp" + std::to_string(rd());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError("cannot open '" + tmp + "' for writing: " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    const std::string reason = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw IoError(what + ": " + reason);
+  };
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("writing '" + path + "' failed (disk full?)");
     }
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();  // a failed flush or close counts as a failed write
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw IoError("writing '" + path + "' failed (disk full?)");
-    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError("cannot move the finished file into place at '" + path + "'");
+  if (::fsync(fd) != 0) fail("writing '" + path + "' failed (fsync)");
+  if (::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw IoError("writing '" + path + "' failed (close): " + reason);
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw IoError("cannot move the finished file into place at '" + path + "': " + reason);
   }
 }
 

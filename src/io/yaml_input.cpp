@@ -304,6 +304,23 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
   cases::Case c;
   c.where = detail::location(n, file);
   c.id = r.str("id");
+  // The id names the case's output folder case_<id>/: a plain file name only.
+  {
+    std::string bad;
+    if (c.id.empty()) bad = "is empty";
+    else if (c.id.front() == '-') bad = "starts with '-'";
+    else if (c.id == "." || c.id == ".." || c.id.find("..") != std::string::npos) bad = "contains '..'";
+    else if (c.id.find_first_of("/\\") != std::string::npos) bad = "contains a path separator";
+    else if (c.id.size() > 100) bad = "is longer than 100 characters";
+    else
+      for (unsigned char ch : c.id)
+        if (ch < 0x20 || ch == 0x7f) bad = "contains a control character";
+    if (!bad.empty())
+      r.fail("id", "case id '" + c.id + "' " + bad +
+                       "; allowed: a file name of letters, digits and punctuation other than '/' and '\\', "
+                       "no '..', not starting with '-' (it names the output folder case_<id>/)");
+  }
+  c.definition = YAML::Dump(merged);
   c.driving_speed = r.quantity("speed", "rad/s");
   if (!(c.driving_speed > 0.0 && c.driving_speed < units::rpm(20000)))
     r.fail("speed", "driving speed must be in (0, 20000) rpm, got " +

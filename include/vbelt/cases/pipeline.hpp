@@ -158,6 +158,9 @@ struct CaseRecord {
   ThermalResult thermal;
   LifeResult life;
   std::vector<StageTiming> timings;
+  /// Stopped by a stop request (run_table's `stop`): abandoned while running
+  /// or never started; not a result (ok false, error says so).
+  bool cancelled = false;
 };
 /// The former name of CaseRecord.
 using CaseResult = CaseRecord;
@@ -171,16 +174,31 @@ using Progress = std::function<void(const std::string&, const std::string&, doub
 /// of wall time per case.
 using StageProgress = std::function<void(const std::string&, const ProgressInfo&, double)>;
 
+/// A case has ended (ok or failed, not cancelled): (its index in the table, its record).
+using CaseDone = std::function<void(std::size_t, const CaseRecord&)>;
+/// Polled between stages and inside the long stages (at most every
+/// options.progress_interval of wall time): true asks the run to stop.
+/// Must be cheap and thread-safe (e.g. reads an atomic flag).
+using StopRequested = std::function<bool()>;
+
 /// Run one case; never throws for case failures (they are reported in the
-/// result), only for invalid options.
+/// result), only for invalid options. When `stop` returns true the case is
+/// abandoned at the next check (record cancelled, ok false).
 CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress = {},
-                    const StageProgress& stage_progress = {});
+                    const StageProgress& stage_progress = {}, const StopRequested& stop = {});
 
 /// Run all cases with `jobs` threads; results in table order, identical to a
-/// serial run. Both callbacks are serialised (never called concurrently). With jobs > 1 the cases start in descending order of
+/// serial run. The callbacks are serialised (never called concurrently, one
+/// lock for all three). With jobs > 1 the cases start in descending order of
 /// case_cost_estimate(), so the longest ones do not start last.
+/// `case_done` is called as each case ends (in completion order); if it
+/// throws, no further case starts, the running ones finish and run_table
+/// rethrows the first exception. Once `stop` returns true no case starts and
+/// the running ones are abandoned: their records (and those of the cases
+/// never started) are cancelled.
 std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions& options, int jobs = 1,
-                                  const Progress& progress = {}, const StageProgress& stage_progress = {});
+                                  const Progress& progress = {}, const StageProgress& stage_progress = {},
+                                  const CaseDone& case_done = {}, const StopRequested& stop = {});
 
 /// Relative cost of a case's dynamics run, for scheduling: its speed times
 /// (1 + total load torque / 50 N m) (the 4LZ-6A table: 24 s at 300 rpm

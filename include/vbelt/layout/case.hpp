@@ -48,6 +48,10 @@ struct Case {
   std::optional<GivenLosses> given_losses;
   Drive drive;                              ///< the drive with this case's overrides applied
   SourceLocation where;                     ///< where the case is defined
+  /// The case's definition as read (its YAML with the table's defaults
+  /// merged in; empty for a case built in code): part of the input hash
+  /// belt_sim --resume compares.
+  std::string definition;
   /// The `settings:` of the case table the case comes from, parsed when the
   /// table was loaded (shared by all its cases; null for a table without
   /// settings or a case built in code: then the PipelineOptions defaults apply).

@@ -235,3 +235,37 @@ TEST(YamlInput, MissingUnitHintDoesNotGuessTheScale) {
   EXPECT_EQ(m.find("133.5 m "), std::string::npos) << m;
   EXPECT_EQ(m.find("133.5 m'"), std::string::npos) << m;
 }
+
+// A case id names the output folder case_<id>/: ids that are not a plain
+// file name are refused at input, naming file:line:column and cases[i].id.
+TEST(YamlInput, CaseIdsMustBePlainFileNames) {
+  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
+  auto error = [&](const std::string& id) -> std::string {
+    try {
+      io::parse_case_table("drive: drive_4lz6a.yaml\ncases:\n  - {id: ok, speed: 600 rpm, tension: 120 N}\n"
+                           "  - {id: " + id + ", speed: 600 rpm, tension: 120 N}\n",
+                           "t.yaml", dir);
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no error for id " << id;
+    return "";
+  };
+  for (const auto& [id, why] : std::vector<std::pair<std::string, std::string>>{
+           {"x/../../../escaped", "contains '..'"},
+           {"a/b", "contains a path separator"},
+           {"'a\\b'", "contains a path separator"},
+           {"..", "contains '..'"},
+           {"\"\"", "is empty"},
+           {"-rf", "starts with '-'"},
+           {"\"a\\tb\"", "contains a control character"}}) {
+    const std::string m = error(id);
+    EXPECT_TRUE(std::regex_search(m, std::regex("^t\\.yaml:4:[0-9]+: key 'cases\\[1\\]\\.id': case id '")))
+        << id << ": " << m;
+    EXPECT_NE(m.find(why), std::string::npos) << id << ": " << m;
+  }
+  // ordinary ids stay valid
+  auto t = io::parse_case_table("drive: drive_4lz6a.yaml\ncases:\n  - {id: case-7.b_2, speed: 600 rpm, tension: 120 N}\n",
+                                "t.yaml", dir);
+  EXPECT_EQ(t.cases[0].id, "case-7.b_2");
+}

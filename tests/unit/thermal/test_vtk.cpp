@@ -4,6 +4,10 @@
 // (no temporary file left behind).
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -247,4 +251,45 @@ TEST(Snapshots, RunTransientKeepsTheFinalField) {
   EXPECT_EQ(*std::max_element(r.snapshot_fields[2].begin(), r.snapshot_fields[2].end()), r.max_temperature[6]);
   o.snapshot_intervals = -1;
   EXPECT_THROW(run_transient(m, l, o), InvalidInput);
+}
+
+// A full disk, simulated by a file-size limit (EFBIG on write, also as root):
+// write_vtu throws, leaves neither field.vtu nor its temporary, and an
+// earlier field.vtu stays as it was.
+TEST(VtkOutput, FailedWriteLeavesNoTemporaryAndKeepsTheEarlierFile) {
+  const auto dir = fresh_dir("vbelt_test_vtk_full");
+  const Mesh m = test_mesh(1);
+  const std::string path = (dir / "field.vtu").string();
+  write_vtu(path, m, test_field(m));
+  const std::string before = slurp(path);
+  ASSERT_GT(before.size(), 4096u);
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto* old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 1024;  // [bytes] smaller than the file
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::vector<double> T = test_field(m);
+  for (double& v : T) v += 1.0;
+  EXPECT_THROW(write_vtu(path, m, T), IoError);
+  EXPECT_THROW(write_vtu_series(dir.string(), "series", m, {0.0, 1.0}, {T, T}, T), IoError);
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  expect_no_temporaries(dir);
+  EXPECT_EQ(slurp(path), before);
+  EXPECT_FALSE(std::filesystem::exists(dir / "series.pvd"));  // the .pvd only after the files it lists
+}
+
+// A target whose parent is a regular file, and a target that is a folder
+// (the temporary is written, the rename fails): IoError, no temporary.
+TEST(VtkOutput, UnwritableTargetLeavesNoTemporary) {
+  const auto dir = fresh_dir("vbelt_test_vtk_unwritable");
+  const Mesh m = test_mesh(1);
+  { std::ofstream(dir / "plain_file") << "x"; }
+  EXPECT_THROW(write_vtu((dir / "plain_file" / "field.vtu").string(), m, test_field(m)), IoError);
+  std::filesystem::create_directories(dir / "field.vtu" / "inside");
+  EXPECT_THROW(write_vtu((dir / "field.vtu").string(), m, test_field(m)), IoError);
+  expect_no_temporaries(dir);
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "field.vtu" / "inside"));
+  std::filesystem::remove_all(dir);
 }

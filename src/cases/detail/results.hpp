@@ -1,0 +1,22 @@
+// Pieces of the result files shared by write_results (pipeline.cpp) and the
+// incremental ResultsWriter (results_writer.cpp). Internal to the library.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "vbelt/cases/pipeline.hpp"
+
+namespace vbelt::cases::detail {
+
+/// summary.json without its cases: {case_file, drive_file, title, version, git_revision, cases: []}.
+nlohmann::json summary_document(const CaseTable& table);
+/// One case's entry of summary.json's "cases".
+nlohmann::json summary_entry(const CaseTable& table, const CaseRecord& r);
+/// The effective settings in the input format (summary.json's "settings").
+nlohmann::json options_json(const PipelineOptions& o);
+/// The files of an ok case into `case_dir` (each atomically; field.pvd after the files it lists).
+void write_case_files(const std::string& case_dir, const CaseRecord& r);
+
+}  // namespace vbelt::cases::detail
