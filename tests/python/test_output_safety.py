@@ -129,7 +129,7 @@ def test_reuse_refused_resume_keeps_overwrite_removes(tmp_path):
 def test_sigint_keeps_the_finished_cases(tmp_path):
     # three cases of a longer transient; SIGINT once case_1/ is on disk
     cases = [f"id: {i}, speed: {400 + 100 * i} rpm, tension: 120 N" for i in (1, 2, 3)]
-    t = table(tmp_path / "t.yaml", cases, duration="4000 s", time_step="0.5 s")
+    t = table(tmp_path / "t.yaml", cases, duration="10000 s", time_step="0.5 s")
     out = tmp_path / "out"
     proc = subprocess.Popen([str(belt_sim()), "--case", str(t), "--out", str(out), "-q"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
