@@ -4,6 +4,7 @@
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
+#include "vbelt/cases/results_writer.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/options.hpp"
