@@ -139,14 +139,20 @@ TEST(OptionsComplete, EveryKeyHasHelpRangeDocsRowAndIsSettable) {
     SCOPED_TRACE(i.key);
     EXPECT_TRUE(keys.insert(i.key).second) << "duplicate key";
     EXPECT_FALSE(i.help.empty());
-    if (i.kind == FieldKind::Quantity) EXPECT_FALSE(i.unit.empty());
-    if (i.kind == FieldKind::Quantity || i.kind == FieldKind::Integer)
+    if (i.kind == FieldKind::Quantity) {
+      EXPECT_FALSE(i.unit.empty());
+    }
+    if (i.kind == FieldKind::Quantity || i.kind == FieldKind::Integer) {
       EXPECT_EQ(std::isfinite(i.range.min) || std::isfinite(i.range.max), unbounded.count(i.key) == 0)
           << "no validation range";
-    if (i.kind == FieldKind::Choice) EXPECT_GE(i.choices.size(), 2u);
+    }
+    if (i.kind == FieldKind::Choice) {
+      EXPECT_GE(i.choices.size(), 2u);
+    }
     EXPECT_NE(docs.find("| `" + i.key + "` |"), std::string::npos) << "no row in docs/input_format.md";
-    if (!i.group.empty())
+    if (!i.group.empty()) {
       EXPECT_NE(docs.find("| `" + i.key + "` | `" + i.group + "." + i.member + "` |"), std::string::npos);
+    }
     // Reachable through --set: a non-default value lands in the options.
     const std::string v = other_text(i);
     ASSERT_FALSE(v.empty()) << "no valid non-default value in the range " << i.allowed_text;
