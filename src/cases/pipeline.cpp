@@ -406,9 +406,9 @@ void write_case_files(const std::string& cdir, const CaseRecord& r) {
 
 void write_results(const std::string& dir, const CaseTable& table, const std::vector<CaseRecord>& results) {
   namespace fs = std::filesystem;
-  if (results.size() != table.cases.size())
+  if (results.size() > table.cases.size())
     throw InvalidInput("write_results: " + std::to_string(results.size()) + " results for the " +
-                       std::to_string(table.cases.size()) + " cases of the table (one per case, in table order)");
+                       std::to_string(table.cases.size()) + " cases of the table (at most one per case, in table order)");
   io::CsvTable summary;
   summary.header = summary_header(table);
   nlohmann::json j = detail::summary_document(table);
