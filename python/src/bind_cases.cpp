@@ -297,6 +297,8 @@ void init_cases(py::module_& m) {
              "Tension of the span leaving the driving pulley, held by the tensioner.")
       .value("INSTALLED", TensionMeaning::Installed, "Uniform static span tension at rest.")
       .value("HUB_FORCE", TensionMeaning::HubForce, "Belt force on the tensioner pulley at rest.")
+      .value("AT_REST", TensionMeaning::AtRest,
+             "Mean span tension of the belt-chain model at rest (bending lift-off included).")
       .finalize();
 
   py::class_<GivenLosses> given(m, "GivenLosses", "Loss values given in the case file [W].");
@@ -351,15 +353,19 @@ void init_cases(py::module_& m) {
       .def_readonly("installed_tension", &LayoutResult::installed_tension,
                     "Uniform tension the belt chain is installed at [N] (slack_span: loaded length-weighted mean).")
       .def_readonly("installed_layout", &LayoutResult::installed_layout, "Layout under installed_tension.")
+      .def_readonly("chain_rest_tension", &LayoutResult::chain_rest_tension,
+                    "Mean span tension of the belt-chain model at rest [N] (at_rest only, else 0).")
       .def_readonly("span_tension", &LayoutResult::rest_tension, "Former name of rest_tension [N].")
       .def_readonly("layout", &LayoutResult::rest_layout, "Former name of rest_layout.");
-  m.def("solve_layout", &solve_layout, "case"_a, py::call_guard<py::gil_scoped_release>(),
+  m.def("solve_layout", py::overload_cast<const Case&>(&solve_layout), "case"_a, py::call_guard<py::gil_scoped_release>(),
         "The layout stage of a case (LayoutResult); raises InvalidInputError naming the case if the belt "
         "cannot close within the tensioner's travel.");
   m.def("static_state", &static_state, "case"_a, py::call_guard<py::gil_scoped_release>(),
         "Former name of solve_layout.");
-  m.def("layout_report", &layout_report, "case"_a, "state"_a,
-        "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.");
+  m.def("layout_report", py::overload_cast<const Case&, const LayoutResult&>(&layout_report), "case"_a, "state"_a,
+        "Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle; "
+        "its first line the span tension at rest of the belt-chain model (solved with the case's dynamics "
+        "settings), then the case's tension and meaning.");
 
   bind_pipeline(m);
   // After bind_pipeline, so that the signatures name PipelineOptions.

@@ -4332,6 +4332,7 @@ class TensionMeaning(enum.Enum):
     """
     What a case's tension means (docs/model/layout.md#what-a-cases-tension-means).
     """
+    AT_REST: typing.ClassVar[TensionMeaning]
     HUB_FORCE: typing.ClassVar[TensionMeaning]
     INSTALLED: typing.ClassVar[TensionMeaning]
     SLACK_SPAN: typing.ClassVar[TensionMeaning]
@@ -4647,6 +4648,11 @@ class LayoutResult:
     """
     The layout stage's result: the drive at rest under a case's tension and the installed tension of the belt-chain model (docs/model/layout.md).
     """
+    @property
+    def chain_rest_tension(self) -> float:
+        """
+        Mean span tension of the belt-chain model at rest [N] (at_rest only, else 0).
+        """
     @property
     def installed_layout(self) -> Layout:
         """
@@ -5311,7 +5317,7 @@ def hysteresis_loss_factor(options: DynamicsOptions, belt_speed: typing.Supports
     """
 def layout_report(case: Case, state: LayoutResult) -> str:
     """
-    Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle.
+    Text table of a case at rest: span lengths, wrap angles and sides, total length, tensioner angle; its first line the span tension at rest of the belt-chain model (solved with the case's dynamics settings), then the case's tension and meaning.
     """
 def life(temperature: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: LifeOptions = ...) -> typing.Any:
     """

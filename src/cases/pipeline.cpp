@@ -79,7 +79,7 @@ CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progres
   // Each stage's result goes forward as an argument; the record only keeps them.
   try {
     auto t0 = Clock::now();
-    r.layout = solve_layout(c);
+    r.layout = solve_layout(c, options.dynamics);
     const LayoutResult& lay = r.layout;
     mark(stage, t0);
 

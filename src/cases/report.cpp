@@ -3,20 +3,44 @@
 #include <cstdio>
 #include <sstream>
 
+#include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
 
 namespace vbelt::cases {
 
 std::string layout_report(const Case& c, const LayoutResult& st) {
+  return layout_report(c, st, case_dynamics_options(c));
+}
+
+std::string layout_report(const Case& c, const LayoutResult& st, const dynamics::DynamicsOptions& options) {
   const Drive& d = c.drive;
   const auto& lay = st.rest_layout;
   std::ostringstream out;
-  char buf[256];
+  char buf[512];
   const double deg = 180.0 / units::pi;
-  std::snprintf(buf, sizeof buf, "Layout of case %s (%s, travel %s, span tension at rest %.1f N)\n",
-                c.id.c_str(), d.name.c_str(), lay.travel_sense > 0 ? "counter-clockwise" : "clockwise",
-                st.rest_tension);
+  // the span tension at rest of the belt-chain model (bending lift-off at
+  // the tangent points included), the same for every tension meaning
+  std::string rest;
+  double chain = st.chain_rest_tension;
+  std::string why;
+  if (!(chain > 0.0)) {
+    try {
+      chain = dynamics::rest_state(d, dynamics::operating_point(c), st.installation(), options).mean_tension;
+    } catch (const Error& e) {
+      why = e.what();
+    }
+  }
+  std::snprintf(buf, sizeof buf, "Layout of case %s (%s, travel %s, ", c.id.c_str(), d.name.c_str(),
+                lay.travel_sense > 0 ? "counter-clockwise" : "clockwise");
   out << buf;
+  if (chain > 0.0)
+    std::snprintf(buf, sizeof buf, "span tension at rest %.1f N; tension %.1f N %s, installed %.1f N)\n", chain,
+                  c.tension, to_string(c.tension_meaning), st.installed_tension);
+  else
+    std::snprintf(buf, sizeof buf, "span tension at rest not solved; tension %.1f N %s, installed %.1f N)\n",
+                  c.tension, to_string(c.tension_meaning), st.installed_tension);
+  out << buf;
+  if (!why.empty()) out << "  warning: the rest state of the belt chain was not solved: " << why << "\n";
   out << "  pulley      role       side   radius_mm   wrap_deg   arc_mm\n";
   for (std::size_t i = 0; i < d.pulleys.size(); ++i) {
     const auto& p = d.pulleys[i];
@@ -33,7 +57,8 @@ std::string layout_report(const Case& c, const LayoutResult& st) {
     out << buf;
   }
   std::snprintf(buf, sizeof buf, "  total pitch length %.2f mm (belt L0 %.2f mm stretched by %.1f N)\n",
-                lay.length() * 1e3, d.belt.pitch_length * 1e3, st.rest_tension);
+                lay.length() * 1e3, d.belt.pitch_length * 1e3, 
+                c.tension_meaning == TensionMeaning::AtRest ? st.installed_tension : st.rest_tension);
   out << buf;
   if (lay.tensioner_angle && d.tensioner) {
     const auto& t = *d.tensioner;

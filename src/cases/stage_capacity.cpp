@@ -58,7 +58,9 @@ void check_capacity(const Case& c, const LayoutResult& st) {
     held = "slack-span tension";
   } else if (d.tensioner) {
     slack = st.rest_tension - step[d.pulley_index(d.tensioner->pulley)];
-    held = c.tension_meaning == TensionMeaning::HubForce ? "tensioner force" : "installed tension";
+    held = c.tension_meaning == TensionMeaning::HubForce ? "tensioner force"
+           : c.tension_meaning == TensionMeaning::AtRest ? "tension at rest"
+                                                         : "installed tension";
   } else {
     double weighted = 0.0, length = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
@@ -66,8 +68,13 @@ void check_capacity(const Case& c, const LayoutResult& st) {
       weighted += step[j] * l_span + 0.5 * (step[(j + n - 1) % n] + step[j]) * l_wrap;
       length += l_span + l_wrap;
     }
-    slack = st.installed_tension - weighted / length;
-    held = c.tension_meaning == TensionMeaning::HubForce ? "hub force" : "installed tension";
+    // at_rest: the spans keep about the rest tension's mean (the lift-off
+    // of the rest state stays in running), not the lower installed one
+    const bool at_rest = c.tension_meaning == TensionMeaning::AtRest;
+    slack = (at_rest ? st.rest_tension : st.installed_tension) - weighted / length;
+    held = c.tension_meaning == TensionMeaning::HubForce ? "hub force"
+           : at_rest                                      ? "tension at rest"
+                                                          : "installed tension";
   }
   auto fail = [&](const std::string& what) {
     throw InvalidInput(c.where, "torque",

@@ -3,16 +3,34 @@
 
 #include <string>
 
+#include "vbelt/io/settings.hpp"
 #include "vbelt/layout/installed.hpp"
 
 namespace vbelt::cases {
 
-LayoutResult solve_layout(const Case& c) {
+dynamics::DynamicsOptions case_dynamics_options(const Case& c) {
+  return c.settings ? c.settings->dynamics : dynamics::DynamicsOptions{};
+}
+
+LayoutResult solve_layout(const Case& c) { return solve_layout(c, case_dynamics_options(c)); }
+
+LayoutResult solve_layout(const Case& c, const dynamics::DynamicsOptions& options) {
   const Drive& d = c.drive;
   LayoutResult r;
   try {
     if (c.tension_meaning == TensionMeaning::HubForce && !d.tensioner)
       throw InvalidInput(c.where, "tension_meaning", "hub_force needs a tensioner arm in the drive");
+    if (c.tension_meaning == TensionMeaning::AtRest) {
+      dynamics::Installation in = dynamics::installation(d, dynamics::operating_point(c), options);
+      r.rest_tension = c.tension;
+      r.rest_layout = in.layout;
+      r.target_length = layout::stretched_length(d.belt, in.tension);
+      r.tensioner_angle = r.rest_layout.tensioner_angle ? *r.rest_layout.tensioner_angle : 0.0;
+      r.installed_tension = in.tension;
+      r.installed_layout = std::move(in.layout);
+      r.chain_rest_tension = in.rest_tension;
+      return r;
+    }
     layout::InstalledState st = layout::installed_state(d, c.tension, c.tension_meaning, c.load_torque);
     r.rest_tension = st.rest_tension;
     r.rest_layout = std::move(st.rest_layout);

@@ -122,8 +122,80 @@ DynamicsResult run(const Drive& drive, const OperatingPoint& op, const Installat
 }
 
 Installation installation(const Drive& drive, const OperatingPoint& op) {
-  layout::InstalledState st = layout::installed_state(drive, op.tension, op.tension_meaning, op.load_torque);
-  return {std::move(st.installed_layout), st.installed_tension};
+  return installation(drive, op, DynamicsOptions{});
+}
+
+RestState rest_state(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                     const DynamicsOptions& options) {
+  OperatingPoint rest = op;
+  for (auto& [name, torque] : rest.load_torque) torque = 0.0;
+  std::size_t d = 0;
+  for (std::size_t j = 0; j < drive.pulleys.size(); ++j)
+    if (drive.pulleys[j].role == PulleyRole::Driving) d = j;
+  rest.driving_speed = rest_belt_speed / drive.pulleys[d].radius;
+  DynamicsOptions o = options;
+  o.method = DynamicsMethod::Steady;
+  o.progress = nullptr;
+  if (o.steady.node_spacing > 0) {
+    const double L = drive.belt.pitch_length > 0 ? drive.belt.pitch_length : installed.layout.path.length;
+    o.num_nodes = std::max(o.num_nodes, static_cast<int>(std::ceil(L / o.steady.node_spacing)));
+    o.steady.node_spacing = 0.0;  // no slip refinement: only the tensions are wanted
+  }
+  detail::SteadyCheckLimits limits;
+  limits.energy_fraction = std::numeric_limits<double>::infinity();
+  const DynamicsResult r = detail::solve_steady_checked(drive, rest, installed, o, limits);
+  RestState st;
+  st.span_tension = r.average.span_tension;
+  st.num_nodes = o.num_nodes;
+  for (double t : st.span_tension) st.mean_tension += t;
+  if (!st.span_tension.empty()) st.mean_tension /= static_cast<double>(st.span_tension.size());
+  return st;
+}
+
+Installation installation(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
+  if (op.tension_meaning != cases::TensionMeaning::AtRest) {
+    layout::InstalledState st = layout::installed_state(drive, op.tension, op.tension_meaning, op.load_torque);
+    return {std::move(st.installed_layout), st.installed_tension};
+  }
+  // Secant iteration on the installed tension T_i for the rest state's mean
+  // span tension f(T_i) = T (the lift-off adds a nearly constant amount,
+  // so f is close to T_i + const and 3–5 rest solves suffice).
+  const double T = op.tension;
+  OperatingPoint inst = op;
+  inst.tension_meaning = cases::TensionMeaning::Installed;
+  auto at = [&](double Ti) {
+    layout::InstalledState st = layout::installed_state(drive, Ti, cases::TensionMeaning::Installed, {});
+    Installation in{std::move(st.installed_layout), st.installed_tension};
+    inst.tension = Ti;
+    in.rest_tension = rest_state(drive, inst, in, options).mean_tension;
+    return in;
+  };
+  constexpr double tolerance = 1e-4, floor_fraction = 1e-3;
+  constexpr int max_solves = 12;
+  Installation a = at(T);
+  double x0 = T, f0 = a.rest_tension - T;
+  if (std::abs(f0) <= tolerance * T) return a;
+  double x1 = std::max(T - f0, floor_fraction * T);
+  for (int k = 1; k < max_solves; ++k) {
+    Installation b = at(x1);
+    const double f1 = b.rest_tension - T;
+    if (std::abs(f1) <= tolerance * T) return b;
+    if (x1 <= floor_fraction * T && f1 > 0.0)
+      throw InvalidInput("tension " + format_number(T) + " N at_rest: the drive holds " +
+                         format_number(b.rest_tension) + " N at rest even with the belt installed at " +
+                         format_number(x1) +
+                         " N (bending lift-off at the tangent points); give a higher tension or the meaning "
+                         "installed");
+    double x2 = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : x1 - f1;
+    x2 = std::max(x2, floor_fraction * T);
+    x0 = x1;
+    f0 = f1;
+    x1 = x2;
+  }
+  throw SolverError("tension at_rest: the installed tension for a rest tension of " + format_number(T) +
+                        " N was not found in " + std::to_string(max_solves) + " rest solves (last " +
+                        format_number(x1) + " N)",
+                    0.0, "check the drive's belt and contact values, or give the meaning installed");
 }
 
 losses::PowerLosses to_power_losses(const Drive& drive, const DynamicsResult& r) {
@@ -496,7 +568,7 @@ void span_geometry(const Drive& drive, const layout::Layout& lay, detail::Setup&
 
 namespace detail {
 void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S) {
-  setup_drive(drive, op, installation(drive, op), o, S);
+  setup_drive(drive, op, installation(drive, op, o), o, S);
 }
 
 void setup_drive(const Drive& drive, const OperatingPoint& op, const Installation& installed,
@@ -670,10 +742,6 @@ struct Snapshot {
   double energy = 0.0;
   double w_bend = 0.0, w_tension = 0.0;
 };
-
-double rel_change(double a, double b, double floor) {
-  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
-}
 
 }  // namespace
 
@@ -920,6 +988,8 @@ struct Sampler {
   std::vector<CycleAverages> revs;
   int settled_at = -1;
   double settle_change = 0.0;
+  double settle_time = 0.0;       ///< simulated time when the criterion was met [s]
+  std::string worst_change;       ///< the quantity of the last largest change, with its values
   bool finished = false;
   long passages = 0, passages_at_mark = 0;
   std::vector<double> last_sample;
@@ -994,16 +1064,55 @@ struct Sampler {
     return detail::cycle_averages(m, mt, eta.bending);
   }
 
-  // largest relative change of the cycle averages between two revolutions
-  double change(const CycleAverages& a, const CycleAverages& b) const {
-    const double loss_scale = std::max(1.0, a.external_loss() + a.internal_loss());
-    double c = rel_change(a.input_power, b.input_power, loss_scale);
+  // Largest relative change of the cycle averages a (the last revolution)
+  // against b (the one before), each quantity against a scale of its own
+  // kind, with no absolute floor (so the test works with every loss
+  // source switched off):
+  //   input power        against the drive's power level P = max(|P_in|,
+  //                      Σ|P_out|, total loss; 1e-3 T V as the last resort
+  //                      of an unloaded lossless drive, T the tension level,
+  //                      V the belt speed);
+  //   each pulley's external loss and the internal loss
+  //                      against their own size, at least 2 % of the total
+  //                      loss and 1e-3 P (a loss below a thousandth of the
+  //                      power flow is settled when its changes are);
+  //   each span tension  against the tension level max(T_installed, mean
+  //                      |span tension|).
+  // `worst` names the quantity of the largest change and gives it in its unit.
+  double change(const CycleAverages& a, const CycleAverages& b, std::string* worst = nullptr) const {
+    const double loss_total = std::abs(a.external_loss()) + std::abs(a.internal_loss());
+    double tension_level = S.installed_tension, mean_t = 0.0;
+    for (std::size_t k = 0; k < ns; ++k) mean_t += std::abs(a.span_tension[k]) / static_cast<double>(ns);
+    tension_level = std::max(tension_level, mean_t);
+    double out = 0.0;
+    for (const auto& p : a.pulleys) out += std::abs(p.output_power);
+    const double V = a.pulleys.empty() ? 0.0 : std::abs(a.pulleys[static_cast<std::size_t>(m.driving)].speed) * r_d;
+    const double power = std::max({std::abs(a.input_power), std::abs(b.input_power), out, loss_total,
+                                   1e-3 * tension_level * V, 1e-12});
+    const double loss_floor = std::max(0.02 * loss_total, 1e-3 * power);
+    double c = -1.0;
+    auto consider = [&](const std::string& what, const char* unit, double x, double y, double scale) {
+      const double r = std::abs(x - y) / scale;
+      if (!(r > c)) return;
+      c = r;
+      if (!worst) return;
+      std::ostringstream os;
+      os.precision(4);
+      os << what << " (" << y << " -> " << x << " " << unit << ", change " << std::abs(x - y) << " " << unit
+         << " against its scale " << scale << " " << unit << ")";
+      *worst = os.str();
+    };
+    consider("input power", "W", a.input_power, b.input_power, power);
     for (std::size_t k = 0; k < ns; ++k)
-      c = std::max(c, rel_change(a.span_tension[k], b.span_tension[k], S.installed_tension));
-    for (std::size_t j = 0; j < np; ++j)
-      c = std::max(c, rel_change(a.pulleys[j].external_loss(), b.pulleys[j].external_loss(), 0.02 * loss_scale));
-    c = std::max(c, rel_change(a.internal_loss(), b.internal_loss(), 0.02 * loss_scale));
-    return c;
+      consider("tension of span " + S.span_names[k], "N", a.span_tension[k], b.span_tension[k], tension_level);
+    for (std::size_t j = 0; j < np; ++j) {
+      const double x = a.pulleys[j].external_loss(), y = b.pulleys[j].external_loss();
+      consider("external loss on '" + m.pulleys[j].name + "'", "W", x, y,
+               std::max({std::abs(x), std::abs(y), loss_floor}));
+    }
+    consider("internal loss", "W", a.internal_loss(), b.internal_loss(),
+             std::max({std::abs(a.internal_loss()), std::abs(b.internal_loss()), loss_floor}));
+    return std::max(c, 0.0);
   }
 
   // the snapshot of state yv at time t for the revolution averages
@@ -1105,10 +1214,11 @@ struct Sampler {
     sums.reset(ns, np);
     const int r = static_cast<int>(revs.size());
     rep.revolutions = r;
-    if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2]);
+    if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2], &worst_change);
     if (settled_at < 0 && r >= std::max(2, o.integrator.min_revolutions) && rep.max_relative_change < o.integrator.steady_tolerance) {
       settled_at = r;
       settle_change = rep.max_relative_change;
+      settle_time = t;
     }
     if (settled_at >= 0 && r >= settled_at + 1) finished = true;
     // settled at the cap: still average over one more revolution
@@ -1218,13 +1328,18 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
         << " s (gross slip or stalled belt?); averages are over that time";
   } else if (smp.settled_at >= 0) {
     rep.status = SteadyStatus::Settled;
-    msg << "settled after " << smp.settled_at << " revolutions (change " << smp.settle_change
+    msg << "settled after " << smp.settled_at << " belt revolutions after the load ramp (which ended at t = "
+        << g.t_ramped << " s), at t = " << smp.settle_time << " s simulated (largest relative change "
+        << smp.settle_change << " < tolerance " << o.integrator.steady_tolerance
         << "); reported averages are those of revolution " << rep.revolutions << " (change "
-        << rep.max_relative_change << ")";
+        << rep.max_relative_change << ", largest in " << smp.worst_change << ")";
   } else {
     rep.status = SteadyStatus::NotSettled;
-    msg << "not settled after " << rep.revolutions << " revolutions: last change between revolutions "
-        << rep.max_relative_change << " > tolerance " << o.integrator.steady_tolerance
+    msg << "not settled in " << rep.revolutions << " belt revolutions after the load ramp (which ended at t = "
+        << g.t_ramped << " s; " << smp.last_sample_time << " s simulated, max_revolutions "
+        << o.integrator.max_revolutions << "): the largest relative change between the last two revolutions, "
+        << rep.max_relative_change << " > tolerance " << o.integrator.steady_tolerance << ", is in "
+        << (smp.worst_change.empty() ? std::string("(fewer than two revolutions to compare)") : smp.worst_change)
         << "; averages are those of the last revolution";
   }
   if (!partial && marks.size() >= 2) {
@@ -1243,7 +1358,7 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
   o.validate();
   detail::check_operating_point(drive, op);
-  return simulate(drive, op, installation(drive, op), o);
+  return simulate(drive, op, installation(drive, op, o), o);
 }
 
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Installation& installed,

@@ -791,13 +791,13 @@ struct Evaluation {
 };
 
 Evaluation evaluate(const Drive& drive, const DynamicsOptions& options, Level& Lv,
-                    const detail::HysteresisFactors& eta) {
+                    const detail::HysteresisFactors& eta, const detail::SteadyCheckLimits& limits = {}) {
   Lv.P.to_state(Lv.z.data());
   Lv.S.model.update_candidates(Lv.P.y.data());
   Evaluation e;
   e.average = steady_averages(drive, options, Lv, eta);
   e.check = check_state(Lv, e.average);
-  e.violation = detail::steady_check(e.check);
+  e.violation = detail::steady_check(e.check, limits);
   return e;
 }
 
@@ -1051,11 +1051,17 @@ std::vector<double> level_slips(const Level& Lv) {
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
   options.validate();
   detail::check_operating_point(drive, op);
-  return solve_steady(drive, op, installation(drive, op), options);
+  return solve_steady(drive, op, installation(drive, op, options), options);
 }
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
                             const DynamicsOptions& options) {
+  return detail::solve_steady_checked(drive, op, installed, options, {});
+}
+
+DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingPoint& op,
+                                            const Installation& installed, const DynamicsOptions& options,
+                                            const SteadyCheckLimits& limits) {
   const auto wall0 = std::chrono::steady_clock::now();
   options.validate();
   detail::check_operating_point(drive, op);
@@ -1080,7 +1086,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   ChainModel& m = Lv.S.model;
   const detail::HysteresisFactors eta =
       detail::hysteresis_factors(options, detail::begin_result(drive, op, Lv.S), Lv.S);
-  auto accept = [&] { return evaluate(drive, options, Lv, eta).violation; };
+  auto accept = [&] { return evaluate(drive, options, Lv, eta, limits).violation; };
   const long budget = options.steady.max_iterations;
 
   // 1. Newton from the loaded running state; 2. if it fails or finds a
@@ -1102,7 +1108,10 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
       for (auto& [name, torque] : op0.load_torque) torque = 0.0;
       op0.driving_speed *= speed_fraction;
       Level L0;
-      init_level(drive, op0, installation(drive, op0), options, N, L0);
+      // (at_rest: the installation does not depend on the loads, and
+      // solving it again would cost its rest solves)
+      init_level(drive, op0, op.tension_meaning == cases::TensionMeaning::AtRest ? installed : installation(drive, op0),
+                 options, N, L0);
       return L0.z;
     };
     std::vector<double> full;
@@ -1129,7 +1138,7 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
       // where a tensioner holds the slack span
       std::string gross;
       if (c.started && c.reached > 0.0)
-        gross = gross_slip_at(Lv, evaluate(drive, options, Lv, eta), c.reached, total, torque_name);
+        gross = gross_slip_at(Lv, evaluate(drive, options, Lv, eta, limits), c.reached, total, torque_name);
       set_load_fraction(m, full, 1.0);
       if (gross.empty()) gross = gross_slip_estimate(Lv.S, op);
       if (!gross.empty())

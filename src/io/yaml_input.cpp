@@ -333,10 +333,11 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
   c.tension = r.quantity("tension", "N");
   if (!(c.tension > 0.0 && c.tension < 1e5))
     r.fail("tension", "must be in (0, 1e5) N, got " + std::to_string(c.tension) + " N");
-  const auto meaning = r.opt_choice("tension_meaning", {"slack_span", "installed", "hub_force"});
+  const auto meaning = r.opt_choice("tension_meaning", {"slack_span", "installed", "hub_force", "at_rest"});
   c.tension_meaning = !meaning || *meaning == "slack_span" ? cases::TensionMeaning::SlackSpan
                       : *meaning == "installed"            ? cases::TensionMeaning::Installed
-                                                           : cases::TensionMeaning::HubForce;
+                      : *meaning == "hub_force"            ? cases::TensionMeaning::HubForce
+                                                           : cases::TensionMeaning::AtRest;
   c.duration = r.quantity_or("duration", "s", 0.0);
   if (c.duration < 0.0) r.fail("duration", "must be >= 0");
   if (auto l = r.opt_node("losses")) {

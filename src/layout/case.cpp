@@ -7,6 +7,7 @@ const char* to_string(TensionMeaning m) {
     case TensionMeaning::SlackSpan: return "slack_span";
     case TensionMeaning::Installed: return "installed";
     case TensionMeaning::HubForce: return "hub_force";
+    case TensionMeaning::AtRest: return "at_rest";
   }
   return "?";
 }

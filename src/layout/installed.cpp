@@ -37,6 +37,9 @@ double weighted_tension(const Layout& lay, const std::vector<double>& span) {
 
 InstalledState installed_state(const Drive& drive, double T, cases::TensionMeaning meaning,
                                const std::map<std::string, double>& load_torque) {
+  if (meaning == cases::TensionMeaning::AtRest)
+    throw InvalidInput("tension meaning at_rest is solved on the belt-chain model's rest state "
+                       "(dynamics::installation, cases::solve_layout), not by the layout alone");
   const bool arm = drive.tensioner.has_value();
   auto layout_at = [&](double tension) {
     if (arm) return solve_tensioner(drive, stretched_length(drive.belt, tension)).layout;

@@ -9,7 +9,10 @@
 //   slack_span, installed:  T_r = value (at rest the slack span carries the
 //                           tension the tensioner maintains);
 //   hub_force:              |F_hub| = 2 T_r sin(θ_t/2) on the tensioner pulley,
-//                           solved for T_r by fixed-point iteration on θ_t.
+//                           solved for T_r by fixed-point iteration on θ_t;
+//   at_rest:                T_r = value, the mean span tension of the
+//                           belt-chain model at rest (dynamics::rest_state);
+//                           T_i solved for it (dynamics::installation).
 // The belt-chain dynamics is installed at T_i (= T_r, except for slack_span:
 // the length-weighted mean of the loaded span tensions, so that the loaded
 // running belt keeps the installed belt's length) on the layout under T_i.
@@ -30,15 +33,26 @@ struct LayoutResult {
   double tensioner_angle = 0.0;     ///< arm angle of the rest layout [rad] (0 without a tensioner arm)
   double installed_tension = 0.0;   ///< uniform tension the belt chain is installed at, T_i [N]
   layout::Layout installed_layout;  ///< geometry under T_i (the rest layout when T_i = T_r or without an arm)
+  /// Mean span tension of the belt-chain model standing still
+  /// (dynamics::rest_state, bending lift-off included) [N]; solved by the
+  /// layout stage for at_rest only (then the case's tension within 1e-4),
+  /// else 0 (layout_report solves it).
+  double chain_rest_tension = 0.0;
   /// The hand-over to the dynamics (dynamics::run on a solved installation).
-  dynamics::Installation installation() const { return {installed_layout, installed_tension}; }
+  dynamics::Installation installation() const { return {installed_layout, installed_tension, chain_rest_tension}; }
 };
 /// The former name of LayoutResult.
 using StaticState = LayoutResult;
 
 /// The layout stage of a case; throws InvalidInput (naming the case) if the
 /// belt cannot close within the tensioner's travel at this tension.
+/// at_rest: T_r is the case's tension, T_i solved by dynamics::installation
+/// with the case's dynamics settings (the rest layout is the one under T_i).
 LayoutResult solve_layout(const Case& c);
+/// Same, with these dynamics options for the at_rest solve.
+LayoutResult solve_layout(const Case& c, const dynamics::DynamicsOptions& options);
+/// The dynamics options of a case: its table's settings, else the defaults.
+dynamics::DynamicsOptions case_dynamics_options(const Case& c);
 /// The former name of solve_layout.
 inline LayoutResult static_state(const Case& c) { return solve_layout(c); }
 

@@ -355,11 +355,39 @@ double contact_decay_length(const Drive& drive, double tension);
 struct Installation {
   layout::Layout layout;  ///< geometry under `tension` (tensioner solved, if any)
   double tension = 0.0;   ///< uniform installed tension T_i [N]
+  /// mean span tension of its rest state (rest_state) [N] when the
+  /// installation was solved for the meaning at_rest, else 0 (not solved)
+  double rest_tension = 0.0;
 };
 
 /// The installation of `drive` at the operating point's tension and meaning
 /// (layout::installed_state); the overloads below without one solve it so.
+/// Meaning at_rest: the installed tension T_i whose rest state (rest_state
+/// below, with `options`) has the mean span tension op.tension, found by a
+/// secant iteration on T_i (to 1e-4 relative; 3–5 rest solves); throws
+/// InvalidInput if op.tension is below the rest tension of a belt
+/// installed slack (T_i → 0), SolverError if the iteration fails.
+Installation installation(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options);
+/// Same, with the default options.
 Installation installation(const Drive& drive, const OperatingPoint& op);
+
+/// The drive standing still as the belt chain is built for `op` on
+/// `installed`: the steady state of the chain with no load at a creeping
+/// belt speed (rest_belt_speed: centrifugal ρ_l V² and the damper forces
+/// are negligible there), so the bending lift-off at the tangent points is
+/// in it (on the fixed-centre test drive installed at 120 N the spans carry
+/// ~251 N). Method steady on max(num_nodes, L/steady_node_spacing) nodes,
+/// without the slip refinement. The tensioner spring (if any) is preloaded
+/// as the dynamics does for op's tension meaning, with the loads removed.
+struct RestState {
+  std::vector<double> span_tension;  ///< mid-span tension per span, span k from pulley k to k+1 [N]
+  double mean_tension = 0.0;         ///< arithmetic mean of span_tension [N]
+  int num_nodes = 0;                 ///< nodes of the chain solved
+};
+RestState rest_state(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                     const DynamicsOptions& options = {});
+/// Belt speed of rest_state [m/s].
+constexpr double rest_belt_speed = 0.02;
 
 /// Run the drive from rest at the operating point to steady state.
 /// Throws InvalidInput for bad options or inputs, SolverError when the

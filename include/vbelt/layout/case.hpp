@@ -29,6 +29,11 @@ enum class TensionMeaning {
   SlackSpan,  ///< tension of the span leaving the driving pulley, held by the tensioner
   Installed,  ///< uniform static span tension at rest (belt stretched to L0 (1 + T/EA))
   HubForce,   ///< magnitude of the belt force on the tensioner pulley at rest
+  /// mean span tension of the drive standing still as the belt-chain model
+  /// places it (bending lift-off at the tangent points included): the
+  /// static tension a user measures; the installed tension giving it is
+  /// solved by dynamics::installation
+  AtRest,
 };
 const char* to_string(TensionMeaning m);
 

@@ -54,8 +54,9 @@ struct InstalledState {
 
 /// The rest and installed states of `drive` at the tension value `tension`
 /// [N] read by `meaning`, under `load_torque` [N m] per pulley name. Throws
-/// InvalidInput if hub_force is asked without a tensioner arm, or if the
-/// belt cannot close within the tensioner's travel.
+/// InvalidInput if hub_force is asked without a tensioner arm, if the
+/// belt cannot close within the tensioner's travel, or for at_rest (which
+/// needs the belt-chain model's rest state: dynamics::installation).
 InstalledState installed_state(const Drive& drive, double tension, cases::TensionMeaning meaning,
                                const std::map<std::string, double>& load_torque);
 

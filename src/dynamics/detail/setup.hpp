@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "chain_model.hpp"
+#include "steady_check.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/layout/layout.hpp"
 
@@ -28,6 +29,13 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const Installatio
                  const DynamicsOptions& o, Setup& S);
 /// Same, solving the installation from the operating point.
 void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o, Setup& S);
+
+/// solve_steady with these limits of the physical check (rest_state: at a
+/// creeping speed without load the power throughput is only the dampers'
+/// and the O(l0²) residual of the central differences is a large part of
+/// it, so the power balance is no criterion there).
+DynamicsResult solve_steady_checked(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                                    const DynamicsOptions& options, const SteadyCheckLimits& limits);
 
 /// Throw InvalidInput unless the drive and the operating point are usable.
 void check_operating_point(const Drive& drive, const OperatingPoint& op);

@@ -235,3 +235,26 @@ TEST(YamlInput, MissingUnitHintDoesNotGuessTheScale) {
   EXPECT_EQ(m.find("133.5 m "), std::string::npos) << m;
   EXPECT_EQ(m.find("133.5 m'"), std::string::npos) << m;
 }
+
+// tension_meaning: at_rest is read; a misspelt value names the place and
+// lists every allowed value.
+TEST(YamlInput, TensionMeaningAtRestAndItsAllowedValues) {
+  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
+  const std::string head = "drive: drive_4lz6a.yaml\ncases:\n";
+  auto t = io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, tension: 250 N, tension_meaning: at_rest}\n",
+                                "t.yaml", dir);
+  EXPECT_EQ(t.cases[0].tension_meaning, cases::TensionMeaning::AtRest);
+  EXPECT_STREQ(cases::to_string(t.cases[0].tension_meaning), "at_rest");
+  try {
+    io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, tension: 250 N, tension_meaning: at-rest}\n", "t.yaml",
+                         dir);
+    FAIL() << "at-rest accepted";
+  } catch (const InvalidInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("t.yaml:3:"), std::string::npos) << m;
+    EXPECT_NE(m.find("tension_meaning"), std::string::npos) << m;
+    EXPECT_NE(m.find("at-rest"), std::string::npos) << m;
+    for (const char* v : {"slack_span", "installed", "hub_force", "at_rest"})
+      EXPECT_NE(m.find(v), std::string::npos) << v << " not listed: " << m;
+  }
+}
