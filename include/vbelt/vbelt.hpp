@@ -6,6 +6,7 @@
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/limits.hpp"
 #include "vbelt/core/options.hpp"
 #include "vbelt/core/progress.hpp"
 #include "vbelt/core/types.hpp"

@@ -63,6 +63,7 @@ CaseInputs case_inputs(const Case& c) {
 CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
                     const StageProgress& stage_progress) {
   options.validate();
+  detail::check_mesh_size(c, options);
   CaseRecord r;
   r.id = c.id;
   r.options = options;
@@ -132,6 +133,7 @@ double case_cost_estimate(const Case& c) {
 std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions& options, int jobs,
                                   const Progress& progress, const StageProgress& stage_progress) {
   options.validate();
+  for (const auto& c : table.cases) detail::check_mesh_size(c, options);  // before any case runs
   require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
   std::vector<CaseRecord> results(table.cases.size());
   std::atomic<std::size_t> next{0};

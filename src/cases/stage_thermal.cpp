@@ -52,6 +52,17 @@ struct PulleyLump {
 
 }  // namespace
 
+void check_mesh_size(const Case& c, const PipelineOptions& o) {
+  thermal::MeshOptions mo;
+  mo.element_size = o.element_size;
+  mo.order = o.element_order;
+  try {
+    thermal::check_mesh_size(c.drive.belt.section, mo);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("case '" + c.id + "': settings." + e.what());
+  }
+}
+
 std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineOptions& o) {
   const Belt& belt = c.drive.belt;
   thermal::MeshOptions mo;

@@ -274,6 +274,16 @@ std::string unit_hint(const Dimension& d, const std::string& expected_si_unit, b
          (names.size() == 1 ? list : "one of " + list) + ")";
 }
 
+// A finite number with a finite unit scale can still overflow on
+// conversion ("1e308 kN" is 1e311 N): every value handed to the models must
+// be finite in SI.
+double finite_si(double si, const std::string& text, const std::string& expected_si_unit) {
+  if (!std::isfinite(si))
+    throw std::invalid_argument("value '" + text + "' is not a finite number in " + expected_si_unit +
+                                " (got " + fmt(si) + " after conversion to SI)");
+  return si;
+}
+
 double convert(const std::string& text_in, const std::string& expected_si_unit, bool difference) {
   const std::string text = trim(text_in);
   const Unit expected = parse_unit(expected_si_unit);
@@ -302,9 +312,9 @@ double convert(const std::string& text_in, const std::string& expected_si_unit, 
     if (u.offset != 0.0)
       throw std::invalid_argument("a temperature difference must be given in K (" + text +
                                   " is an absolute temperature; write " + fmt(value * u.scale) + " K)");
-    return value * u.scale / expected.scale;
+    return finite_si(value * u.scale / expected.scale, text, expected_si_unit);
   }
-  return (value * u.scale + u.offset - expected.offset) / expected.scale;
+  return finite_si((value * u.scale + u.offset - expected.offset) / expected.scale, text, expected_si_unit);
 }
 
 }  // namespace

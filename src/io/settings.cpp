@@ -3,9 +3,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 #include "detail/settings.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/limits.hpp"
 
 namespace vbelt::cases {
 
@@ -62,6 +65,17 @@ void PipelineOptions::validate() const {
           "settings.time_step must be in (0, duration] s, got " + std::to_string(time_step));
   require(max_duration >= duration,
           "settings.max_duration must be in [duration, 1e7] s, got " + std::to_string(max_duration));
+  // Resource guards: estimates of the cost, refused before any work.
+  // Thermal steps of the longest run (the settling run goes on to
+  // max_duration): at about 1 ms a step on the default mesh, 1e7 steps are
+  // close to three hours.
+  const double run = settle ? max_duration : duration;
+  const double steps = std::ceil(run / time_step - 1e-9);
+  if (steps > limits::max_thermal_steps)
+    throw InvalidInput("settings.time_step: " + format_number(time_step) + " s over " +
+                       (settle ? "max_duration " : "duration ") + format_number(run) + " s gives " +
+                       format_number(steps) + " thermal steps, allowed <= " + format_number(limits::max_thermal_steps) +
+                       " (time_step >= " + format_number(run / limits::max_thermal_steps) + " s)");
   life.validate();
 }
 

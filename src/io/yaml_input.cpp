@@ -9,12 +9,17 @@
 
 #include "detail/settings.hpp"
 #include "detail/yaml_reader.hpp"
+#include "vbelt/core/limits.hpp"
 #include "vbelt/core/units.hpp"
 
 namespace vbelt::io {
 namespace {
 
 using detail::MapReader;
+
+// Upper bound of a loss given in the case file [W], per pulley and internal:
+// the study's drives lose tens of watts; a megawatt is a typing error.
+constexpr double kMaxGivenLoss = 1e6;
 
 void require_positive(MapReader& r, const std::string& key, double v, const std::string& unit_text,
                       double scale_to_unit) {
@@ -176,6 +181,11 @@ Tensioner read_tensioner(const YAML::Node& n, const std::string& file) {
   t.angle_max = travel[1];
   if (!(t.angle_max > t.angle_min))
     r.fail("travel", "expected [min, max] arm angles with max > min");
+  // The arm angle is an angle of the plane: one turn at most, [-180, 180] deg.
+  for (double a : travel)
+    if (!(std::abs(a) <= units::pi + 1e-12))
+      r.fail("travel", "arm angles must be within [-180, 180] deg, got [" + format_number(t.angle_min * 180 / units::pi) +
+                           ", " + format_number(t.angle_max * 180 / units::pi) + "] deg");
   r.finish();
   return t;
 }
@@ -259,6 +269,9 @@ Drive read_drive(const YAML::Node& root, const std::string& file) {
     if (!(d.ambient.temperature > 173.15 && d.ambient.temperature < 473.15))
       ar.fail("temperature", "must be between -100 and 200 degC");
     d.ambient.relative_humidity = ar.quantity_or("relative_humidity", "1", 0.0);
+    if (!(d.ambient.relative_humidity >= 0.0 && d.ambient.relative_humidity <= 1.0))
+      ar.fail("relative_humidity", "must be in [0, 100] %, got " +
+                                       format_number(d.ambient.relative_humidity * 100) + " %");
     ar.finish();
   }
   if (auto m = r.opt_node("pulley_material")) {
@@ -324,7 +337,7 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
         }
       if (!known) throw InvalidInput(detail::location(it->first, file), key, "unknown pulley '" + name + "'");
       const double m = detail::quantity_of(it->second, file, key, "N m");
-      if (m < 0.0 || m > 1e5)
+      if (!(m >= 0.0 && m <= 1e5))
         throw InvalidInput(detail::location(it->second, file), key,
                            "load torque must be in [0, 1e5] N m, got " + std::to_string(m));
       c.load_torque[name] = m;
@@ -351,11 +364,15 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
       for (const auto& p : base_drive.pulleys) known = known || p.name == name;
       if (!known) throw InvalidInput(detail::location(it->first, file), key, "unknown pulley '" + name + "'");
       const double w = detail::quantity_of(it->second, file, key, "W");
-      if (w < 0) throw InvalidInput(detail::location(it->second, file), key, "loss must be >= 0 W");
+      if (!(w >= 0 && w <= kMaxGivenLoss))
+        throw InvalidInput(detail::location(it->second, file), key,
+                           "loss must be in [0, " + format_number(kMaxGivenLoss) + "] W, got " + format_number(w) + " W");
       g.external[name] = w;
     }
     g.internal = lr.quantity("internal", "W");
-    if (g.internal < 0) lr.fail("internal", "loss must be >= 0 W");
+    if (!(g.internal >= 0 && g.internal <= kMaxGivenLoss))
+      lr.fail("internal", "loss must be in [0, " + format_number(kMaxGivenLoss) + "] W, got " +
+                              format_number(g.internal) + " W");
     lr.finish();
     c.given_losses = g;
   }
@@ -366,6 +383,18 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
   } else {
     c.drive = base_drive;
   }
+  // The belt speed at the driving pulley's pitch line must stay where the
+  // convection polynomial h_b(V) holds (vbelt/core/limits.hpp).
+  for (const auto& p : c.drive.pulleys)
+    if (p.role == PulleyRole::Driving) {
+      const double V = c.driving_speed * p.radius;
+      if (V > limits::max_convection_speed)
+        r.fail("speed", format_number(c.driving_speed * 60 / (2 * units::pi)) + " rpm on the " +
+                            format_number(2e3 * p.radius) + " mm driving pulley '" + p.name +
+                            "' gives a belt speed of " + format_number(V) + " m/s, allowed <= " +
+                            format_number(limits::max_convection_speed) +
+                            " m/s (the range of the convection polynomial h_b(V))");
+    }
   r.finish();
   return c;
 }

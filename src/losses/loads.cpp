@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/limits.hpp"
 
 namespace vbelt::losses {
 
@@ -39,6 +40,10 @@ double heat_partition(const Belt& belt, const PulleyMaterial& p) {
 
 double convection_coefficient(double V, const ConvectionPolynomial& k) {
   non_negative(V, "convection_coefficient: speed", "m/s");
+  if (V > limits::max_convection_speed)
+    throw InvalidInput("convection_coefficient: speed: got " + format_number(V) + " m/s, allowed [0, " +
+                       format_number(limits::max_convection_speed) +
+                       "] m/s (the range the polynomial h_b(V) of eq. 4 is used in)");
   const double h = (((k.k1 * V + k.k2) * V + k.k3) * V + k.k4) * V + k.k5;
   if (!(h > 0))
     throw InvalidInput("convection_coefficient: h_b(" + format_number(V) + " m/s) = " + format_number(h) +

@@ -12,6 +12,7 @@
 #include "thermal/detail/cholmod_llt.hpp"
 #include "thermal/detail/element.hpp"
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/limits.hpp"
 
 namespace vbelt::thermal {
 
@@ -91,6 +92,15 @@ void TransientOptions::validate() const {
   solver.validate();
   if (!(duration > 0 && finite(duration)))
     throw InvalidInput("TransientOptions.duration: got " + std::to_string(duration) + " s, allowed > 0");
+  if (solver.time_step > duration)
+    throw InvalidInput("TransientOptions.time_step: got " + format_number(solver.time_step) +
+                       " s, allowed (0, duration] = (0, " + format_number(duration) + "] s");
+  const double steps = std::ceil(duration / solver.time_step - 1e-9);
+  if (steps > limits::max_thermal_steps)
+    throw InvalidInput("TransientOptions.time_step: " + format_number(solver.time_step) + " s over duration " +
+                       format_number(duration) + " s gives " + format_number(steps) + " steps, allowed <= " +
+                       format_number(limits::max_thermal_steps) + " (time_step >= " +
+                       format_number(duration / limits::max_thermal_steps) + " s)");
   if (!(steady_band_abs >= 0) || !(steady_band_rel >= 0) || steady_band_abs + steady_band_rel <= 0)
     throw InvalidInput("TransientOptions.steady_band_abs/rel: got " + std::to_string(steady_band_abs) + " K, " +
                        std::to_string(steady_band_rel) + ", allowed >= 0 and not both 0");

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "vbelt/core/error.hpp"
+#include "vbelt/core/limits.hpp"
 
 namespace vbelt::thermal {
 
@@ -25,6 +26,26 @@ void MeshOptions::validate() const {
 }
 
 namespace {
+
+// Refuse a grid of rows x cols cells on a wmax x height section [m] whose
+// size is absurd (limits.hpp): too many triangles, or too few cells to
+// resolve anything.
+void check_grid_size(double rows, double cols, double wmax, double height, const MeshOptions& opt) {
+  const double triangles = 2.0 * rows * cols;
+  const std::string on = " triangles on the " + format_number(wmax * 1e3) + " x " + format_number(height * 1e3) +
+                         " mm section";
+  if (triangles > limits::max_section_triangles)
+    throw InvalidInput("element_size: " + format_number(opt.element_size * 1e3) + " mm gives an estimated " +
+                       format_number(triangles) + on + ", allowed <= " +
+                       format_number(limits::max_section_triangles) + " (element_size >= " +
+                       format_number(std::sqrt(2.0 * wmax * height / limits::max_section_triangles) * 1e3) + " mm)");
+  const double coarsest = std::min(wmax, height) / limits::min_section_cells;
+  if (opt.element_size > coarsest)
+    throw InvalidInput("element_size: " + format_number(opt.element_size * 1e3) + " mm gives " +
+                       format_number(triangles) + on + ", too coarse: allowed <= " + format_number(coarsest * 1e3) +
+                       " mm (at least " + std::to_string(limits::min_section_cells) +
+                       " elements across the height and the width)");
+}
 
 struct Region {
   double y0, y1;  // [m], y0 < y1
@@ -42,6 +63,19 @@ Mesh build_grid_mesh(double height, const std::function<double(double)>& width,
     breaks.push_back(r.y1);
   }
   std::sort(breaks.begin(), breaks.end());
+  {
+    // Resource guard before anything is allocated: the grid's size from the
+    // rows between breaks and the widest row (the width is largest at a
+    // break: the top face, or the hexagon's mid-height), in doubles so that
+    // a tiny size cannot overflow the counts.
+    double rows = 0.0, wmax_est = 0.0;
+    for (std::size_t k = 1; k < breaks.size(); ++k) {
+      const double len = breaks[k] - breaks[k - 1];
+      if (len > 1e-12 * height) rows += std::max(1.0, std::ceil(len / opt.element_size - 1e-9));
+    }
+    for (double y : breaks) wmax_est = std::max(wmax_est, width(y));
+    check_grid_size(rows, std::max(1.0, std::ceil(wmax_est / opt.element_size - 1e-9)), wmax_est, height, opt);
+  }
   std::vector<double> ys{0.0};
   for (std::size_t k = 1; k < breaks.size(); ++k) {
     const double len = breaks[k] - breaks[k - 1];
@@ -110,6 +144,15 @@ void check_section(const BeltSection& s) {
 }
 
 }  // namespace
+
+void check_mesh_size(const BeltSection& section, const MeshOptions& options) {
+  options.validate();
+  // The widest row of a V or hexagonal section is its top width.
+  const double w = section.top_width, h = section.height;
+  if (!(w > 0 && h > 0)) return;  // make_section_mesh names the bad dimension
+  check_grid_size(std::ceil(h / options.element_size - 1e-9), std::ceil(w / options.element_size - 1e-9), w, h,
+                  options);
+}
 
 SectionGeometry section_geometry(const BeltSection& s) {
   SectionGeometry g;

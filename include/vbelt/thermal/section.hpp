@@ -40,6 +40,14 @@ struct MeshOptions {
 /// a layer property left at 0 also takes the Belt's uniform value.
 Mesh make_section_mesh(const BeltSection& section, const Belt& belt, const MeshOptions& options = {});
 
+/// Refuse, before anything is meshed, an element size absurd for the
+/// section: more than limits::max_section_triangles triangles (estimated
+/// from the top width and the height) or fewer than
+/// limits::min_section_cells cells across either; InvalidInput with the
+/// size, the estimate and the bound. make_section_mesh checks the same on
+/// its exact grid.
+void check_mesh_size(const BeltSection& section, const MeshOptions& options);
+
 /// Rectangle [−width/2, width/2] × [0, height] [m] of one material; the
 /// vertical sides are tagged "flanks". Used for strips and verification.
 Mesh make_rectangle_mesh(double width, double height, const Material& material,

@@ -26,6 +26,9 @@ LossResult compute_losses(const Case& c, const LayoutResult& lay, const Pipeline
 /// keeps its report and belt state for the failed case's record).
 void check_settled(const LossResult& l);
 /// The belt's cross-section mesh (settings element_size, element_order).
+/// Refuse up front (before the dynamics) an element_size whose section mesh
+/// would be absurd (thermal::check_mesh_size); the message names settings.element_size.
+void check_mesh_size(const Case& c, const PipelineOptions& o);
 std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineOptions& o);
 /// Equivalent thermal loads of the losses on the section `mesh`.
 LoadResult compute_loads(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
