@@ -31,6 +31,18 @@ if(VBELT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer harnesses of the input parsers (fuzz/, scripts/fuzz.sh): clang
+# only; everything is compiled with the fuzzer's coverage instrumentation and
+# ASan + UBSan.
+option(VBELT_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang)" OFF)
+if(VBELT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VBELT_FUZZ needs clang (CXX=clang++), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings for project code only (not for third-party headers).
 function(vbelt_project_warnings target)
@@ -86,6 +98,10 @@ if(VBELT_BUILD_TESTS)
 endif()
 if(VBELT_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(VBELT_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install: headers, library, apps and a CMake package -------------------

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Build vbeltcore with AddressSanitizer + UndefinedBehaviorSanitizer into
+# build-asan/ (the project's VBELT_SANITIZE option; gcc) and run the ctest
+# suite under them: leaks reported, the first undefined behaviour fatal.
+#
+#   scripts/sanitize.sh [extra ctest arguments]
+#
+# The Python tests (label python) are left out: they load the module into
+# the system's interpreter, which is not built with ASan (the runtime would
+# have to be preloaded and reports the interpreter's own allocations).
+# Environment: NICE=<n> niceness (default 10), VBELT_ASAN_JOBS=<n> build and
+# test jobs (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+NICE=${NICE:-10}
+JOBS=${VBELT_ASAN_JOBS:-2}
+cmake -S "$ROOT" -B "$ROOT/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVBELT_SANITIZE=ON \
+  -DVBELT_BUILD_PYTHON=OFF -DVBELT_BUILD_BENCH=OFF >/dev/null
+nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+nice -n "$NICE" ctest --test-dir "$ROOT/build-asan" -j "$JOBS" -LE python --output-on-failure "$@"
