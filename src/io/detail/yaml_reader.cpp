@@ -377,6 +377,13 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
     throw InvalidInput(offset_location(text, bad, file), "",
                        "the file is not UTF-8 text (byte " + std::to_string(bad) +
                            "); save it as UTF-8");
+  // yaml-cpp 0.7 never returns from a text whose first character (after
+  // blanks) is ',' (found by fuzz/fuzz_drive); no YAML document can start
+  // with that indicator, so it is refused here.
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == ',')
+    throw InvalidInput(offset_location(text, first, file), "",
+                       "a YAML document cannot start with ','");
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

@@ -183,3 +183,10 @@ TEST(InputGuards, PipelineRefusesTooFineMeshBeforeTheDynamics) {
   EXPECT_HAS(m, "case '1': settings.element_size: 0.01 mm gives an estimated 4.42e+06 triangles");
   EXPECT_HAS(m, "on the 17 x 13 mm section, allowed <= 2e+06 (element_size >= 0.0148661 mm)");
 }
+
+// yaml-cpp 0.7 loops forever on a text starting with ',' (a fuzzing
+// finding); the reader refuses it with its place.
+TEST(InputGuards, TextStartingWithACommaIsRefusedNotHung) {
+  EXPECT_HAS(drive_error(" ,"), "drive.yaml:1:2: a YAML document cannot start with ','");
+  EXPECT_HAS(case_error("\n, x"), "cases.yaml:2:1: a YAML document cannot start with ','");
+}
