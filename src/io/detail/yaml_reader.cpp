@@ -377,13 +377,20 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
     throw InvalidInput(offset_location(text, bad, file), "",
                        "the file is not UTF-8 text (byte " + std::to_string(bad) +
                            "); save it as UTF-8");
-  // yaml-cpp 0.7 never returns from a text whose first character (after
-  // blanks) is ',' (found by fuzz/fuzz_drive); no YAML document can start
-  // with that indicator, so it is refused here.
-  const std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == ',')
-    throw InvalidInput(offset_location(text, first, file), "",
-                       "a YAML document cannot start with ','");
+  // yaml-cpp 0.7 never returns from a text with a line whose first
+  // character (after blanks) is ',' outside a flow collection (found by
+  // fuzz/fuzz_drive and fuzz_case_table); such a line is refused, inside
+  // a flow list too (write the ',' at the end of the line before).
+  for (std::size_t line = 0; line < text.size();) {
+    const std::size_t first = text.find_first_not_of(" \t\r", line);
+    if (first == std::string::npos) break;
+    if (text[first] == ',')
+      throw InvalidInput(offset_location(text, first, file), "",
+                         "a line cannot start with ',' (write it at the end of the line before)");
+    const std::size_t eol = text.find('\n', first);
+    if (eol == std::string::npos) break;
+    line = eol + 1;
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

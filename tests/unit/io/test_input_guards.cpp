@@ -184,9 +184,9 @@ TEST(InputGuards, PipelineRefusesTooFineMeshBeforeTheDynamics) {
   EXPECT_HAS(m, "on the 17 x 13 mm section, allowed <= 2e+06 (element_size >= 0.0148661 mm)");
 }
 
-// yaml-cpp 0.7 loops forever on a text starting with ',' (a fuzzing
-// finding); the reader refuses it with its place.
-TEST(InputGuards, TextStartingWithACommaIsRefusedNotHung) {
-  EXPECT_HAS(drive_error(" ,"), "drive.yaml:1:2: a YAML document cannot start with ','");
-  EXPECT_HAS(case_error("\n, x"), "cases.yaml:2:1: a YAML document cannot start with ','");
+// yaml-cpp 0.7 loops forever on a line starting with ',' (fuzzing
+// findings); the reader refuses it with its place.
+TEST(InputGuards, LineStartingWithACommaIsRefusedNotHung) {
+  EXPECT_HAS(drive_error(" ,"), "drive.yaml:1:2: a line cannot start with ','");
+  EXPECT_HAS(case_error("# a\n, x\n"), "cases.yaml:2:1: a line cannot start with ','");
 }
