@@ -73,6 +73,7 @@ struct Cancelled : Error {
 CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progress& progress,
                     const StageProgress& stage_progress, const StopRequested& stop) {
   options.validate();
+  detail::check_mesh_size(c, options);
   CaseRecord r;
   r.id = c.id;
   r.options = options;
@@ -154,6 +155,7 @@ std::vector<CaseRecord> run_table(const CaseTable& table, const PipelineOptions&
                                   const Progress& progress, const StageProgress& stage_progress,
                                   const CaseDone& case_done, const StopRequested& stop) {
   options.validate();
+  for (const auto& c : table.cases) detail::check_mesh_size(c, options);  // before any case runs
   require(jobs >= 1 && jobs <= 256, "jobs must be in [1, 256], got " + std::to_string(jobs));
   std::vector<CaseRecord> results(table.cases.size());
   std::atomic<std::size_t> next{0};
