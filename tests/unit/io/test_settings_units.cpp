@@ -14,7 +14,9 @@ using namespace vbelt;
 namespace {
 
 std::string settings_file(const std::string& life) {
-  const auto path = (std::filesystem::temp_directory_path() / "vbelt_settings_units.yaml").string();
+  // one file per test: ctest runs the tests of this file in parallel processes
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto path = (std::filesystem::temp_directory_path() / ("vbelt_settings_units_" + name + ".yaml")).string();
   std::ofstream(path) << "drive: x.yaml\nsettings:\n  life:\n" << life << "cases: []\n";
   return path;
 }
