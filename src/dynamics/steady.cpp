@@ -1098,7 +1098,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   LevelSolver solver(Lv, budget, options.progress, options.progress_interval);
   solver.set_ptc_scale();
   std::string route;  // how the state was reached, for the message
-  bool ok = newton(solver, std::min<long>(budget, 40));
+  bool ok = newton(solver, std::min<long>(budget, 150));  // 40 iterations, then chunks of 20 while each halves the residual
   std::string direct = ok ? accept() : solver.failure;
   if (ok && !direct.empty()) direct = "a non-physical state: " + direct;
   ok = ok && direct.empty();
