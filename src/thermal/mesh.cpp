@@ -210,9 +210,14 @@ double evaluate(const Mesh& mesh, const std::vector<double>& field, const PointL
   if (field.size() != mesh.nodes.size())
     throw InvalidInput("evaluate: the field has " + std::to_string(field.size()) + " values for " +
                        std::to_string(mesh.nodes.size()) + " nodes");
-  mesh.check_indices();
+  // Only the located triangle's nodes (evaluate runs once per time step;
+  // locate() has checked the whole mesh).
   const auto w = shape_weights(mesh, loc);
   const auto& t = mesh.triangles[loc.triangle];
+  for (int i = 0; i < mesh.nodes_per_triangle(); ++i)
+    if (t[i] < 0 || t[i] >= static_cast<int>(mesh.nodes.size()))
+      throw InvalidInput("mesh: triangle " + std::to_string(loc.triangle) + " names node " + std::to_string(t[i]) +
+                         ", the mesh has nodes [0, " + std::to_string(mesh.nodes.size()) + ")");
   double v = 0.0;
   for (int i = 0; i < mesh.nodes_per_triangle(); ++i) v += w[i] * field[t[i]];
   return v;

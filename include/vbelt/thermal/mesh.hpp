@@ -67,7 +67,7 @@ struct Mesh {
   /// naming the first problem.
   void validate() const;
   /// Only the node indices of triangles and boundary edges (cheap; area(),
-  /// boundary_length(), make_quadratic(), locate() and evaluate() call it).
+  /// boundary_length(), make_quadratic() and locate() call it; evaluate() checks the located triangle).
   void check_indices() const;
 };
 
