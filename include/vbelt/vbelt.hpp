@@ -23,6 +23,7 @@
 #include "vbelt/layout/layout.hpp"
 #include "vbelt/life/life.hpp"
 #include "vbelt/losses/loads.hpp"
+#include "vbelt/losses/loss_model.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/losses/power_losses.hpp"
 #include "vbelt/losses/quasi_static.hpp"

@@ -119,6 +119,16 @@ void bind_stage_results(py::module_& m) {
       .def_readonly("dynamics", &LossResult::dynamics, "DynamicsReport of the run (None for the other sources).")
       .def_readonly("belt_state", &LossResult::belt_state, "The belt at the end of the dynamics run (BeltState; empty otherwise).")
       .def_readonly("belt_state_pulleys", &LossResult::belt_state_pulleys, "Pulley names belt_state.contact_pulley indexes.")
+      .def_readonly("chain_hysteresis", &LossResult::chain_hysteresis,
+                    "The chain's cycle-counted hysteresis estimate [W] (diagnostic, no heat source).")
+      .def_readonly("state", &LossResult::state, "LossState the loss model is evaluated on.")
+      .def_readonly("mechanisms", &LossResult::mechanisms, "WrapLosses per pulley (route order).")
+      .def_readonly("belt_temperature", &LossResult::belt_temperature, "Belt temperature of the internal loss [K].")
+      .def_readonly("shift_factor", &LossResult::shift_factor, "WLF a_T at belt_temperature [-].")
+      .def_readonly("temperature_iterations", &LossResult::temperature_iterations,
+                    "Steady thermal solves of the loss-temperature fixed point.")
+      .def_readonly("temperature_change", &LossResult::temperature_change,
+                    "Last belt-temperature change of the fixed point [K].")
       .def_property_readonly("has_breakdown", &LossResult::has_breakdown, "True if the source gives the mechanisms.");
 
   py::class_<LoadResult>(m, "LoadResult", "The loads stage's result: equivalent thermal loads (docs/model/loads.md).")
@@ -185,6 +195,7 @@ void bind_pipeline(py::module_& m) {
       .def_readwrite("load_profile", &PipelineOptions::load_profile, "'physical' or 'paper' (docs/model/loads.md).")
       .def_readwrite("dynamics", &PipelineOptions::dynamics, "DynamicsOptions of the belt-chain model.")
       .def_readwrite("life", &PipelineOptions::life, "LifeOptions.")
+      .def_readwrite("loss_model", &PipelineOptions::loss_model, "LossModelOptions of the loss model.")
       .def("validate", &PipelineOptions::validate, "InvalidInputError naming the field, value and range.")
       .def("copy", [](const PipelineOptions& x) { return PipelineOptions(x); });
 
@@ -228,6 +239,10 @@ void bind_pipeline(py::module_& m) {
         return "CaseRecord(id='" + r.id + "', ok=" + (r.ok ? "True" : "False") +
                (r.ok ? ", T_steady_sensor=" + std::to_string(r.thermal.T_steady_sensor) + " K" : std::string()) + ")";
       });
+
+  m.def("reevaluate_losses", &reevaluate_losses, "case"_a, "layout"_a, "solved"_a, "model"_a, "belt_temperature"_a,
+        "Re-evaluate every loss mechanism of a solved case (solved = its LossResult) with other "
+        "LossModelOptions at belt temperature [K], no dynamics solve.");
 
   m.def("run_case",
         [](const Case& c, std::optional<PipelineOptions> o, std::optional<py::function> progress,

@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "vbelt/losses/loads.hpp"
+#include "vbelt/losses/loss_model.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/losses/power_losses.hpp"
 #include "vbelt/losses/quasi_static.hpp"
@@ -32,6 +33,64 @@ void init_losses(py::module_& m) {
            "External loss per pulley name [W] as a dict.");
 
   using namespace pybind11::literals;
+  py::class_<LossModelOptions> lmo(m, "LossModelOptions",
+                                   "Parameters of the loss model (settings.loss_model, docs/model/losses.md).");
+  def_kwargs_init<LossModelOptions>(lmo);
+  def_option_fields(lmo, loss_model_option_fields());
+  lmo.def("validate", &LossModelOptions::validate, "Raise InvalidInputError naming a bad field.")
+      .def("copy", [](const LossModelOptions& x) { return LossModelOptions(x); });
+
+  py::class_<WrapState> ws(m, "WrapState", "One pulley of a solved running state, as the loss model sees it.");
+  def_kwargs_init<WrapState>(ws);
+  ws.def_readwrite("name", &WrapState::name, "Pulley name.")
+      .def_readwrite("radius", &WrapState::radius, "Pitch radius [m].")
+      .def_readwrite("wrap_angle", &WrapState::wrap_angle, "Wrap angle [rad].")
+      .def_readwrite("groove_angle", &WrapState::groove_angle, "Included groove angle [rad]; 0: flat face.")
+      .def_readwrite("side", &WrapState::side, "+1 inner face, -1 back side.")
+      .def_readwrite("tension_in", &WrapState::tension_in, "Entry span tension [N].")
+      .def_readwrite("tension_out", &WrapState::tension_out, "Exit span tension [N].")
+      .def_readwrite("friction", &WrapState::friction, "Creep-arc friction of the mechanics [W].")
+      .def_readwrite("contact_damping", &WrapState::contact_damping, "Contact damper loss of the mechanics [W].");
+
+  py::class_<LossState> ls(m, "LossState", "The solved running state the loss model is evaluated on.");
+  def_kwargs_init<LossState>(ls);
+  ls.def_readwrite("wraps", &LossState::wraps, "WrapState per pulley (route order).")
+      .def_readwrite("span_length", &LossState::span_length, "Span lengths [m]; span k runs from pulley k to k+1.")
+      .def_readwrite("belt_speed", &LossState::belt_speed, "Belt speed [m/s].")
+      .def_readwrite("axial_stiffness", &LossState::axial_stiffness, "EA [N].")
+      .def_readwrite("bending_stiffness", &LossState::bending_stiffness, "EI [N m^2].")
+      .def_readwrite("linear_density", &LossState::linear_density, "Linear density [kg/m].");
+
+  py::class_<WrapLosses>(m, "WrapLosses", "External loss mechanisms of one pulley [W].")
+      .def_readonly("creep", &WrapLosses::creep, "Chain friction + radial-compliance creep [W].")
+      .def_readonly("creep_radial", &WrapLosses::creep_radial, "The radial-compliance creep term [W].")
+      .def_readonly("seating", &WrapLosses::seating, "Radial sliding at seating and unseating [W].")
+      .def_readonly("flank", &WrapLosses::flank, "Tangential flank micro-slip at entry and exit [W].")
+      .def("total", &WrapLosses::total, "Sum of the mechanisms [W].");
+
+  py::class_<BendingCycle>(m, "BendingCycle", "One bending cycle per revolution.")
+      .def_readonly("pulleys", &BendingCycle::pulleys, "Wrap indices it spans.")
+      .def_readonly("range", &BendingCycle::range, "Curvature range [1/m].")
+      .def_readonly("frequency", &BendingCycle::frequency, "Strain frequency [Hz].")
+      .def_readonly("loss_factor", &BendingCycle::loss_factor, "tan(delta) at its frequency [-].")
+      .def_readonly("power", &BendingCycle::power, "[W].");
+
+  py::class_<LossEvaluation>(m, "LossEvaluation", "Every mechanism of a LossState.")
+      .def_readonly("wraps", &LossEvaluation::wraps, "WrapLosses per pulley.")
+      .def_readonly("cycles", &LossEvaluation::cycles, "BendingCycle list.")
+      .def_readonly("bending_hysteresis", &LossEvaluation::bending_hysteresis, "[W].")
+      .def_readonly("tension_hysteresis", &LossEvaluation::tension_hysteresis, "[W].")
+      .def_readonly("shift_factor", &LossEvaluation::shift_factor, "WLF a_T [-].")
+      .def_readonly("belt_temperature", &LossEvaluation::belt_temperature, "[K].")
+      .def("internal", &LossEvaluation::internal, "Bending + tension hysteresis [W].");
+
+  m.def("shift_factor", &shift_factor, "temperature"_a, "options"_a,
+        "WLF shift factor a_T at temperature [K] (1 at the reference temperature).");
+  m.def("loss_factor", &loss_factor, "frequency"_a, "temperature"_a, "options"_a,
+        "tan(delta) at strain frequency [Hz] and temperature [K].");
+  m.def("evaluate_losses", &evaluate_losses, "state"_a, "options"_a, "belt_temperature"_a,
+        "Every loss mechanism of a solved running state at belt temperature [K].");
+
   py::class_<ConvectionPolynomial> cp(m, "ConvectionPolynomial",
                                       "Eq. 4: h = k1 V^4 + k2 V^3 + k3 V^2 + k4 V + k5, h [W/(m^2 K)], V [m/s].");
   def_kwargs_init<ConvectionPolynomial>(cp);

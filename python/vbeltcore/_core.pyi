@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossResult', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -1364,6 +1364,357 @@ class PowerLosses:
     @source.setter
     def source(self, arg0: str) -> None:
         ...
+class LossModelOptions:
+    """
+    Parameters of the loss model (settings.loss_model, docs/model/losses.md).
+    """
+    @staticmethod
+    def _field_info() -> list:
+        """
+        One dict per option field: attribute, key, group, member, kind, unit, allowed, default, help.
+        """
+    @staticmethod
+    def _fields() -> tuple:
+        """
+        Attribute names of the option fields, in table order.
+        """
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def copy(self) -> LossModelOptions:
+        ...
+    def validate(self) -> None:
+        """
+        Raise InvalidInputError naming a bad field.
+        """
+    @property
+    def flank_height(self) -> float:
+        """
+        Flank contact height h_c [m]; allowed [0, 0.05] m, default 0.009 m.
+        """
+    @flank_height.setter
+    def flank_height(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def flank_slip_coefficient(self) -> float:
+        """
+        Flank micro-slip coefficient c_f = mu chi_1 (friction x ramp fraction in contact) [-]; allowed [0, 1], default 0.15.
+        """
+    @flank_slip_coefficient.setter
+    def flank_slip_coefficient(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loss_factor(self) -> float:
+        """
+        Rubber loss factor tan(delta) at reference_frequency and reference_temperature [-]; allowed [0, 2], default 0.4.
+        """
+    @loss_factor.setter
+    def loss_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loss_factor_exponent(self) -> float:
+        """
+        Frequency exponent n of tan(delta) ~ f^n [-]; allowed [0, 1], default 0.1.
+        """
+    @loss_factor_exponent.setter
+    def loss_factor_exponent(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_temperature_iterations(self) -> int:
+        """
+        Loss-temperature fixed point: most steady thermal solves; allowed [1, 100], default 20.
+        """
+    @max_temperature_iterations.setter
+    def max_temperature_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def radial_stiffness(self) -> float:
+        """
+        Radial (seating) stiffness k_r of the belt in the groove, per belt length [N/m^2]; allowed [100000, 1e+10] N/m^2, default 5e+07 N/m^2.
+        """
+    @radial_stiffness.setter
+    def radial_stiffness(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reference_frequency(self) -> float:
+        """
+        Frequency f_ref of the reference loss factor [Hz]; allowed (0, 10000] Hz, default 10 Hz.
+        """
+    @reference_frequency.setter
+    def reference_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reference_temperature(self) -> float:
+        """
+        Temperature T_ref of the reference loss factor (WLF shift factor 1) [K]; allowed [200, 500] K, default 313.15 K.
+        """
+    @reference_temperature.setter
+    def reference_temperature(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seating_friction(self) -> float:
+        """
+        Flank friction mu_s of the radial sliding at seating and unseating [-]; allowed [0, 1], default 0.3.
+        """
+    @seating_friction.setter
+    def seating_friction(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def temperature_tolerance(self) -> float:
+        """
+        Loss-temperature fixed point: belt temperature change that ends it (K only) [K]; allowed (0, 10] K, default 0.01 K.
+        """
+    @temperature_tolerance.setter
+    def temperature_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wlf_c1(self) -> float:
+        """
+        WLF constant C1 at T_ref (0: no temperature shift) [-]; allowed [0, 50], default 6.84.
+        """
+    @wlf_c1.setter
+    def wlf_c1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wlf_c2(self) -> float:
+        """
+        WLF constant C2 at T_ref (a difference: K only) [K]; allowed (0, 1000] K, default 131.6 K.
+        """
+    @wlf_c2.setter
+    def wlf_c2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class WrapState:
+    """
+    One pulley of a solved running state, as the loss model sees it.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    @property
+    def contact_damping(self) -> float:
+        """
+        Contact damper loss of the mechanics [W].
+        """
+    @contact_damping.setter
+    def contact_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def friction(self) -> float:
+        """
+        Creep-arc friction of the mechanics [W].
+        """
+    @friction.setter
+    def friction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def groove_angle(self) -> float:
+        """
+        Included groove angle [rad]; 0: flat face.
+        """
+    @groove_angle.setter
+    def groove_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        Pulley name.
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        Pitch radius [m].
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def side(self) -> int:
+        """
+        +1 inner face, -1 back side.
+        """
+    @side.setter
+    def side(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tension_in(self) -> float:
+        """
+        Entry span tension [N].
+        """
+    @tension_in.setter
+    def tension_in(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tension_out(self) -> float:
+        """
+        Exit span tension [N].
+        """
+    @tension_out.setter
+    def tension_out(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wrap_angle(self) -> float:
+        """
+        Wrap angle [rad].
+        """
+    @wrap_angle.setter
+    def wrap_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LossState:
+    """
+    The solved running state the loss model is evaluated on.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    @property
+    def axial_stiffness(self) -> float:
+        """
+        EA [N].
+        """
+    @axial_stiffness.setter
+    def axial_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def belt_speed(self) -> float:
+        """
+        Belt speed [m/s].
+        """
+    @belt_speed.setter
+    def belt_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bending_stiffness(self) -> float:
+        """
+        EI [N m^2].
+        """
+    @bending_stiffness.setter
+    def bending_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def linear_density(self) -> float:
+        """
+        Linear density [kg/m].
+        """
+    @linear_density.setter
+    def linear_density(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def span_length(self) -> list[float]:
+        """
+        Span lengths [m]; span k runs from pulley k to k+1.
+        """
+    @span_length.setter
+    def span_length(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def wraps(self) -> list[WrapState]:
+        """
+        WrapState per pulley (route order).
+        """
+    @wraps.setter
+    def wraps(self, arg0: collections.abc.Sequence[WrapState]) -> None:
+        ...
+class WrapLosses:
+    """
+    External loss mechanisms of one pulley [W].
+    """
+    def total(self) -> float:
+        """
+        Sum of the mechanisms [W].
+        """
+    @property
+    def creep(self) -> float:
+        """
+        Chain friction + radial-compliance creep [W].
+        """
+    @property
+    def creep_radial(self) -> float:
+        """
+        The radial-compliance creep term [W].
+        """
+    @property
+    def flank(self) -> float:
+        """
+        Tangential flank micro-slip at entry and exit [W].
+        """
+    @property
+    def seating(self) -> float:
+        """
+        Radial sliding at seating and unseating [W].
+        """
+class BendingCycle:
+    """
+    One bending cycle per revolution.
+    """
+    @property
+    def frequency(self) -> float:
+        """
+        Strain frequency [Hz].
+        """
+    @property
+    def loss_factor(self) -> float:
+        """
+        tan(delta) at its frequency [-].
+        """
+    @property
+    def power(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def pulleys(self) -> list[int]:
+        """
+        Wrap indices it spans.
+        """
+    @property
+    def range(self) -> float:
+        """
+        Curvature range [1/m].
+        """
+class LossEvaluation:
+    """
+    Every mechanism of a LossState.
+    """
+    def internal(self) -> float:
+        """
+        Bending + tension hysteresis [W].
+        """
+    @property
+    def belt_temperature(self) -> float:
+        """
+        [K].
+        """
+    @property
+    def bending_hysteresis(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def cycles(self) -> list[BendingCycle]:
+        """
+        BendingCycle list.
+        """
+    @property
+    def shift_factor(self) -> float:
+        """
+        WLF a_T [-].
+        """
+    @property
+    def tension_hysteresis(self) -> float:
+        """
+        [W].
+        """
+    @property
+    def wraps(self) -> list[WrapLosses]:
+        """
+        WrapLosses per pulley.
+        """
 class ConvectionPolynomial:
     """
     Eq. 4: h = k1 V^4 + k2 V^3 + k3 V^2 + k4 V + k5, h [W/(m^2 K)], V [m/s].
@@ -4814,6 +5165,14 @@ class PipelineOptions:
     def load_profile(self, arg0: str) -> None:
         ...
     @property
+    def loss_model(self) -> LossModelOptions:
+        """
+        LossModelOptions of the loss model.
+        """
+    @loss_model.setter
+    def loss_model(self, arg0: LossModelOptions) -> None:
+        ...
+    @property
     def loss_source(self) -> LossSource:
         """
         LossSource.
@@ -4973,6 +5332,11 @@ class LossResult(PowerLosses):
         Pulley names belt_state.contact_pulley indexes.
         """
     @property
+    def belt_temperature(self) -> float:
+        """
+        Belt temperature of the internal loss [K].
+        """
+    @property
     def bending_damping(self) -> float:
         """
         Belt bending damper [W].
@@ -4981,6 +5345,11 @@ class LossResult(PowerLosses):
     def bending_hysteresis(self) -> float:
         """
         Hysteresis model, curvature cycles [W].
+        """
+    @property
+    def chain_hysteresis(self) -> float:
+        """
+        The chain's cycle-counted hysteresis estimate [W] (diagnostic, no heat source).
         """
     @property
     def contact_damping(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -5013,6 +5382,11 @@ class LossResult(PowerLosses):
         Driving power [W] (dynamics).
         """
     @property
+    def mechanisms(self) -> list[WrapLosses]:
+        """
+        WrapLosses per pulley (route order).
+        """
+    @property
     def output_power(self) -> float:
         """
         Sum of the load powers [W] (dynamics).
@@ -5021,6 +5395,26 @@ class LossResult(PowerLosses):
     def report(self) -> str:
         """
         Status, revolutions, steps and energy residual (dynamics source).
+        """
+    @property
+    def shift_factor(self) -> float:
+        """
+        WLF a_T at belt_temperature [-].
+        """
+    @property
+    def state(self) -> LossState:
+        """
+        LossState the loss model is evaluated on.
+        """
+    @property
+    def temperature_change(self) -> float:
+        """
+        Last belt-temperature change of the fixed point [K].
+        """
+    @property
+    def temperature_iterations(self) -> int:
+        """
+        Steady thermal solves of the loss-temperature fixed point.
         """
     @property
     def tension_hysteresis(self) -> float:
@@ -5295,6 +5689,10 @@ def evaluate(mesh: Mesh, field: typing.Annotated[numpy.typing.ArrayLike, numpy.f
     """
     Interpolate a nodal field at point(s) (2,) or (k, 2) [m] (P1/P2 shape functions); NaN outside.
     """
+def evaluate_losses(state: LossState, options: LossModelOptions, belt_temperature: typing.SupportsFloat | typing.SupportsIndex) -> LossEvaluation:
+    """
+    Every loss mechanism of a solved running state at belt temperature [K].
+    """
 def fig1_layers(belt: Belt) -> BeltLayerList:
     """
     The four layers of the paper's Fig. 1 for the belt's section height, with its uniform material.
@@ -5339,6 +5737,10 @@ def load_paper_reference(path: os.PathLike | str | bytes) -> PaperReference:
     """
     Read data/paper_reference.yaml (InvalidInputError with file:line).
     """
+def loss_factor(frequency: typing.SupportsFloat | typing.SupportsIndex, temperature: typing.SupportsFloat | typing.SupportsIndex, options: LossModelOptions) -> float:
+    """
+    tan(delta) at strain frequency [Hz] and temperature [K].
+    """
 def make_heat_loads(loads: EquivalentLoads, ambient_temperature: typing.SupportsFloat | typing.SupportsIndex, options: BeltLoadOptions = ...) -> HeatLoads:
     """
     HeatLoads of the section for EquivalentLoads with air at ambient_temperature [K].
@@ -5379,6 +5781,10 @@ def read_settings(case_file: os.PathLike | str | bytes, base: PipelineOptions = 
     """
     PipelineOptions from the `settings:` of a case-table file; fields not given keep `base`'s values.
     """
+def reevaluate_losses(case: Case, layout: LayoutResult, solved: LossResult, model: LossModelOptions, belt_temperature: typing.SupportsFloat | typing.SupportsIndex) -> LossResult:
+    """
+    Re-evaluate every loss mechanism of a solved case (solved = its LossResult) with other LossModelOptions at belt temperature [K], no dynamics solve.
+    """
 def run_case(case: Case, options: PipelineOptions | None = None, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> CaseRecord:
     """
     Run one case: layout, losses, loads, transient + steady FEM, life. Without `options` the `settings:` of the case table the case was loaded from are used (Case.settings; defaults if it has none), as belt_sim does. Case failures are reported in the result (ok, error); invalid options raise InvalidInputError. progress(case_id, stage, seconds) at each stage's end; stage_progress(case_id, ProgressInfo, seconds) inside the dynamics and thermal stages (at most once per options.progress_interval).
@@ -5410,6 +5816,10 @@ def section_geometry(section: BeltSection) -> SectionGeometry:
 def section_load_geometry(section: BeltSection, belt_length: typing.SupportsFloat | typing.SupportsIndex) -> LoadGeometry:
     """
     LoadGeometry of a section (area, flank length, perimeter) with belt length [m].
+    """
+def shift_factor(temperature: typing.SupportsFloat | typing.SupportsIndex, options: LossModelOptions) -> float:
+    """
+    WLF shift factor a_T at temperature [K] (1 at the reference temperature).
     """
 @typing.overload
 def simulate(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:

@@ -63,6 +63,34 @@ CaseInputs case_inputs(const Case& c) {
 
 namespace {
 
+// The loss ↔ temperature fixed point (docs/model/losses.md): the internal
+// loss depends on the belt temperature through the loss factor's shift
+// factor; starting from the losses at ambient, re-evaluate the losses at the
+// steady mean belt temperature under the current losses until that
+// temperature changes by less than settings.loss_model.temperature_tolerance.
+void loss_temperature_fixed_point(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
+                                  const thermal::Mesh& mesh, LossResult& losses, LoadResult& loads) {
+  if (losses.state.empty()) return;  // given losses: no temperature dependence
+  const auto& m = o.loss_model;
+  double T = losses.belt_temperature, change = std::nan("");
+  int it = 0;
+  while (it < m.max_temperature_iterations) {
+    ++it;
+    const double Tn = detail::steady_mean_temperature(c, lay, o, losses, loads, mesh);
+    change = std::abs(Tn - T);
+    T = Tn;
+    losses = reevaluate_losses(c, lay, losses, m, T);
+    loads = detail::compute_loads(c, lay, o, losses, mesh);
+    if (change <= m.temperature_tolerance) break;
+  }
+  losses.temperature_iterations = it;
+  losses.temperature_change = change;
+  if (!(change <= m.temperature_tolerance))
+    throw SolverError("the loss-temperature fixed point did not converge in " + std::to_string(it) +
+                          " iterations (last change " + std::to_string(change) + " K)",
+                      0.0, "more settings.loss_model.max_temperature_iterations");
+}
+
 /// Thrown inside a case when a stop is requested.
 struct Cancelled : Error {
   Cancelled() : Error("cancelled (stop requested)") {}
@@ -114,6 +142,7 @@ CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progres
     t0 = Clock::now();
     auto mesh = detail::section_mesh(c, options);
     r.loads = detail::compute_loads(c, lay, options, losses, *mesh);
+    loss_temperature_fixed_point(c, lay, options, *mesh, r.losses, r.loads);
     const LoadResult& loads = r.loads;
     mark(stage, t0);
 
@@ -266,6 +295,7 @@ nlohmann::json settings_json(const PipelineOptions& o) {
   nlohmann::json j = fields_json(o, pipeline_option_fields());
   j["dynamics"] = fields_json(o.dynamics, dynamics::dynamics_option_fields());
   j["life"] = fields_json(o.life, life::life_option_fields());
+  j["loss_model"] = fields_json(o.loss_model, losses::loss_model_option_fields());
   return j;
 }
 
@@ -277,7 +307,14 @@ std::vector<std::string> summary_header(const CaseTable& table) {
   h.push_back("tension_N");
   h.push_back("tensioner_angle_deg");
   for (const auto& n : pulley_names(table)) h.push_back("P_ext_" + n + "_W");
-  for (const char* k : {"P_ext_total_W", "P_int_W", "alpha", "belt_speed_m_s", "Pf_bar_W_m2", "Ph_bar_W_m3",
+  h.push_back("P_ext_total_W");
+  h.push_back("P_int_W");
+  for (const auto& n : pulley_names(table))
+    for (const char* m : {"creep", "seating", "flank"}) h.push_back("P_ext_" + n + "_" + m + "_W");
+  for (const char* k : {"P_int_bending_W", "P_int_tension_W", "T_loss_C", "loss_temperature_iterations",
+                        "loss_temperature_change_K"})
+    h.push_back(k);
+  for (const char* k : {"alpha", "belt_speed_m_s", "Pf_bar_W_m2", "Ph_bar_W_m3",
                         "h_b_W_m2K", "T_steady_C", "T_hotspot_C", "T_mean_steady_C", "T_steady_lumped_C", "t_steady_s",
                         "T_max_transient_C", "coupling_dT_early_C", "life_factor", "consumed_life_transient"})
     h.push_back(k);
@@ -308,7 +345,24 @@ std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable
     }
     const ThermalResult& t = r.thermal;
     const LoadResult& l = r.loads;
-    for (double v : {r.losses.external_total(), r.losses.internal, l.alpha, l.belt_speed, l.Pf_bar, l.Ph_bar, l.h_b,
+    row.emplace_back(r.losses.external_total());
+    row.emplace_back(r.losses.internal);
+    // The loss model's columns; empty for given losses (no mechanisms).
+    const bool model = !r.losses.state.empty();
+    const auto value = [model](double v) { return model ? SummaryValue{v} : SummaryValue{}; };
+    for (const auto& n : pulley_names(table)) {
+      const losses::WrapLosses* w = nullptr;
+      for (std::size_t i = 0; i < r.losses.mechanisms.size() && i < r.losses.pulley_names.size(); ++i)
+        if (r.losses.pulley_names[i] == n) w = &r.losses.mechanisms[i];
+      for (double v : {w ? w->creep : std::nan(""), w ? w->seating : std::nan(""), w ? w->flank : std::nan("")})
+        row.push_back(value(v));
+    }
+    row.push_back(value(r.losses.bending_hysteresis));
+    row.push_back(value(r.losses.tension_hysteresis));
+    row.push_back(value(C(r.losses.belt_temperature)));
+    row.emplace_back(static_cast<double>(r.losses.temperature_iterations));
+    row.push_back(value(r.losses.temperature_change));
+    for (double v : {l.alpha, l.belt_speed, l.Pf_bar, l.Ph_bar, l.h_b,
                      C(t.T_steady_sensor), C(t.T_steady_hotspot), C(t.T_steady_mean), C(t.T_steady_lumped()),
                      t.t_steady, C(t.T_max_transient), t.coupling_dT_early, r.life.life_factor,
                      r.life.consumed_transient})
@@ -383,10 +437,32 @@ void write_case_files(const std::string& cdir, const CaseRecord& r) {
   }
   io::write_columns_csv(cdir + "/temperature.csv", header, cols);
   io::CsvTable lt;
-  lt.header = {"source", "kind", "pulley", "power_W"};
-  for (std::size_t i = 0; i < r.losses.pulley_names.size(); ++i)
-    lt.add_row({r.losses.source, "external", r.losses.pulley_names[i], io::number(r.losses.external[i])});
-  lt.add_row({r.losses.source, "internal", "", io::number(r.losses.internal)});
+  // One row per total and per mechanism; heat_source says whether it is
+  // part of the heat handed to the thermal side (docs/model/losses.md).
+  lt.header = {"source", "kind", "pulley", "mechanism", "power_W", "heat_source"};
+  const LossResult& ls = r.losses;
+  for (std::size_t i = 0; i < ls.pulley_names.size(); ++i) {
+    const std::string& name = ls.pulley_names[i];
+    lt.add_row({ls.source, "external", name, "total", io::number(ls.external[i]), "1"});
+    if (i < ls.mechanisms.size()) {
+      const auto& w = ls.mechanisms[i];
+      lt.add_row({ls.source, "external", name, "creep", io::number(w.creep), "1"});
+      lt.add_row({ls.source, "external", name, "creep_radial", io::number(w.creep_radial), "1"});
+      lt.add_row({ls.source, "external", name, "seating", io::number(w.seating), "1"});
+      lt.add_row({ls.source, "external", name, "flank", io::number(w.flank), "1"});
+    }
+    if (i < ls.friction.size()) lt.add_row({ls.source, "external", name, "chain_friction", io::number(ls.friction[i]), "1"});
+    if (i < ls.contact_damping.size())
+      lt.add_row({ls.source, "external", name, "chain_contact_damping", io::number(ls.contact_damping[i]), "0"});
+  }
+  lt.add_row({ls.source, "internal", "", "total", io::number(ls.internal), "1"});
+  if (ls.has_breakdown()) {
+    lt.add_row({ls.source, "internal", "", "bending_hysteresis", io::number(ls.bending_hysteresis), "1"});
+    lt.add_row({ls.source, "internal", "", "tension_hysteresis", io::number(ls.tension_hysteresis), "1"});
+    lt.add_row({ls.source, "internal", "", "chain_axial_damping", io::number(ls.axial_damping), "0"});
+    lt.add_row({ls.source, "internal", "", "chain_bending_damping", io::number(ls.bending_damping), "0"});
+    lt.add_row({ls.source, "internal", "", "chain_hysteresis", io::number(ls.chain_hysteresis), "0"});
+  }
   io::write_file_atomic(cdir + "/losses.csv", lt.str());
   if (const auto& b = r.losses.belt_state; !b.x.empty()) {
     io::CsvTable bt;

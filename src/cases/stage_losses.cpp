@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "detail/stages.hpp"
+#include "vbelt/core/error.hpp"
 #include "vbelt/losses/quasi_static.hpp"
 
 namespace vbelt::cases::detail {
@@ -36,8 +37,8 @@ LossResult quasi_static_losses(const Case& c, const LayoutResult& lay) {
   l.friction = q.losses.external;
   l.contact_damping.assign(q.losses.external.size(), 0.0);
   l.axial_damping = l.bending_damping = 0.0;
-  l.bending_hysteresis = q.bending_hysteresis_loss;
-  l.tension_hysteresis = q.tension_hysteresis_loss;
+  l.chain_hysteresis = q.bending_hysteresis_loss + q.tension_hysteresis_loss;
+  l.state = loss_state(c.drive, lay.rest_layout, q.span_tension, l.friction, l.contact_damping, q.belt_speed);
   return l;
 }
 
@@ -63,7 +64,9 @@ std::string dynamics_report(const dynamics::DynamicsResult& result, dynamics::Dy
 LossResult compute_losses(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                           const ProgressCallback& progress) {
   if (o.loss_source == LossSource::Given) return given_losses(c);
-  if (o.loss_source == LossSource::QuasiStatic) return quasi_static_losses(c, lay);
+  const double T0 = c.drive.ambient.temperature;  // the fixed point starts at ambient
+  if (o.loss_source == LossSource::QuasiStatic)
+    return reevaluate_losses(c, lay, quasi_static_losses(c, lay), o.loss_model, T0);
   dynamics::DynamicsOptions dyn = o.dynamics;
   if (progress) {
     dyn.progress = progress;
@@ -84,13 +87,13 @@ LossResult compute_losses(const Case& c, const LayoutResult& lay, const Pipeline
   }
   l.axial_damping = a.axial_damper_loss;
   l.bending_damping = a.bending_damper_loss;
-  l.bending_hysteresis = a.bending_hysteresis_loss;
-  l.tension_hysteresis = a.tension_hysteresis_loss;
+  l.chain_hysteresis = a.bending_hysteresis_loss + a.tension_hysteresis_loss;
   l.arm_loss = a.arm_loss;
   l.input_power = a.input_power;
   l.output_power = a.output_power();
   l.energy_residual = a.energy_residual;
-  return l;
+  l.state = loss_state(c.drive, lay.installed_layout, a.span_tension, l.friction, l.contact_damping, result.belt_speed);
+  return reevaluate_losses(c, lay, l, o.loss_model, T0);
 }
 
 void check_settled(const LossResult& l) {
@@ -100,3 +103,61 @@ void check_settled(const LossResult& l) {
 }
 
 }  // namespace vbelt::cases::detail
+
+namespace vbelt::cases {
+
+// The running state the loss model needs, from the solved span tensions
+// (span k runs from pulley k to k + 1, total tensions [N]) on `layout`.
+losses::LossState loss_state(const Drive& drive, const layout::Layout& layout, const std::vector<double>& span_tension,
+                             const std::vector<double>& friction, const std::vector<double>& contact_damping,
+                             double belt_speed) {
+  const std::size_t n = drive.pulleys.size();
+  require(span_tension.size() == n && layout.path.wraps.size() == n && layout.path.spans.size() == n,
+          "losses: the solved state has " + std::to_string(span_tension.size()) + " span tensions for " +
+              std::to_string(n) + " pulleys");
+  losses::LossState s;
+  const Belt& b = drive.belt;
+  s.belt_speed = belt_speed;
+  s.axial_stiffness = b.axial_stiffness;
+  s.bending_stiffness = b.bending_stiffness;
+  s.linear_density = b.linear_density;
+  s.span_length.assign(n, 0.0);
+  for (const auto& sp : layout.path.spans) s.span_length.at(sp.from) = sp.length;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Pulley& p = drive.pulleys[j];
+    losses::WrapState w;
+    w.name = p.name;
+    w.radius = p.radius;
+    w.wrap_angle = layout.path.wraps[j].angle;
+    w.groove_angle = p.groove == GrooveType::V ? p.groove_angle : 0.0;
+    w.side = p.side == WrapSide::Inner ? 1 : -1;
+    w.tension_in = span_tension[(j + n - 1) % n];
+    w.tension_out = span_tension[j];
+    w.friction = j < friction.size() ? friction[j] : 0.0;
+    w.contact_damping = j < contact_damping.size() ? contact_damping[j] : 0.0;
+    s.wraps.push_back(w);
+  }
+  return s;
+}
+
+LossResult reevaluate_losses(const Case& c, const LayoutResult&, const LossResult& solved,
+                             const losses::LossModelOptions& model, double belt_temperature) {
+  if (solved.state.empty()) return solved;
+  LossResult l = solved;
+  const auto e = losses::evaluate_losses(l.state, model, belt_temperature);
+  l.mechanisms = e.wraps;
+  l.pulley_names.clear();
+  l.external.clear();
+  for (std::size_t j = 0; j < e.wraps.size(); ++j) {
+    l.pulley_names.push_back(j < c.drive.pulleys.size() ? c.drive.pulleys[j].name : l.state.wraps[j].name);
+    l.external.push_back(e.wraps[j].total());
+  }
+  l.bending_hysteresis = e.bending_hysteresis;
+  l.tension_hysteresis = e.tension_hysteresis;
+  l.internal = e.internal();
+  l.belt_temperature = belt_temperature;
+  l.shift_factor = e.shift_factor;
+  return l;
+}
+
+}  // namespace vbelt::cases

@@ -267,16 +267,13 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
 
 }  // namespace
 
-ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const PipelineOptions& o,
-                                  const losses::PowerLosses& power, const LoadResult& load,
-                                  std::shared_ptr<const thermal::Mesh> mesh_ptr, const ProgressCallback& progress) {
-  const thermal::Mesh& mesh = *mesh_ptr;
-  const double Ta = c.drive.ambient.temperature;
-  const auto loads = section_loads(mesh, load, Ta);
-  const layout::Layout& lay = st.rest_layout;
-  const double L = lay.length();
+namespace {
 
-  // Lumped pulleys (docs/model/thermal.md#pulley-thermal-coupling).
+// Lumped pulleys (docs/model/thermal.md#pulley-thermal-coupling).
+std::vector<PulleyLump> pulley_lumps(const Case& c, const layout::Layout& lay, const PipelineOptions& o,
+                                     const losses::PowerLosses& power, const LoadResult& load) {
+  const double Ta = c.drive.ambient.temperature;
+  const double L = lay.length();
   const PulleyMaterial& steel = c.drive.pulley_material;
   std::vector<PulleyLump> pulleys;
   for (std::size_t j = 0; j < c.drive.pulleys.size(); ++j) {
@@ -292,6 +289,31 @@ ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const P
     q.T = Ta;
     pulleys.push_back(q);
   }
+  return pulleys;
+}
+
+}  // namespace
+
+double steady_mean_temperature(const Case& c, const LayoutResult& st, const PipelineOptions& o,
+                               const losses::PowerLosses& power, const LoadResult& load, const thermal::Mesh& mesh) {
+  const double Ta = c.drive.ambient.temperature;
+  const layout::Layout& lay = st.rest_layout;
+  std::vector<PulleyLump> pulleys;
+  if (o.pulley_coupling) pulleys = pulley_lumps(c, lay, o, power, load);
+  CoupledSection sec(mesh, section_loads(mesh, load, Ta), std::move(pulleys),
+                     o.pulley_coupling ? o.contact_conductance : 0.0, lay.length(), Ta, o.time_step);
+  return sec.mean(sec.steady());
+}
+
+ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const PipelineOptions& o,
+                                  const losses::PowerLosses& power, const LoadResult& load,
+                                  std::shared_ptr<const thermal::Mesh> mesh_ptr, const ProgressCallback& progress) {
+  const thermal::Mesh& mesh = *mesh_ptr;
+  const double Ta = c.drive.ambient.temperature;
+  const auto loads = section_loads(mesh, load, Ta);
+  const layout::Layout& lay = st.rest_layout;
+  const double L = lay.length();
+  const std::vector<PulleyLump> pulleys = pulley_lumps(c, lay, o, power, load);
 
   ThermalResult r;
   r.ambient = Ta;

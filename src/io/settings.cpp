@@ -77,6 +77,7 @@ void PipelineOptions::validate() const {
                        format_number(steps) + " thermal steps, allowed <= " + format_number(limits::max_thermal_steps) +
                        " (time_step >= " + format_number(run / limits::max_thermal_steps) + " s)");
   life.validate();
+  loss_model.validate();
 }
 
 namespace {
@@ -111,6 +112,7 @@ std::vector<SettingInfo> settings_info() {
   add_info(out, pipeline_option_fields(), "");
   add_info(out, dynamics::dynamics_option_fields(), "dynamics");
   add_info(out, life::life_option_fields(), "life");
+  add_info(out, losses::loss_model_option_fields(), "loss_model");
   return out;
 }
 
@@ -216,6 +218,11 @@ SourceLocation read_all_fields(const YAML::Node& settings, const std::string& ca
   if (auto l = r.opt_node("life")) {
     MapReader lr(*l, case_file, "settings.life");
     read_fields(lr, life::life_option_fields(), o.life);
+    lr.finish();
+  }
+  if (auto l = r.opt_node("loss_model")) {
+    MapReader lr(*l, case_file, "settings.loss_model");
+    read_fields(lr, losses::loss_model_option_fields(), o.loss_model);
     lr.finish();
   }
   r.finish();

@@ -36,10 +36,12 @@ def test_parameter_study(tmp_path, case):
     assert len(lines) == 1 + 2 * 4
     rows = [line.split(",") for line in lines[1:]]
     ambient = [(float(r[1]), float(r[5])) for r in rows if r[0] == "ambient_C"]
-    # Steady temperature rises with the ambient temperature, about one for one.
+    # Steady temperature rises with the ambient temperature, less than one for one: the warmer
+    # rubber's loss factor is lower (the loss model's WLF shift), so the rise over ambient falls.
     rises = [T - Ta for Ta, T in ambient]
-    assert max(rises) - min(rises) < 1.0
     assert all(b[1] > a[1] for a, b in zip(ambient, ambient[1:]))
+    assert all(b < a for a, b in zip(rises, rises[1:]))
+    assert max(rises) - min(rises) < 0.5 * max(rises)
 
 
 def test_operating_map(tmp_path):

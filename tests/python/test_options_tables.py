@@ -19,7 +19,8 @@ from vbeltcore import _core, _dicts
 
 from conftest import SOURCE_DIR
 
-SECTIONS = {"": _core.PipelineOptions, "dynamics.": _core.DynamicsOptions, "life.": _core.LifeOptions}
+SECTIONS = {"": _core.PipelineOptions, "dynamics.": _core.DynamicsOptions, "life.": _core.LifeOptions,
+            "loss_model.": _core.LossModelOptions}
 GROUPS = {"integrator": _core.IntegratorOptions, "contact": _core.ContactOptions,
           "tensioner": _core.TensionerOptions, "hysteresis": _core.HysteresisOptions,
           "steady": _core.SteadyOptions}

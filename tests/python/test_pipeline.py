@@ -210,13 +210,16 @@ cases:
     assert r.losses.source == "dynamics"
     assert r.losses.internal > 0 and all(v > 0 for v in r.losses.external)
     assert isinstance(r.losses.report, str)
-    # The mechanisms the dynamics computed add up to the losses handed to the loads stage.
+    # The loss model's mechanisms add up to the losses handed to the loads stage; the creep
+    # mechanism holds the chain's friction; the chain's dampers are no heat source.
     lo = r.losses
     assert lo.has_breakdown and lo.dynamics.status == vb.SteadyStatus.SETTLED
     assert lo.friction.shape == lo.contact_damping.shape == (2,)
-    np.testing.assert_allclose(lo.friction + lo.contact_damping, lo.external, rtol=1e-12, atol=0)
-    assert lo.axial_damping + lo.bending_damping + lo.bending_hysteresis + lo.tension_hysteresis == pytest.approx(
-        lo.internal, rel=1e-12)
+    mech = lo.mechanisms
+    np.testing.assert_allclose([m.creep + m.seating + m.flank for m in mech], lo.external, rtol=1e-12, atol=0)
+    np.testing.assert_allclose([m.creep - m.creep_radial for m in mech], lo.friction, rtol=1e-12, atol=1e-15)
+    assert lo.bending_hysteresis + lo.tension_hysteresis == pytest.approx(lo.internal, rel=1e-12)
+    assert lo.bending_damping > 0 and lo.temperature_iterations >= 1
     assert lo.input_power > lo.output_power > 0
     # The layout stage installs the belt chain at the length-weighted mean of the loaded span tensions
     # (slack span 300 N, + M/r = 5 N m / r_driven across the driven pulley; each wrap at the mean of its spans).

@@ -36,6 +36,7 @@
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/io/settings.hpp"
 #include "vbelt/layout/case.hpp"
+#include "vbelt/losses/loss_model.hpp"
 #include "vbelt/losses/power_losses.hpp"
 
 namespace vbelt::thermal {
@@ -75,18 +76,32 @@ struct CaseInputs {
 /// The losses stage's result: the power losses handed to the loads stage
 /// (the PowerLosses part: per-pulley external, internal [W], source) and,
 /// where the source computes them, the mechanisms they are made of [W].
-/// Source "dynamics": friction and contact damping per pulley (external =
-/// their sum), axial and bending dampers and the hysteresis model (internal
-/// = their sum), the arm loss and the energy balance; "quasi_static":
-/// creep (friction) per pulley, the two hysteresis terms, dampers 0;
+/// Sources "dynamics" and "quasi_static": the loss model
+/// (losses/loss_model.hpp, docs/model/losses.md) evaluated on the solved
+/// running state `state`: external per pulley = creep (the mechanics'
+/// creep-arc friction + the radial-compliance term) + seating + flank
+/// micro-slip; internal = bending + tension hysteresis at the belt
+/// temperature of the loss ↔ temperature fixed point. The mechanics' own
+/// dissipation (contact dampers, axial and bending dampers, the chain's
+/// cycle-counted hysteresis estimate) is reported but is no heat source.
 /// "given": totals only (vectors empty, scalars NaN).
 struct LossResult : losses::PowerLosses {
-  std::vector<double> friction;           ///< friction (creep) loss per pulley [W]
-  std::vector<double> contact_damping;    ///< normal contact damper loss per pulley [W]
-  double axial_damping = std::nan("");     ///< belt axial damper [W]
-  double bending_damping = std::nan("");   ///< belt bending damper [W]
-  double bending_hysteresis = std::nan(""); ///< hysteresis model, curvature cycles [W]
-  double tension_hysteresis = std::nan(""); ///< hysteresis model, strain cycles [W]
+  std::vector<double> friction;           ///< the mechanics' creep-arc friction per pulley [W]
+  std::vector<double> contact_damping;    ///< the chain's normal contact damper loss per pulley [W] (no heat source)
+  double axial_damping = std::nan("");     ///< the chain's axial damper [W] (numerical damping, no heat source)
+  double bending_damping = std::nan("");   ///< the chain's bending damper [W] (numerical damping, no heat source)
+  double bending_hysteresis = std::nan(""); ///< loss model: bending hysteresis [W]
+  double tension_hysteresis = std::nan(""); ///< loss model: tension hysteresis [W]
+  double chain_hysteresis = std::nan("");   ///< the chain's cycle-counted hysteresis estimate [W] (diagnostic, no heat source)
+  /// The solved running state the loss model is evaluated on (empty for
+  /// "given"): per pulley the entry/exit tensions, wrap, groove, side; spans.
+  losses::LossState state;
+  /// The loss model's mechanisms per pulley (route order) [W].
+  std::vector<losses::WrapLosses> mechanisms;
+  double belt_temperature = std::nan("");  ///< belt temperature the internal loss was evaluated at [K]
+  double shift_factor = std::nan("");      ///< WLF a_T at belt_temperature [-]
+  int temperature_iterations = 0;          ///< steady thermal solves of the loss ↔ temperature fixed point
+  double temperature_change = std::nan(""); ///< last change of the belt temperature in the fixed point [K]
   double arm_loss = std::nan("");          ///< tensioner pivot friction and stops [W] (not a belt heat source)
   double input_power = std::nan("");       ///< driving power [W] (dynamics)
   double output_power = std::nan("");      ///< Σ load power [W] (dynamics)
@@ -164,6 +179,27 @@ struct CaseRecord {
 };
 /// The former name of CaseRecord.
 using CaseResult = CaseRecord;
+
+/// The running state the loss model is evaluated on: `drive`'s pulleys on
+/// `layout` (wrap angles, span lengths) with the solved total span tensions
+/// [N] (span k runs from pulley k to k + 1), the mechanics' creep-arc
+/// friction and contact-damper loss per pulley [W] (empty: 0) and the belt
+/// speed V [m/s]. The losses stage builds it from the dynamics' cycle
+/// averages (or the quasi-static span tensions).
+losses::LossState loss_state(const Drive& drive, const layout::Layout& layout, const std::vector<double>& span_tension,
+                             const std::vector<double>& friction, const std::vector<double>& contact_damping,
+                             double belt_speed);
+
+/// Re-evaluate every loss mechanism of an already solved case with other
+/// loss-model parameters at belt temperature [K], with no dynamics solve
+/// (microseconds): `solved` is the LossResult the losses stage returned
+/// (it carries the running state); the result is `solved` with the
+/// mechanisms, external, internal, belt_temperature and shift_factor
+/// replaced. The losses stage uses this function itself, so with the case's
+/// own options and the case's belt temperature it reproduces the stage's
+/// result exactly. "given" losses are returned unchanged.
+LossResult reevaluate_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                             const losses::LossModelOptions& model, double belt_temperature);
 
 /// Progress callback: (case id, stage, elapsed seconds since the case started).
 using Progress = std::function<void(const std::string&, const std::string&, double)>;

@@ -13,6 +13,7 @@
 
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/life/life.hpp"
+#include "vbelt/losses/loss_model.hpp"
 
 namespace vbelt::cases {
 
@@ -25,6 +26,7 @@ struct PipelineOptions {
   LossSource loss_source = LossSource::Dynamics;
   std::string load_profile = "physical";   ///< "physical" or "paper" (docs/model/loads.md)
   dynamics::DynamicsOptions dynamics;      ///< belt-chain model settings (num_nodes, tolerances, ...)
+  losses::LossModelOptions loss_model;     ///< loss-model parameters (settings.loss_model, docs/model/losses.md)
   // thermal
   double duration = 900.0;                 ///< transient from ambient, at least [s]
   bool settle = true;                      ///< go on after `duration` until the steady band is reached

@@ -38,6 +38,12 @@ LoadResult compute_loads(const Case& c, const LayoutResult& lay, const PipelineO
 ThermalResult compute_temperature(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                                   const losses::PowerLosses& power, const LoadResult& loads,
                                   std::shared_ptr<const thermal::Mesh> mesh, const ProgressCallback& progress = {});
+/// The area mean of the direct steady section field under `loads` (with the
+/// pulley coupling when settings.pulley_coupling) [K]: the belt temperature
+/// of the loss ↔ temperature fixed point (the same steady solve as
+/// compute_temperature's).
+double steady_mean_temperature(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
+                               const losses::PowerLosses& power, const LoadResult& loads, const thermal::Mesh& mesh);
 /// Throws SolverError if settings.settle asks for the steady band and the
 /// transient of `t` did not reach it.
 void check_settled(const ThermalResult& t, const PipelineOptions& o);

@@ -105,6 +105,7 @@ std::string value_text(const cases::PipelineOptions& o, const cases::SettingInfo
   };
   if (i.section == "dynamics") return find(dynamics::dynamics_option_fields(), o.dynamics);
   if (i.section == "life") return find(life::life_option_fields(), o.life);
+  if (i.section == "loss_model") return find(losses::loss_model_option_fields(), o.loss_model);
   return find(cases::pipeline_option_fields(), o);
 }
 
@@ -117,6 +118,7 @@ TEST(OptionsComplete, EveryStructMemberHasATableEntry) {
   EXPECT_EQ(scalar_member_count<dynamics::HysteresisOptions>(), dynamics::hysteresis_option_fields().size());
   EXPECT_EQ(scalar_member_count<dynamics::SteadyOptions>(), dynamics::steady_option_fields().size());
   EXPECT_EQ(scalar_member_count<life::LifeOptions>(), life::life_option_fields().size());
+  EXPECT_EQ(scalar_member_count<losses::LossModelOptions>(), losses::loss_model_option_fields().size());
   // DynamicsOptions: every group's entries lifted, plus method, num_nodes and
   // progress_interval (progress, a callback, is no setting).
   std::size_t grouped = dynamics::integrator_option_fields().size() + dynamics::contact_option_fields().size() +
@@ -164,7 +166,7 @@ TEST(OptionsComplete, EveryKeyHasHelpRangeDocsRowAndIsSettable) {
     EXPECT_NE(value_text(cases::PipelineOptions{}, i), v);
   }
   EXPECT_EQ(keys.size(), cases::pipeline_option_fields().size() + dynamics::dynamics_option_fields().size() +
-                             life::life_option_fields().size());
+                             life::life_option_fields().size() + losses::loss_model_option_fields().size());
 }
 
 TEST(OptionsComplete, SetValuesAreReadWithUnitsAndValidated) {

@@ -204,6 +204,8 @@ TEST(OptionsTables, ReaderRejectsKeysNotInTheTables) {
             std::string::npos);
   EXPECT_NE(settings_error("  life:\n    halving: 10 K\n").find("key 'settings.life.halving': unknown key"),
             std::string::npos);
+  EXPECT_NE(settings_error("  loss_model:\n    kr: 1e7 N/m^2\n").find("key 'settings.loss_model.kr': unknown key"),
+            std::string::npos);
   // `progress` (a callback) has no descriptor, so it is no settings key.
   EXPECT_NE(settings_error("  dynamics:\n    progress: 1\n").find("unknown key 'progress'"), std::string::npos);
 }
@@ -215,4 +217,6 @@ TEST(OptionsTables, EveryFieldRoundTripsThroughSummaryJson) {
                     [](cases::PipelineOptions& o) -> dynamics::DynamicsOptions& { return o.dynamics; }, "dynamics");
   check_round_trips(life::life_option_fields(), [](cases::PipelineOptions& o) -> life::LifeOptions& { return o.life; },
                     "life");
+  check_round_trips(losses::loss_model_option_fields(),
+                    [](cases::PipelineOptions& o) -> losses::LossModelOptions& { return o.loss_model; }, "loss_model");
 }

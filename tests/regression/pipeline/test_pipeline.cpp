@@ -109,6 +109,15 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
     const auto row = cases::summary_row(table, r);
     ASSERT_EQ(row.size(), header.size());
     for (std::size_t i = 2; i + 1 < row.size(); ++i) {
+      // Given losses have no mechanisms: the loss model's columns are empty.
+      const std::string& h = header[i];
+      const bool model_column = h.find("_creep_W") != std::string::npos || h.find("_seating_W") != std::string::npos ||
+                                h.find("_flank_W") != std::string::npos || h == "P_int_bending_W" ||
+                                h == "P_int_tension_W" || h == "T_loss_C" || h == "loss_temperature_change_K";
+      if (model_column && r.losses.source == "given") {
+        EXPECT_TRUE(row[i].empty()) << h << " = " << row[i];
+        continue;
+      }
       const double v = std::strtod(row[i].c_str(), nullptr);
       EXPECT_TRUE(std::isfinite(v) && row[i] != "nan") << header[i] << " = " << row[i] << " (case " << r.id << ")";
     }
@@ -261,7 +270,10 @@ TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
     EXPECT_EQ(c.at("speed_rpm").get<double>(), r.inputs.speed_rpm());
     EXPECT_EQ(c.at("tension_N").get<double>(), r.inputs.tension);
     if (r.ok) {
-      EXPECT_EQ(n_numbers, header.size() - 4) << r.id;  // all but case, status, life_temperature, error
+      // All but case, status, life_temperature, error, and for given losses
+      // the loss model's columns (3 per pulley, 2 internal, T_loss, change).
+      const std::size_t model_columns = r.losses.state.empty() ? 3 * r.losses.pulley_names.size() + 4 : 0;
+      EXPECT_EQ(n_numbers, header.size() - 4 - model_columns) << r.id;
       EXPECT_EQ(c.at("status"), "ok");
       EXPECT_EQ(c.at("T_steady_C").get<double>(), C(r.thermal.T_steady_sensor));
       EXPECT_EQ(c.at("T_hotspot_C").get<double>(), C(r.thermal.T_steady_hotspot));

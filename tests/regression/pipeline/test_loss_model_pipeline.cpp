@@ -1,0 +1,111 @@
+// The loss model inside the pipeline (docs/model/losses.md): the losses
+// stage is reevaluate_losses on the solved running state, so re-evaluating
+// with the case's own parameters and belt temperature reproduces it
+// exactly; the loss ↔ temperature fixed point converges in a few steady
+// solves and is self-consistent with the thermal stage; the energy balance
+// of the dynamics still closes; a re-evaluation costs well under a
+// millisecond.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "vbelt/cases/pipeline.hpp"
+#include "vbelt/io/yaml_input.hpp"
+
+using namespace vbelt;
+
+namespace {
+
+std::string table4() { return std::string(VBELT_SOURCE_DIR) + "/data/table4.yaml"; }
+
+// The main table's settings with a short, coarse thermal run.
+cases::PipelineOptions quick(const std::string& file) {
+  auto o = cases::read_settings(file);
+  o.duration = 20.0;
+  o.settle = false;
+  o.element_size = 1e-3;
+  return o;
+}
+
+const cases::CaseRecord& case6() {
+  static const cases::CaseRecord r = [] {
+    const auto table = io::load_case_table(table4());
+    return cases::run_case(table.cases.at(5), quick(table4()));
+  }();
+  return r;
+}
+
+}  // namespace
+
+TEST(LossModelPipeline, ReevaluateWithTheCasesParametersReproducesTheStage) {
+  const auto table = io::load_case_table(table4());
+  const auto& c = table.cases.at(5);
+  const auto& r = case6();
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.losses.source, "dynamics");
+  const auto again = cases::reevaluate_losses(c, r.layout, r.losses, r.options.loss_model, r.losses.belt_temperature);
+  ASSERT_EQ(again.external.size(), r.losses.external.size());
+  for (std::size_t j = 0; j < again.external.size(); ++j) {
+    EXPECT_EQ(again.external[j], r.losses.external[j]) << j;
+    EXPECT_EQ(again.mechanisms[j].seating, r.losses.mechanisms[j].seating) << j;
+    EXPECT_EQ(again.mechanisms[j].flank, r.losses.mechanisms[j].flank) << j;
+    EXPECT_EQ(again.mechanisms[j].creep, r.losses.mechanisms[j].creep) << j;
+  }
+  EXPECT_EQ(again.internal, r.losses.internal);
+  // Other parameters change the losses without a new solve: doubling the
+  // seating friction doubles the seating loss, the state is untouched.
+  auto m = r.options.loss_model;
+  m.seating_friction *= 2.0;
+  const auto other = cases::reevaluate_losses(c, r.layout, r.losses, m, r.losses.belt_temperature);
+  for (std::size_t j = 0; j < other.external.size(); ++j)
+    EXPECT_NEAR(other.mechanisms[j].seating, 2.0 * r.losses.mechanisms[j].seating, 1e-12 + 1e-12 * other.mechanisms[j].seating);
+  EXPECT_EQ(other.state.wraps[0].tension_in, r.losses.state.wraps[0].tension_in);
+  // Cheap: milliseconds at most per call (the calibration's inner loop).
+  const auto t0 = std::chrono::steady_clock::now();
+  double sink = 0.0;
+  for (int i = 0; i < 100; ++i) sink += cases::reevaluate_losses(c, r.layout, r.losses, m, 320.0 + i * 0.1).internal;
+  const double per_call = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 100;
+  EXPECT_GT(sink, 0.0);
+  EXPECT_LT(per_call, 5e-3) << per_call << " s per call";
+}
+
+// The fixed point: a few steady solves, the last change within the
+// tolerance, the stage's belt temperature equal (within the contraction of
+// one more step) to the thermal stage's steady mean under the final losses,
+// and the warm belt's internal loss below the one at ambient.
+TEST(LossModelPipeline, LossTemperatureFixedPointConvergesAndIsSelfConsistent) {
+  const auto& r = case6();
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& l = r.losses;
+  EXPECT_GE(l.temperature_iterations, 2);
+  EXPECT_LE(l.temperature_iterations, 8);
+  EXPECT_LE(l.temperature_change, r.options.loss_model.temperature_tolerance);
+  EXPECT_NEAR(r.thermal.T_steady_mean, l.belt_temperature, 5.0 * r.options.loss_model.temperature_tolerance);
+  EXPECT_GT(l.belt_temperature, r.thermal.ambient + 5.0);
+  const auto table = io::load_case_table(table4());
+  const auto cold = cases::reevaluate_losses(table.cases.at(5), r.layout, l, r.options.loss_model, r.thermal.ambient);
+  EXPECT_LT(l.internal, cold.internal);
+  EXPECT_LT(l.shift_factor, cold.shift_factor);
+  // The internal loss is the loss model's hysteresis only: the chain's
+  // dampers are numerical damping, no second heat source.
+  EXPECT_NEAR(l.internal, l.bending_hysteresis + l.tension_hysteresis, 1e-12 * l.internal);
+  EXPECT_GT(l.bending_damping, 0.0);
+  // The energy balance of the dynamics still closes within 0.5 %.
+  EXPECT_LT(std::abs(l.energy_residual), 0.005 * l.input_power) << l.energy_residual << " of " << l.input_power;
+}
+
+// The external loss per pulley is the sum of its mechanisms, and the creep
+// mechanism holds the mechanics' own creep-arc friction.
+TEST(LossModelPipeline, ExternalIsTheSumOfTheMechanisms) {
+  const auto& r = case6();
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& l = r.losses;
+  ASSERT_EQ(l.mechanisms.size(), l.external.size());
+  for (std::size_t j = 0; j < l.external.size(); ++j) {
+    const auto& w = l.mechanisms[j];
+    EXPECT_NEAR(l.external[j], w.creep + w.seating + w.flank, 1e-12 * (1 + l.external[j]));
+    EXPECT_NEAR(w.creep, l.friction[j] + w.creep_radial, 1e-12 * (1 + w.creep));
+  }
+}
