@@ -56,9 +56,9 @@ FIELDS: dict[type, tuple[str, ...]] = {
 # member names; PipelineOptions adds its nested option objects.
 _OPTION_GROUPS = (_core.IntegratorOptions, _core.ContactOptions, _core.TensionerOptions, _core.HysteresisOptions,
                   _core.SteadyOptions)
-for _cls in (_core.LifeOptions, _core.DynamicsOptions) + _OPTION_GROUPS:
+for _cls in (_core.LifeOptions, _core.LossModelOptions, _core.DynamicsOptions) + _OPTION_GROUPS:
     FIELDS[_cls] = tuple(_cls._fields())
-FIELDS[_core.PipelineOptions] = tuple(_core.PipelineOptions._fields()) + ("dynamics", "life")
+FIELDS[_core.PipelineOptions] = tuple(_core.PipelineOptions._fields()) + ("dynamics", "life", "loss_model")
 
 # Type of nested fields that hold bound objects (or lists of them).
 NESTED: dict[tuple[type, str], type] = {
@@ -74,6 +74,7 @@ NESTED: dict[tuple[type, str], type] = {
     (_core.Case, "drive"): _core.Drive,
     (_core.CaseTable, "cases"): _core.Case,
     (_core.PipelineOptions, "life"): _core.LifeOptions,
+    (_core.PipelineOptions, "loss_model"): _core.LossModelOptions,
     (_core.PipelineOptions, "dynamics"): _core.DynamicsOptions,
     (_core.HeatLoads, "boundaries"): _core.BoundaryLoad,
     (_core.LoadProfile, "convection"): _core.ConvectionPolynomial,

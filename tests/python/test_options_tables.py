@@ -100,5 +100,6 @@ def test_groups_share_the_flat_fields():
 
 def test_pipeline_dict_fields_include_the_nested_options():
     d = _core.PipelineOptions().to_dict()
-    assert set(d) == set(_core.PipelineOptions._fields()) | {"dynamics", "life"}
+    assert set(d) == set(_core.PipelineOptions._fields()) | {"dynamics", "life", "loss_model"}
+    assert set(d["loss_model"]) == set(_core.LossModelOptions._fields())
     assert set(d["dynamics"]) == set(_core.DynamicsOptions._fields())
