@@ -1368,6 +1368,9 @@ class LossModelOptions:
     """
     Parameters of the loss model (settings.loss_model, docs/model/losses.md).
     """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
     @staticmethod
     def _field_info() -> list:
         """
@@ -1378,6 +1381,17 @@ class LossModelOptions:
         """
         Attribute names of the option fields, in table order.
         """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> LossModelOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
     def __init__(self, **kwargs) -> None:
         """
         Create with default values; keyword arguments set fields of the same name.
