@@ -244,6 +244,11 @@ void bind_pipeline(py::module_& m) {
         "Re-evaluate every loss mechanism of a solved case (solved = its LossResult) with other "
         "LossModelOptions at belt temperature [K], no dynamics solve.");
 
+  m.def("losses_at_steady_temperature", &losses_at_steady_temperature, "case"_a, "layout"_a, "solved"_a, "options"_a,
+        py::call_guard<py::gil_scoped_release>(),
+        "The loss-temperature fixed point of a solved case with options.loss_model (no dynamics solve): the "
+        "LossResult at the steady mean belt temperature it produces.");
+
   m.def("run_case",
         [](const Case& c, std::optional<PipelineOptions> o, std::optional<py::function> progress,
            std::optional<py::function> stage_progress) {

@@ -91,6 +91,22 @@ void loss_temperature_fixed_point(const Case& c, const LayoutResult& lay, const 
                       0.0, "more settings.loss_model.max_temperature_iterations");
 }
 
+}  // namespace
+
+LossResult losses_at_steady_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                                        const PipelineOptions& o) {
+  o.validate();
+  if (solved.state.empty()) return solved;
+  const auto mesh = detail::section_mesh(c, o);
+  const double T0 = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
+  LossResult losses = reevaluate_losses(c, lay, solved, o.loss_model, T0);
+  LoadResult loads = detail::compute_loads(c, lay, o, losses, *mesh);
+  loss_temperature_fixed_point(c, lay, o, *mesh, losses, loads);
+  return losses;
+}
+
+namespace {
+
 /// Thrown inside a case when a stop is requested.
 struct Cancelled : Error {
   Cancelled() : Error("cancelled (stop requested)") {}

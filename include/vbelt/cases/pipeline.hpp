@@ -201,6 +201,18 @@ losses::LossState loss_state(const Drive& drive, const layout::Layout& layout, c
 LossResult reevaluate_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
                              const losses::LossModelOptions& model, double belt_temperature);
 
+/// The loss ↔ temperature fixed point of an already solved case
+/// (docs/model/losses.md) with the loss model `o.loss_model` and the thermal
+/// settings of `o`: from `solved.belt_temperature` (ambient if NaN), the
+/// losses re-evaluated at the steady mean belt temperature under them until
+/// it changes by less than o.loss_model.temperature_tolerance. Returns the
+/// losses at the fixed point (temperature_iterations, temperature_change
+/// set); no dynamics solve (one section mesh and a few steady section
+/// solves). Throws SolverError if it does not converge. The pipeline runs
+/// the same iteration from ambient.
+LossResult losses_at_steady_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                                        const PipelineOptions& o);
+
 /// Progress callback: (case id, stage, elapsed seconds since the case started).
 using Progress = std::function<void(const std::string&, const std::string&, double)>;
 /// Progress inside the long stages: (case id, report, elapsed seconds since

@@ -109,3 +109,26 @@ TEST(LossModelPipeline, ExternalIsTheSumOfTheMechanisms) {
     EXPECT_NEAR(w.creep, l.friction[j] + w.creep_radial, 1e-12 * (1 + w.creep));
   }
 }
+
+// The public fixed point on a solved case: from the stage's result with the
+// case's own options it is already converged (one solve, same losses within
+// the tolerance); with other parameters it converges to another belt
+// temperature (here a higher loss factor: more heat, a warmer belt).
+TEST(LossModelPipeline, FixedPointOfASolvedCaseWithOtherParameters) {
+  const auto table = io::load_case_table(table4());
+  const auto& c = table.cases.at(5);
+  const auto& r = case6();
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto same = cases::losses_at_steady_temperature(c, r.layout, r.losses, r.options);
+  EXPECT_LE(same.temperature_iterations, 2);
+  EXPECT_NEAR(same.belt_temperature, r.losses.belt_temperature, 5.0 * r.options.loss_model.temperature_tolerance);
+  EXPECT_NEAR(same.internal, r.losses.internal, 1e-3 * r.losses.internal);
+  auto o = r.options;
+  o.loss_model.loss_factor *= 1.5;
+  const auto hot = cases::losses_at_steady_temperature(c, r.layout, r.losses, o);
+  EXPECT_LE(hot.temperature_change, o.loss_model.temperature_tolerance);
+  EXPECT_GT(hot.belt_temperature, r.losses.belt_temperature + 1.0);
+  EXPECT_GT(hot.internal, r.losses.internal);
+  // Self-consistent: re-evaluated at its own temperature it is itself.
+  EXPECT_EQ(cases::reevaluate_losses(c, r.layout, hot, o.loss_model, hot.belt_temperature).internal, hot.internal);
+}
