@@ -39,6 +39,8 @@ from ._core import (  # noqa: F401
     convection_coefficient, equivalent_loads, steady_lumped_rise, steady_lumped_temperature, steady_balance_rise, format_side_by_side,
     PaperCase, PaperTableVIIIRow, PaperReference, load_paper_reference,
     QuasiStaticOptions, QuasiStaticResult, quasi_static,
+    LossModelOptions, WrapState, LossState, WrapLosses, BendingCycle, LossEvaluation, shift_factor, loss_factor,
+    evaluate_losses,
     # life
     LifeModel, LifeTemperature, LifeOptions, DutyPoint, DutyCycleLife, life_factor, life, miner_damage, duty_cycle_life,
     # thermal
@@ -55,7 +57,7 @@ from ._core import (  # noqa: F401
     # pipeline
     LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseInputs, LossResult, LoadResult, ThermalResult,
     LifeResult, CaseRecord, read_settings, run_case, run_table, summary_header,
-    summary_row, summary_values, write_results, compare_report,
+    summary_row, summary_values, write_results, compare_report, reevaluate_losses, losses_at_steady_temperature,
 )
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 

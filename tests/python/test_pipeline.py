@@ -220,6 +220,14 @@ cases:
     np.testing.assert_allclose([m.creep - m.creep_radial for m in mech], lo.friction, rtol=1e-12, atol=1e-15)
     assert lo.bending_hysteresis + lo.tension_hysteresis == pytest.approx(lo.internal, rel=1e-12)
     assert lo.bending_damping > 0 and lo.temperature_iterations >= 1
+    # The seam: re-evaluating with the case's own loss model reproduces the stage exactly,
+    # other parameters change the losses without a new dynamics solve.
+    again = vb.reevaluate_losses(table.cases[0], r.layout, lo, r.options.loss_model, lo.belt_temperature)
+    assert list(again.external) == list(lo.external) and again.internal == lo.internal
+    m = r.options.loss_model.copy()
+    m.flank_slip_coefficient *= 2
+    other = vb.reevaluate_losses(table.cases[0], r.layout, lo, m, lo.belt_temperature)
+    assert [w.flank for w in other.mechanisms] == pytest.approx([2 * w.flank for w in mech], rel=1e-12)
     assert lo.input_power > lo.output_power > 0
     # The layout stage installs the belt chain at the length-weighted mean of the loaded span tensions
     # (slack span 300 N, + M/r = 5 N m / r_driven across the driven pulley; each wrap at the mean of its spans).
