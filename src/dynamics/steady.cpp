@@ -1003,7 +1003,7 @@ std::vector<double> level_slips(const Level& Lv) {
 // default contact quadrature for uninitialized, -Wmaybe-uninitialized.)
 [[gnu::noinline]] int refine_slips(const Drive& drive, const OperatingPoint& op, const Installation& installed,
                                    const DynamicsOptions& options, const Level& coarse, std::vector<double>& slip,
-                                   long& iterations) {
+                                   long& iterations, const SteadySeed* seed, SteadySeed* solved) {
   const int Nc = coarse.P.N;
   const int Nf = static_cast<int>(std::lround(1.5 * Nc));
   slip = level_slips(coarse);
@@ -1029,17 +1029,29 @@ std::vector<double> level_slips(const Level& Lv) {
     fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
     for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
     if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
+    // warm start: a neighbour's solved fine chain, when it fits
+    const std::vector<double> coarse_start = fine->z;
+    const bool warm = seed && seed->fine_nodes == Nf && seed->z_fine.size() == fine->z.size();
+    if (warm) fine->z = seed->z_fine;
     // from that start it converges in 5–60 iterations on the Table IV
     // cases; a budget of 200 keeps a failing one cheap
     const long budget = std::min(options.steady.max_iterations, 200);
-    const std::vector<double> start = fine->z;
     LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
     solver.set_ptc_scale();
-    if (!solver.newton(budget) && !solver.pseudo_transient(start)) return 0;
+    bool ok = solver.newton(budget);
+    if (!ok && warm) {  // back to the interpolated start
+      fine->z = coarse_start;
+      ok = solver.newton(budget);
+    }
+    if (!ok && !solver.pseudo_transient(coarse_start)) return 0;
   } catch (const SolverError&) {
     return 0;
   }
   iterations = fine->iterations;
+  if (solved) {
+    solved->fine_nodes = Nf;
+    solved->z_fine = fine->z;
+  }
   const std::vector<double> sf = level_slips(*fine);
   const double r = static_cast<double>(Nf) / Nc;
   for (std::size_t j = 0; j < slip.size(); ++j) slip[j] = sf[j] + (sf[j] - slip[j]) / (r * r - 1.0);
@@ -1059,9 +1071,17 @@ DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const 
   return detail::solve_steady_checked(drive, op, installed, options, {});
 }
 
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                            const DynamicsOptions& options, const SteadySeed& seed, SteadySeed* solved,
+                            bool refine_slips) {
+  return detail::solve_steady_checked(drive, op, installed, options, {}, &seed, solved, refine_slips);
+}
+
 DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingPoint& op,
                                             const Installation& installed, const DynamicsOptions& options,
-                                            const SteadyCheckLimits& limits) {
+                                            const SteadyCheckLimits& limits, const SteadySeed* seed,
+                                            SteadySeed* solved, bool refine) {
+  if (solved) *solved = SteadySeed{};
   const auto wall0 = std::chrono::steady_clock::now();
   options.validate();
   detail::check_operating_point(drive, op);
@@ -1098,10 +1118,21 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   LevelSolver solver(Lv, budget, options.progress, options.progress_interval);
   solver.set_ptc_scale();
   std::string route;  // how the state was reached, for the message
-  bool ok = newton(solver, std::min<long>(budget, 150));  // 40 iterations, then chunks of 20 while each halves the residual
-  std::string direct = ok ? accept() : solver.failure;
-  if (ok && !direct.empty()) direct = "a non-physical state: " + direct;
-  ok = ok && direct.empty();
+  bool ok = false;
+  // 0. warm start: Newton from a neighbour's solved state, when it fits
+  if (seed && seed->num_nodes == N && seed->z.size() == Lv.z.size()) {
+    Lv.z = seed->z;
+    ok = newton(solver, std::min<long>(budget, 60)) && accept().empty();
+    if (ok) route = "; from a neighbouring solved state";
+    else Lv.z = z_start;
+  }
+  std::string direct;
+  if (!ok) {
+    ok = newton(solver, std::min<long>(budget, 150));  // 40 iterations, then chunks of 20 while each halves the residual
+    direct = ok ? accept() : solver.failure;
+    if (ok && !direct.empty()) direct = "a non-physical state: " + direct;
+    ok = ok && direct.empty();
+  }
   if (!ok) {
     auto unloaded = [&](double speed_fraction) {
       OperatingPoint op0 = op;
@@ -1181,10 +1212,11 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   msg << "steady state solved (Eulerian chain, " << N << " nodes): " << Lv.iterations << " Newton iterations";
   if (Lv.ptc_steps > 0) msg << " (" << Lv.ptc_steps << " pseudo-transient steps)";
   msg << route;
-  if (options.steady.node_spacing > 0) {
+  if (options.steady.node_spacing > 0 && !refine) msg << "; slips unrefined (refinement not asked)";
+  if (options.steady.node_spacing > 0 && refine) {
     std::vector<double> slip;
     long fine_iterations = 0;
-    const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations);
+    const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations, seed, solved);
     for (std::size_t j = 0; j < slip.size() && j < res.average.pulleys.size(); ++j) res.average.pulleys[j].slip = slip[j];
     if (Nf > 0)
       msg << "; slips extrapolated with a " << Nf << "-node solve (" << fine_iterations << " Newton iterations)";
@@ -1192,6 +1224,10 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
       msg << "; slips unrefined (the finer solve failed)";
   }
   detail::finish_result(res, m, 0.0, y, msg.str(), wall0);
+  if (solved) {
+    solved->num_nodes = N;
+    solved->z = Lv.z;
+  }
   return res;
 }
 

@@ -429,6 +429,33 @@ DynamicsResult solve_steady(const cases::Case& c, const DynamicsOptions& options
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
                             const DynamicsOptions& options = {});
 
+/// A solved steady state to start a neighbouring operating point's solve
+/// from (warm start, e.g. along an operating map): the unknowns of the
+/// Eulerian chain (node positions, reference rate, free pulley speeds, arm
+/// angle) of the solved chain and of its slip-refinement chain. Opaque to
+/// callers; a seed is used only on a chain of the same node counts.
+struct SteadySeed {
+  int num_nodes = 0;          ///< nodes of the solved chain [-]
+  int fine_nodes = 0;         ///< nodes of the slip-refinement chain [-] (0: none)
+  std::vector<double> z;      ///< unknowns of the solved chain
+  std::vector<double> z_fine; ///< unknowns of the slip-refinement chain
+  bool empty() const { return z.empty(); }
+};
+/// solve_steady on a solved installation, first by Newton from `seed` (a
+/// neighbouring operating point's solved state, same drive and chain) when
+/// it is not empty and fits the chain; where that fails or finds a
+/// non-physical state, the route of solve_steady (loaded start,
+/// continuation). The state passes the same physical check either way.
+/// `solved` (if not null) receives this state's seed (left empty when the
+/// solve throws). `refine_slips` false skips the slip refinement (the
+/// second, 1.5× finer solve; about half the cost): the pulley slips are
+/// then those of the solved chain (the report says so); speeds, torques,
+/// powers and losses are the same either way — for sweeps that do not
+/// report the slips.
+DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                            const DynamicsOptions& options, const SteadySeed& seed, SteadySeed* solved,
+                            bool refine_slips = true);
+
 /// simulate() or solve_steady() by options.method.
 DynamicsResult run(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options = {});
 DynamicsResult run(const cases::Case& c, const DynamicsOptions& options = {});

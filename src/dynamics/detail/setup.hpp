@@ -35,7 +35,9 @@ void setup_drive(const Drive& drive, const OperatingPoint& op, const DynamicsOpt
 /// and the O(l0²) residual of the central differences is a large part of
 /// it, so the power balance is no criterion there).
 DynamicsResult solve_steady_checked(const Drive& drive, const OperatingPoint& op, const Installation& installed,
-                                    const DynamicsOptions& options, const SteadyCheckLimits& limits);
+                                    const DynamicsOptions& options, const SteadyCheckLimits& limits,
+                                    const SteadySeed* seed = nullptr, SteadySeed* solved = nullptr,
+                                    bool refine_slips = true);
 
 /// Throw InvalidInput unless the drive and the operating point are usable.
 void check_operating_point(const Drive& drive, const OperatingPoint& op);
