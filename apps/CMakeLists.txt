@@ -1,4 +1,8 @@
-add_executable(belt_sim belt_sim/main.cpp)
+add_executable(belt_sim belt_sim/main.cpp belt_sim/map_command.cpp)
+# belt_sim map draws its heatmaps with python/vbeltcore/map_plots.py (installed
+# to share/vbeltcore/), by default with the Python the build was configured with
+target_compile_definitions(belt_sim PRIVATE VBELT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           $<$<BOOL:${Python_EXECUTABLE}>:VBELT_PYTHON_EXECUTABLE="${Python_EXECUTABLE}">)
 target_link_libraries(belt_sim PRIVATE vbelt::vbelt CLI11::CLI11)
 vbelt_project_warnings(belt_sim)
 # Put belt_sim at the top of the build tree: build/belt_sim

@@ -6,7 +6,8 @@
 #     pip and headers) — only those `dpkg -s` reports missing.
 #  2. A project virtual environment .venv/ (Debian's Python is "externally
 #     managed": pip refuses to install into it) with the Python packages the
-#     module and its tests need — only when one of them does not import.
+#     module and its tests need (dask and distributed for the Dask sweep
+#     test) — only when one of them does not import.
 #  3. Configure build/ against .venv/bin/python and build everything.
 #
 # Safe to run again: a second run installs nothing and rebuilds incrementally
@@ -41,8 +42,9 @@ if [ ! -x "$PY" ] || ! "$PY" -c "import sys" >/dev/null 2>&1; then
   rm -rf "$VENV"
   "$BASE_PY" -m venv "$VENV"
 fi
-PY_PACKAGES=("numpy>=1.22" "pytest>=7" "matplotlib>=3.5" "meshio>=5" "pybind11>=2.12" "scikit-build-core>=0.10" "pybind11-stubgen")
-if ! "$PY" -c "import numpy, pytest, matplotlib, meshio, pybind11, scikit_build_core, pybind11_stubgen" >/dev/null 2>&1; then
+PY_PACKAGES=("numpy>=1.22" "pytest>=7" "matplotlib>=3.5" "meshio>=5" "pybind11>=2.12" "scikit-build-core>=0.10" "pybind11-stubgen"
+             "dask>=2022.1" "distributed>=2022.1")
+if ! "$PY" -c "import numpy, pytest, matplotlib, meshio, pybind11, scikit_build_core, pybind11_stubgen, dask, distributed" >/dev/null 2>&1; then
   echo "setup: installing Python packages into $VENV: ${PY_PACKAGES[*]}"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 fi

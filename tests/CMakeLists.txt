@@ -64,6 +64,24 @@ if(VBELT_BUILD_APPS)
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/overload.yaml
     --out ${CMAKE_CURRENT_BINARY_DIR}/cli_overload --overwrite -q)
   set_tests_properties(cli/capacity_fails_fast PROPERTIES TIMEOUT 20)
+  # belt_sim map (docs/operating_map.md): a small quasi-static map with a
+  # point beyond the friction capacity; a bad range is one clear error
+  # naming the option and its value; the plain run still needs --case.
+  set(table4 ${PROJECT_SOURCE_DIR}/data/table4.yaml)
+  add_test(NAME cli/map_quasi_static COMMAND ${expect} 0 "6 points \\(4 ok, 2 gross_slip, 0 failed"
+    $<TARGET_FILE:belt_sim> map --case ${table4} --speeds 600:1200:2 --torques 0:400:3 --set losses=quasi_static
+    --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/cli_map -q)
+  add_test(NAME cli/map_bad_range COMMAND ${expect} 2
+    "^belt_sim map: --speeds '300:1500': needs three fields separated by ':', got 2 \\(expected start:stop:count in rpm"
+    $<TARGET_FILE:belt_sim> map --case ${table4} --speeds 300:1500 --torques 0:150:10 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_map_bad)
+  add_test(NAME cli/map_bad_torque_count COMMAND ${expect} 2
+    "^belt_sim map: --torques '0:150:x': count 'x' is not an integer in \\[1, 10000\\]"
+    $<TARGET_FILE:belt_sim> map --case ${table4} --speeds 300:1500:20 --torques 0:150:x --out ${CMAKE_CURRENT_BINARY_DIR}/cli_map_bad)
+  add_test(NAME cli/case_required COMMAND ${expect} 2 "--case is required" $<TARGET_FILE:belt_sim> --out ${CMAKE_CURRENT_BINARY_DIR}/cli_nocase)
+  # A duty cycle (cases with a duration): Miner's rule over the cases.
+  add_test(NAME cli/duty_cycle COMMAND ${expect} 0 "cycle 9\\.5 h: damage [0-9.e-]+ per cycle, life [0-9.e+]+ h"
+    $<TARGET_FILE:belt_sim> --case ${PROJECT_SOURCE_DIR}/data/duty_cycle_harvester.yaml --losses quasi_static
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_duty --overwrite -q)
   # The output folder: a case id naming a path outside --out is refused at
   # input; --out '' is an error; an --out holding an earlier run needs
   # --resume or --overwrite (tests/python/test_output_safety.py runs them).

@@ -17,7 +17,9 @@
 #include <memory>
 #include <string>
 
+#include "map_command.hpp"
 #include "vbelt/cases/compare.hpp"
+#include "vbelt/cases/duty_cycle.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/results_writer.hpp"
@@ -67,6 +69,22 @@ void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt
   }
   if (!life_at.empty()) std::printf("life: L(T)/L_ref at the steady %s temperature (settings.life.temperature)\n", life_at.c_str());
   (void)table;
+}
+
+// The duty-cycle section (cases with a duration): printed, written to
+// duty_cycle.csv and the run log. `results[k]` is the record of
+// table.cases[todo_index[k]] (cases kept by --resume have none here).
+void report_duty_cycle(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseRecord>& results,
+                       const std::vector<std::size_t>& todo_index, const std::string& out_dir, std::string& log) {
+  std::vector<vbelt::cases::CaseRecord> all(table.cases.size());
+  for (auto& r : all) r.cancelled = true;  // no result in this run
+  for (std::size_t k = 0; k < results.size() && k < todo_index.size(); ++k) all[todo_index[k]] = results[k];
+  const auto d = vbelt::cases::duty_cycle(table, all);
+  if (!d.described) return;
+  const std::string text = vbelt::cases::duty_cycle_text(d);
+  std::printf("\n%s", text.c_str());
+  log += text;
+  vbelt::cases::write_duty_cycle(out_dir, d);
 }
 
 // The self-updating status line on a terminal (stderr): the running cases
@@ -198,8 +216,8 @@ int main(int argc, char** argv) {
         throw CLI::Success();
       },
       "print the table of the `settings:` keys (Markdown, as in docs/input_format.md) and exit");
-  app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
-      ->required()
+  // required unless a subcommand runs (checked after parsing)
+  app.add_option("--case", case_file, "case table YAML file (it references its drive file) (required)")
       ->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, run.log, case_<id>/...)")
       ->capture_default_str()
@@ -239,8 +257,11 @@ int main(int argc, char** argv) {
       "an --out holding an earlier run needs --resume or --overwrite.\n"
       "Exit status: 0 all cases ran, 1 a case failed, 2 bad input, usage or output error,\n"
       "130 interrupted by SIGINT, 143 by SIGTERM (the finished cases are kept).");
+  const belt_sim::MapCommand map_command = belt_sim::add_map_command(app);
   try {
     app.parse(argc, argv);
+    if (map_command.app->parsed()) return belt_sim::run_map_command(map_command, argc, argv);
+    if (case_file.empty()) throw CLI::RequiredError("--case");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
@@ -396,6 +417,12 @@ int main(int argc, char** argv) {
     return 128 + sig;
   }
   print_summary(table, results);
+  try {
+    report_duty_cycle(table, results, todo_index, out_dir, log);
+  } catch (const Error& e) {
+    std::cerr << "belt_sim: duty cycle: " << e.what() << "\n";
+    return 2;
+  }
   int failed = 0;
   for (const auto& r : results)
     if (!r.losses.report.empty()) log += "case " + r.id + " dynamics: " + r.losses.report + "\n";

@@ -2,6 +2,8 @@
 #pragma once
 
 #include "vbelt/cases/compare.hpp"
+#include "vbelt/cases/duty_cycle.hpp"
+#include "vbelt/cases/map.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
 #include "vbelt/cases/results_writer.hpp"

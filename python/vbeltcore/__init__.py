@@ -56,7 +56,12 @@ from ._core import (  # noqa: F401
     LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseInputs, LossResult, LoadResult, ThermalResult,
     LifeResult, CaseRecord, read_settings, run_case, run_table, summary_header,
     summary_row, summary_values, write_results, compare_report,
+    # operating maps and duty cycles
+    OperatingMapOptions, MapStatus, MapPoint, EnvelopeLimit, EnvelopeValue, EnvelopeRow, OperatingMap,
+    map_torque_pulley, map_strips, run_map_strip, map_envelope, run_operating_map, write_operating_map, parse_range,
+    apply_settings, DutyCycleShare, DutyCycleReport, duty_cycle, duty_cycle_text,
 )
+from ._map import operating_map, run_table_on  # noqa: F401
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
 _dicts.install()

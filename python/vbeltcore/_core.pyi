@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossResult', 'LossSource', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyCycleReport', 'DutyCycleShare', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EnvelopeLimit', 'EnvelopeRow', 'EnvelopeValue', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossResult', 'LossSource', 'MapPoint', 'MapStatus', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingMap', 'OperatingMapOptions', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapSide', 'apply_settings', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle', 'duty_cycle_life', 'duty_cycle_text', 'effusivity', 'equivalent_loads', 'evaluate', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'map_envelope', 'map_strips', 'map_torque_pulley', 'miner_damage', 'operating_point', 'parse_range', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'run_case', 'run_dynamics', 'run_map_strip', 'run_operating_map', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_operating_map', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -5251,6 +5251,351 @@ class CaseRecord:
         """
         List of StageTiming.
         """
+class OperatingMapOptions:
+    """
+    The grid and limits of an operating map (SI units; see vbeltcore.operating_map).
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    def validate(self) -> None:
+        """
+        Raise InvalidInputError naming a bad field.
+        """
+    @property
+    def jobs(self) -> int:
+        """
+        Strips run in parallel (threads).
+        """
+    @jobs.setter
+    def jobs(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_temperature(self) -> float:
+        """
+        Hot-spot limit of the envelope [K].
+        """
+    @max_temperature.setter
+    def max_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_life(self) -> float:
+        """
+        Life-factor limit of the envelope [-] (NaN: none).
+        """
+    @min_life.setter
+    def min_life(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speeds(self) -> list[float]:
+        """
+        Driving speeds [rad/s], increasing (rows).
+        """
+    @speeds.setter
+    def speeds(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def strip_speeds(self) -> int:
+        """
+        Consecutive speeds per warm-started strip.
+        """
+    @strip_speeds.setter
+    def strip_speeds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_pulley(self) -> str:
+        """
+        Driven pulley the torques load ("": the one the table's cases load).
+        """
+    @torque_pulley.setter
+    def torque_pulley(self, arg0: str) -> None:
+        ...
+    @property
+    def torques(self) -> list[float]:
+        """
+        Load torques on torque_pulley [N m], increasing (columns).
+        """
+    @torques.setter
+    def torques(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def transient(self) -> bool:
+        """
+        Also the thermal transient at every point.
+        """
+    @transient.setter
+    def transient(self, arg0: bool) -> None:
+        ...
+class MapStatus(enum.Enum):
+    """
+    Outcome of a map point.
+    """
+    FAILED: typing.ClassVar[MapStatus]
+    GROSS_SLIP: typing.ClassVar[MapStatus]
+    OK: typing.ClassVar[MapStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class MapPoint:
+    """
+    One operating-map point (SI units; NaN where the point did not reach).
+    """
+    status: MapStatus
+    def __init__(self, **kwargs) -> None:
+        """
+        Create with default values; keyword arguments set fields of the same name.
+        """
+    @property
+    def P_ext_total(self) -> float:
+        """
+        External loss [W].
+        """
+    @P_ext_total.setter
+    def P_ext_total(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def P_int(self) -> float:
+        """
+        Internal loss [W].
+        """
+    @P_int.setter
+    def P_int(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def T_hotspot(self) -> float:
+        """
+        Steady hot spot [K].
+        """
+    @T_hotspot.setter
+    def T_hotspot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def T_max_transient(self) -> float:
+        """
+        Transient's maximum hot spot [K] (transient only).
+        """
+    @T_max_transient.setter
+    def T_max_transient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def T_mean(self) -> float:
+        """
+        Steady area mean [K].
+        """
+    @T_mean.setter
+    def T_mean(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def T_steady(self) -> float:
+        """
+        Steady temperature at the sensor point [K].
+        """
+    @T_steady.setter
+    def T_steady(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cpu_seconds(self) -> float:
+        """
+        CPU time of the point's thread [s].
+        """
+    @cpu_seconds.setter
+    def cpu_seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def error(self) -> str:
+        """
+        Why, when not ok.
+        """
+    @error.setter
+    def error(self, arg0: str) -> None:
+        ...
+    @property
+    def life_factor(self) -> float:
+        """
+        L(T_life)/L_ref [-].
+        """
+    @life_factor.setter
+    def life_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seconds(self) -> float:
+        """
+        Wall time of the point [s].
+        """
+    @seconds.setter
+    def seconds(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slip_margin(self) -> float:
+        """
+        1 - the largest capstan utilisation [-].
+        """
+    @slip_margin.setter
+    def slip_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        Driving speed [rad/s].
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque(self) -> float:
+        """
+        Load torque on the torque pulley [N m].
+        """
+    @torque.setter
+    def torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def warm_start(self) -> bool:
+        """
+        Started from a neighbouring solved state.
+        """
+    @warm_start.setter
+    def warm_start(self, arg0: bool) -> None:
+        ...
+class EnvelopeLimit(enum.Enum):
+    """
+    How an envelope limit was found.
+    """
+    GRID_END: typing.ClassVar[EnvelopeLimit]
+    INTERPOLATED: typing.ClassVar[EnvelopeLimit]
+    LAST_POINT: typing.ClassVar[EnvelopeLimit]
+    NONE: typing.ClassVar[EnvelopeLimit]
+    NOT_ASKED: typing.ClassVar[EnvelopeLimit]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class EnvelopeValue:
+    """
+    One envelope limit: torque [N m] and how it was found.
+    """
+    @property
+    def how(self) -> EnvelopeLimit:
+        ...
+    @property
+    def torque(self) -> float:
+        ...
+class EnvelopeRow:
+    """
+    The safe envelope at one speed.
+    """
+    def safe(self) -> float:
+        """
+        The smallest of the limits asked [N m].
+        """
+    @property
+    def capacity(self) -> EnvelopeValue:
+        ...
+    @property
+    def life(self) -> EnvelopeValue:
+        ...
+    @property
+    def max_running(self) -> float:
+        """
+        Largest grid torque whose point is ok [N m].
+        """
+    @property
+    def speed(self) -> float:
+        """
+        [rad/s].
+        """
+    @property
+    def temperature(self) -> EnvelopeValue:
+        ...
+class OperatingMap:
+    """
+    A solved operating map (see vbeltcore.operating_map).
+    """
+    @property
+    def base_case(self) -> str:
+        ...
+    @property
+    def case_file(self) -> str:
+        ...
+    @property
+    def envelope(self) -> list[EnvelopeRow]:
+        ...
+    @property
+    def options(self) -> OperatingMapOptions:
+        ...
+    @property
+    def points(self) -> list[MapPoint]:
+        ...
+    @property
+    def speeds(self) -> list[float]:
+        ...
+    @property
+    def torque_pulley(self) -> str:
+        ...
+    @property
+    def torques(self) -> list[float]:
+        ...
+    @property
+    def wall_time(self) -> float:
+        ...
+class DutyCycleShare:
+    """
+    One case of a duty cycle.
+    """
+    @property
+    def damage(self) -> float:
+        """
+        Damage per cycle [-].
+        """
+    @property
+    def damage_share(self) -> float:
+        """
+        Part of the cycle's damage [-].
+        """
+    @property
+    def duration(self) -> float:
+        """
+        [s].
+        """
+    @property
+    def id(self) -> str:
+        ...
+    @property
+    def life(self) -> float:
+        """
+        L(T) [s].
+        """
+    @property
+    def temperature(self) -> float:
+        """
+        Steady temperature the life rates [K].
+        """
+class DutyCycleReport:
+    """
+    The duty cycle of a case table (Miner's rule).
+    """
+    @property
+    def cases(self) -> list[DutyCycleShare]:
+        ...
+    @property
+    def complete(self) -> bool:
+        ...
+    @property
+    def described(self) -> bool:
+        ...
+    @property
+    def life(self) -> DutyCycleLife:
+        ...
+    @property
+    def not_in_cycle(self) -> list[str]:
+        ...
+    @property
+    def problem(self) -> str:
+        ...
+def apply_settings(assignments: collections.abc.Sequence[str], base: PipelineOptions) -> PipelineOptions:
+    """
+    Apply `key=value with unit` assignments (as belt_sim --set) to a copy of base.
+    """
 def case_table_from_yaml_text(text: str, name: str = '<string>', base_dir: os.PathLike | str | bytes = ...) -> CaseTable:
     """
     Parse case-table YAML text; `base_dir` resolves the drive file it names.
@@ -5279,9 +5624,17 @@ def drive_from_yaml_text(text: str, name: str = '<string>') -> Drive:
     """
     Parse drive YAML text; `name` is used as the file name in error messages.
     """
+def duty_cycle(table: CaseTable, results: collections.abc.Sequence[CaseRecord]) -> DutyCycleReport:
+    """
+    The duty cycle of a table (cases with a duration) from its records, in table order.
+    """
 def duty_cycle_life(points: collections.abc.Sequence[DutyPoint], options: LifeOptions = ...) -> DutyCycleLife:
     """
     Miner accumulation over a duty cycle of DutyPoint; raises InvalidInputError on empty or non-positive durations.
+    """
+def duty_cycle_text(report: DutyCycleReport) -> str:
+    """
+    The duty-cycle section of belt_sim's output.
     """
 def effusivity(conductivity: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex, specific_heat: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -5355,6 +5708,18 @@ def make_section_mesh(section: BeltSection, belt: Belt, options: MeshOptions = .
     """
     Mesh of a V or hexagonal belt section with its layers as regions; tags 'flanks', 'top', 'bottom'.
     """
+def map_envelope(speeds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], torques: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], points: collections.abc.Sequence[MapPoint], max_temperature: typing.SupportsFloat | typing.SupportsIndex, min_life: typing.SupportsFloat | typing.SupportsIndex) -> list[EnvelopeRow]:
+    """
+    The safe envelope of a solved grid (points row-major).
+    """
+def map_strips(num_speeds: typing.SupportsInt | typing.SupportsIndex, strip_speeds: typing.SupportsInt | typing.SupportsIndex = 1) -> list[list[int]]:
+    """
+    The strips (lists of consecutive speed indices) of a map's grid.
+    """
+def map_torque_pulley(table: CaseTable, requested: str = '') -> str:
+    """
+    The driven pulley a map's torques load (the requested one, checked, or the one the table loads).
+    """
 def miner_damage(times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], temperatures: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], options: LifeOptions = ...) -> float:
     """
     Consumed fraction of life D = integral dt / L(T(t)) over a sampled history; times [s] increasing, temperatures [K].
@@ -5362,6 +5727,10 @@ def miner_damage(times: collections.abc.Sequence[typing.SupportsFloat | typing.S
 def operating_point(case: ...) -> OperatingPoint:
     """
     OperatingPoint of a case.
+    """
+def parse_range(option: str, text: str, unit: str) -> list[float]:
+    """
+    'start:stop:count' in unit ('rpm', 'N m') -> SI values; InvalidInputError naming the option.
     """
 def point_at(layout: Layout, s: typing.SupportsFloat | typing.SupportsIndex) -> PathPoint:
     """
@@ -5386,6 +5755,14 @@ def run_case(case: Case, options: PipelineOptions | None = None, progress: colle
 def run_dynamics(drive: Drive, operating_point: OperatingPoint, options: DynamicsOptions = ...) -> DynamicsResult:
     """
     simulate() or solve_steady() by options.method.
+    """
+def run_map_strip(table: CaseTable, options: PipelineOptions, map_options: OperatingMapOptions, strip: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> list[MapPoint]:
+    """
+    One strip of a map: its points in map order, each warm-started from the strip's last one.
+    """
+def run_operating_map(table: CaseTable, options: PipelineOptions, map_options: OperatingMapOptions) -> OperatingMap:
+    """
+    The whole map on map_options.jobs threads, then the envelope.
     """
 def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -> PaperCaseResult:
     """
@@ -5506,6 +5883,10 @@ def write_field_csv(path: os.PathLike | str | bytes, mesh: Mesh, temperature: ty
 def write_history_csv(path: os.PathLike | str | bytes, result: TransientResult) -> None:
     """
     Write the histories of a transient run as CSV (time_s, T_max_C, T_mean_C, T_sensor_C, T_max_K, T_mean_K, T_sensor_K).
+    """
+def write_operating_map(dir: str, map: OperatingMap) -> None:
+    """
+    DIR/map.csv and DIR/envelope.csv, each atomically.
     """
 def write_results(dir: os.PathLike | str | bytes, table: CaseTable, results: collections.abc.Sequence[CaseRecord]) -> None:
     """

@@ -14,6 +14,9 @@ used, so the functions work on servers and in tests; save with
 - :func:`plot_span_tensions` — span tension histories of a dynamics run.
 - :func:`plot_belt_state` — the belt at the end of a dynamics run, its nodes
   coloured by tension, contact force or slip.
+- :func:`plot_operating_map` — a quantity of an operating map over speed ×
+  torque with its safe envelope (:func:`vbeltcore.operating_map`; module
+  :mod:`vbeltcore.map_plots`).
 """
 from __future__ import annotations
 
@@ -22,6 +25,8 @@ import os
 from typing import Any, Iterable, Sequence
 
 import numpy as np
+
+from .map_plots import plot_operating_map  # noqa: F401
 
 
 def _pyplot():

@@ -32,15 +32,28 @@
 
 namespace vbelt::cases::detail {
 
-void check_capacity(const Case& c, const LayoutResult& st) {
+namespace {
+
+// The torque-balance span tensions of the capstan check: the slack-span
+// tension (NaN when the layout does not fit the drive), the steps, which
+// tension the user holds.
+struct CapstanInputs {
+  double slack = std::nan("");
+  std::vector<double> torque;
+  std::string held;
+};
+
+CapstanInputs capstan_inputs(const Case& c, const LayoutResult& st) {
+  CapstanInputs in;
   const Drive& d = c.drive;
   const layout::Layout& lay = st.rest_layout;
   const std::size_t n = d.pulleys.size();
   std::size_t drv = n;
   for (std::size_t j = 0; j < n; ++j)
     if (d.pulleys[j].role == PulleyRole::Driving) drv = j;
-  if (drv == n || lay.path.wraps.size() != n || lay.path.spans.size() != n) return;  // reported elsewhere
-  std::vector<double> torque(n, 0.0);
+  if (drv == n || lay.path.wraps.size() != n || lay.path.spans.size() != n) return in;  // reported elsewhere
+  std::vector<double>& torque = in.torque;
+  torque.assign(n, 0.0);
   for (std::size_t j = 0; j < n; ++j)
     if (c.load_torque.count(d.pulleys[j].name)) torque[j] = c.load_torque.at(d.pulleys[j].name);
   // Step of each span (span j leaves pulley j) over the slack span [N].
@@ -51,8 +64,8 @@ void check_capacity(const Case& c, const LayoutResult& st) {
     if (k > 0 && d.pulleys[j].role == PulleyRole::Driven) T += torque[j] / d.pulleys[j].radius;
     step[j] = T;
   }
-  double slack = 0.0;  // slack-span tension [N]
-  std::string held;    // the tension the user can raise
+  double& slack = in.slack;  // slack-span tension [N]
+  std::string& held = in.held;  // the tension the user can raise
   if (c.tension_meaning == TensionMeaning::SlackSpan) {
     slack = c.tension;
     held = "slack-span tension";
@@ -76,6 +89,32 @@ void check_capacity(const Case& c, const LayoutResult& st) {
            : at_rest                                      ? "tension at rest"
                                                           : "installed tension";
   }
+  return in;
+}
+
+}  // namespace
+
+double capacity_utilisation(const Case& c, const LayoutResult& st) {
+  const CapstanInputs in = capstan_inputs(c, st);
+  if (std::isnan(in.slack)) return std::nan("");
+  if (!(in.slack > 0.0)) return std::numeric_limits<double>::infinity();
+  losses::QuasiStaticOptions qo;
+  qo.centrifugal = false;
+  const auto q = losses::quasi_static(c.drive, st.rest_layout, c.driving_speed, in.slack, in.torque, qo);
+  double u = 0.0;
+  for (double v : q.utilisation) u = std::max(u, v);
+  return u;
+}
+
+void check_capacity(const Case& c, const LayoutResult& st) {
+  const Drive& d = c.drive;
+  const layout::Layout& lay = st.rest_layout;
+  const std::size_t n = d.pulleys.size();
+  const CapstanInputs in = capstan_inputs(c, st);
+  if (std::isnan(in.slack)) return;  // reported elsewhere
+  const double slack = in.slack;
+  const std::vector<double>& torque = in.torque;
+  const std::string& held = in.held;
   auto fail = [&](const std::string& what) {
     throw InvalidInput(c.where, "torque",
                        "case '" + c.id + "': the loads exceed the drive's friction capacity: " + what);

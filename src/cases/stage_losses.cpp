@@ -61,7 +61,8 @@ std::string dynamics_report(const dynamics::DynamicsResult& result, dynamics::Dy
 }  // namespace
 
 LossResult compute_losses(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
-                          const ProgressCallback& progress) {
+                          const ProgressCallback& progress, const dynamics::SteadySeed* seed,
+                          dynamics::SteadySeed* solved) {
   if (o.loss_source == LossSource::Given) return given_losses(c);
   if (o.loss_source == LossSource::QuasiStatic) return quasi_static_losses(c, lay);
   dynamics::DynamicsOptions dyn = o.dynamics;
@@ -69,7 +70,10 @@ LossResult compute_losses(const Case& c, const LayoutResult& lay, const Pipeline
     dyn.progress = progress;
     dyn.progress_interval = o.progress_interval;
   }
-  const auto result = dynamics::run(c.drive, dynamics::operating_point(c), lay.installation(), dyn);
+  const bool seeded = seed && o.dynamics.method == dynamics::DynamicsMethod::Steady;
+  const auto result = seeded ? dynamics::solve_steady(c.drive, dynamics::operating_point(c), lay.installation(), dyn,
+                                                      *seed, solved, false)
+                             : dynamics::run(c.drive, dynamics::operating_point(c), lay.installation(), dyn);
   LossResult l;
   l.report = dynamics_report(result, o.dynamics.method);
   l.dynamics = result.report;

@@ -269,7 +269,8 @@ ThermalRun run_section(CoupledSection& sec, double Ta, double dt, double min_dur
 
 ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const PipelineOptions& o,
                                   const losses::PowerLosses& power, const LoadResult& load,
-                                  std::shared_ptr<const thermal::Mesh> mesh_ptr, const ProgressCallback& progress) {
+                                  std::shared_ptr<const thermal::Mesh> mesh_ptr, const ProgressCallback& progress,
+                                  bool steady_only) {
   const thermal::Mesh& mesh = *mesh_ptr;
   const double Ta = c.drive.ambient.temperature;
   const auto loads = section_loads(mesh, load, Ta);
@@ -299,6 +300,22 @@ ThermalResult compute_temperature(const Case& c, const LayoutResult& st, const P
   r.mesh = std::move(mesh_ptr);
   CoupledSection uncoupled(mesh, loads, {}, 0.0, L, Ta, o.time_step);
   ThermalRun run;
+  if (steady_only) {
+    // the direct steady field only (operating maps): no transient
+    std::optional<CoupledSection> coupled;
+    if (o.pulley_coupling) coupled.emplace(mesh, loads, pulleys, o.contact_conductance, L, Ta, o.time_step);
+    CoupledSection& sec = coupled ? *coupled : uncoupled;
+    r.steady_field = sec.steady();
+    r.T_steady_sensor = sec.sensor(r.steady_field);
+    r.T_steady_hotspot = *std::max_element(r.steady_field.begin(), r.steady_field.end());
+    r.T_steady_mean = sec.mean(r.steady_field);
+    r.time = {0.0};
+    r.T_max = r.T_mean = r.T_sensor = {Ta};
+    r.T_max_transient = Ta;
+    r.t_steady = std::nan("");
+    r.coupling_dT_early = std::nan("");
+    return r;
+  }
   if (o.pulley_coupling) {
     CoupledSection coupled(mesh, loads, pulleys, o.contact_conductance, L, Ta, o.time_step);
     run = run_section(coupled, Ta, o.time_step, o.duration, o.settle, o.max_duration, o.snapshot_intervals, progress,

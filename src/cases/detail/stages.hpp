@@ -17,11 +17,20 @@ namespace vbelt::cases::detail {
 /// needed and the available tension ratio if the loads exceed the friction
 /// capacity.
 void check_capacity(const Case& c, const LayoutResult& lay);
+/// The largest capstan utilisation over the pulleys, u_j = ln(T_t/T_s)/(μ'θ)
+/// of the same torque-balance span tensions (1: the friction capacity; +∞
+/// when the loads leave no positive slack-span tension).
+double capacity_utilisation(const Case& c, const LayoutResult& lay);
 /// Power losses from the dynamics (on the layout stage's installation), the
 /// quasi-static theory or the case's given values (`progress` forwarded to
 /// the dynamics).
+/// With `seed` (method steady only): the steady solve starts from that
+/// neighbouring solved state (dynamics::SteadySeed), `solved` receives
+/// this one's, and the pulley slips are not refined (dynamics::solve_steady;
+/// the losses are the same).
 LossResult compute_losses(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
-                          const ProgressCallback& progress = {});
+                          const ProgressCallback& progress = {}, const dynamics::SteadySeed* seed = nullptr,
+                          dynamics::SteadySeed* solved = nullptr);
 /// Throws SolverError if the dynamics ran and did not settle (the result
 /// keeps its report and belt state for the failed case's record).
 void check_settled(const LossResult& l);
@@ -34,10 +43,12 @@ std::shared_ptr<const thermal::Mesh> section_mesh(const Case& c, const PipelineO
 LoadResult compute_loads(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                          const losses::PowerLosses& power, const thermal::Mesh& mesh);
 /// Transient + steady FEM on `mesh` under `loads`, with or without pulley
-/// coupling.
+/// coupling. `steady_only`: the direct steady solve only (no transient:
+/// the histories hold the single sample t = 0 at ambient, t_steady NaN).
 ThermalResult compute_temperature(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                                   const losses::PowerLosses& power, const LoadResult& loads,
-                                  std::shared_ptr<const thermal::Mesh> mesh, const ProgressCallback& progress = {});
+                                  std::shared_ptr<const thermal::Mesh> mesh, const ProgressCallback& progress = {},
+                                  bool steady_only = false);
 /// Throws SolverError if settings.settle asks for the steady band and the
 /// transient of `t` did not reach it.
 void check_settled(const ThermalResult& t, const PipelineOptions& o);

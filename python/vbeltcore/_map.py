@@ -1,0 +1,200 @@
+"""Operating maps and table sweeps, locally or on an executor (Dask).
+
+:func:`operating_map` runs a speed × torque map of a case table's drive
+(the library's ``run_operating_map``, docs/operating_map.md) and returns a
+dict of numpy arrays. :func:`run_table_on` runs a case table's cases on an
+executor. Both accept ``executor=``: any :class:`concurrent.futures.Executor`
+or a ``dask.distributed.Client`` (anything with ``submit()`` returning
+futures with ``result()``). The work is cut into tasks that carry only
+plain data — the case table's *path*, the ``--set`` style settings and the
+grid — so they pickle to worker processes and remote machines (the case
+table and its drive file must be readable there under the same path). A
+map task is a strip of consecutive speeds whose points start from each
+other's solved state; the strips are the same locally and on an executor,
+so the results are identical.
+"""
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from . import _core
+
+#: numeric map.csv columns and the MapPoint attribute (and conversion) behind each
+_COLUMNS = {
+    "P_ext_total_W": ("P_ext_total", None),
+    "P_int_W": ("P_int", None),
+    "T_steady_C": ("T_steady", "C"),
+    "T_hotspot_C": ("T_hotspot", "C"),
+    "T_mean_C": ("T_mean", "C"),
+    "T_max_transient_C": ("T_max_transient", "C"),
+    "life_factor": ("life_factor", None),
+    "slip_margin": ("slip_margin", None),
+    "point_s": ("seconds", None),
+    "point_cpu_s": ("cpu_seconds", None),
+}
+_POINT_FIELDS = ("speed", "torque", "error", "P_ext_total", "P_int", "T_steady", "T_hotspot", "T_mean",
+                 "T_max_transient", "life_factor", "slip_margin", "warm_start", "seconds", "cpu_seconds")
+
+
+def _grid(values, unit: str, option: str) -> list:
+    """A grid given as 'start:stop:count' (in ``unit``) or as numbers in ``unit``, in SI."""
+    if isinstance(values, str):
+        return list(_core.parse_range(option, values, unit))
+    scale = 2.0 * math.pi / 60.0 if unit == "rpm" else 1.0
+    return [float(v) * scale for v in np.atleast_1d(np.asarray(values, dtype=float))]
+
+
+def _load(case_table, settings: Sequence[str]):
+    table = _core.load_case_table(os.fspath(case_table))
+    options = _core.apply_settings(list(settings), _core.read_settings(os.fspath(case_table), _core.PipelineOptions()))
+    return table, options
+
+
+def _map_options(speeds, torques, torque_pulley, max_temperature_C, min_life, strip_speeds, transient, jobs=1):
+    mo = _core.OperatingMapOptions()
+    mo.speeds = list(speeds)
+    mo.torques = list(torques)
+    mo.torque_pulley = torque_pulley or ""
+    mo.max_temperature = float(max_temperature_C) + 273.15
+    mo.min_life = math.nan if min_life is None else float(min_life)
+    mo.strip_speeds = int(strip_speeds)
+    mo.transient = bool(transient)
+    mo.jobs = int(jobs)
+    return mo
+
+
+def _point_dict(p) -> dict:
+    d = {k: getattr(p, k) for k in _POINT_FIELDS}
+    d["status"] = p.status.name
+    return d
+
+
+def _point_from_dict(d: dict):
+    p = _core.MapPoint()
+    for k in _POINT_FIELDS:
+        setattr(p, k, d[k])
+    p.status = _core.MapStatus[d["status"]]
+    return p
+
+
+def map_strip_task(case_table: str, settings: Sequence[str], speeds: Sequence[float], torques: Sequence[float],
+                   torque_pulley: str, strip: Sequence[int], max_temperature_C: float = 60.0,
+                   min_life: float | None = None, strip_speeds: int = 1, transient: bool = False) -> list:
+    """One warm-started strip of a map, as plain dicts (what a worker runs).
+    Speeds [rad/s], torques [N m]; ``strip`` the speed indices."""
+    table, options = _load(case_table, settings)
+    mo = _map_options(speeds, torques, torque_pulley, max_temperature_C, min_life, strip_speeds, transient)
+    return [_point_dict(p) for p in _core.run_map_strip(table, options, mo, list(strip))]
+
+
+def _result(points: list, speeds: list, torques: list, torque_pulley: str, mo, wall: float, base_case: str) -> dict:
+    """The dict of numpy arrays of a solved grid (row-major MapPoints)."""
+    n, m = len(speeds), len(torques)
+    out: dict[str, Any] = {
+        "speed_rpm": np.array(speeds) * 60.0 / (2.0 * math.pi),
+        "torque_Nm": np.array(torques),
+        "torque_pulley": torque_pulley,
+        "base_case": base_case,
+        "status": np.array([p.status.name.lower() for p in points], dtype=object).reshape(n, m),
+        "error": np.array([p.error for p in points], dtype=object).reshape(n, m),
+        "warm_start": np.array([bool(p.warm_start) for p in points]).reshape(n, m),
+    }
+    for col, (attr, conv) in _COLUMNS.items():
+        v = np.array([getattr(p, attr) for p in points], dtype=float).reshape(n, m)
+        out[col] = v - 273.15 if conv == "C" else v
+    env = _core.map_envelope(list(speeds), list(torques), points, mo.max_temperature, mo.min_life)
+    out["envelope"] = {
+        "speed_rpm": np.array([e.speed for e in env]) * 60.0 / (2.0 * math.pi),
+        "M_temperature_Nm": np.array([e.temperature.torque for e in env]),
+        "temperature_limit": np.array([e.temperature.how.name.lower() for e in env], dtype=object),
+        "M_life_Nm": np.array([e.life.torque for e in env]),
+        "life_limit": np.array([e.life.how.name.lower() for e in env], dtype=object),
+        "M_capacity_Nm": np.array([e.capacity.torque for e in env]),
+        "capacity_limit": np.array([e.capacity.how.name.lower() for e in env], dtype=object),
+        "M_max_running_Nm": np.array([e.max_running for e in env]),
+        "M_safe_Nm": np.array([e.safe() for e in env]),
+    }
+    out["max_temperature_C"] = mo.max_temperature - 273.15
+    out["min_life"] = None if math.isnan(mo.min_life) else mo.min_life
+    out["wall_s"] = wall
+    return out
+
+
+def operating_map(case_table, speeds_rpm, torques_Nm, *, torque_pulley: str | None = None,
+                  settings: Iterable[str] = (), max_temperature_C: float = 60.0, min_life: float | None = None,
+                  jobs: int = 1, strip_speeds: int = 1, transient: bool = False, executor: Any = None) -> dict:
+    """Operating map of a case table's drive over driving speed × load torque.
+
+    ``case_table``: path of the case table (its first case gives the inputs
+    the map does not vary). ``speeds_rpm`` / ``torques_Nm``: a
+    'start:stop:count' string or a sequence of values [rpm], [N m].
+    ``settings``: ``key=value with unit`` assignments as ``belt_sim --set``.
+    ``executor``: None (``jobs`` threads in the library) or any
+    ``concurrent.futures.Executor`` / ``dask.distributed.Client``: one task
+    per strip of ``strip_speeds`` speeds.
+
+    Returns a dict of numpy arrays: ``speed_rpm`` (n,), ``torque_Nm`` (m,),
+    per point (n, m) ``status`` ("ok", "gross_slip", "failed"), ``error``,
+    ``P_ext_total_W``, ``P_int_W``, ``T_steady_C``, ``T_hotspot_C``,
+    ``T_mean_C``, ``T_max_transient_C``, ``life_factor``, ``slip_margin``,
+    ``warm_start``, ``point_s``; ``envelope`` (a dict of per-speed arrays as
+    envelope.csv's columns); ``torque_pulley``, ``wall_s``.
+    ``vbeltcore.plots.plot_operating_map(result, "temperature")`` draws it
+    (``from vbeltcore import plots``).
+    """
+    import time
+
+    t0 = time.perf_counter()
+    path = os.fspath(case_table)
+    settings = list(settings)
+    speeds = _grid(speeds_rpm, "rpm", "speeds")
+    torques = _grid(torques_Nm, "N m", "torques")
+    table, options = _load(path, settings)
+    pulley = _core.map_torque_pulley(table, torque_pulley or "")
+    mo = _map_options(speeds, torques, pulley, max_temperature_C, min_life, strip_speeds, transient, jobs)
+    mo.validate()
+    if executor is None:
+        m = _core.run_operating_map(table, options, mo)
+        points = list(m.points)
+    else:
+        strips = _core.map_strips(len(speeds), int(strip_speeds))
+        futures = [executor.submit(map_strip_task, path, settings, speeds, torques, pulley, list(s),
+                                   max_temperature_C, min_life, int(strip_speeds), bool(transient))
+                   for s in strips]
+        points = [None] * (len(speeds) * len(torques))
+        nt = len(torques)
+        for s, f in zip(strips, futures):
+            for j, d in enumerate(f.result()):
+                points[s[j // nt] * nt + j % nt] = _point_from_dict(d)
+    return _result(points, speeds, torques, pulley, mo, time.perf_counter() - t0, table.cases[0].id)
+
+
+def _table_task(case_table: str, settings: Sequence[str], ids: Sequence[str]) -> list:
+    table, options = _load(case_table, settings)
+    by_id = {c.id: c for c in table.cases}
+    out = []
+    for i in ids:
+        r = _core.run_case(by_id[i], options)
+        out.append(_core.summary_values(table, r))
+    return out
+
+
+def run_table_on(executor: Any, case_table, settings: Iterable[str] = (), *, cases_per_task: int = 1) -> list:
+    """Run a case table's cases on ``executor`` (a concurrent.futures
+    Executor or a dask.distributed Client), ``cases_per_task`` per task;
+    returns the summary rows (dicts, summary.csv's columns) in table order."""
+    path = os.fspath(case_table)
+    settings = list(settings)
+    table = _core.load_case_table(path)
+    ids = [c.id for c in table.cases]
+    k = max(1, int(cases_per_task))
+    chunks = [ids[i:i + k] for i in range(0, len(ids), k)]
+    futures = [executor.submit(_table_task, path, settings, ch) for ch in chunks]
+    rows = []
+    for f in futures:
+        rows.extend(dict(v) for v in f.result())
+    return rows
