@@ -114,14 +114,16 @@ std::string python_interpreter() {
 }
 
 // Draw the heatmaps; "" when written, else why not.
-std::string draw_plots(const std::string& dir, const char* argv0, std::vector<std::string>& written) {
+std::string draw_plots(const std::string& dir, const std::string& pulley, const char* argv0,
+                       std::vector<std::string>& written) {
   const std::string script = plot_script(argv0);
   if (!is_file(script)) return "the drawing script map_plots.py was not found (set VBELT_MAP_PLOTS)";
   const std::string py = python_interpreter();
-  std::vector<std::string> args = {py, script, dir};
+  std::vector<std::string> args = {py, script, dir, pulley};
   std::vector<char*> cargs;
   for (auto& s : args) cargs.push_back(s.data());
   cargs.push_back(nullptr);
+  std::fflush(stdout);  // its lines after ours
   pid_t pid = 0;
   if (posix_spawnp(&pid, py.c_str(), nullptr, nullptr, cargs.data(), environ) != 0)
     return "cannot start the Python interpreter '" + py + "' (set VBELT_PYTHON)";
@@ -224,7 +226,7 @@ int run_map_command(const MapCommand& cmd, int argc, char** argv) {
   std::vector<std::string> pngs;
   std::string plots = "not asked (--no-plots)";
   if (!a.no_plots) {
-    const std::string why = draw_plots(a.out_dir, argv[0], pngs);
+    const std::string why = draw_plots(a.out_dir, map.torque_pulley, argv[0], pngs);
     plots = why.empty() ? "written" : "skipped: " + why;
     if (!why.empty()) std::cerr << "belt_sim map: PNG heatmaps not written: " << why << "; map.csv and envelope.csv are complete\n";
   }

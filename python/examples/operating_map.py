@@ -1,103 +1,74 @@
 #!/usr/bin/env python3
 """Operating map: steady belt temperature and life over driving speed × load
 torque, with the losses of the belt-chain model solved for its steady
-running state (dynamics method "steady", about a second per point).
+running state (dynamics method "steady"), through vbeltcore.operating_map
+(the library's map: neighbouring points start from each other's solved
+state, the thermal stage is the direct steady solve; docs/operating_map.md).
 
 Steps
-  1. Take the drive and tension of data/table4.yaml (4LZ-6A, 120 N slack span).
-  2. Build one case per (speed, torque on driven2) grid point.
-  3. Run the points on a concurrent.futures executor (threads by default;
-     vbeltcore releases the GIL while it solves, so threads run in parallel;
-     any executor with submit(), e.g. a dask.distributed Client, works the
-     same way through map_points()).
-  4. Write operating_map.csv and draw T_steady and the life factor as maps.
+  1. Take the drive, tension and settings of data/table4.yaml (4LZ-6A,
+     120 N slack span); the torques load driven2.
+  2. Run the speed × torque grid: locally on library threads, or on any
+     concurrent.futures executor / dask.distributed Client (`executor=`),
+     one warm-started strip of speeds per task.
+  3. Write operating_map.csv and draw the steady temperature and the life
+     factor as maps, the safe envelope (hot spot <= 60 degC) drawn on them.
 
 Usage
   python3 python/examples/operating_map.py [--quick] [--workers 2] [--out results/operating_map]
-`--quick` uses a 2 × 2 grid and reduced thermal settings.
+`--quick` uses a 2 × 2 grid.
 """
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import csv
-import math
 import pathlib
 import sys
 
-import numpy as np
-
 import vbeltcore as vb
-from vbeltcore.plots import _pyplot
+from vbeltcore.plots import _pyplot, plot_operating_map
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-def map_points(executor, cases, options):
-    """Run every case on the executor; results in the order of `cases`."""
-    futures = [executor.submit(vb.run_case, c, options) for c in cases]
-    return [f.result() for f in futures]
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"))
-    ap.add_argument("--quick", action="store_true", help="2 x 2 grid, reduced thermal settings")
+    ap.add_argument("--quick", action="store_true", help="2 x 2 grid")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default="results/operating_map")
     args = ap.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
-    table = vb.load_case_table(args.table)
-    base = table.case("7")
-    opts = vb.read_settings(args.table)           # the table's settings: dynamics, method steady
-    opts.loss_source = vb.LossSource.DYNAMICS
-    opts.dynamics.method = vb.DynamicsMethod.STEADY
-    opts.duration, opts.time_step, opts.settle = 60.0, 2.0, True
-    if args.quick:
-        opts.element_size = 1e-3
-    speeds = np.array([400.0, 800.0]) if args.quick else np.linspace(300.0, 1100.0, 5)   # rpm
-    torques = np.array([0.0, 60.0]) if args.quick else np.linspace(0.0, 90.0, 4)         # N m on driven2
-
-    cases = []
-    for i, n in enumerate(speeds):
-        for k, M in enumerate(torques):
-            c = base.copy()
-            c.id = f"n{i}_M{k}"
-            c.driving_speed = float(n) * 2.0 * math.pi / 60.0
-            c.load_torque = {"driven1": 0.0, "driven2": float(M)}
-            cases.append(c)
-    with cf.ThreadPoolExecutor(max_workers=args.workers) as ex:
-        results = map_points(ex, cases, opts)
+    speeds = [400.0, 800.0] if args.quick else "300:1100:5"   # rpm
+    torques = [0.0, 60.0] if args.quick else "0:90:4"          # N m on driven2
+    r = vb.operating_map(args.table, speeds, torques, torque_pulley="driven2", jobs=args.workers)
 
     with open(out / "operating_map.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["speed_rpm", "torque_driven2_Nm", "status", "P_ext_total_W", "P_int_W", "T_steady_C",
-                    "life_factor"])
-        for c, r in zip(cases, results):
-            w.writerow([c.driving_speed * 60.0 / (2.0 * math.pi), c.load_torque["driven2"],
-                        "ok" if r.ok else r.error, r.losses.external_total(), r.losses.internal, (r.thermal.T_steady_sensor - 273.15),
-                        r.life.life_factor])
-    T = np.array([(r.thermal.T_steady_sensor - 273.15) if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
-    life = np.array([r.life.life_factor if r.ok else np.nan for r in results]).reshape(len(speeds), len(torques))
+                    "T_hotspot_C", "life_factor"])
+        for i, n in enumerate(r["speed_rpm"]):
+            for k, M in enumerate(r["torque_Nm"]):
+                w.writerow([n, M, r["status"][i, k], r["P_ext_total_W"][i, k], r["P_int_W"][i, k],
+                            r["T_steady_C"][i, k], r["T_hotspot_C"][i, k], r["life_factor"][i, k]])
 
     plt = _pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for ax, field, label in ((axes[0], T, "steady belt temperature [°C]"), (axes[1], life, "life factor L/L_ref [-]")):
-        mesh = ax.pcolormesh(torques, speeds, field, shading="nearest")
-        fig.colorbar(mesh, ax=ax, label=label)
-        ax.set_xlabel("load torque on driven2 [N m]")
-        ax.set_ylabel("driving speed [rpm]")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    plot_operating_map(r, "temperature", axes[0])
+    plot_operating_map(r, "life", axes[1])
     fig.suptitle("4LZ-6A operating map (belt-chain losses, steady solver)")
     fig.tight_layout()
     fig.savefig(out / "operating_map.png", dpi=120)
-    failed = sum(not r.ok for r in results)
-    for c, r in zip(cases, results):
-        n = c.driving_speed * 60.0 / (2.0 * math.pi)
-        print(f"  {n:6.0f} rpm {c.load_torque['driven2']:5.1f} N m  " +
-              (f"T_steady = {(r.thermal.T_steady_sensor - 273.15):6.2f} C, life factor {r.life.life_factor:.3f}" if r.ok else f"failed: {r.error}"))
-    print(f"results in {out}/ ({failed} failed)")
+    for i, n in enumerate(r["speed_rpm"]):
+        for k, M in enumerate(r["torque_Nm"]):
+            s = r["status"][i, k]
+            print(f"  {n:6.0f} rpm {M:5.1f} N m  " +
+                  (f"T_steady = {r['T_steady_C'][i, k]:6.2f} C, life factor {r['life_factor'][i, k]:.3f}"
+                   if s == "ok" else f"{s}: {r['error'][i, k]}"))
+    failed = int((r["status"] != "ok").sum())
+    print(f"results in {out}/ ({failed} not ok, {r['wall_s']:.1f} s)")
     return 0 if failed == 0 else 1
 
 

@@ -91,11 +91,16 @@ def map_strip_task(case_table: str, settings: Sequence[str], speeds: Sequence[fl
     return [_point_dict(p) for p in _core.run_map_strip(table, options, mo, list(strip))]
 
 
+def _rpm(omega) -> np.ndarray:
+    """rad/s -> rpm, rounded to 12 significant digits (800 rpm stays 800.0 after the round trip)."""
+    return np.array([float(f"{w * 60.0 / (2.0 * math.pi):.12g}") for w in omega])
+
+
 def _result(points: list, speeds: list, torques: list, torque_pulley: str, mo, wall: float, base_case: str) -> dict:
     """The dict of numpy arrays of a solved grid (row-major MapPoints)."""
     n, m = len(speeds), len(torques)
     out: dict[str, Any] = {
-        "speed_rpm": np.array(speeds) * 60.0 / (2.0 * math.pi),
+        "speed_rpm": _rpm(speeds),
         "torque_Nm": np.array(torques),
         "torque_pulley": torque_pulley,
         "base_case": base_case,
@@ -108,7 +113,7 @@ def _result(points: list, speeds: list, torques: list, torque_pulley: str, mo, w
         out[col] = v - 273.15 if conv == "C" else v
     env = _core.map_envelope(list(speeds), list(torques), points, mo.max_temperature, mo.min_life)
     out["envelope"] = {
-        "speed_rpm": np.array([e.speed for e in env]) * 60.0 / (2.0 * math.pi),
+        "speed_rpm": _rpm([e.speed for e in env]),
         "M_temperature_Nm": np.array([e.temperature.torque for e in env]),
         "temperature_limit": np.array([e.temperature.how.name.lower() for e in env], dtype=object),
         "M_life_Nm": np.array([e.life.torque for e in env]),

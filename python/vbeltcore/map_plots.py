@@ -3,7 +3,7 @@
 Needs only numpy and matplotlib (no compiled module), so that ``belt_sim map``
 can run it as a script on its output folder::
 
-    python map_plots.py DIR      # reads DIR/map.csv, DIR/envelope.csv
+    python map_plots.py DIR [PULLEY]   # reads DIR/map.csv, DIR/envelope.csv
 
 and writes DIR/map_temperature.png (steady hot spot), DIR/map_life.png (life
 factor, log scale) and DIR/map_losses.png (external + internal loss), each
@@ -94,6 +94,7 @@ def plot_operating_map(data: dict, quantity: str = "temperature", ax=None, *, en
         import matplotlib.pyplot as plt
 
         _, ax = plt.subplots(figsize=(7, 5))
+    torque_pulley = torque_pulley or data.get("torque_pulley")
     speeds = np.asarray(data["speed_rpm"], float)
     torques = np.asarray(data["torque_Nm"], float)
     z = _grid(data, quantity)
@@ -113,13 +114,13 @@ def plot_operating_map(data: dict, quantity: str = "temperature", ax=None, *, en
             ax.plot(torques[kk], speeds[ii], mark, color="red" if st == "failed" else "black", ms=6, label=label)
     if envelope and "envelope" in data:
         env = data["envelope"]
-        for key, style, label in (("M_temperature_Nm", "-", "hot spot limit"), ("M_life_Nm", "--", "life limit"),
-                                  ("M_capacity_Nm", ":", "friction capacity")):
+        for key, style, colour, label in (("M_temperature_Nm", "-", "red", "hot spot limit"),
+                                          ("M_life_Nm", "--", "magenta", "life limit"),
+                                          ("M_capacity_Nm", ":", "orange", "friction capacity")):
             if key in env:
                 m = np.asarray(env[key], float)
                 if np.isfinite(m).any():
-                    ax.plot(m, speeds, style, color="white" if key != "M_capacity_Nm" else "orange", lw=2,
-                            label=label)
+                    ax.plot(m, speeds, style, color=colour, lw=2, marker=".", label=label)
     ax.set_xlabel(f"load torque on {torque_pulley or 'the torque pulley'} [N m]")
     ax.set_ylabel("driving speed [rpm]")
     ax.set_title(f"operating map: {quantity}")
@@ -141,9 +142,10 @@ def _save_atomic(fig, path: str) -> None:
         raise
 
 
-def write_pngs(folder: str, data: dict | None = None) -> list:
+def write_pngs(folder: str, data: dict | None = None, torque_pulley: str | None = None) -> list:
     """The three heatmaps of ``folder``'s map (read from its CSV files unless
-    ``data`` is given), written atomically; returns their paths."""
+    ``data`` is given), written atomically; returns their paths.
+    ``torque_pulley`` names the torque axis (default: ``data``'s)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -153,7 +155,7 @@ def write_pngs(folder: str, data: dict | None = None) -> list:
     paths = []
     for quantity, (_, _, name) in QUANTITIES.items():
         fig, ax = plt.subplots(figsize=(7, 5))
-        plot_operating_map(data, quantity, ax)
+        plot_operating_map(data, quantity, ax, torque_pulley=torque_pulley or data.get("torque_pulley"))
         fig.tight_layout()
         path = os.path.join(folder, name)
         _save_atomic(fig, path)
@@ -163,8 +165,8 @@ def write_pngs(folder: str, data: dict | None = None) -> list:
 
 
 def main(argv: list) -> int:
-    if len(argv) != 2:
-        print("usage: map_plots.py DIR (with DIR/map.csv and DIR/envelope.csv)", file=sys.stderr)
+    if len(argv) not in (2, 3):
+        print("usage: map_plots.py DIR [PULLEY] (with DIR/map.csv and DIR/envelope.csv)", file=sys.stderr)
         return 2
     try:
         import matplotlib  # noqa: F401
@@ -173,7 +175,7 @@ def main(argv: list) -> int:
         print(f"map_plots.py: {e}", file=sys.stderr)
         return 3
     try:
-        paths = write_pngs(argv[1])
+        paths = write_pngs(argv[1], torque_pulley=argv[2] if len(argv) > 2 else None)
     except (OSError, ValueError, KeyError) as e:
         print(f"map_plots.py: {argv[1]}: {e}", file=sys.stderr)
         return 2
