@@ -72,7 +72,7 @@ void print_summary(const vbelt::cases::CaseTable& table, const std::vector<vbelt
 }
 
 // The duty-cycle section (cases with a duration): printed, written to
-// duty_cycle.csv and the run log. `results[k]` is the record of
+// duty_cycle.csv, summary.json ("duty_cycle") and the run log. `results[k]` is the record of
 // table.cases[todo_index[k]] (cases kept by --resume have none here).
 void report_duty_cycle(const vbelt::cases::CaseTable& table, const std::vector<vbelt::cases::CaseRecord>& results,
                        const std::vector<std::size_t>& todo_index, const std::string& out_dir, std::string& log) {
@@ -85,6 +85,7 @@ void report_duty_cycle(const vbelt::cases::CaseTable& table, const std::vector<v
   std::printf("\n%s", text.c_str());
   log += text;
   vbelt::cases::write_duty_cycle(out_dir, d);
+  vbelt::cases::add_duty_cycle_to_summary(out_dir, d);
 }
 
 // The self-updating status line on a terminal (stderr): the running cases

@@ -4,7 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/io/output.hpp"
 
@@ -110,6 +115,50 @@ void write_duty_cycle(const std::string& dir, const DutyCycleReport& d) {
     t.add_row({"cycle", io::number(d.life.cycle_duration / 3600.0), "", io::number(d.life.life / 3600.0),
                io::number(d.life.damage_per_cycle), "1", io::number(units::to_celsius(d.life.equivalent_temperature))});
   io::write_file_atomic((std::filesystem::path(dir) / "duty_cycle.csv").string(), t.str());
+}
+
+namespace {
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
+std::string duty_cycle_json(const DutyCycleReport& d) {
+  nlohmann::json j;
+  j["complete"] = d.complete;
+  j["problem"] = d.problem.empty() ? nlohmann::json(nullptr) : nlohmann::json(d.problem);
+  j["life_temperature"] = life::to_string(d.temperature);
+  j["cases"] = nlohmann::json::array();
+  for (const auto& s : d.cases) {
+    const bool ok = s.life > 0.0;
+    j["cases"].push_back({{"case", s.id},
+                          {"duration_s", s.duration},
+                          {"T_life_K", ok ? num(s.temperature) : nlohmann::json(nullptr)},
+                          {"life_s", ok ? num(s.life) : nlohmann::json(nullptr)},
+                          {"damage_per_cycle", ok ? num(s.damage) : nlohmann::json(nullptr)},
+                          {"damage_share", d.complete ? num(s.damage_share) : nlohmann::json(nullptr)}});
+  }
+  j["not_in_cycle"] = d.not_in_cycle;
+  const bool c = d.complete;
+  j["cycle_duration_s"] = c ? num(d.life.cycle_duration) : nlohmann::json(nullptr);
+  j["damage_per_cycle"] = c ? num(d.life.damage_per_cycle) : nlohmann::json(nullptr);
+  j["life_s"] = c ? num(d.life.life) : nlohmann::json(nullptr);
+  j["equivalent_temperature_K"] = c ? num(d.life.equivalent_temperature) : nlohmann::json(nullptr);
+  return j.dump(2);
+}
+
+void add_duty_cycle_to_summary(const std::string& dir, const DutyCycleReport& d) {
+  const std::string path = (std::filesystem::path(dir) / "summary.json").string();
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot read '" + path + "' to add the duty cycle");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError("'" + path + "' is not valid JSON: " + e.what());
+  }
+  j["duty_cycle"] = nlohmann::json::parse(duty_cycle_json(d));
+  io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
 }  // namespace vbelt::cases

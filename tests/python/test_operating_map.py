@@ -149,3 +149,31 @@ def test_belt_sim_map_errors(tmp_path, args, message):
     lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and message in lines[0], p.stderr
     assert not (tmp_path / "m").exists()
+
+
+def test_belt_sim_duty_cycle_report(tmp_path):
+    """The harvester cycle: duty_cycle.csv and summary.json's duty_cycle
+    agree with Miner's rule recomputed from the cases' steady hot spots."""
+    out = tmp_path / "harvester"
+    p = subprocess.run([_belt_sim(), "--case", str(DATA_DIR / "duty_cycle_harvester.yaml"), "--losses", "quasi_static",
+                        "--out", str(out), "-q"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "duty cycle (Miner's rule" in p.stdout
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    d = summary["duty_cycle"]
+    assert d["complete"] and d["life_temperature"] == "hot_spot"
+    durations = {"idle": 3600.0, "field": 6 * 3600.0, "road": 2 * 3600.0, "peak": 1800.0}
+    opts = vb.LifeOptions()
+    D = 0.0
+    for case in summary["cases"]:
+        T = case["T_hotspot_C"] + 273.15
+        D += durations[case["case"]] / vb.life(T, opts)
+    assert d["damage_per_cycle"] == pytest.approx(D, rel=1e-9)
+    assert d["life_s"] == pytest.approx(sum(durations.values()) / D, rel=1e-9)
+    assert sum(c["damage_share"] for c in d["cases"]) == pytest.approx(1.0, rel=1e-12)
+    with open(out / "duty_cycle.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["case"] for r in rows] == ["idle", "field", "road", "peak", "cycle"]
+    assert float(rows[-1]["life_h"]) == pytest.approx(d["life_s"] / 3600.0, rel=1e-8)

@@ -51,5 +51,10 @@ std::string duty_cycle_text(const DutyCycleReport& d);
 /// DIR/duty_cycle.csv (atomically): one row per case of the cycle, then a
 /// row "cycle" with the cycle duration, damage, life and T_eq.
 void write_duty_cycle(const std::string& dir, const DutyCycleReport& d);
+/// The report as JSON text (SI units: s, K; null where not computed): the
+/// "duty_cycle" entry belt_sim adds to summary.json.
+std::string duty_cycle_json(const DutyCycleReport& d);
+/// Add d as "duty_cycle" to DIR/summary.json (rewritten atomically).
+void add_duty_cycle_to_summary(const std::string& dir, const DutyCycleReport& d);
 
 }  // namespace vbelt::cases
