@@ -61,7 +61,7 @@ CaseInputs case_inputs(const Case& c) {
 
 }  // namespace
 
-namespace {
+namespace detail {
 
 // The loss ↔ temperature fixed point (docs/model/losses.md): the internal
 // loss depends on the belt temperature through the loss factor's shift
@@ -91,7 +91,7 @@ void loss_temperature_fixed_point(const Case& c, const LayoutResult& lay, const 
                       0.0, "more settings.loss_model.max_temperature_iterations");
 }
 
-}  // namespace
+}  // namespace detail
 
 LossResult losses_at_steady_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
                                         const PipelineOptions& o) {
@@ -101,7 +101,7 @@ LossResult losses_at_steady_temperature(const Case& c, const LayoutResult& lay, 
   const double T0 = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
   LossResult losses = reevaluate_losses(c, lay, solved, o.loss_model, T0);
   LoadResult loads = detail::compute_loads(c, lay, o, losses, *mesh);
-  loss_temperature_fixed_point(c, lay, o, *mesh, losses, loads);
+  detail::loss_temperature_fixed_point(c, lay, o, *mesh, losses, loads);
   return losses;
 }
 
@@ -158,7 +158,7 @@ CaseRecord run_case(const Case& c, const PipelineOptions& options, const Progres
     t0 = Clock::now();
     auto mesh = detail::section_mesh(c, options);
     r.loads = detail::compute_loads(c, lay, options, losses, *mesh);
-    loss_temperature_fixed_point(c, lay, options, *mesh, r.losses, r.loads);
+    detail::loss_temperature_fixed_point(c, lay, options, *mesh, r.losses, r.loads);
     const LoadResult& loads = r.loads;
     mark(stage, t0);
 
