@@ -77,6 +77,23 @@ if(VBELT_BUILD_APPS)
   add_test(NAME cli/reused_out_refused COMMAND ${expect} 2 "holds an earlier run.*--resume.*--overwrite"
     sh -c "\"\$@\" --overwrite >/dev/null; \"\$@\""
     sh $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tension.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_reused -q)
+  # yaml-cpp 0.7's LoadAll never returns on a token it leaves unread (a ','
+  # after the document's value, alone or after a tag or anchor): the case
+  # table (which holds the settings) and its drive file give one error at
+  # the place, well within the TIMEOUT.
+  foreach(spec tag_comma:1:3 comma:1:1 anchor_comma:1:4 value_then_comma:1:46 list_then_comma:3:1
+               after_document_end:3:1)
+    string(REPLACE ":" ";" parts "${spec}")
+    list(GET parts 0 name)
+    list(GET parts 1 line)
+    list(GET parts 2 column)
+    add_test(NAME cli/yaml_stray_${name} COMMAND ${expect} 2 "${name}\\.yaml:${line}:${column}: key '<document>': unexpected "
+      $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/yaml_stray/${name}.yaml --layout-only)
+    set_tests_properties(cli/yaml_stray_${name} PROPERTIES LABELS regression TIMEOUT 20)
+  endforeach()
+  add_test(NAME cli/yaml_stray_drive COMMAND ${expect} 2 "tag_comma\\.yaml:1:3: key '<document>': unexpected ','"
+    $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/stray_drive_case.yaml --layout-only)
+  set_tests_properties(cli/yaml_stray_drive PROPERTIES LABELS regression TIMEOUT 20)
   set_tests_properties(cli/help cli/list_settings cli/bad_input_names_place cli/missing_file cli/bad_case_fails_alone cli/layout_table
     cli/steady_dynamics cli/bad_dynamics_method cli/set_checks_range cli/set_unknown_key cli/node_spacing_in_mm
     cli/set_accepts_units cli/thermal_run_series cli/thermal_run_history_columns

@@ -86,3 +86,39 @@ def test_summary_of_an_empty_table_is_an_error(tmp_path):
     with pytest.raises(vb.InvalidInputError, match="has no cases"):
         vb.write_results(str(tmp_path / "out"), table, [])
     assert not (tmp_path / "out").exists()
+
+
+# yaml-cpp 0.7 never returned on a ',' the parser leaves unread (after the
+# document's value, alone or after a tag or anchor). Each loader runs in a
+# child process with a time limit, so that a regression fails, not hangs.
+_STRAY_LOADER = """
+import sys, vbeltcore as vb
+kind, arg = sys.argv[1], sys.argv[2]
+calls = {"case_text": lambda: vb.case_table_from_yaml_text(arg, "cases.yaml"),
+         "drive_text": lambda: vb.drive_from_yaml_text(arg, "drive.yaml"),
+         "case_file": lambda: vb.load_case_table(arg),
+         "drive_file": lambda: vb.load_drive(arg),
+         "settings_file": lambda: vb.read_settings(arg, vb.PipelineOptions())}
+try:
+    calls[kind]()
+except vb.InvalidInputError as e:
+    print(e)
+"""
+
+
+@pytest.mark.parametrize("kind", ["case_text", "drive_text", "case_file", "drive_file", "settings_file"])
+@pytest.mark.parametrize("text, where", [("!a,", "1:3"), (",", "1:1"), ("&a ,", "1:4"), ("- a\n,\n", "2:1")])
+def test_stray_comma_is_an_error_at_its_place_not_a_hang(kind, text, where, tmp_path):
+    import os
+    import subprocess
+    import sys
+    arg = text
+    name = "drive.yaml" if kind.startswith("drive") else "cases.yaml"
+    if kind.endswith("_file"):
+        path = tmp_path / name
+        path.write_text(text)
+        arg = str(path)
+    r = subprocess.run([sys.executable, "-c", _STRAY_LOADER, kind, arg], capture_output=True, text=True,
+                       timeout=60, env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert f"{name}:{where}: key '<document>': unexpected ','" in r.stdout

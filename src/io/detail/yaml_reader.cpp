@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "vbelt/core/units.hpp"
 
 namespace vbelt::io::detail {
@@ -365,6 +367,49 @@ void check_tree(const YAML::Node& n, const std::string& file, const std::string&
   }
 }
 
+// Records where each document starts (the parser's events are otherwise
+// ignored).
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Refuses a text that holds anything after its first document: a second
+// document ('---'), or a token that yaml-cpp leaves unread (a ',' outside a
+// flow collection, alone or after a tag or anchor). Parses at most two
+// documents, so it returns on every text.
+void check_single_document(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts) || !parser.HandleNextDocument(starts)) return;
+  const YAML::Mark at = starts.starts.back();
+  const SourceLocation loc{file, at.line + 1, at.column + 1};
+  // The byte offset of the mark (yaml-cpp counts characters, not bytes).
+  std::size_t pos = 0;
+  for (int line = 0; line < at.line && pos < text.size(); ++line) pos = std::min(text.find('\n', pos), text.size()) + 1;
+  for (int col = 0; col < at.column && pos < text.size(); ++col)
+    do ++pos;
+    while (pos < text.size() && (static_cast<unsigned char>(text[pos]) & 0xC0) == 0x80);
+  pos = std::min(pos, text.size());
+  if (text.compare(pos, 3, "---") == 0)
+    throw InvalidInput(loc, "<document>", "a second YAML document ('---') would be ignored; one document per file");
+  std::string what = text.substr(pos, 24);
+  what = what.substr(0, what.find_first_of("\r\n"));
+  throw InvalidInput(loc, "<document>",
+                     "unexpected '" + what +
+                         "' after the document's value (one document per file; a ',' belongs between the "
+                         "items of a [list] or {mapping}, quote a value that holds one)");
+}
+
 }  // namespace
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
@@ -377,23 +422,17 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
     throw InvalidInput(offset_location(text, bad, file), "",
                        "the file is not UTF-8 text (byte " + std::to_string(bad) +
                            "); save it as UTF-8");
-  // yaml-cpp 0.7 never returns from a text with a line whose first
-  // character (after blanks) is ',' outside a flow collection (found by
-  // fuzz/fuzz_drive and fuzz_case_table); such a line is refused, inside
-  // a flow list too (write the ',' at the end of the line before).
-  for (std::size_t line = 0; line < text.size();) {
-    const std::size_t first = text.find_first_not_of(" \t\r", line);
-    if (first == std::string::npos) break;
-    if (text[first] == ',')
-      throw InvalidInput(offset_location(text, first, file), "",
-                         "a line cannot start with ',' (write it at the end of the line before)");
-    const std::size_t eol = text.find('\n', first);
-    if (eol == std::string::npos) break;
-    line = eol + 1;
-  }
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    // One document at a time, never YAML::LoadAll: yaml-cpp 0.7's
+    // SingleDocParser::HandleNode emits an empty node for a token that cannot
+    // start a node (',', or a tag or anchor followed by ',': `,`, `!a,`,
+    // `&a ,`) without consuming it, so LoadAll's loop over documents finds
+    // the same token again and never ends (upstream fixed LoadAll in 2024).
+    // The first pass reads at most two documents; a second one is either
+    // '---' or such a stray token, and either is refused at its place.
+    check_single_document(text, file);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
     throw InvalidInput(loc, "", "YAML syntax error: " + e.msg);
@@ -401,14 +440,11 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
     SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
     throw InvalidInput(loc, "", "YAML error: " + e.msg);
   }
-  if (docs.empty() || docs[0].IsNull())
+  if (root.IsNull())
     throw InvalidInput(SourceLocation{file, 1, 1}, "<document>", "the file holds no YAML document (empty?)");
-  if (docs.size() > 1)
-    throw InvalidInput(location(docs[1], file), "<document>",
-                       "a second YAML document ('---') would be ignored; one document per file");
   std::size_t budget = kMaxNodes;
-  check_tree(docs[0], file, "", 0, budget);
-  return docs[0];
+  check_tree(root, file, "", 0, budget);
+  return root;
 }
 
 std::string read_input_file(const std::string& path) {

@@ -2,9 +2,15 @@
 // with its key and, for the resource guards, the estimate that refused it.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <future>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/core/error.hpp"
@@ -184,9 +190,53 @@ TEST(InputGuards, PipelineRefusesTooFineMeshBeforeTheDynamics) {
   EXPECT_HAS(m, "on the 17 x 13 mm section, allowed <= 2e+06 (element_size >= 0.0148661 mm)");
 }
 
-// yaml-cpp 0.7 loops forever on a line starting with ',' (fuzzing
-// findings); the reader refuses it with its place.
-TEST(InputGuards, LineStartingWithACommaIsRefusedNotHung) {
-  EXPECT_HAS(drive_error(" ,"), "drive.yaml:1:2: a line cannot start with ','");
-  EXPECT_HAS(case_error("# a\n, x\n"), "cases.yaml:2:1: a line cannot start with ','");
+// yaml-cpp 0.7's LoadAll never returns on a token its parser leaves unread
+// (a ',' after the document's value, alone or after a tag or anchor); the
+// reader refuses each with its place, and a ',' at the start of a line
+// inside a flow list stays valid YAML.
+struct Stray {
+  const char* text;
+  const char* message;
+};
+
+class YamlStrayToken : public ::testing::TestWithParam<Stray> {};
+
+TEST_P(YamlStrayToken, IsRefusedAtItsPlaceNotHung) {
+  const Stray& s = GetParam();
+  // A regression would hang: the parse runs on its own thread, and the
+  // test process ends with a failure when it has not returned in 20 s.
+  auto parse = std::make_shared<std::packaged_task<std::string()>>([text = std::string(s.text)] {
+    return message_of([&] { io::parse_case_table(text, "cases.yaml", kDataDir); });
+  });
+  std::future<std::string> done = parse->get_future();
+  std::thread([parse] { (*parse)(); }).detach();
+  if (done.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+    std::printf("the YAML reader did not return within 20 s on '%s'\n", s.text);
+    std::fflush(stdout);
+    std::_Exit(1);
+  }
+  EXPECT_HAS(done.get(), s.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    InputGuards, YamlStrayToken,
+    ::testing::Values(Stray{"!a,", "cases.yaml:1:3: key '<document>': unexpected ',' after the document's value"},
+                      Stray{" ,", "cases.yaml:1:2: key '<document>': unexpected ','"},
+                      Stray{"# a\n, x\n", "cases.yaml:2:1: key '<document>': unexpected ', x'"},
+                      Stray{"&a ,", "cases.yaml:1:4: key '<document>': unexpected ','"},
+                      Stray{"!a &b ,", "cases.yaml:1:7: key '<document>': unexpected ','"},
+                      Stray{"\"x\" ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
+                      Stray{"[a] ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
+                      Stray{"{a: 1},", "cases.yaml:1:7: key '<document>': unexpected ','"},
+                      Stray{"- a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
+                      Stray{"--- !a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
+                      Stray{"a: 1\n...\n!x ,\n", "cases.yaml:3:1: key '<document>': unexpected '!x ,'"},
+                      Stray{"a: 1\n---\nb: 2\n", "cases.yaml:2:1: key '<document>': a second YAML document"}));
+
+TEST(InputGuards, CommaStartingALineInsideAFlowListIsValid) {
+  const std::string text = replace(case_table(""), "cases:\n  - id: 1\n    speed: 600 rpm\n    tension: 120 N\n",
+                                   "cases: [{id: 1, speed: 600 rpm\n  , tension: 120 N}]\n");
+  const cases::CaseTable table = io::parse_case_table(text, "cases.yaml", kDataDir);
+  ASSERT_EQ(table.cases.size(), 1u);
+  EXPECT_NEAR(table.cases[0].tension, 120.0, 1e-12);
 }

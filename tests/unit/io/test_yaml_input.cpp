@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDrive{"DuplicateKeyInListItem", "    radius: 80 mm\n", "    radius: 80 mm\n    radius: 90 mm\n",
                  "^drive\\.yaml:14:5: key 'pulleys\\[1\\]\\.radius': key 'radius' is given twice"},
         BadDrive{"SecondDocument", "  friction_coefficient: 0.3\n", "  friction_coefficient: 0.3\n---\nname: x\n",
-                 "^drive\\.yaml:29:1: key '<document>': a second YAML document"},
+                 "^drive\\.yaml:28:1: key '<document>': a second YAML document \\('---'\\)"},
         BadDrive{"NotUtf8", "name: test", "name: t\xe9st", "^drive\\.yaml:1:8: the file is not UTF-8 text"},
         BadDrive{"MisspeltRequiredKey", "    inertia: 0.02 kg m^2\n", "    inertai: 0.02 kg m^2\n",
                  "^drive\\.yaml:15:5: key 'pulleys\\[1\\]\\.inertai': unknown key 'inertai': did you mean "

@@ -1,0 +1,5 @@
+drive: yaml_stray/tag_comma.yaml
+cases:
+  - id: 1
+    speed: 600 rpm
+    tension: 120 N

@@ -1,0 +1,3 @@
+drive: ../drive_two_pulley.yaml
+...
+!x ,

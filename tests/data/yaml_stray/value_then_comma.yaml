@@ -1,0 +1,1 @@
+{drive: ../drive_two_pulley.yaml, cases: []} ,
