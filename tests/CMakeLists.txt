@@ -40,12 +40,39 @@ if(VBELT_BUILD_APPS)
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only
     --set dynamics.steady_node_spacing=2mm --set life.halving_interval=8K --mesh-size 0.4)
   # thermal_run: the series of 10 intervals (11 snapshots) and belt_sim's column names in history.csv.
-  set(thermal_run_short --case 5 --duration 20 --dt 2 --mesh-size 1)
+  set(thermal_run_short --case 5 --duration 20 --dt 2 --mesh-size 1 --overwrite)
   add_test(NAME cli/thermal_run_series COMMAND ${expect} 0 "field\\.pvd \\(11 snapshots\\)"
     $<TARGET_FILE:thermal_run> ${thermal_run_short} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_series)
   add_test(NAME cli/thermal_run_history_columns COMMAND ${expect} 0 "^time_s,T_max_C,T_mean_C,T_sensor_C,T_max_K,T_mean_K,T_sensor_K$"
     sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_columns/history.csv"
     sh $<TARGET_FILE:thermal_run> ${thermal_run_short} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_columns)
+  # thermal_run's --out: refused before the run when empty, a file, a folder
+  # it did not write, or an earlier result without --overwrite; replaced
+  # whole with --overwrite (its marker present, no temporary left).
+  set(thermal_run_quick --case 5 --duration 4 --dt 2 --mesh-size 1)
+  set(tr_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_thermal_out)
+  add_test(NAME cli/thermal_run_empty_out_refused COMMAND ${expect} 2 "--out: the output folder name is empty"
+    sh -c "\"\$@\" --out ''" sh $<TARGET_FILE:thermal_run> ${thermal_run_quick})
+  add_test(NAME cli/thermal_run_file_out_refused COMMAND ${expect} 2 "--out '.*/cli_thermal_out_file' exists and is not a folder"
+    sh -c "rm -rf ${tr_dir}_file && touch ${tr_dir}_file && \"\$@\" --out ${tr_dir}_file"
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_quick})
+  add_test(NAME cli/thermal_run_foreign_out_refused COMMAND ${expect} 2
+    "--out '.*/cli_thermal_out_foreign' exists and was not written by thermal_run \\(no thermal_run\\.json marker"
+    sh -c "rm -rf ${tr_dir}_foreign && mkdir -p ${tr_dir}_foreign && touch ${tr_dir}_foreign/notes.txt && \"\$@\" --out ${tr_dir}_foreign --overwrite"
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_quick})
+  add_test(NAME cli/thermal_run_reuse_refused COMMAND ${expect} 2
+    "--out '.*/cli_thermal_out_reuse' holds an earlier thermal_run result: use --overwrite"
+    sh -c "rm -rf ${tr_dir}_reuse && \"\$@\" >/dev/null && \"\$@\""
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_quick} --out ${tr_dir}_reuse)
+  add_test(NAME cli/thermal_run_overwrite_replaces COMMAND ${expect} 0 "^  \"written_by\": \"thermal_run\",$"
+    sh -c "rm -rf ${tr_dir}_over* && \"\$@\" >/dev/null && touch ${tr_dir}_over/old.txt && \"\$@\" --overwrite >/dev/null && ! ls -d ${tr_dir}_over.partial* ${tr_dir}_over/old.txt 2>/dev/null && cat ${tr_dir}_over/thermal_run.json"
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_quick} --out ${tr_dir}_over)
+  add_test(NAME cli/thermal_run_failure_leaves_nothing COMMAND ${expect} 1 "thermal_run: .*nonexistent\\.yaml"
+    sh -c "rm -rf ${tr_dir}_fail*; \"\$@\" --reference /nonexistent.yaml; code=\$?; ls -d ${tr_dir}_fail* 2>/dev/null && exit 8; exit \$code"
+    sh $<TARGET_FILE:thermal_run> ${thermal_run_quick} --out ${tr_dir}_fail)
+  set_tests_properties(cli/thermal_run_empty_out_refused cli/thermal_run_file_out_refused cli/thermal_run_foreign_out_refused
+    cli/thermal_run_reuse_refused cli/thermal_run_overwrite_replaces cli/thermal_run_failure_leaves_nothing
+    PROPERTIES LABELS regression)
   # Progress from inside the long stages: plain lines on stderr when it is not
   # a terminal; none with -q.
   set(progress_args --case ${CMAKE_CURRENT_SOURCE_DIR}/data/progress_transient.yaml)

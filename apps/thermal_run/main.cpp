@@ -10,6 +10,12 @@
 //                each timestep with the steady field field_steady.vtu as part 1
 //   field.csv    final temperature field, one row per node
 //   loads.txt    both load profiles side by side and a summary
+//   thermal_run.json  marker, written last: the folder is a complete
+//                thermal_run result (written_by, version, the options)
+// The files are written into a temporary folder beside --out and renamed
+// into place at the end: --out holds a complete result or nothing new. An
+// --out that exists must be empty, or hold an earlier thermal_run result
+// (replaced only with --overwrite); any other folder is never touched.
 // Example: thermal_run --case 5 --profile paper --out results/thermal_case5
 #include <CLI/CLI.hpp>
 
@@ -17,11 +23,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
+#include "vbelt/io/output.hpp"
 #include "vbelt/losses/paper_reference.hpp"
 #include "vbelt/thermal/belt_thermal.hpp"
 #include "vbelt/thermal/vtk.hpp"
@@ -31,6 +39,41 @@
 #endif
 
 using namespace vbelt;
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kMarker = "thermal_run.json";
+
+// Refuses an --out that thermal_run must not write into (IoError): an empty
+// name, a file, a non-empty folder without the marker, an earlier result
+// without --overwrite.
+void check_out(const std::string& out, bool overwrite) {
+  if (out.empty()) throw IoError("--out: the output folder name is empty");
+  std::error_code ec;
+  const fs::path root(out);
+  if (!fs::exists(root, ec)) return;
+  if (!fs::is_directory(root, ec)) throw IoError("--out '" + out + "' exists and is not a folder");
+  if (fs::is_empty(root, ec)) return;
+  if (!fs::is_regular_file(root / kMarker, ec))
+    throw IoError("--out '" + out + "' exists and was not written by thermal_run (no " + kMarker +
+                  " marker in it): move it away or choose another --out");
+  if (!overwrite)
+    throw IoError("--out '" + out + "' holds an earlier thermal_run result: use --overwrite to replace it, " +
+                  "or another --out");
+}
+
+// Moves the complete result folder `tmp` to `out` (replacing an earlier
+// result that check_out() accepted).
+void move_into_place(const fs::path& tmp, const std::string& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec)) fs::remove_all(out, ec);
+  if (ec) throw IoError("cannot remove the earlier result '" + out + "': " + ec.message());
+  fs::rename(tmp, out, ec);
+  if (ec) throw IoError("cannot move the result into place at '" + out + "': " + ec.message());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Cross-section thermal model of the V-belt on one of the paper's cases (Tables V/VI)."};
@@ -48,7 +91,10 @@ int main(int argc, char** argv) {
   app.add_option("--profile", profile, "loads profile given to the FEM: paper (Table VIII) or physical")
       ->check(CLI::IsMember({"paper", "physical"}))
       ->capture_default_str();
-  app.add_option("--out", out, "output directory")->capture_default_str();
+  bool overwrite = false;
+  app.add_option("--out", out, "output directory (empty, new, or an earlier result with --overwrite)")
+      ->capture_default_str();
+  app.add_flag("--overwrite", overwrite, "replace an earlier thermal_run result in --out");
   app.add_option("--reference", reference, "paper reference data (YAML)")->capture_default_str();
   app.add_option("--duration", duration, "simulated time [s]")->capture_default_str();
   app.add_option("--dt", dt, "time step [s]")->capture_default_str();
@@ -63,7 +109,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-flank-convection", no_flank_convection, "no convection on the flanks (flux only)");
   CLI11_PARSE(app, argc, argv);
+  try {
+    check_out(out, overwrite);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "thermal_run: %s\n", e.what());
+    return 2;
+  }
 
+  const std::string final_out = out;
+  fs::path tmp;
   try {
     const auto ref = losses::load_paper_reference(reference);
     thermal::PaperCaseOptions o;
@@ -82,7 +136,11 @@ int main(int argc, char** argv) {
     const auto r = thermal::run_paper_case(ref, o);
     const auto& t = r.transient;
 
-    std::filesystem::create_directories(out);
+    // Everything into <out>.partial<n> beside --out, the marker last, then one rename.
+    if (fs::path(final_out).has_parent_path()) fs::create_directories(fs::path(final_out).parent_path());
+    tmp = fs::path(final_out + ".partial" + std::to_string(std::random_device{}()));
+    fs::create_directories(tmp);
+    out = tmp.string();
     thermal::write_history_csv(out + "/history.csv", t);
     thermal::write_vtu(out + "/field.vtu", r.mesh, t.final_field);
     thermal::write_field_csv(out + "/field.csv", r.mesh, t.final_field);
@@ -113,14 +171,30 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof buf, "solver: %d factorizations, %.1f ms factorizing, %.1f ms stepping\n",
                   t.stats.num_factorizations, 1e3 * t.stats.factorization_seconds, 1e3 * t.stats.step_seconds);
     text += buf;
-    text += "outputs: " + out + "/history.csv, " + out + "/field.vtu, " + out + "/field.pvd (" +
-            std::to_string(t.snapshot_times.size()) + " snapshots), " + out + "/field.csv, " + out + "/loads.txt\n";
+    text += "outputs: " + final_out + "/history.csv, " + final_out + "/field.vtu, " + final_out + "/field.pvd (" +
+            std::to_string(t.snapshot_times.size()) + " snapshots), " + final_out + "/field.csv, " + final_out +
+            "/loads.txt, " + final_out + "/" + kMarker + "\n";
     thermal::write_file_atomically(out + "/loads.txt", text);
+    char marker[1024];
+    std::snprintf(marker, sizeof marker,
+                  "{\n  \"written_by\": \"thermal_run\",\n  \"version\": \"%s\",\n  \"case\": %d,\n"
+                  "  \"profile\": \"%s\",\n  \"duration_s\": %.17g,\n  \"time_step_s\": %.17g,\n"
+                  "  \"scheme\": \"%s\",\n  \"mass\": \"%s\",\n  \"element_size_m\": %.17g,\n  \"order\": %d,\n"
+                  "  \"snapshots\": %d,\n  \"flank_convection\": %s\n}\n",
+                  vbelt::version_string().c_str(), case_id, profile.c_str(), duration, dt, scheme.c_str(),
+                  mass.c_str(), units::mm(mesh_size_mm), order, snapshots, no_flank_convection ? "false" : "true");
+    io::write_file_atomic(out + "/" + kMarker, marker);
+    move_into_place(tmp, final_out);
+    tmp.clear();
     std::fputs(text.c_str(), stdout);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "thermal_run: %s\n", e.what());
-    return 1;
   } catch (const std::exception& e) {
+    // Nothing of the run is left behind: the temporary folder goes.
+    std::error_code ec;
+    if (!tmp.empty()) fs::remove_all(tmp, ec);
+    if (dynamic_cast<const Error*>(&e)) {
+      std::fprintf(stderr, "thermal_run: %s\n", e.what());
+      return 1;
+    }
     std::fprintf(stderr, "thermal_run: unexpected error: %s\n", e.what());
     return 2;
   }
