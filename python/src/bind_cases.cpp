@@ -3,6 +3,9 @@
 #include <pybind11/stl/filesystem.h>
 #include <pybind11/stl_bind.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 
@@ -10,8 +13,10 @@
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
+#include "vbelt/cases/results_writer.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/layout/case.hpp"
+#include "vbelt/io/output.hpp"
 #include "vbelt/thermal/mesh.hpp"
 
 namespace vbelt::python {
@@ -63,6 +68,103 @@ class SafeProgress {
   std::optional<py::function> f_, stage_;
   std::exception_ptr error_;
 };
+
+/// SIGINT while run_table runs (on the main thread) asks the run to stop;
+/// the previous handler (Python's) is restored afterwards.
+std::atomic<int> g_interrupted{0};
+extern "C" void on_sigint(int) { g_interrupted = 1; }
+
+class SigintStop {
+ public:
+  SigintStop() {
+    auto threading = py::module_::import("threading");
+    active_ = threading.attr("current_thread")().is(threading.attr("main_thread")());
+    g_interrupted = 0;
+    if (!active_) return;
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_);
+  }
+  ~SigintStop() {
+    if (active_) sigaction(SIGINT, &previous_, nullptr);
+  }
+  SigintStop(const SigintStop&) = delete;
+  SigintStop& operator=(const SigintStop&) = delete;
+  static bool requested() { return g_interrupted != 0; }
+
+ private:
+  bool active_ = false;
+  struct sigaction previous_ {};
+};
+
+/// run_table for Python: with `out`, each case is written as it ends through
+/// belt_sim's ResultsWriter (case_<id>/ with its marker, summaries with the
+/// rows so far, run.log), and Ctrl-C stops the run keeping the finished cases
+/// (KeyboardInterrupt after the records are on disk).
+std::vector<cases::CaseRecord> run_table_py(const cases::CaseTable& t, const cases::PipelineOptions& opts, int jobs,
+                                            SafeProgress& p, const std::optional<std::filesystem::path>& out,
+                                            const std::string& reuse) {
+  using namespace vbelt::cases;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (reuse != "refuse" && reuse != "resume" && reuse != "overwrite")
+    throw InvalidInput("run_table: reuse must be 'refuse', 'resume' or 'overwrite', got '" + reuse + "'");
+  std::unique_ptr<ResultsWriter> writer;
+  CaseTable todo = t;
+  std::vector<std::size_t> index;
+  std::string log, log_file;
+  if (out) {
+    writer = std::make_unique<ResultsWriter>(out->string(), t, opts,
+                                             reuse == "resume"      ? OutputReuse::Resume
+                                             : reuse == "overwrite" ? OutputReuse::Overwrite
+                                                                    : OutputReuse::Refuse);
+    log_file = writer->dir() + "/run.log";
+    for (const auto& r : writer->removed()) log += "removed the stale folder " + r + "\n";
+    todo.cases.clear();
+    for (std::size_t i = 0; i < t.cases.size(); ++i) {
+      if (writer->kept(i)) {
+        log += "case " + t.cases[i].id + ": kept from the earlier run\n";
+        continue;
+      }
+      todo.cases.push_back(t.cases[i]);
+      index.push_back(i);
+    }
+  }
+  CaseDone done;
+  if (writer)
+    done = [&](std::size_t k, const CaseRecord& r) {
+      writer->case_done(index.at(k), r);
+      log += "case " + r.id + (r.ok ? " written" : " failed (summary row written)") + "\n";
+      io::write_file_atomic(log_file, log + "(run in progress)\n");
+    };
+  SigintStop sigint;
+  std::vector<CaseRecord> results;
+  {
+    py::gil_scoped_release unlock;
+    results = run_table(todo, opts, jobs, p.get(), p.get_stage(), done, [] { return SigintStop::requested(); });
+  }
+  p.rethrow();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (SigintStop::requested()) {
+    std::string msg = "run_table interrupted by SIGINT after " + std::to_string(wall) + " s";
+    if (writer)
+      msg += ": kept " + std::to_string(writer->finished()) + " of " + std::to_string(t.cases.size()) +
+             " cases in " + writer->dir() + "/ (the others pending in summary.csv); run again with " +
+             "reuse='resume' to complete";
+    else
+      msg += ": the finished cases are lost (give out= to keep them)";
+    if (writer) io::write_file_atomic(log_file, log + msg + "\n");
+    PyErr_SetString(PyExc_KeyboardInterrupt, msg.c_str());
+    throw py::error_already_set();
+  }
+  if (writer) {
+    int failed = 0;
+    for (const auto& r : results) failed += r.ok ? 0 : 1;
+    io::write_file_atomic(log_file, log + std::to_string(t.cases.size()) + " cases, " + std::to_string(failed) +
+                                        " failed, " + std::to_string(wall) + " s wall\n");
+  }
+  return results;
+}
 
 /// Case.settings / CaseTable.settings as an optional copy.
 template <class T>
@@ -250,21 +352,23 @@ void bind_pipeline(py::module_& m) {
         "options.progress_interval).");
   m.def("run_table",
         [](const CaseTable& t, std::optional<PipelineOptions> o, int jobs, std::optional<py::function> progress,
-           std::optional<py::function> stage_progress) {
+           std::optional<py::function> stage_progress, std::optional<std::filesystem::path> out,
+           const std::string& reuse) {
           SafeProgress p(std::move(progress), std::move(stage_progress));
-          std::vector<CaseRecord> results;
-          {
-            py::gil_scoped_release unlock;
-            const PipelineOptions opts = o ? *o : t.settings ? *t.settings : PipelineOptions{};
-            results = run_table(t, opts, jobs, p.get(), p.get_stage());
-          }
-          p.rethrow();
-          return results;
+          const PipelineOptions opts = o ? *o : t.settings ? *t.settings : PipelineOptions{};
+          return run_table_py(t, opts, jobs, p, out, reuse);
         },
         "table"_a, "options"_a = py::none(), "jobs"_a = 1, "progress"_a = py::none(), "stage_progress"_a = py::none(),
+        "out"_a = py::none(), "reuse"_a = "refuse",
         "Run all cases with `jobs` threads (results in table order, identical to a serial run). Without "
         "`options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has "
-        "none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).");
+        "none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently). With `out` "
+        "(a folder) each case is written as it ends, as belt_sim --out does: case_<id>/ complete with its "
+        "marker case.json, summary.csv/json rewritten with the cases so far (the others 'pending'), run.log "
+        "ending in '(run in progress)' until the run completes. An `out` holding an earlier run needs "
+        "reuse='resume' (keep its complete cases of the same inputs; only the others run and are returned) or "
+        "'overwrite' (IoError otherwise). Ctrl-C (SIGINT, main thread) stops the run: the finished cases stay "
+        "in `out`, then KeyboardInterrupt is raised.");
   m.def("summary_header", &summary_header, "table"_a, "Column names of summary.csv.");
   m.def("summary_row", &summary_row, "table"_a, "result"_a, "One summary.csv row as strings (as belt_sim writes it).");
   m.def("summary_values", &summary_values, "table"_a, "result"_a,

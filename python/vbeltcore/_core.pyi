@@ -5391,9 +5391,9 @@ def run_paper_case(reference: PaperReference, options: PaperCaseOptions = ...) -
     """
     Run one of the paper's cases (PaperReference from load_paper_reference) through the thermal model.
     """
-def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None) -> list[CaseRecord]:
+def run_table(table: CaseTable, options: PipelineOptions | None = None, jobs: typing.SupportsInt | typing.SupportsIndex = 1, progress: collections.abc.Callable | None = None, stage_progress: collections.abc.Callable | None = None, out: os.PathLike | str | bytes | None = None, reuse: str = 'refuse') -> list[CaseRecord]:
     """
-    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently).
+    Run all cases with `jobs` threads (results in table order, identical to a serial run). Without `options` the table's `settings:` (CaseTable.settings, parsed when it was loaded; defaults if it has none) are used, as belt_sim does. Callbacks as for run_case (never called concurrently). With `out` (a folder) each case is written as it ends, as belt_sim --out does: case_<id>/ complete with its marker case.json, summary.csv/json rewritten with the cases so far (the others 'pending'), run.log ending in '(run in progress)' until the run completes. An `out` holding an earlier run needs reuse='resume' (keep its complete cases of the same inputs; only the others run and are returned) or 'overwrite' (IoError otherwise). Ctrl-C (SIGINT, main thread) stops the run: the finished cases stay in `out`, then KeyboardInterrupt is raised.
     """
 def run_transient(mesh: Mesh, loads: HeatLoads, options: TransientOptions = ...) -> TransientResult:
     """

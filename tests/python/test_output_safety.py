@@ -152,3 +152,64 @@ def test_sigint_keeps_the_finished_cases(tmp_path):
     assert p.returncode == 0, p.stderr
     assert "case 1: kept from the earlier run" in (out / "run.log").read_text()
     assert [r["status"] for r in summary(out)] == ["ok", "ok", "ok"]
+
+
+# vbeltcore.run_table(out=...): the same folder as belt_sim --out.
+
+def test_run_table_out_writes_each_case_and_marks_completion(tmp_path):
+    import vbeltcore as vb
+    t = vb.load_case_table(table(tmp_path / "t.yaml", GOOD))
+    out = tmp_path / "out"
+    records = vb.run_table(t, out=out)
+    assert [(r.id, r.ok) for r in records] == [("1", True), ("2", True)]
+    assert [(r["case"], r["status"]) for r in summary(out)] == [("1", "ok"), ("2", "ok")]
+    for cid in ("1", "2"):
+        assert json.loads((out / f"case_{cid}" / "case.json").read_text())["case"] == cid
+    log = (out / "run.log").read_text()
+    assert log.rstrip().splitlines()[-1].startswith("2 cases, 0 failed, ") and "(run in progress)" not in log
+    # an earlier run is refused, resumed (nothing to run) or overwritten
+    with pytest.raises(vb.IoError, match="holds an earlier run"):
+        vb.run_table(t, out=out)
+    assert vb.run_table(t, out=out, reuse="resume") == []
+    assert "case 1: kept from the earlier run" in (out / "run.log").read_text()
+    assert len(vb.run_table(t, out=out, reuse="overwrite")) == 2
+    with pytest.raises(vb.InvalidInputError, match="reuse must be 'refuse', 'resume' or 'overwrite'"):
+        vb.run_table(t, out=out, reuse="replace")
+
+
+_INTERRUPTED_RUN = """
+import sys, vbeltcore as vb
+try:
+    vb.run_table(vb.load_case_table(sys.argv[1]), out=sys.argv[2])
+except KeyboardInterrupt as e:
+    print(e)
+    sys.exit(3)
+"""
+
+
+def test_run_table_ctrl_c_keeps_the_finished_cases(tmp_path):
+    import sys
+    import vbeltcore as vb
+    cases = [f"id: {i}, speed: {400 + 100 * i} rpm, tension: 120 N" for i in (1, 2, 3)]
+    t = table(tmp_path / "t.yaml", cases, duration="10000 s", time_step="0.5 s")
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-c", _INTERRUPTED_RUN, str(t), str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    deadline = time.monotonic() + 240
+    while not (out / "case_1" / "case.json").exists():
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 3, stderr
+    assert "interrupted by SIGINT" in stdout and "kept 1 of 3 cases" in stdout, stdout
+    # partial output never looks complete: pending rows, run.log says so, no temporaries
+    assert [(r["case"], r["status"]) for r in summary(out)] == [("1", "ok"), ("2", "pending"), ("3", "pending")]
+    assert (out / "case_1" / "field.pvd").is_file() and not (out / "case_2").exists()
+    assert not list(out.glob("*.partial*")) and not list(out.rglob("*.tmp*"))
+    assert "interrupted by SIGINT" in (out / "run.log").read_text()
+    # resuming runs only the two cases left
+    records = vb.run_table(vb.load_case_table(t), out=out, reuse="resume")
+    assert [(r.id, r.ok) for r in records] == [("2", True), ("3", True)]
+    assert [r["status"] for r in summary(out)] == ["ok", "ok", "ok"]
