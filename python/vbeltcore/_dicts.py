@@ -60,41 +60,37 @@ for _cls in (_core.LifeOptions, _core.DynamicsOptions) + _OPTION_GROUPS:
     FIELDS[_cls] = tuple(_cls._fields())
 FIELDS[_core.PipelineOptions] = tuple(_core.PipelineOptions._fields()) + ("dynamics", "life")
 
-# Type of nested fields that hold bound objects (or lists of them).
-NESTED: dict[tuple[type, str], type] = {
-    (_core.BeltSection, "layers"): _core.BeltLayer,
-    (_core.Belt, "section"): _core.BeltSection,
-    (_core.Drive, "pulleys"): _core.Pulley,
-    (_core.Drive, "belt"): _core.Belt,
-    (_core.Drive, "tensioner"): _core.Tensioner,
-    (_core.Drive, "contact"): _core.ContactParams,
-    (_core.Drive, "ambient"): _core.Ambient,
-    (_core.Drive, "pulley_material"): _core.PulleyMaterial,
-    (_core.Case, "given_losses"): _core.GivenLosses,
-    (_core.Case, "drive"): _core.Drive,
-    (_core.CaseTable, "cases"): _core.Case,
-    (_core.PipelineOptions, "life"): _core.LifeOptions,
-    (_core.PipelineOptions, "dynamics"): _core.DynamicsOptions,
-    (_core.HeatLoads, "boundaries"): _core.BoundaryLoad,
-    (_core.LoadProfile, "convection"): _core.ConvectionPolynomial,
-}
 
-ENUMS: dict[tuple[type, str], type] = {
-    (_core.Pulley, "role"): _core.PulleyRole,
-    (_core.Pulley, "groove"): _core.GrooveType,
-    (_core.Pulley, "side"): _core.WrapSide,
-    (_core.BeltSection, "shape"): _core.SectionShape,
-    (_core.Case, "tension_meaning"): _core.TensionMeaning,
-    (_core.LifeOptions, "model"): _core.LifeModel,
-    (_core.LifeOptions, "temperature"): _core.LifeTemperature,
-    (_core.OperatingPoint, "tension_meaning"): _core.TensionMeaning,
-    (_core.PipelineOptions, "loss_source"): _core.LossSource,
-    (_core.DynamicsOptions, "method"): _core.DynamicsMethod,
-    (_core.SolverOptions, "scheme"): _core.TimeScheme,
-    (_core.SolverOptions, "mass"): _core.MassType,
-    (_core.SolverOptions, "cholmod"): _core.CholmodMode,
-    (_core.SolverOptions, "ordering"): _core.CholmodOrdering,
-}
+def _per_field(table: dict[type, dict[str, type]]) -> dict[tuple[type, str], type]:
+    """{cls: {field: type}} as {(cls, field): type}."""
+    return {(cls, name): t for cls, fields in table.items() for name, t in fields.items()}
+
+
+# Type of nested fields that hold bound objects (or lists of them).
+NESTED: dict[tuple[type, str], type] = _per_field({
+    _core.BeltSection: {"layers": _core.BeltLayer},
+    _core.Belt: {"section": _core.BeltSection},
+    _core.Drive: {"pulleys": _core.Pulley, "belt": _core.Belt, "tensioner": _core.Tensioner,
+                  "contact": _core.ContactParams, "ambient": _core.Ambient, "pulley_material": _core.PulleyMaterial},
+    _core.Case: {"given_losses": _core.GivenLosses, "drive": _core.Drive},
+    _core.CaseTable: {"cases": _core.Case},
+    _core.PipelineOptions: {"life": _core.LifeOptions, "dynamics": _core.DynamicsOptions},
+    _core.HeatLoads: {"boundaries": _core.BoundaryLoad},
+    _core.LoadProfile: {"convection": _core.ConvectionPolynomial},
+})
+
+# Enum type of the enum fields.
+ENUMS: dict[tuple[type, str], type] = _per_field({
+    _core.Pulley: {"role": _core.PulleyRole, "groove": _core.GrooveType, "side": _core.WrapSide},
+    _core.BeltSection: {"shape": _core.SectionShape},
+    _core.Case: {"tension_meaning": _core.TensionMeaning},
+    _core.LifeOptions: {"model": _core.LifeModel, "temperature": _core.LifeTemperature},
+    _core.OperatingPoint: {"tension_meaning": _core.TensionMeaning},
+    _core.PipelineOptions: {"loss_source": _core.LossSource},
+    _core.DynamicsOptions: {"method": _core.DynamicsMethod},
+    _core.SolverOptions: {"scheme": _core.TimeScheme, "mass": _core.MassType, "cholmod": _core.CholmodMode,
+                          "ordering": _core.CholmodOrdering},
+})
 
 POINTS = {(_core.Pulley, "centre"), (_core.Tensioner, "pivot"), (_core.Circle, "centre")}
 
@@ -121,6 +117,11 @@ def _invalid(key: str, what: str) -> Exception:
     return err
 
 
+def _is_list(value: Any) -> bool:
+    """A list, tuple or bound vector (``PulleyList``, ...)."""
+    return isinstance(value, (list, tuple)) or type(value).__name__.endswith("List")
+
+
 def _plain(value: Any) -> Any:
     if type(value) in FIELDS:
         return to_dict(value)
@@ -128,7 +129,7 @@ def _plain(value: Any) -> Any:
         return enum_text(value)
     if isinstance(value, dict):
         return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)) or type(value).__name__.endswith("List"):
+    if _is_list(value):
         return [_plain(v) for v in value]
     return value
 
@@ -154,7 +155,7 @@ def from_dict(cls: type, data: dict[str, Any], _path: str = "") -> Any:
         if (cls, key) in ENUMS:
             value = enum_value(ENUMS[(cls, key)], value, path)
         elif nested is not None and value is not None:
-            if isinstance(value, (list, tuple)) or type(value).__name__.endswith("List"):
+            if _is_list(value):
                 value = [from_dict(nested, v, f"{path}[{i}]") for i, v in enumerate(value)]
             else:
                 value = from_dict(nested, value, path)
