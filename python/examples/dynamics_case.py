@@ -15,25 +15,17 @@ minute); the averages are then not settled and only show the trends.
 """
 from __future__ import annotations
 
-import argparse
-import pathlib
 import sys
 
 import vbeltcore as vb
 from vbeltcore import plots
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from example_cli import example_parser, parse_with_out
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"))
+    ap = example_parser(__doc__, "results/dynamics_case")
     ap.add_argument("--case", default="6")
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--out", default="results/dynamics_case")
-    args = ap.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    args, out = parse_with_out(ap, argv)
 
     case = vb.load_case_table(args.table).case(args.case)
     options = vb.DynamicsOptions()

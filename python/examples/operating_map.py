@@ -18,19 +18,16 @@ Usage
 """
 from __future__ import annotations
 
-import argparse
 import concurrent.futures as cf
 import csv
 import math
-import pathlib
 import sys
 
 import numpy as np
 
 import vbeltcore as vb
 from vbeltcore.plots import _pyplot
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from example_cli import example_parser, parse_with_out
 
 
 def map_points(executor, cases, options):
@@ -40,14 +37,9 @@ def map_points(executor, cases, options):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"))
-    ap.add_argument("--quick", action="store_true", help="2 x 2 grid, reduced thermal settings")
+    ap = example_parser(__doc__, "results/operating_map", "2 x 2 grid, reduced thermal settings")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", default="results/operating_map")
-    args = ap.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    args, out = parse_with_out(ap, argv)
 
     table = vb.load_case_table(args.table)
     base = table.case("7")

@@ -20,27 +20,19 @@ Usage
 """
 from __future__ import annotations
 
-import argparse
-import pathlib
 import sys
 
 import vbeltcore as vb
 from vbeltcore import plots
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from example_cli import example_parser, parse_with_out
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"), help="case table YAML")
+    ap = example_parser(__doc__, "results/paper_study", "reduced thermal settings")
     ap.add_argument("--losses", choices=["given", "quasi_static", "dynamics"], default="given")
     ap.add_argument("--profile", choices=["physical", "paper"], default="physical", help="thermal load profile")
-    ap.add_argument("--quick", action="store_true", help="reduced thermal settings")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--out", default="results/paper_study")
-    args = ap.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    args, out = parse_with_out(ap, argv)
 
     # 1. Input and layout.
     table = vb.load_case_table(args.table)

@@ -16,17 +16,14 @@ Usage
 """
 from __future__ import annotations
 
-import argparse
 import csv
-import pathlib
 import sys
 
 import numpy as np
 
 import vbeltcore as vb
 from vbeltcore.plots import _pyplot
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from example_cli import example_parser, parse_with_out
 
 
 def run_points(cases, opts, jobs):
@@ -35,15 +32,10 @@ def run_points(cases, opts, jobs):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"))
+    ap = example_parser(__doc__, "results/parameter_study", "fewer points, reduced thermal settings")
     ap.add_argument("--case", default="10", help="case id to vary")
-    ap.add_argument("--quick", action="store_true", help="fewer points, reduced thermal settings")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--out", default="results/parameter_study")
-    args = ap.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    args, out = parse_with_out(ap, argv)
 
     base = vb.load_case_table(args.table).case(args.case)
     opts = vb.PipelineOptions(loss_source=vb.LossSource.QUASI_STATIC)
