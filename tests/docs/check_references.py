@@ -139,25 +139,16 @@ def self_test():
         write("docs/model/layout.md", "# Layout\n\nBack to [loads](loads.md#the-paper-profile).\n")
         write("src/a.cpp", "// Profiles: docs/model/loads.md#the-paper-profile\n")
         clean = check(root)
-        if clean:
-            print("self-test: a clean tree was reported:\n  " + "\n  ".join(clean))
-            return 1
         write("src/b.cpp", "// see " + OUTSIDE_NAME + " §6\n")
         write("src/c.hpp", "// model: docs/model/missing.md\n")
         write("src/d.hpp", "// docs/model/loads.md#no-such-heading\n")
         write("docs/model/thermal.md", "# Thermal\n\n[gone](../nowhere.md) [bad anchor](loads.md#nope)\n")
         got = check(root)
-        expected = ["src/b.cpp:1: cites", "src/c.hpp:1: docs/model/missing.md",
-                    "src/d.hpp:1: docs/model/loads.md has no heading", "docs/model/thermal.md:3: link target ../nowhere.md",
-                    "docs/model/thermal.md:3: link target loads.md#nope"]
-        missing = [e for e in expected if not any(p.startswith(e) for p in got)]
-        if missing or len(got) != len(expected):
-            print("self-test: expected problems starting with\n  " + "\n  ".join(expected) +
-                  "\ngot\n  " + "\n  ".join(got))
-            return 1
-    print(f"self-test: {len(expected)} planted errors found, clean tree passes")
-    return 0
-
+    expected = ["src/b.cpp:1: cites", "src/c.hpp:1: docs/model/missing.md",
+                "src/d.hpp:1: docs/model/loads.md has no heading", "docs/model/thermal.md:3: link target ../nowhere.md",
+                "docs/model/thermal.md:3: link target loads.md#nope"]
+    return checker_cli.self_test_verdict(expected, got, clean, "planted errors",
+                                         match=lambda want, line: line.startswith(want))
 
 if __name__ == "__main__":
     sys.exit(checker_cli.run(sys.argv, __doc__, check, self_test, "documentation reference problem(s)",

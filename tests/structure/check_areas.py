@@ -217,20 +217,12 @@ def self_test():
             with open(os.path.join(root, rel), "w") as fh:
                 fh.write(text)
         got = check(root, out=lambda s: None)
-        if sorted(got) != sorted(expected):
-            print("self-test: expected\n  " + "\n  ".join(sorted(expected)) + "\ngot\n  " + "\n  ".join(sorted(got)))
-            return 1
         # The same tree without the back edge and the detail includes is clean.
         os.remove(os.path.join(root, "include/vbelt/top/c.hpp"))
         for rel in ("src/mid/b.cpp", "src/top/c.cpp", "apps/main.cpp", "tests/unit/mid/test_p.cpp"):
             os.remove(os.path.join(root, rel))
         clean = check(root, out=lambda s: None)
-        if clean:
-            print("self-test: a clean tree was reported:\n  " + "\n  ".join(clean))
-            return 1
-    print(f"self-test: {len(expected)} planted problems found, clean tree passes")
-    return 0
-
+    return checker_cli.self_test_verdict(expected, got, clean, "planted problems")
 
 if __name__ == "__main__":
     sys.exit(checker_cli.run(sys.argv, __doc__, check, self_test, "include problem(s)",

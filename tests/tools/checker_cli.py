@@ -22,3 +22,19 @@ def run(argv, doc, check, self_test, what, ok_message):
         return 1
     print(ok_message)
     return 0
+
+
+def self_test_verdict(expected, got, clean, what, match=lambda want, line: line == want):
+    """The end of a checker's self-test: the problems `got` on the tree with
+    planted errors must be the `expected` ones (each matched by a line of
+    `got`, as many lines as expected) and the clean tree's problems `clean`
+    none. Prints the verdict; returns the exit code (0 passed, 1 failed)."""
+    missing = [e for e in expected if not any(match(e, line) for line in got)]
+    if missing or len(got) != len(expected):
+        print("self-test: expected\n  " + "\n  ".join(expected) + "\ngot\n  " + "\n  ".join(got))
+        return 1
+    if clean:
+        print("self-test: a clean tree was reported:\n  " + "\n  ".join(clean))
+        return 1
+    print(f"self-test: {len(expected)} {what} found, clean tree passes")
+    return 0
