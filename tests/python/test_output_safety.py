@@ -53,6 +53,25 @@ def summary(out: pathlib.Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+def long_table(tmp_path: pathlib.Path) -> tuple[pathlib.Path, pathlib.Path]:
+    """Three cases of a longer transient (a few seconds each) and the --out folder for them."""
+    cases = [f"id: {i}, speed: {400 + 100 * i} rpm, tension: 120 N" for i in (1, 2, 3)]
+    return table(tmp_path / "t.yaml", cases, duration="10000 s", time_step="0.5 s"), tmp_path / "out"
+
+
+def interrupt_after_case_1(command: list[str], out: pathlib.Path) -> tuple[str, str, int]:
+    """Start `command`, send SIGINT once out/case_1/ is complete; its stdout, stderr and exit status."""
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    deadline = time.monotonic() + 240
+    while not (out / "case_1" / "case.json").exists():
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=60)
+    return stdout, stderr, proc.returncode
+
+
 GOOD = ["id: 1, speed: 500 rpm, tension: 120 N", "id: 2, speed: 700 rpm, tension: 120 N"]
 TOO_TIGHT = "id: 2, speed: 500 rpm, tension: 60000 N"  # fails in stage layout
 
@@ -128,19 +147,9 @@ def test_reuse_refused_resume_keeps_overwrite_removes(tmp_path):
 
 def test_sigint_keeps_the_finished_cases(tmp_path):
     # three cases of a longer transient; SIGINT once case_1/ is on disk
-    cases = [f"id: {i}, speed: {400 + 100 * i} rpm, tension: 120 N" for i in (1, 2, 3)]
-    t = table(tmp_path / "t.yaml", cases, duration="10000 s", time_step="0.5 s")
-    out = tmp_path / "out"
-    proc = subprocess.Popen([str(belt_sim()), "--case", str(t), "--out", str(out), "-q"], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 240
-    while not (out / "case_1" / "case.json").exists():
-        assert proc.poll() is None, proc.communicate()
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
-    assert proc.returncode == 130, stderr
+    t, out = long_table(tmp_path)
+    stdout, stderr, code = interrupt_after_case_1([str(belt_sim()), "--case", str(t), "--out", str(out), "-q"], out)
+    assert code == 130, stderr
     assert "interrupted by SIGINT" in stderr and "kept 1 of 3 cases" in stderr, stderr
     assert "not finished (pending in summary.csv): 2 3" in stderr, stderr
     assert [(r["case"], r["status"]) for r in summary(out)] == [("1", "ok"), ("2", "pending"), ("3", "pending")]
@@ -190,19 +199,9 @@ except KeyboardInterrupt as e:
 def test_run_table_ctrl_c_keeps_the_finished_cases(tmp_path):
     import sys
     import vbeltcore as vb
-    cases = [f"id: {i}, speed: {400 + 100 * i} rpm, tension: 120 N" for i in (1, 2, 3)]
-    t = table(tmp_path / "t.yaml", cases, duration="10000 s", time_step="0.5 s")
-    out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-c", _INTERRUPTED_RUN, str(t), str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=dict(os.environ))
-    deadline = time.monotonic() + 240
-    while not (out / "case_1" / "case.json").exists():
-        assert proc.poll() is None, proc.communicate()
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
-    assert proc.returncode == 3, stderr
+    t, out = long_table(tmp_path)
+    stdout, stderr, code = interrupt_after_case_1([sys.executable, "-c", _INTERRUPTED_RUN, str(t), str(out)], out)
+    assert code == 3, stderr
     assert "interrupted by SIGINT" in stdout and "kept 1 of 3 cases" in stdout, stdout
     # partial output never looks complete: pending rows, run.log says so, no temporaries
     assert [(r["case"], r["status"]) for r in summary(out)] == [("1", "ok"), ("2", "pending"), ("3", "pending")]
