@@ -87,19 +87,11 @@ void add_info(std::vector<SettingInfo>& out, const std::vector<FieldDescriptor<S
               const std::string& section) {
   for (const auto& f : fields) {
     SettingInfo i;
+    static_cast<FieldInfo&>(i) = f;  // name, group, member, kind, unit, range, choices, help
     i.key = section.empty() ? f.name : section + "." + f.name;
     i.section = section;
-    i.name = f.name;
-    i.group = f.group;
-    i.member = f.member;
-    i.kind = f.kind;
-    i.unit = f.unit;
-    i.temperature_difference = f.temperature_difference;
-    i.range = f.range;
-    i.choices = f.choices;
     i.default_text = f.default_text();
     i.allowed_text = f.allowed_text();
-    i.help = f.help;
     out.push_back(std::move(i));
   }
 }

@@ -126,24 +126,29 @@ class FieldRef {
   std::function<T&(S&)> ref_;
 };
 
-/// One settable field of the options struct S.
-template <class S>
-struct FieldDescriptor {
+/// What a field's table row says of the field, whatever struct holds it
+/// (FieldDescriptor adds the access; io's SettingInfo the settings key).
+struct FieldInfo {
   std::string name;                     ///< YAML key (and Python attribute unless python_name is set)
-  std::string group;                    ///< sub-struct member holding the field ("": S itself)
+  std::string group;                    ///< sub-struct member holding the field ("": the struct itself)
   std::string member;                   ///< field name inside the group's struct (= name when group is "")
   FieldKind kind = FieldKind::Quantity;
   std::string unit;                     ///< Quantity: SI unit string ("1": dimensionless)
   bool temperature_difference = false;  ///< Quantity: read as a difference (K only, no degC/degF)
-  FieldRef<S, double> real;             ///< Quantity
-  FieldRef<S, int> integer;             ///< Integer
-  FieldRef<S, bool> flag;               ///< Bool
   std::vector<std::string> choices;     ///< Choice: allowed spellings
-  std::function<std::string(const S&)> get_choice;         ///< Choice
-  std::function<void(S&, const std::string&)> set_choice;  ///< Choice (given one of `choices`)
   FieldRange range;                     ///< Quantity, Integer
   std::string help;                     ///< one line
   std::string python_name;              ///< Python attribute when it differs from `name`
+};
+
+/// One settable field of the options struct S.
+template <class S>
+struct FieldDescriptor : FieldInfo {
+  FieldRef<S, double> real;             ///< Quantity
+  FieldRef<S, int> integer;             ///< Integer
+  FieldRef<S, bool> flag;               ///< Bool
+  std::function<std::string(const S&)> get_choice;         ///< Choice
+  std::function<void(S&, const std::string&)> set_choice;  ///< Choice (given one of `choices`)
 
   const std::string& attribute() const { return python_name.empty() ? name : python_name; }
   bool numeric() const { return kind == FieldKind::Quantity || kind == FieldKind::Integer; }

@@ -64,20 +64,11 @@ std::string settings_markdown();
 /// One key of the `settings:` block, from the three field tables, spelled as
 /// `belt_sim --set` and the docs table spell it: "duration",
 /// "dynamics.steady_node_spacing", "life.model".
-struct SettingInfo {
+struct SettingInfo : FieldInfo {
   std::string key;                    ///< "<section>.<name>" or "<name>" (PipelineOptions' own fields)
   std::string section;                ///< "", "dynamics" or "life"
-  std::string name;                   ///< key inside the section (the YAML key)
-  std::string group;                  ///< DynamicsOptions group holding the field ("": none)
-  std::string member;                 ///< the field's name inside its struct or group
-  FieldKind kind = FieldKind::Quantity;
-  std::string unit;                   ///< Quantity: SI unit ("1": dimensionless)
-  bool temperature_difference = false;
-  FieldRange range;                   ///< Quantity, Integer
-  std::vector<std::string> choices;   ///< Choice
   std::string default_text;           ///< the default as the input format spells it ("0.003 m")
   std::string allowed_text;           ///< range with unit, or the choices
-  std::string help;
 };
 /// Every key of the three tables (settings:, then dynamics., then life.).
 std::vector<SettingInfo> settings_info();
