@@ -1355,10 +1355,14 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
 
 }  // namespace
 
-DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+Installation detail::checked_installation(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
   o.validate();
-  detail::check_operating_point(drive, op);
-  return simulate(drive, op, installation(drive, op, o), o);
+  check_operating_point(drive, op);
+  return installation(drive, op, o);
+}
+
+DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o) {
+  return simulate(drive, op, detail::checked_installation(drive, op, o), o);
 }
 
 DynamicsResult simulate(const Drive& drive, const OperatingPoint& op, const Installation& installed,

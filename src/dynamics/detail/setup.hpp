@@ -39,6 +39,9 @@ DynamicsResult solve_steady_checked(const Drive& drive, const OperatingPoint& op
 
 /// Throw InvalidInput unless the drive and the operating point are usable.
 void check_operating_point(const Drive& drive, const OperatingPoint& op);
+/// What a run without a given Installation starts with: the options
+/// validated, the operating point checked, then installation(drive, op, o).
+Installation checked_installation(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& o);
 /// Mid-span tension of span k in state y [N].
 double span_tension(const Setup& S, const double* y, std::size_t k);
 /// "; note: ..." when the chain is coarser than twice the contact decay length, else "".
