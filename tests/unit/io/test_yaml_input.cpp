@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vbelt/io/yaml_input.hpp"
 
@@ -55,6 +59,20 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+const std::string kDataDir = std::string(VBELT_SOURCE_DIR) + "/data";
+
+// Parse a case table "t.yaml" (its drive file relative to data/) and return
+// the error message (fails if no error).
+std::string case_error_of(const std::string& text) {
+  try {
+    io::parse_case_table(text, "t.yaml", kDataDir);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for\n" << text;
+  return "";
+}
+
 }  // namespace
 
 TEST(YamlInput, ParsesUnitsToSI) {
@@ -67,59 +85,55 @@ TEST(YamlInput, ParsesUnitsToSI) {
   EXPECT_NEAR(d.contact.reference_spacing, 1.6 / 200, 1e-15);
 }
 
-// One change to the valid drive and the start of the message it must give:
-// file:line:column, the key path and what is wrong.
-struct BadDrive {
-  const char* name;
-  const char* from;
-  const char* to;
-  const char* message;  // a regular expression searched in the message
+// The bad-input rows of tests/data/yaml_bad_input.yaml: one change to the
+// valid drive (drive_edits) or a whole case table (case_tables), and the
+// message it must give: file:line:column, the key path and what is wrong.
+struct BadInput {
+  std::string name;
+  std::string from, to;  // drive_edits: `from` replaced by `to` in kDrive
+  std::string text;      // case_tables: the table
+  std::string message;   // drive_edits: a regular expression; case_tables: a part of the message
 };
 
-void PrintTo(const BadDrive& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
 
-class YamlBadDrive : public ::testing::TestWithParam<BadDrive> {};
+std::vector<BadInput> bad_inputs(const char* list) {
+  const YAML::Node rows = YAML::LoadFile(std::string(VBELT_SOURCE_DIR) + "/tests/data/yaml_bad_input.yaml")[list];
+  std::vector<BadInput> out;
+  for (const auto& r : rows) {
+    auto text = [&](const char* key) { return r[key] ? r[key].as<std::string>() : std::string(); };
+    out.push_back({text("name"), text("from"), text("to"), text("text"), text("message")});
+  }
+  return out;
+}
+
+std::string row_name(const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; }
+
+class YamlBadDrive : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(YamlBadDrive, ErrorNamesPlaceKeyAndProblem) {
-  const BadDrive& b = GetParam();
+  const BadInput& b = GetParam();
   const std::string m = error_of(replace(kDrive, b.from, b.to));
   EXPECT_TRUE(std::regex_search(m, std::regex(b.message))) << m;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    YamlInput, YamlBadDrive,
-    ::testing::Values(
-        BadDrive{"MissingKey", "    inertia: 0.02 kg m^2\n", "",
-                 "^drive\\.yaml:11:5: key 'pulleys\\[1\\]': missing required key 'pulleys\\[1\\]\\.inertia'"},
-        BadDrive{"MissingUnit", "pitch_length: 1600 mm", "pitch_length: 1600",
-                 "drive\\.yaml:20:17: key 'belt\\.pitch_length': missing unit"},
-        BadDrive{"UnknownUnit", "EA: 8.4e5 N", "EA: 8.4e5 lbf", "drive\\.yaml:21:7: key 'belt\\.EA': unknown unit 'lbf'"},
-        BadDrive{"NegativeRadius", "radius: 80 mm", "radius: -80 mm",
-                 "drive\\.yaml:13:13: key 'pulleys\\[1\\]\\.radius': must be > 0, got -80"},
-        BadDrive{"UnknownPulleyInRoute", "route: [a, b]", "route: [a, c]",
-                 "drive\\.yaml:2:12: key 'route\\[1\\]': unknown pulley 'c' in route \\(pulleys: a, b\\)"},
-        BadDrive{"UnknownKey", "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  colour: red\n",
-                 "drive\\.yaml:23:3: key 'belt\\.colour': unknown key 'colour'"},
-        BadDrive{"WrongDimension", "wedge_angle: 40 deg", "wedge_angle: 40 mm",
-                 "key 'belt\\.section\\.wedge_angle': unit 'mm' has dimension m"},
-        // Structure: refused by the loader before any key is read.
-        BadDrive{"ListAsKey", "route: [a, b]\n", "route: [a, b]\n[oops]: 1\n",
-                 "^drive\\.yaml:3:1: key '<document>': a key must be a plain name, got a list"},
-        BadDrive{"MappingAsKey", "  EI: 0.08 N m^2\n", "  EI: 0.08 N m^2\n  {a: 1}: 2\n",
-                 "^drive\\.yaml:23:3: key 'belt': a key must be a plain name, got a mapping"},
-        BadDrive{"ListAsRouteItem", "route: [a, b]", "route: [[a, b]]",
-                 "^drive\\.yaml:2:9: key 'route\\[0\\]': expected a pulley name, got a list"},
-        BadDrive{"DuplicateKey", "  EA: 8.4e5 N\n", "  EA: 8.4e5 N\n  EA: 9e5 N\n",
-                 "^drive\\.yaml:22:3: key 'belt\\.EA': key 'EA' is given twice \\(first at line 21\\)"},
-        BadDrive{"DuplicateKeyInListItem", "    radius: 80 mm\n", "    radius: 80 mm\n    radius: 90 mm\n",
-                 "^drive\\.yaml:14:5: key 'pulleys\\[1\\]\\.radius': key 'radius' is given twice"},
-        BadDrive{"SecondDocument", "  friction_coefficient: 0.3\n", "  friction_coefficient: 0.3\n---\nname: x\n",
-                 "^drive\\.yaml:28:1: key '<document>': a second YAML document \\('---'\\)"},
-        BadDrive{"NotUtf8", "name: test", "name: t\xe9st", "^drive\\.yaml:1:8: the file is not UTF-8 text"},
-        BadDrive{"MisspeltRequiredKey", "    inertia: 0.02 kg m^2\n", "    inertai: 0.02 kg m^2\n",
-                 "^drive\\.yaml:15:5: key 'pulleys\\[1\\]\\.inertai': unknown key 'inertai': did you mean "
-                 "'inertia'\\?"}),
-    [](const ::testing::TestParamInfo<BadDrive>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(YamlInput, YamlBadDrive, ::testing::ValuesIn(bad_inputs("drive_edits")), row_name);
+
+// Errors inside defaults and overrides (merged into each case before it is
+// read) still name the case file, line and column of the offending key.
+class YamlBadCaseTable : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(YamlBadCaseTable, ErrorKeepsItsPlace) {
+  const std::string m = case_error_of(GetParam().text);
+  EXPECT_NE(m.find(GetParam().message), std::string::npos) << m;
+}
+
+INSTANTIATE_TEST_SUITE_P(YamlInput, YamlBadCaseTable, ::testing::ValuesIn(bad_inputs("case_tables")), row_name);
+
+TEST(YamlInput, TextThatIsNotUtf8IsRefusedAtItsByte) {
+  const std::string m = error_of(replace(kDrive, "name: test", "name: t\xe9st"));
+  EXPECT_TRUE(std::regex_search(m, std::regex("^drive\\.yaml:1:8: the file is not UTF-8 text"))) << m;
+}
 
 // Nesting and alias expansion are bounded: an alias bomb (each level
 // repeats the one below ten times: 10^9 values) is refused at once.
@@ -178,51 +192,17 @@ TEST(YamlInput, CaseTableOfThePaper) {
 }
 
 TEST(YamlInput, CaseErrorsAndOverrides) {
-  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
   const std::string head = "drive: drive_4lz6a.yaml\ncases:\n";
-  try {
-    io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, torque: {driven3: 1 N m}, tension: 120 N}\n",
-                         "t.yaml", dir);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:3:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("unknown pulley 'driven3'"), std::string::npos) << e.what();
-  }
+  const std::string m =
+      case_error_of(head + "  - {id: 1, speed: 600 rpm, torque: {driven3: 1 N m}, tension: 120 N}\n");
+  EXPECT_NE(m.find("t.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown pulley 'driven3'"), std::string::npos) << m;
   auto t = io::parse_case_table(
       head + "  - id: hot\n    speed: 600 rpm\n    tension: 120 N\n    overrides:\n"
              "      ambient: {temperature: 30 degC}\n      pulleys: {driven2: {pitch_diameter: 170 mm}}\n",
-      "t.yaml", dir);
+      "t.yaml", kDataDir);
   EXPECT_NEAR(t.cases[0].drive.ambient.temperature, 303.15, 1e-9);
   EXPECT_NEAR(t.cases[0].drive.pulleys[t.cases[0].drive.pulley_index("driven2")].radius, 0.085, 1e-12);
-}
-
-// Errors inside defaults and overrides (merged into each case before it is
-// read) still name the case file, line and column of the offending key.
-TEST(YamlInput, MergedDefaultsAndOverridesKeepTheirPlace) {
-  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
-  auto error = [&](const std::string& text) -> std::string {
-    try {
-      io::parse_case_table(text, "t.yaml", dir);
-    } catch (const InvalidInput& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no error for\n" << text;
-    return "";
-  };
-  std::string m = error("drive: drive_4lz6a.yaml\ndefaults:\n  speeed: 600 rpm\n  tension: 120 N\ncases:\n  - {id: 1}\n");
-  EXPECT_NE(m.find("t.yaml:3:11: key 'cases[0].speeed': unknown key 'speeed': did you mean 'speed'?"),
-            std::string::npos) << m;
-  m = error("drive: drive_4lz6a.yaml\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N, "
-            "overrides: {belt: {section: {heigth: 1 mm}}}}\n");
-  EXPECT_NE(m.find("t.yaml:3:82: key 'belt.section.heigth': unknown key 'heigth'"), std::string::npos) << m;
-  m = error("drive: drive_4lz6a.yaml\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N, torque: {[driven2]: 1 N m}}\n");
-  EXPECT_NE(m.find("t.yaml:3:54: key 'cases[0].torque': a key must be a plain name, got a list"), std::string::npos)
-      << m;
-  m = error("drive: \"\"\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N}\n");
-  EXPECT_NE(m.find("t.yaml:1:8: key 'drive': expected the name of the drive file"), std::string::npos) << m;
-  m = error("drive: /dev/zero\ncases:\n  - {id: 1, speed: 600 rpm, tension: 120 N}\n");
-  EXPECT_NE(m.find("t.yaml:1:8: key 'drive': cannot read the drive file: '/dev/zero' is not a regular file"),
-            std::string::npos) << m;
 }
 
 // A diameter without its unit: the message names the place and the key and
@@ -239,17 +219,9 @@ TEST(YamlInput, MissingUnitHintDoesNotGuessTheScale) {
 // A case id names the output folder case_<id>/: ids that are not a plain
 // file name are refused at input, naming file:line:column and cases[i].id.
 TEST(YamlInput, CaseIdsMustBePlainFileNames) {
-  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
-  auto error = [&](const std::string& id) -> std::string {
-    try {
-      io::parse_case_table("drive: drive_4lz6a.yaml\ncases:\n  - {id: ok, speed: 600 rpm, tension: 120 N}\n"
-                           "  - {id: " + id + ", speed: 600 rpm, tension: 120 N}\n",
-                           "t.yaml", dir);
-    } catch (const InvalidInput& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no error for id " << id;
-    return "";
+  auto error = [](const std::string& id) {
+    return case_error_of("drive: drive_4lz6a.yaml\ncases:\n  - {id: ok, speed: 600 rpm, tension: 120 N}\n"
+                         "  - {id: " + id + ", speed: 600 rpm, tension: 120 N}\n");
   };
   for (const auto& [id, why] : std::vector<std::pair<std::string, std::string>>{
            {"x/../../../escaped", "contains '..'"},
@@ -266,29 +238,23 @@ TEST(YamlInput, CaseIdsMustBePlainFileNames) {
   }
   // ordinary ids stay valid
   auto t = io::parse_case_table("drive: drive_4lz6a.yaml\ncases:\n  - {id: case-7.b_2, speed: 600 rpm, tension: 120 N}\n",
-                                "t.yaml", dir);
+                                "t.yaml", kDataDir);
   EXPECT_EQ(t.cases[0].id, "case-7.b_2");
 }
 
 // tension_meaning: at_rest is read; a misspelt value names the place and
 // lists every allowed value.
 TEST(YamlInput, TensionMeaningAtRestAndItsAllowedValues) {
-  const std::string dir = std::string(VBELT_SOURCE_DIR) + "/data";
   const std::string head = "drive: drive_4lz6a.yaml\ncases:\n";
   auto t = io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, tension: 250 N, tension_meaning: at_rest}\n",
-                                "t.yaml", dir);
+                                "t.yaml", kDataDir);
   EXPECT_EQ(t.cases[0].tension_meaning, cases::TensionMeaning::AtRest);
   EXPECT_STREQ(cases::to_string(t.cases[0].tension_meaning), "at_rest");
-  try {
-    io::parse_case_table(head + "  - {id: 1, speed: 600 rpm, tension: 250 N, tension_meaning: at-rest}\n", "t.yaml",
-                         dir);
-    FAIL() << "at-rest accepted";
-  } catch (const InvalidInput& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("t.yaml:3:"), std::string::npos) << m;
-    EXPECT_NE(m.find("tension_meaning"), std::string::npos) << m;
-    EXPECT_NE(m.find("at-rest"), std::string::npos) << m;
-    for (const char* v : {"slack_span", "installed", "hub_force", "at_rest"})
-      EXPECT_NE(m.find(v), std::string::npos) << v << " not listed: " << m;
-  }
+  const std::string m =
+      case_error_of(head + "  - {id: 1, speed: 600 rpm, tension: 250 N, tension_meaning: at-rest}\n");
+  EXPECT_NE(m.find("t.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("tension_meaning"), std::string::npos) << m;
+  EXPECT_NE(m.find("at-rest"), std::string::npos) << m;
+  for (const char* v : {"slack_span", "installed", "hub_force", "at_rest"})
+    EXPECT_NE(m.find(v), std::string::npos) << v << " not listed: " << m;
 }
