@@ -35,6 +35,26 @@ std::vector<double> Cv(std::vector<double> kelvin) {
 
 std::string data(const std::string& name) { return std::string(VBELT_SOURCE_DIR) + "/tests/data/" + name; }
 
+// The settings of tests/data/`file` shortened to a fixed-length transient
+// of `duration` [s] (steps of `time_step` [s] when > 0), no settling.
+cases::PipelineOptions short_run(const std::string& file, double duration, double time_step = 0.0) {
+  auto opts = cases::read_settings(data(file));
+  opts.duration = duration;
+  if (time_step > 0) opts.time_step = time_step;
+  opts.settle = false;
+  return opts;
+}
+
+// `results` written by write_results into a fresh folder `name` of the
+// temporary directory.
+std::filesystem::path written(const std::string& name, const cases::CaseTable& table,
+                              const std::vector<cases::CaseRecord>& results) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  cases::write_results(dir.string(), table, results);
+  return dir;
+}
+
 std::string read(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -124,9 +144,7 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
   EXPECT_NEAR(results[1].losses.external_total(), 39.26 + 0.16 + 0.92 + 7.63 + 17.53, 1e-12);
 
   // Files: complete summary and per-case outputs.
-  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_test";
-  std::filesystem::remove_all(dir);
-  cases::write_results(dir.string(), table, results);
+  const auto dir = written("vbelt_pipeline_test", table, results);
   const std::string csv = read((dir / "summary.csv").string());
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(read((dir / "summary.json").string()).find("\"T_steady_C\""), std::string::npos);
@@ -144,14 +162,9 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
 
 TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
   const auto table = io::load_case_table(data("two_cases.yaml"));
-  auto opts = cases::read_settings(data("two_cases.yaml"));
-  opts.duration = 60.0;
-  opts.time_step = 2.0;
-  opts.settle = false;
+  auto opts = short_run("two_cases.yaml", 60.0, 2.0);
   const auto results = cases::run_table(table, opts, 1);
-  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_pvd_test";
-  std::filesystem::remove_all(dir);
-  cases::write_results(dir.string(), table, results);
+  const auto dir = written("vbelt_pipeline_pvd_test", table, results);
   for (const auto& r : results) {
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(r.thermal.time.size(), 31u);
@@ -164,9 +177,7 @@ TEST(Pipeline, FieldPvdOfAFixedLengthRun) {
 
 TEST(Pipeline, ParallelEqualsSerial) {
   const auto table = io::load_case_table(data("two_cases.yaml"));
-  auto opts = cases::read_settings(data("two_cases.yaml"));
-  opts.duration = 100.0;
-  opts.settle = false;
+  auto opts = short_run("two_cases.yaml", 100.0);
   const auto serial = cases::run_table(table, opts, 1);
   const auto parallel = cases::run_table(table, opts, 2);
   ASSERT_EQ(serial.size(), parallel.size());
@@ -205,9 +216,7 @@ TEST(Pipeline, BadCaseFailsAlone) {
   EXPECT_NE(results[1].error.find("cannot close"), std::string::npos) << results[1].error;
   EXPECT_NE(results[1].error.find("bad_tension.yaml:"), std::string::npos) << results[1].error;
   // The failed case gets a summary row with its message and no case files.
-  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_bad";
-  std::filesystem::remove_all(dir);
-  cases::write_results(dir.string(), table, results);
+  const auto dir = written("vbelt_pipeline_bad", table, results);
   EXPECT_FALSE(std::filesystem::exists(dir / "case_too_tight"));
   EXPECT_TRUE(std::filesystem::exists(dir / "case_good2" / "temperature.csv"));
   EXPECT_NE(read((dir / "summary.csv").string()).find("failed"), std::string::npos);
@@ -219,17 +228,12 @@ TEST(Pipeline, BadCaseFailsAlone) {
 // missing columns are null.
 TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
   const auto table = io::load_case_table(data("bad_tension.yaml"));
-  auto opts = cases::read_settings(data("bad_tension.yaml"));
-  opts.duration = 20.0;
-  opts.time_step = 2.0;
-  opts.settle = false;
+  auto opts = short_run("bad_tension.yaml", 20.0, 2.0);
   const auto results = cases::run_table(table, opts, 1);
   ASSERT_EQ(results.size(), 3u);
   ASSERT_TRUE(results[0].ok) << results[0].error;
   ASSERT_FALSE(results[1].ok);
-  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_json_typed";
-  std::filesystem::remove_all(dir);
-  cases::write_results(dir.string(), table, results);
+  const auto dir = written("vbelt_pipeline_json_typed", table, results);
   const auto j = nlohmann::json::parse(read((dir / "summary.json").string()));
   const auto header = cases::summary_header(table);
   ASSERT_EQ(j.at("cases").size(), results.size());
@@ -396,19 +400,14 @@ void expect_fields_equal(const std::vector<FieldDescriptor<S>>& fields, const S&
 
 TEST(Pipeline, SummaryJsonRecordsVersionRevisionAndSettings) {
   const auto table = io::load_case_table(data("two_cases.yaml"));
-  auto opts = cases::read_settings(data("two_cases.yaml"));
-  opts.duration = 20.0;
-  opts.time_step = 2.0;
-  opts.settle = false;
+  auto opts = short_run("two_cases.yaml", 20.0, 2.0);
   opts.element_size = 0.8e-3;
   opts.dynamics.steady.node_spacing = 2.5e-3;
   opts.life.halving_interval = 8.0;
   opts.life.model = life::LifeModel::Arrhenius;
   opts.life.temperature = life::LifeTemperature::Mean;
   const auto results = cases::run_table(table, opts, 1);
-  const auto dir = std::filesystem::temp_directory_path() / "vbelt_pipeline_provenance";
-  std::filesystem::remove_all(dir);
-  cases::write_results(dir.string(), table, results);
+  const auto dir = written("vbelt_pipeline_provenance", table, results);
   const auto j = nlohmann::json::parse(read((dir / "summary.json").string()));
   EXPECT_EQ(j.at("vbeltcore_version").get<std::string>(), std::string(vbelt::version()));
   if (*vbelt::git_revision() != '\0')
