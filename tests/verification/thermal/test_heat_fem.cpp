@@ -124,21 +124,31 @@ double mms_error(int order, double size) {
 }
 }  // namespace
 
+namespace {
+// L2 errors at element sizes h0, h0/2, h0/4 and the orders observed between them.
+struct Convergence {
+  double e1, e2, e3, r1, r2;
+};
+Convergence mms_convergence(int order, double h0) {
+  Convergence c{mms_error(order, h0), mms_error(order, h0 / 2), mms_error(order, h0 / 4), 0.0, 0.0};
+  c.r1 = std::log2(c.e1 / c.e2);
+  c.r2 = std::log2(c.e2 / c.e3);
+  std::printf("P%d L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", order, c.e1, c.e2, c.e3, c.r1, c.r2);
+  return c;
+}
+}  // namespace
+
 TEST(ManufacturedSolution, P1ConvergesAtSecondOrder) {
-  const double e1 = mms_error(1, 1.0 / 8), e2 = mms_error(1, 1.0 / 16), e3 = mms_error(1, 1.0 / 32);
-  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
-  std::printf("P1 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
-  EXPECT_NEAR(r1, 2.0, 0.15) << e1 << " " << e2;
-  EXPECT_NEAR(r2, 2.0, 0.1) << e2 << " " << e3;
+  const Convergence c = mms_convergence(1, 1.0 / 8);
+  EXPECT_NEAR(c.r1, 2.0, 0.15) << c.e1 << " " << c.e2;
+  EXPECT_NEAR(c.r2, 2.0, 0.1) << c.e2 << " " << c.e3;
 }
 
 TEST(ManufacturedSolution, P2ConvergesAtThirdOrder) {
-  const double e1 = mms_error(2, 1.0 / 4), e2 = mms_error(2, 1.0 / 8), e3 = mms_error(2, 1.0 / 16);
-  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
-  std::printf("P2 L2 errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, r1, r2);
-  EXPECT_NEAR(r1, 3.0, 0.2) << e1 << " " << e2;
-  EXPECT_NEAR(r2, 3.0, 0.15) << e2 << " " << e3;
-  EXPECT_LT(e3, mms_error(1, 1.0 / 32));
+  const Convergence c = mms_convergence(2, 1.0 / 4);
+  EXPECT_NEAR(c.r1, 3.0, 0.2) << c.e1 << " " << c.e2;
+  EXPECT_NEAR(c.r2, 3.0, 0.15) << c.e2 << " " << c.e3;
+  EXPECT_LT(c.e3, mms_error(1, 1.0 / 32));
 }
 
 namespace {
@@ -148,6 +158,12 @@ struct Lumped {
   double rise() const { return q * L * L / (h * 4 * L); }
   double tau() const { return steel.density * steel.specific_heat * L * L / (h * 4 * L); }
   double T(double t) const { return Ta + rise() * (1 - std::exp(-t / tau())); }
+  /// The square meshed with P1 triangles of `element_size` [m].
+  Mesh mesh(double element_size) const {
+    MeshOptions o;
+    o.element_size = element_size;
+    return make_rectangle_mesh(L, L, steel, o);
+  }
 };
 }  // namespace
 
@@ -155,9 +171,7 @@ class LumpedTransient : public ::testing::TestWithParam<TimeScheme> {};
 
 TEST_P(LumpedTransient, MeanFollowsLumpedSolutionAtSmallBiot) {
   const Lumped c;
-  MeshOptions o;
-  o.element_size = 0.5e-3;
-  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  const Mesh m = c.mesh(0.5e-3);
   TransientOptions t;
   t.solver.scheme = GetParam();
   t.solver.time_step = 2.0;
@@ -178,9 +192,7 @@ INSTANTIATE_TEST_SUITE_P(Schemes, LumpedTransient,
 
 TEST(LumpedTransient, TimeToSteadyStateMatchesLumpedDecay) {
   const Lumped c;
-  MeshOptions o;
-  o.element_size = 1e-3;
-  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  const Mesh m = c.mesh(1e-3);
   TransientOptions t;
   t.solver.time_step = 1.0;
   t.duration = 3000.0;
@@ -195,9 +207,7 @@ TEST(LumpedTransient, TimeToSteadyStateMatchesLumpedDecay) {
 namespace {
 double final_mean(TimeScheme s, double dt) {
   const Lumped c;
-  MeshOptions o;
-  o.element_size = 1e-3;
-  const Mesh m = make_rectangle_mesh(c.L, c.L, steel, o);
+  const Mesh m = c.mesh(1e-3);
   SolverOptions so;
   so.scheme = s;
   so.time_step = dt;
