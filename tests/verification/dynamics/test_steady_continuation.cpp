@@ -16,17 +16,6 @@
 using namespace vbelt;
 using namespace vbelt::testing;
 
-namespace {
-
-dynamics::DynamicsOptions steady_options() {
-  dynamics::DynamicsOptions o;
-  o.num_nodes = 20;  // the 3 mm spacing sets N (625 nodes)
-  o.steady.node_spacing = 3e-3;
-  return o;
-}
-
-}  // namespace
-
 // fixed_centre_drive() at 600 rpm, 120 N installed. Running, the belt is
 // held tauter than installed (bending lift-off at the tangent points: ~255
 // N per span unloaded), and the friction capacity of the 3 mm chain is

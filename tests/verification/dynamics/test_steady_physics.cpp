@@ -17,17 +17,6 @@
 using namespace vbelt;
 using namespace vbelt::testing;
 
-namespace {
-
-dynamics::DynamicsOptions steady_options(double spacing = 3e-3) {
-  dynamics::DynamicsOptions o;
-  o.num_nodes = 20;  // the spacing sets N
-  o.steady.node_spacing = spacing;
-  return o;
-}
-
-}  // namespace
-
 // Torque balance and energy balance of the steady state (two pulleys,
 // r = 100 mm, 300 rpm, 10 N m, 300 N installed): the contact torque on the
 // driven pulley equals its load (its speed equation is the residual), the

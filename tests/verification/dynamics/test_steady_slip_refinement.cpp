@@ -18,17 +18,6 @@
 using namespace vbelt;
 using namespace vbelt::testing;
 
-namespace {
-
-dynamics::DynamicsOptions steady_at(double spacing) {
-  dynamics::DynamicsOptions o;
-  o.num_nodes = 20;  // the spacing sets N
-  o.steady.node_spacing = spacing;
-  return o;
-}
-
-}  // namespace
-
 // 4LZ-6A, Table IV case 7 (600 rpm, 30 N m on driven2, 120 N slack span):
 // every pulley's slip at the default spacing within 5 % of the 1 mm slip
 // (the driving pulley's is 0 by definition). Slips there: tensioner
@@ -44,7 +33,7 @@ TEST(SteadySlipRefinement, DefaultSpacingSlipsWithinFivePercentOfConverged) {
   ASSERT_DOUBLE_EQ(defaults.steady.node_spacing, 3e-3);
   // as in data/table4.yaml: contact on the wrap arcs (the span tensioner ->
   // driven2 passes inside driven1's pitch circle in this layout)
-  auto coarse_o = steady_at(defaults.steady.node_spacing), fine_o = steady_at(1e-3);
+  auto coarse_o = steady_options(defaults.steady.node_spacing), fine_o = steady_options(1e-3);
   coarse_o.contact.wraps_only = fine_o.contact.wraps_only = true;
   const auto coarse = dynamics::solve_steady(d, op, coarse_o);
   const auto fine = dynamics::solve_steady(d, op, fine_o);
@@ -67,7 +56,7 @@ TEST(SteadySlipRefinement, DefaultSpacingSlipsWithinFivePercentOfConverged) {
 // is within 3 % of the 1 mm one.
 TEST(SteadySlipRefinement, CreepDriveSlipWithinThreePercentOfConverged) {
   const Drive d = creep_test_drive();
-  auto coarse_o = steady_at(3e-3), fine_o = steady_at(1e-3);
+  auto coarse_o = steady_options(3e-3), fine_o = steady_options(1e-3);
   coarse_o.contact.stiction_velocity = fine_o.contact.stiction_velocity = 1e-4;
   const auto op = loaded_point(600, 10.0, 300.0);
   const double coarse = dynamics::solve_steady(d, op, coarse_o).average.pulleys[1].slip;

@@ -74,6 +74,15 @@ inline dynamics::DynamicsOptions quick_options(int nodes = 40) {
   return o;
 }
 
+/// Options of the steady solver at node spacing `spacing` [m] (3 mm: the
+/// default; the spacing sets the number of nodes, num_nodes is only its floor).
+inline dynamics::DynamicsOptions steady_options(double spacing = 3e-3) {
+  dynamics::DynamicsOptions o;
+  o.num_nodes = 20;
+  o.steady.node_spacing = spacing;
+  return o;
+}
+
 inline dynamics::OperatingPoint loaded_point(double rpm, double torque, double tension) {
   dynamics::OperatingPoint op;
   op.driving_speed = units::rpm(rpm);
