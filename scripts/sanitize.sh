@@ -4,6 +4,10 @@
 # suite under them: leaks reported, the first undefined behaviour fatal.
 #
 #   scripts/sanitize.sh [extra ctest arguments]
+#   VBELT_ASAN_SCOPE=unit scripts/sanitize.sh   the unit tests and the CLI
+#       tests only (belt_sim, thermal_run and the unit_* executables: about
+#       half the build; the verification and regression suites run minutes
+#       under the sanitizers)
 #
 # The Python tests (label python) are left out: they load the module into
 # the system's interpreter, which is not built with ASan (the runtime would
@@ -17,7 +21,15 @@ NICE=${NICE:-10}
 JOBS=${VBELT_ASAN_JOBS:-2}
 cmake -S "$ROOT" -B "$ROOT/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVBELT_SANITIZE=ON \
   -DVBELT_BUILD_PYTHON=OFF -DVBELT_BUILD_BENCH=OFF >/dev/null
-nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS"
+ctest_args=(-LE python)
+if [ "${VBELT_ASAN_SCOPE:-all}" = unit ]; then
+  targets=(belt_sim thermal_run)
+  for d in "$ROOT"/tests/unit/*/; do targets+=("unit_$(basename "$d")"); done
+  nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS" --target "${targets[@]}"
+  ctest_args=(-LE python -R "^(unit/|cli/)")
+else
+  nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS"
+fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
-nice -n "$NICE" ctest --test-dir "$ROOT/build-asan" -j "$JOBS" -LE python --output-on-failure "$@"
+nice -n "$NICE" ctest --test-dir "$ROOT/build-asan" -j "$JOBS" "${ctest_args[@]}" --output-on-failure "$@"
