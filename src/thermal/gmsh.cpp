@@ -3,6 +3,7 @@
 #include "vbelt/thermal/gmsh.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -93,6 +94,17 @@ void skip_section(LineReader& r, const std::string& name) {
   r.fail("missing " + end);
 }
 
+// A tag or count that the format writes among real numbers (v2 node lines,
+// v4 entity lines): refused unless it is a whole number within [lo, hi]
+// (converting anything else to an integer is undefined).
+long whole(LineReader& r, double v, const char* what, double lo, double hi) {
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    r.fail(std::string(what) + ": expected a whole number in [" + std::to_string(static_cast<long>(lo)) + ", " +
+           std::to_string(static_cast<long>(hi)) + "], got " + std::to_string(v));
+  return static_cast<long>(v);
+}
+constexpr double kMaxTag = 2147483647.0;  // Gmsh tags are C ints
+
 void read_physical_names(LineReader& r, RawMesh& m) {
   const auto n = parse_numbers<long>(r, r.must_next("$PhysicalNames"), 1, "$PhysicalNames count")[0];
   for (long k = 0; k < n; ++k) {
@@ -111,7 +123,7 @@ void read_v2(LineReader& r, RawMesh& m, const std::string& section) {
     const auto n = parse_numbers<long>(r, r.must_next("$Nodes"), 1, "$Nodes count")[0];
     for (long k = 0; k < n; ++k) {
       const auto v = parse_numbers<double>(r, r.must_next("$Nodes"), 3, "node line");
-      m.nodes[static_cast<long>(v[0])] = {v[1], v[2]};
+      m.nodes[whole(r, v[0], "node tag", 0, kMaxTag)] = {v[1], v[2]};
     }
   } else {  // $Elements
     const auto n = parse_numbers<long>(r, r.must_next("$Elements"), 1, "$Elements count")[0];
@@ -140,11 +152,12 @@ void read_v4(LineReader& r, RawMesh& m, const std::string& section,
     for (int dim = 0; dim < 4; ++dim) {
       for (long k = 0; k < c[dim]; ++k) {
         const auto v = parse_numbers<double>(r, r.must_next("$Entities"), dim == 0 ? 5 : 8, "entity line");
-        const int tag = static_cast<int>(v[0]);
+        const int tag = static_cast<int>(whole(r, v[0], "entity tag", -kMaxTag, kMaxTag));
         const std::size_t at = dim == 0 ? 4 : 7;  // numPhysicalTags position
-        const long nphys = static_cast<long>(v[at]);
+        const long nphys = whole(r, v[at], "number of physical tags", 0, static_cast<double>(v.size()));
         if (v.size() < at + 1 + nphys) r.fail("entity line lists fewer physical tags than announced");
-        if (nphys > 0) entity_physical[{dim, tag}] = static_cast<int>(v[at + 1]);
+        if (nphys > 0)
+          entity_physical[{dim, tag}] = static_cast<int>(whole(r, v[at + 1], "physical tag", -kMaxTag, kMaxTag));
       }
     }
   } else if (section == "$Nodes") {

@@ -146,3 +146,21 @@ TEST(GmshImport, MalformedInputNamesFileAndLine) {
   EXPECT_THROW(read_gmsh(write("bin.msh", binary)), InvalidInput);
   EXPECT_THROW(read_gmsh("/nonexistent/file.msh"), IoError);
 }
+
+// The fuzzing findings kept in fuzz/corpus/gmsh/regression_*.msh are refused
+// with InvalidInput naming the file (under scripts/sanitize.sh also without
+// undefined behaviour on the way: a 2.6e19 entity tag once reached an int).
+TEST(Gmsh, FuzzingRegressionInputsAreRefused) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(VBELT_SOURCE_DIR) + "/fuzz/corpus/gmsh")) {
+    if (e.path().filename().string().rfind("regression_", 0) != 0) continue;
+    ++n;
+    try {
+      read_gmsh(e.path().string());
+      ADD_FAILURE() << e.path() << " was accepted";
+    } catch (const InvalidInput& err) {
+      EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos) << err.what();
+    }
+  }
+  EXPECT_GE(n, 1);
+}
