@@ -195,9 +195,12 @@ TEST(InputGuards, PipelineRefusesTooFineMeshBeforeTheDynamics) {
 // reader refuses each with its place, and a ',' at the start of a line
 // inside a flow list stays valid YAML.
 struct Stray {
+  const char* name;
   const char* text;
   const char* message;
 };
+
+void PrintTo(const Stray& s, std::ostream* os) { *os << s.name; }
 
 class YamlStrayToken : public ::testing::TestWithParam<Stray> {};
 
@@ -220,18 +223,19 @@ TEST_P(YamlStrayToken, IsRefusedAtItsPlaceNotHung) {
 
 INSTANTIATE_TEST_SUITE_P(
     InputGuards, YamlStrayToken,
-    ::testing::Values(Stray{"!a,", "cases.yaml:1:3: key '<document>': unexpected ',' after the document's value"},
-                      Stray{" ,", "cases.yaml:1:2: key '<document>': unexpected ','"},
-                      Stray{"# a\n, x\n", "cases.yaml:2:1: key '<document>': unexpected ', x'"},
-                      Stray{"&a ,", "cases.yaml:1:4: key '<document>': unexpected ','"},
-                      Stray{"!a &b ,", "cases.yaml:1:7: key '<document>': unexpected ','"},
-                      Stray{"\"x\" ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
-                      Stray{"[a] ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
-                      Stray{"{a: 1},", "cases.yaml:1:7: key '<document>': unexpected ','"},
-                      Stray{"- a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
-                      Stray{"--- !a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
-                      Stray{"a: 1\n...\n!x ,\n", "cases.yaml:3:1: key '<document>': unexpected '!x ,'"},
-                      Stray{"a: 1\n---\nb: 2\n", "cases.yaml:2:1: key '<document>': a second YAML document"}));
+    ::testing::Values(Stray{"TagComma", "!a,", "cases.yaml:1:3: key '<document>': unexpected ',' after the document's value"},
+                      Stray{"Comma", " ,", "cases.yaml:1:2: key '<document>': unexpected ','"},
+                      Stray{"CommaLine", "# a\n, x\n", "cases.yaml:2:1: key '<document>': unexpected ', x'"},
+                      Stray{"AnchorComma", "&a ,", "cases.yaml:1:4: key '<document>': unexpected ','"},
+                      Stray{"TagAnchorComma", "!a &b ,", "cases.yaml:1:7: key '<document>': unexpected ','"},
+                      Stray{"QuotedThenComma", "\"x\" ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
+                      Stray{"FlowListThenComma", "[a] ,", "cases.yaml:1:5: key '<document>': unexpected ','"},
+                      Stray{"FlowMapThenComma", "{a: 1},", "cases.yaml:1:7: key '<document>': unexpected ','"},
+                      Stray{"BlockListThenComma", "- a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
+                      Stray{"DocumentStartTagComma", "--- !a\n,\n", "cases.yaml:2:1: key '<document>': unexpected ','"},
+                      Stray{"AfterDocumentEnd", "a: 1\n...\n!x ,\n", "cases.yaml:3:1: key '<document>': unexpected '!x ,'"},
+                      Stray{"SecondDocument", "a: 1\n---\nb: 2\n", "cases.yaml:2:1: key '<document>': a second YAML document"}),
+    [](const ::testing::TestParamInfo<Stray>& p) { return std::string(p.param.name); });
 
 TEST(InputGuards, CommaStartingALineInsideAFlowListIsValid) {
   const std::string text = replace(case_table(""), "cases:\n  - id: 1\n    speed: 600 rpm\n    tension: 120 N\n",
