@@ -20,26 +20,18 @@ Usage
 """
 from __future__ import annotations
 
-import argparse
 import csv
-import pathlib
 import sys
 
 import vbeltcore as vb
 from vbeltcore.plots import _pyplot, plot_operating_map
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from example_cli import example_parser, parse_with_out
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default=str(ROOT / "data" / "table4.yaml"))
-    ap.add_argument("--quick", action="store_true", help="2 x 2 grid")
+    ap = example_parser(__doc__, "results/operating_map", "2 x 2 grid")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", default="results/operating_map")
-    args = ap.parse_args(argv)
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    args, out = parse_with_out(ap, argv)
 
     speeds = [400.0, 800.0] if args.quick else "300:1100:5"   # rpm
     torques = [0.0, 60.0] if args.quick else "0:90:4"          # N m on driven2
