@@ -55,6 +55,9 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode kinsol nvecserial sun
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# Ceres Solver (Debian 12 libceres-dev 2.1; brings glog and gflags): the
+# bounded least squares of the calibration (src/cases/calibration.cpp).
+find_package(Ceres 2.1 REQUIRED)
 
 # ---- the library: one target, one folder per stage --------------------------
 file(GLOB_RECURSE VBELT_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.cpp")
@@ -68,7 +71,7 @@ target_link_libraries(vbelt
   PUBLIC Eigen3::Eigen
   PRIVATE CHOLMOD::CHOLMOD SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial
           SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu yaml-cpp nlohmann_json::nlohmann_json
-          Threads::Threads)
+          Threads::Threads Ceres::ceres)
 target_compile_definitions(vbelt PUBLIC VBELT_VERSION="${PROJECT_VERSION}")
 vbelt_project_warnings(vbelt)
 

@@ -1,5 +1,15 @@
-add_executable(belt_sim belt_sim/main.cpp)
+add_executable(belt_sim belt_sim/main.cpp belt_sim/calibrate_command.cpp)
 target_link_libraries(belt_sim PRIVATE vbelt::vbelt CLI11::CLI11)
+# belt_sim calibrate plots through this script when it exists (VBELT_PLOT_CALIBRATION overrides it).
+# Its Python: VBELT_PYTHON, else the configured Python_EXECUTABLE, else python3.
+if(Python_EXECUTABLE)
+  set(_vbelt_plot_python "${Python_EXECUTABLE}")
+else()
+  set(_vbelt_plot_python "python3")
+endif()
+target_compile_definitions(belt_sim PRIVATE
+  VBELT_PLOT_CALIBRATION_SCRIPT="${PROJECT_SOURCE_DIR}/python/tools/plot_calibration.py"
+  VBELT_PLOT_PYTHON="${_vbelt_plot_python}")
 vbelt_project_warnings(belt_sim)
 # Put belt_sim at the top of the build tree: build/belt_sim
 set_target_properties(belt_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -2,7 +2,7 @@
 # Install what is missing, then configure and build vbeltcore into build/.
 #
 #  1. Debian 12 packages (compilers, CMake, Ninja, Eigen, SuiteSparse,
-#     SUNDIALS, yaml-cpp, GoogleTest, CLI11, nlohmann-json, Python's venv,
+#     SUNDIALS, yaml-cpp, GoogleTest, CLI11, nlohmann-json, Ceres Solver, Python's venv,
 #     pip and headers) — only those `dpkg -s` reports missing.
 #  2. A project virtual environment .venv/ (Debian's Python is "externally
 #     managed": pip refuses to install into it) with the Python packages the
@@ -18,7 +18,7 @@ ROOT=$(pwd)
 t0=$(date +%s)
 
 APT_PACKAGES=(build-essential cmake ninja-build ccache pkg-config libeigen3-dev libsuitesparse-dev
-              libsundials-dev libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+              libsundials-dev libyaml-cpp-dev libgtest-dev libcli11-dev nlohmann-json3-dev libceres-dev
               python3 python3-venv python3-pip python3-dev)
 missing=()
 for p in "${APT_PACKAGES[@]}"; do

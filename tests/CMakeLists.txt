@@ -39,6 +39,20 @@ if(VBELT_BUILD_APPS)
   add_test(NAME cli/set_accepts_units COMMAND ${expect} 0 "driving"
     $<TARGET_FILE:belt_sim> --case ${CMAKE_CURRENT_SOURCE_DIR}/data/two_cases.yaml --layout-only
     --set dynamics.steady_node_spacing=2mm --set life.halving_interval=8K --mesh-size 0.4)
+  # belt_sim calibrate on the quasi-static loss source (milliseconds per case): the
+  # report, the consistency check of Tables V/VI, and a bad --parameter.
+  add_test(NAME cli/calibrate_quasi_static COMMAND ${expect} 0 "total external loss at 600 rpm.*INCONSISTENT"
+    $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-plot -q
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_qs)
+  add_test(NAME cli/calibrate_report_columns COMMAND ${expect} 0
+    "^case,has_reference,P_int_ref_W,P_int_fit_W,P_int_loo_W,P_ext_ref_W,P_ext_fit_W,P_ext_loo_W,"
+    sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols/calibration_report.csv"
+    sh $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-plot
+    -q --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols)
+  add_test(NAME cli/calibrate_bad_parameter COMMAND ${expect} 2 "--parameter dynamics\\.nope=1:0:2: 'dynamics\\.nope' is not a numeric settings key"
+    $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static
+    --parameter dynamics.nope=1:0:2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_bad)
+  add_test(NAME cli/case_still_required COMMAND ${expect} 2 "--case is required" $<TARGET_FILE:belt_sim> --layout-only)
   # thermal_run: the series of 10 intervals (11 snapshots) and belt_sim's column names in history.csv.
   set(thermal_run_short --case 5 --duration 20 --dt 2 --mesh-size 1)
   add_test(NAME cli/thermal_run_series COMMAND ${expect} 0 "field\\.pvd \\(11 snapshots\\)"

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "calibrate_command.hpp"
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
@@ -198,9 +199,11 @@ int main(int argc, char** argv) {
         throw CLI::Success();
       },
       "print the table of the `settings:` keys (Markdown, as in docs/input_format.md) and exit");
+  // --case is required for the plain run (checked after parsing: the
+  // subcommands take their own --case).
   app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
-      ->required()
       ->check(CLI::ExistingFile);
+  auto* calibrate_command = belt_sim::add_calibrate_command(app);
   app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, run.log, case_<id>/...)")
       ->capture_default_str()
       ->check([](const std::string& v) { return v.empty() ? std::string("the output folder name is empty") : std::string(); });
@@ -241,6 +244,8 @@ int main(int argc, char** argv) {
       "130 interrupted by SIGINT, 143 by SIGTERM (the finished cases are kept).");
   try {
     app.parse(argc, argv);
+    if (calibrate_command->parsed()) return belt_sim::run_calibrate_command(argc, argv);
+    if (case_file.empty()) throw CLI::RequiredError("--case");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }

@@ -1,6 +1,7 @@
 // vbeltcore — umbrella header: the whole public API, one stage per folder.
 #pragma once
 
+#include "vbelt/cases/calibration.hpp"
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/pipeline.hpp"
 #include "vbelt/cases/report.hpp"
@@ -14,6 +15,7 @@
 #include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
+#include "vbelt/io/calibration_file.hpp"
 #include "vbelt/io/output.hpp"
 #include "vbelt/io/settings.hpp"
 #include "vbelt/io/yaml_input.hpp"

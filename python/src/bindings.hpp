@@ -66,6 +66,7 @@ void init_losses(py::module_& m);
 void init_life(py::module_& m);
 void init_thermal(py::module_& m);
 void init_dynamics(py::module_& m);
+void init_calibration(py::module_& m);  // bind_calibration.cpp (vbelt/cases/calibration.hpp)
 
 /// Constructor taking keyword arguments named like the fields:
 /// `Pulley(name="driving", radius=0.06675)`. Unknown names raise TypeError.

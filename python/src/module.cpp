@@ -18,5 +18,6 @@ PYBIND11_MODULE(_core, m) {
   vbelt::python::init_thermal(m);
   vbelt::python::init_dynamics(m);
   vbelt::python::init_cases(m);
+  vbelt::python::init_calibration(m);
   vbelt::python::init_io(m);
 }

@@ -56,7 +56,12 @@ from ._core import (  # noqa: F401
     LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseInputs, LossResult, LoadResult, ThermalResult,
     LifeResult, CaseRecord, read_settings, run_case, run_table, summary_header,
     summary_row, summary_values, write_results, compare_report,
+    # calibration
+    CalibrationParameter, CaseLosses, CalibrationCase, CalibrationWeights, CalibrationOptions, CaseCalibration,
+    CalibrationResult, calibrate_table, calibrate_cases, calibration_cases, default_calibration_parameters,
+    write_calibration,
 )
+from .calibration import calibrate  # noqa: F401
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
 _dicts.install()

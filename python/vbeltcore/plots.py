@@ -284,3 +284,47 @@ def plot_belt_state(state: Any, ax: Any = None, *, quantity: str = "tension", un
     ax.set_ylabel(f"y [{units}]")
     ax.set_title(f"belt at t = {state.time:.3f} s")
     return ax
+
+
+def plot_calibration(folder: str, out: str | None = None) -> str:
+    """Reference vs fit vs leave-one-out per case, from ``folder``/calibration_report.csv.
+
+    Two panels (internal loss, total external loss [W]); the cases the
+    calibration flags as inconsistent are marked. Writes ``out`` (default
+    ``folder``/calibration.png) through a temporary file renamed at the end
+    and returns its path. Needs only matplotlib and the csv file
+    (``belt_sim calibrate`` runs it through python/tools/plot_calibration.py).
+    """
+    import csv
+
+    with open(os.path.join(folder, "calibration_report.csv"), newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["has_reference"] == "true"]
+    if not rows:
+        raise ValueError(f"{folder}/calibration_report.csv has no reference cases")
+    plt = _pyplot()
+    x = list(range(len(rows)))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, q, title in ((axes[0], "int", "internal loss"), (axes[1], "ext", "total external loss")):
+        ref = [float(r[f"P_{q}_ref_W"]) for r in rows]
+        ax.plot(x, ref, "ks", label="reference", markersize=7)
+        ax.plot([i - 0.15 for i in x], [float(r[f"P_{q}_fit_W"]) for r in rows], "o", color="tab:blue", label="fit")
+        ax.plot([i + 0.15 for i in x], [float(r[f"P_{q}_loo_W"]) for r in rows], "^", color="tab:orange",
+                label="leave-one-out")
+        for i, r in enumerate(rows):
+            if r["flagged"] == "true":
+                ax.annotate("flagged", (i, ref[i]), textcoords="offset points", xytext=(0, 10), ha="center",
+                            color="tab:red", fontsize=8)
+        ax.set_xticks(x)
+        ax.set_xticklabels([r["case"] for r in rows])
+        ax.set_xlabel("case")
+        ax.set_ylabel(f"{title} [W]")
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = out or os.path.join(folder, "calibration.png")
+    tmp = out + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, out)
+    return out

@@ -1,11 +1,14 @@
 // The settings of a case-table run; see include/vbelt/io/settings.hpp.
 #include "vbelt/io/settings.hpp"
 
+#include <filesystem>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 
 #include "detail/settings.hpp"
+#include "vbelt/io/calibration_file.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/limits.hpp"
@@ -162,8 +165,11 @@ PipelineOptions apply_settings(const std::vector<std::string>& assignments, Pipe
 
 PipelineOptions read_settings(const std::string& case_file, PipelineOptions o) {
   YAML::Node root = io::detail::load_yaml_file(case_file);
-  if (!root.IsMap() || !root["settings"]) return o;
-  return io::detail::read_settings_node(root["settings"], case_file, std::move(o));
+  if (!root.IsMap()) return o;
+  if (root["settings"]) o = io::detail::read_settings_node(root["settings"], case_file, std::move(o));
+  // The calibration file the table names (relative to it) overrides its settings.
+  if (root["calibration"]) o = io::apply_calibration_file(io::detail::calibration_path(root["calibration"], case_file), o);
+  return o;
 }
 
 }  // namespace vbelt::cases
@@ -226,6 +232,17 @@ SourceLocation read_all_fields(const YAML::Node& settings, const std::string& ca
 
 void read_settings_fields(const YAML::Node& settings, const std::string& source, PipelineOptions& o) {
   read_all_fields(settings, source, o);
+}
+
+std::string calibration_path(const YAML::Node& ref, const std::string& case_file) {
+  if (!ref.IsScalar() || ref.Scalar().empty())
+    throw InvalidInput(location(ref, case_file), "calibration", "expected the name of a calibration file");
+  std::filesystem::path p(ref.Scalar());
+  if (p.is_relative()) p = std::filesystem::path(case_file).parent_path() / p;
+  const std::string path = p.lexically_normal().string();
+  if (!std::filesystem::exists(path))
+    throw InvalidInput(location(ref, case_file), "calibration", "the calibration file '" + path + "' does not exist");
+  return path;
 }
 
 PipelineOptions read_settings_node(const YAML::Node& settings, const std::string& case_file, PipelineOptions o) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "detail/settings.hpp"
+#include "vbelt/io/calibration_file.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/limits.hpp"
 #include "vbelt/core/units.hpp"
@@ -453,10 +454,17 @@ cases::CaseTable parse_case_table(const std::string& yaml_text, const std::strin
         throw InvalidInput(table.cases.back().where, "cases[" + std::to_string(i) + "].id",
                            "case id '" + table.cases.back().id + "' is used twice");
   }
-  if (auto s = r.opt_node("settings")) {
+  std::optional<cases::PipelineOptions> settings;
+  if (auto s = r.opt_node("settings")) settings = io::detail::read_settings_node(*s, name, {});
+  if (auto cal = r.opt_node("calibration")) {
+    // A calibration file (belt_sim calibrate): its overrides on top of the settings.
+    table.calibration_file = detail::calibration_path(*cal, name);
+    settings = io::apply_calibration_file(table.calibration_file, settings.value_or(cases::PipelineOptions{}));
+  }
+  if (settings) {
     // Stage settings, parsed now so that every case remembers the table's
     // options (run without explicit options, a case runs as belt_sim runs it).
-    table.settings = std::make_shared<const cases::PipelineOptions>(io::detail::read_settings_node(*s, name, {}));
+    table.settings = std::make_shared<const cases::PipelineOptions>(*settings);
     for (auto& c : table.cases) c.settings = table.settings;
   }
   r.finish();

@@ -67,6 +67,9 @@ struct CaseTable {
   std::string source_file;  ///< the case table file
   std::string drive_file;   ///< the drive file it references (resolved path)
   std::string title;
+  /// The calibration file the table names (`calibration:`, resolved path;
+  /// empty: none); its overrides are part of `settings`.
+  std::string calibration_file;
   std::vector<Case> cases;
   /// The table's `settings:` (see Case::settings); null when it has none.
   std::shared_ptr<const PipelineOptions> settings;

@@ -20,4 +20,9 @@ cases::PipelineOptions read_settings_node(const YAML::Node& settings, const std:
 /// `source` names the input in messages.
 void read_settings_fields(const YAML::Node& settings, const std::string& source, cases::PipelineOptions& o);
 
+/// The path of the calibration file a case table names (`calibration:`,
+/// relative to the table `case_file`); InvalidInput naming the place when it
+/// is not a file name or does not exist.
+std::string calibration_path(const YAML::Node& ref, const std::string& case_file);
+
 }  // namespace vbelt::io::detail

@@ -1,0 +1,53 @@
+"""vbeltcore.calibrate: the calibration of belt_sim calibrate from Python."""
+from __future__ import annotations
+
+import csv
+
+import pytest
+
+import vbeltcore
+
+
+def test_calibrate_table_writes_the_report(data_dir, tmp_path):
+    r = vbeltcore.calibrate(data_dir / "table4.yaml", losses="quasi_static", out=tmp_path, plot=False)
+    assert [p.key for p in r.parameters] == ["dynamics.hysteresis_eta0", "dynamics.hysteresis_n"]
+    assert all(s > 0 for s in r.standard_error)
+    assert r.correlation[0][0] == pytest.approx(1.0)
+    rows = list(csv.DictReader(open(tmp_path / "calibration_report.csv")))
+    assert [row["case"] for row in rows] == [str(i) for i in range(1, 11)]
+    for row, c in zip(rows, r.cases):
+        assert float(row["P_int_fit_W"]) == pytest.approx(c.fit.internal, rel=1e-9)
+        assert float(row["P_int_loo_W"]) == pytest.approx(c.loo.internal, rel=1e-9)
+        assert float(row["P_int_ref_W"]) == pytest.approx(c.reference.internal, rel=1e-9)
+    # The quasi-static hysteresis model fits the internal losses within 7 %.
+    assert max(abs(c.loo_internal_error) for c in r.cases) < 0.07
+    assert any("INCONSISTENT" in n and n.startswith("total external") for n in r.consistency)
+    text = (tmp_path / "calibration.yaml").read_text()
+    assert "overrides:" in text and "dynamics.hysteresis_eta0:" in text
+
+
+def test_calibrate_cases_with_a_python_model_recovers_its_parameters():
+    # P_int = a V + b V², P_ext = c V at ten speeds; the reference made with known (a, b, c).
+    speeds = [1.0 + 0.5 * i for i in range(10)]
+    truth = (18.8, 3.83, 11.3)
+
+    def predict(i, t):
+        v = speeds[i]
+        return vbeltcore.CaseLosses([t[2] * v], t[0] * v + t[1] * v * v)
+
+    cases = []
+    for i, v in enumerate(speeds):
+        c = vbeltcore.CalibrationCase()
+        c.id = str(i + 1)
+        c.has_reference = True
+        c.reference = predict(i, truth)
+        c.speed_rpm = 100.0 * (i + 1)
+        cases.append(c)
+    o = vbeltcore.CalibrationOptions()
+    o.parameters = [vbeltcore.CalibrationParameter("a", 10, 0, 100, "W s/m"),
+                    vbeltcore.CalibrationParameter("b", 1, 0, 50, "W s^2/m^2"),
+                    vbeltcore.CalibrationParameter("c", 5, 0, 50, "N")]
+    r = vbeltcore.calibrate_cases(cases, predict, o)
+    assert r.converged
+    assert r.value == pytest.approx(list(truth), rel=1e-6)
+    assert all(c.loo.internal == pytest.approx(c.reference.internal, rel=1e-6) for c in r.cases)
