@@ -41,46 +41,75 @@ FieldRef<PipelineOptions, double> real_ref(const std::string& key) {
   throw InvalidInput("calibration: settings key '" + key + "' cannot be calibrated");
 }
 
+/// The mechanics of a case solved once (dynamics source).
+LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const PipelineOptions& o) {
+  (void)c, (void)lay, (void)o;
+  throw InvalidInput("calibration: the loss source 'dynamics' needs the re-evaluable loss model; use --losses quasi_static");
+}
+
 std::vector<double> load_torques(const Case& c) {
   std::vector<double> t;
   for (const auto& p : c.drive.pulleys) t.push_back(c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0);
   return t;
 }
 
-/// The pipeline's quasi-static loss source with the hysteresis keys of
-/// settings.dynamics (η0, f0, n) as its loss factor.
-class QuasiStaticPredictor : public LossPredictor {
+/// The table's cases solved once (layout; the mechanics for the dynamics
+/// source), then predict_case_losses with the settings keys set to θ.
+class SolvedTablePredictor : public LossPredictor {
  public:
-  QuasiStaticPredictor(const CaseTable& table, const PipelineOptions& base, const std::vector<std::string>& keys,
-                       const std::function<void(const std::string&, double)>& progress)
+  SolvedTablePredictor(const CaseTable& table, const PipelineOptions& base, const std::vector<std::string>& keys,
+                       int jobs, const std::function<void(const std::string&, double)>& progress)
       : table_(table), base_(base) {
     for (const auto& k : keys) refs_.push_back(real_ref(k));
     const auto t0 = std::chrono::steady_clock::now();
-    for (const auto& c : table_.cases) {
-      layouts_.push_back(solve_layout(c, base.dynamics));
-      if (progress) progress(c.id, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
+    const std::size_t n = table_.cases.size();
+    layouts_.resize(n);
+    solved_.resize(n);
+    std::vector<std::string> errors(n);
+    std::mutex lock;
+    std::size_t next = 0;
+    auto work = [&] {
+      for (;;) {
+        std::size_t i;
+        {
+          std::lock_guard<std::mutex> g(lock);
+          if (next >= n) return;
+          i = next++;
+        }
+        try {
+          solve_case(i);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+        std::lock_guard<std::mutex> g(lock);
+        if (progress) progress(table_.cases[i].id, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, jobs); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!errors[i].empty()) throw SolverError("calibration: case " + table_.cases[i].id + ": " + errors[i], 0.0, "");
   }
   std::size_t num_cases() const override { return table_.cases.size(); }
   CaseLosses predict(std::size_t i, const std::vector<double>& theta) const override {
     PipelineOptions o = base_;
     for (std::size_t k = 0; k < refs_.size(); ++k) refs_[k](o) = theta[k];
-    losses::QuasiStaticOptions q;
-    q.eta0 = o.dynamics.hysteresis.eta0;
-    q.f0 = o.dynamics.hysteresis.f0;
-    q.n = o.dynamics.hysteresis.n;
-    const Case& c = table_.cases[i];
-    const auto r = losses::quasi_static(c.drive, layouts_[i].rest_layout, c.driving_speed, layouts_[i].rest_tension,
-                                        load_torques(c), q);
-    if (r.gross_slip) throw SolverError("quasi-static belt theory: " + r.message, 0.0, "a higher tension");
-    return {r.losses.external, r.losses.internal};
+    return predict_case_losses(table_.cases[i], layouts_[i], solved_[i], o);
   }
 
  private:
+  void solve_case(std::size_t i) {
+    const Case& c = table_.cases[i];
+    layouts_[i] = solve_layout(c, base_.dynamics);
+    if (base_.loss_source == LossSource::Dynamics) solved_[i] = solve_mechanics(c, layouts_[i], base_);
+  }
   CaseTable table_;
   PipelineOptions base_;
   std::vector<FieldRef<PipelineOptions, double>> refs_;
   std::vector<LayoutResult> layouts_;
+  std::vector<LossResult> solved_;
 };
 
 std::string with_unit(double v, const std::string& unit) {
@@ -98,6 +127,20 @@ void emit_losses(YAML::Emitter& y, const char* key, const CaseLosses& l, const s
 }
 
 }  // namespace
+
+CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                               const PipelineOptions& o) {
+  (void)solved;
+  if (o.loss_source != LossSource::QuasiStatic)
+    throw InvalidInput("calibration: the loss source 'dynamics' needs the re-evaluable loss model; use --losses quasi_static");
+  losses::QuasiStaticOptions q;
+  q.eta0 = o.dynamics.hysteresis.eta0;
+  q.f0 = o.dynamics.hysteresis.f0;
+  q.n = o.dynamics.hysteresis.n;
+  const auto r = losses::quasi_static(c.drive, lay.rest_layout, c.driving_speed, lay.rest_tension, load_torques(c), q);
+  if (r.gross_slip) throw SolverError("quasi-static belt theory: " + r.message, 0.0, "a higher tension");
+  return {r.losses.external, r.losses.internal};
+}
 
 void set_setting_value(PipelineOptions& o, const std::string& key, double value) { real_ref(key)(o) = value; }
 double setting_value(const PipelineOptions& o, const std::string& key) { return real_ref(key)(o); }
@@ -124,15 +167,11 @@ std::vector<CalibrationCase> calibration_cases(const CaseTable& table) {
 }
 
 std::unique_ptr<LossPredictor> make_table_predictor(const CaseTable& table, const PipelineOptions& base,
-                                                    const std::vector<std::string>& keys, int /*jobs*/,
+                                                    const std::vector<std::string>& keys, int jobs,
                                                     const std::function<void(const std::string&, double)>& progress) {
-  switch (base.loss_source) {
-    case LossSource::QuasiStatic: return std::make_unique<QuasiStaticPredictor>(table, base, keys, progress);
-    case LossSource::Given:
-      throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
-    case LossSource::Dynamics: break;
-  }
-  throw InvalidInput("calibration: the loss source 'dynamics' needs the re-evaluable loss model; use --losses quasi_static");
+  if (base.loss_source == LossSource::Given)
+    throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
+  return std::make_unique<SolvedTablePredictor>(table, base, keys, jobs, progress);
 }
 
 CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions& base, CalibrationOptions options,

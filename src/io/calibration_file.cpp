@@ -4,6 +4,8 @@
 #include "detail/settings.hpp"
 #include "detail/yaml_reader.hpp"
 
+#include <cmath>
+
 namespace vbelt::io {
 
 cases::PipelineOptions apply_calibration_file(const std::string& path, cases::PipelineOptions o) {
@@ -31,6 +33,52 @@ cases::PipelineOptions apply_calibration_file(const std::string& path, cases::Pi
     throw InvalidInput(r.where(), "overrides", e.what());
   }
   return o;
+}
+
+}  // namespace vbelt::io
+
+namespace vbelt::io {
+
+std::vector<std::vector<double>> CalibrationSummary::covariance() const {
+  const std::size_t p = keys.size();
+  std::vector<std::vector<double>> c(p, std::vector<double>(p, 0.0));
+  for (std::size_t a = 0; a < p; ++a)
+    for (std::size_t b = 0; b < p; ++b)
+      c[a][b] = (a < correlation.size() && b < correlation[a].size() ? correlation[a][b] : (a == b ? 1.0 : 0.0)) *
+                standard_error[a] * standard_error[b];
+  return c;
+}
+
+CalibrationSummary read_calibration_summary(const std::string& path) {
+  YAML::Node root = detail::load_yaml_file(path);
+  detail::MapReader r(root, path, "");
+  CalibrationSummary s;
+  s.path = path;
+  s.command = r.opt_str("command").value_or("");
+  YAML::Node params = r.node("parameters");
+  if (!params.IsSequence()) r.fail("parameters", "expected a list of parameters");
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    detail::MapReader pr(params[k], path, "parameters[" + std::to_string(k) + "]");
+    const std::string key = pr.str("key");
+    const cases::SettingInfo* info = cases::find_setting(key);
+    if (!info) pr.fail("key", "unknown settings key '" + key + "'");
+    s.keys.push_back(key);
+    s.value.push_back(pr.quantity("value", info->unit));
+    const YAML::Node se = pr.node("standard_error");
+    s.standard_error.push_back(se.IsScalar() && se.Scalar().rfind("nan", 0) == 0 ? std::nan("")
+                                                                                  : pr.quantity("standard_error", info->unit));
+  }
+  if (auto c = r.opt_node("correlation"))
+    for (const auto& row : *c) {
+      std::vector<double> v;
+      for (const auto& x : row) v.push_back(x.as<double>());
+      s.correlation.push_back(v);
+    }
+  if (auto c = r.opt_node("consistency"))
+    for (const auto& line : *c) s.consistency.push_back(line.as<std::string>());
+  if (auto f = r.opt_node("flagged_cases"))
+    for (const auto& e : *f) s.flagged.emplace_back(e["case"].as<std::string>(), e["reason"].as<std::string>());
+  return s;
 }
 
 }  // namespace vbelt::io

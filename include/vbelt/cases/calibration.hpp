@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "vbelt/cases/pipeline.hpp"
 #include "vbelt/io/settings.hpp"
 #include "vbelt/layout/case.hpp"
 
@@ -162,6 +163,14 @@ std::unique_ptr<LossPredictor> make_table_predictor(const CaseTable& table, cons
 CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions& base, CalibrationOptions options,
                                   int jobs = 1,
                                   const std::function<void(const std::string&, double)>& progress = {});
+
+/// A solved case's losses with the settings `o` (its loss-model
+/// parameters): the quasi-static theory recomputed (source quasi_static),
+/// or the loss model re-evaluated on the solved running state (dynamics:
+/// no new mechanics solve). `solved` is the losses stage's result for the
+/// case. Microseconds to milliseconds.
+CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                               const PipelineOptions& o);
 
 /// The default parameter set for a loss source (keys, start values, bounds).
 std::vector<CalibrationParameter> default_calibration_parameters(LossSource source);
