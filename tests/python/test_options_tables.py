@@ -19,7 +19,8 @@ from vbeltcore import _core, _dicts
 
 from conftest import SOURCE_DIR
 
-SECTIONS = {"": _core.PipelineOptions, "dynamics.": _core.DynamicsOptions, "life.": _core.LifeOptions}
+SECTIONS = {"": _core.PipelineOptions, "dynamics.": _core.DynamicsOptions, "life.": _core.LifeOptions,
+            "loss_model.": _core.LossModelOptions}
 GROUPS = {"integrator": _core.IntegratorOptions, "contact": _core.ContactOptions,
           "tensioner": _core.TensionerOptions, "hysteresis": _core.HysteresisOptions,
           "steady": _core.SteadyOptions}
@@ -99,5 +100,6 @@ def test_groups_share_the_flat_fields():
 
 def test_pipeline_dict_fields_include_the_nested_options():
     d = _core.PipelineOptions().to_dict()
-    assert set(d) == set(_core.PipelineOptions._fields()) | {"dynamics", "life"}
+    assert set(d) == set(_core.PipelineOptions._fields()) | {"dynamics", "life", "loss_model"}
+    assert set(d["loss_model"]) == set(_core.LossModelOptions._fields())
     assert set(d["dynamics"]) == set(_core.DynamicsOptions._fields())
