@@ -6,6 +6,10 @@
 # them (belt_sim --losses given); the extreme case has no published losses.
 title: 4LZ-6A single-factor study (paper Table IV) and extreme case
 drive: drive_4lz6a.yaml
+# The loss-model parameters fitted to the Tables V/VI losses below
+# (docs/model/calibration.md; regenerate with
+# `belt_sim calibrate --case data/table4.yaml --out data/calibration --no-plot`).
+calibration: calibration/calibration.yaml
 # Stage settings of the main job (docs/input_format.md; command-line options
 # override them). The loss source is the belt-chain model (docs/model/dynamics.md),
 # solved for its steady running state directly (method: steady, KINSOL

@@ -48,7 +48,7 @@ if(VBELT_BUILD_APPS)
     "^case,has_reference,P_int_ref_W,P_int_fit_W,P_int_loo_W,P_ext_ref_W,P_ext_fit_W,P_ext_loo_W,"
     sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols/calibration_report.csv"
     sh $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-plot
-    -q --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols)
+    --no-loo -q --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols)
   add_test(NAME cli/calibrate_bad_parameter COMMAND ${expect} 2 "--parameter dynamics\\.nope=1:0:2: 'dynamics\\.nope' is not a numeric settings key"
     $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static
     --parameter dynamics.nope=1:0:2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_bad)

@@ -94,11 +94,10 @@ void plot(const std::string& dir, bool quiet) {
               << " failed, e.g. matplotlib missing); the yaml and csv are complete\n";
 }
 
+void print_parameters(const vbelt::cases::CalibrationResult& r);
+
 void print_result(const vbelt::cases::CalibrationResult& r) {
-  std::printf("parameters (value ± standard error):\n");
-  for (std::size_t k = 0; k < r.parameters.size(); ++k)
-    std::printf("  %-36s %12.5g ± %-10.3g %s%s\n", r.parameters[k].key.c_str(), r.value[k], r.standard_error[k],
-                r.parameters[k].unit == "1" ? "" : r.parameters[k].unit.c_str(), r.at_bound[k] ? "  (at a bound)" : "");
+  print_parameters(r);
   std::printf("%-8s %10s %10s %10s %8s %10s %10s %10s %8s  %s\n", "case", "P_int_ref", "P_int_fit", "P_int_loo",
               "err_int", "P_ext_ref", "P_ext_fit", "P_ext_loo", "err_ext", "flag");
   for (const auto& c : r.cases) {
@@ -114,6 +113,19 @@ void print_result(const vbelt::cases::CalibrationResult& r) {
   for (const auto& n : r.consistency) std::printf("  %s\n", n.c_str());
 }
 
+void print_parameters(const vbelt::cases::CalibrationResult& r) {
+  std::printf("parameters (value ± standard error):\n");
+  for (std::size_t k = 0; k < r.parameters.size(); ++k)
+    std::printf("  %-36s %12.5g ± %-10.3g %s%s\n", r.parameters[k].key.c_str(), r.value[k], r.standard_error[k],
+                r.parameters[k].unit == "1" ? "" : r.parameters[k].unit.c_str(), r.at_bound[k] ? "  (at a bound)" : "");
+}
+
+void print_temperature_result(const vbelt::cases::TemperatureCalibrationResult& r) {
+  print_parameters(r.fit);
+  std::printf("%-8s %8s %12s %12s\n", "case", "points", "rms_fit_K", "rms_loo_K");
+  for (const auto& c : r.cases) std::printf("%-8s %8zu %12.3f %12.3f\n", c.id.c_str(), c.time.size(), c.rms_fit, c.rms_loo);
+}
+
 }  // namespace
 
 CLI::App* add_calibrate_command(CLI::App& app) {
@@ -125,8 +137,10 @@ CLI::App* add_calibrate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", a.out_dir, "output folder (calibration.yaml, calibration_report.csv, calibration.png)")
       ->required();
-  sub->add_option("--target", a.target, "what to fit: the reference losses")
-      ->check(CLI::IsMember({"losses"}))
+  sub->add_option("--target", a.target,
+                  "what to fit: the reference losses of the cases (`losses:`), or their measured sensor temperature "
+                  "histories (`measured_temperature: file.csv`, columns time_s,T_C)")
+      ->check(CLI::IsMember({"losses", "temperature"}))
       ->capture_default_str();
   sub->add_option("--losses", a.losses, "loss source of the predictor (= --set losses=...)")
       ->check(CLI::IsMember({"dynamics", "quasi_static"}));
@@ -179,6 +193,16 @@ int run_calibrate_command(int argc, char** argv) {
     auto progress = [&](const std::string& id, double t) {
       if (!a.quiet) std::fprintf(stderr, "[%7.1f s] case %-8s prepared\n", t, id.c_str());
     };
+    if (a.target == "temperature") {
+      const auto tr = cases::calibrate_temperature(table, opts, o, a.jobs);
+      print_temperature_result(tr);
+      cases::write_temperature_calibration(a.out_dir, table, tr, command);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("calibration: %.1f s wall (prepare %.1f s, fit %.2f s, leave-one-out %.2f s); results in %s/ "
+                  "(no plot for --target temperature)\n",
+                  wall, tr.fit.prepare_seconds, tr.fit.fit_seconds, tr.fit.loo_seconds, a.out_dir.c_str());
+      return 0;
+    }
     const auto r = cases::calibrate_table(table, opts, o, a.jobs, progress);
     print_result(r);
     cases::write_calibration(a.out_dir, table, r, command);

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'Case', 'CaseInputs', 'CaseList', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'CalibrationCase', 'CalibrationOptions', 'CalibrationParameter', 'CalibrationResult', 'CalibrationWeights', 'Case', 'CaseCalibration', 'CaseInputs', 'CaseList', 'CaseLosses', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'calibrate_cases', 'calibrate_table', 'calibration_cases', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_calibration_parameters', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle_life', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'miner_damage', 'operating_point', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_calibration', 'write_field_csv', 'write_history_csv', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -1368,6 +1368,9 @@ class LossModelOptions:
     """
     Parameters of the loss model (settings.loss_model, docs/model/losses.md).
     """
+    __hash__: typing.ClassVar[None] = None
+    def __repr__(self) -> str:
+        ...
     @staticmethod
     def _field_info() -> list:
         """
@@ -1378,6 +1381,17 @@ class LossModelOptions:
         """
         Attribute names of the option fields, in table order.
         """
+    def to_dict(self) -> dict[str, typing.Any]:
+        """
+        Nested dict of plain Python values (SI floats, enum spellings, ``[x, y]`` points).
+        """
+    @classmethod
+    def from_dict(cls, data: dict[str, typing.Any]) -> LossModelOptions:
+        """
+        Build a ``cls`` from a dict as given by ``to_dict``; missing keys keep the defaults.
+        """
+    def __eq__(self, other: object) -> bool:
+        ...
     def __init__(self, **kwargs) -> None:
         """
         Create with default values; keyword arguments set fields of the same name.
@@ -5101,6 +5115,14 @@ class PipelineOptions:
     def contact_conductance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def convection_factor(self) -> float:
+        """
+        Factor on the convection coefficient h_b(V) (1: the correlation as given) [-]; allowed [0.1, 10], default 1.
+        """
+    @convection_factor.setter
+    def convection_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def default_face_width(self) -> float:
         """
         Pulley width when not given [m]; allowed > 0 m, default 0.025 m.
@@ -5645,6 +5667,311 @@ class CaseRecord:
         """
         List of StageTiming.
         """
+class CalibrationParameter:
+    """
+    A calibrated settings key with its start value and bounds (SI unit of the key).
+    """
+    def __init__(self, key: str, initial: typing.SupportsFloat | typing.SupportsIndex, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, unit: str = '') -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def initial(self) -> float:
+        ...
+    @initial.setter
+    def initial(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def key(self) -> str:
+        """
+        Settings key, e.g. 'dynamics.hysteresis_eta0'.
+        """
+    @key.setter
+    def key(self, arg0: str) -> None:
+        ...
+    @property
+    def lower(self) -> float:
+        ...
+    @lower.setter
+    def lower(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unit(self) -> str:
+        """
+        SI unit ('1': dimensionless; '' = from the settings table).
+        """
+    @unit.setter
+    def unit(self, arg0: str) -> None:
+        ...
+    @property
+    def upper(self) -> float:
+        ...
+    @upper.setter
+    def upper(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CaseLosses:
+    """
+    Losses of one case [W]: per pulley (route order) and internal.
+    """
+    def __init__(self, external: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], internal: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def external(self) -> list[float]:
+        """
+        Per pulley [W].
+        """
+    @external.setter
+    def external(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def external_total(self) -> float:
+        """
+        Σ external [W].
+        """
+    @property
+    def internal(self) -> float:
+        """
+        [W].
+        """
+    @internal.setter
+    def internal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CalibrationCase:
+    """
+    Reference losses of one case and its operating point.
+    """
+    has_reference: bool
+    id: str
+    def __init__(self) -> None:
+        ...
+    @property
+    def load_torque(self) -> float:
+        """
+        Σ load torque [N m].
+        """
+    @load_torque.setter
+    def load_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulley_names(self) -> list[str]:
+        ...
+    @pulley_names.setter
+    def pulley_names(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
+    def reference(self) -> CaseLosses:
+        """
+        CaseLosses [W].
+        """
+    @reference.setter
+    def reference(self, arg0: CaseLosses) -> None:
+        ...
+    @property
+    def speed_rpm(self) -> float:
+        """
+        [rpm].
+        """
+    @speed_rpm.setter
+    def speed_rpm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CalibrationWeights:
+    """
+    Weights of the relative residuals.
+    """
+    def __init__(self, internal: typing.SupportsFloat | typing.SupportsIndex = 1.0, external: typing.SupportsFloat | typing.SupportsIndex = 1.0, pulley: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def external(self) -> float:
+        """
+        Total external.
+        """
+    @external.setter
+    def external(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def internal(self) -> float:
+        ...
+    @internal.setter
+    def internal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pulley(self) -> float:
+        """
+        Per pulley (relative to the case's total external).
+        """
+    @pulley.setter
+    def pulley(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CalibrationOptions:
+    """
+    Options of calibrate().
+    """
+    leave_one_out: bool
+    weights: CalibrationWeights
+    def __init__(self) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def outlier_threshold(self) -> float:
+        """
+        Robust z limit of the LOO flag [-].
+        """
+    @outlier_threshold.setter
+    def outlier_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def parameters(self) -> list[CalibrationParameter]:
+        """
+        List of CalibrationParameter ([]: defaults).
+        """
+    @parameters.setter
+    def parameters(self, arg0: collections.abc.Sequence[CalibrationParameter]) -> None:
+        ...
+    @property
+    def relative_step(self) -> float:
+        """
+        Central-difference step [-].
+        """
+    @relative_step.setter
+    def relative_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def series_tolerance(self) -> float:
+        """
+        Series check tolerance [-].
+        """
+    @series_tolerance.setter
+    def series_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
+    @threads.setter
+    def threads(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class CaseCalibration:
+    """
+    One case's reference, fit and leave-one-out losses.
+    """
+    @property
+    def fit(self) -> CaseLosses:
+        ...
+    @property
+    def flag_reason(self) -> str:
+        ...
+    @property
+    def flagged(self) -> bool:
+        """
+        Inconsistent with the other cases.
+        """
+    @property
+    def has_reference(self) -> bool:
+        ...
+    @property
+    def id(self) -> str:
+        ...
+    @property
+    def loo(self) -> CaseLosses:
+        """
+        Predicted from a fit without this case.
+        """
+    @property
+    def loo_external_error(self) -> float:
+        """
+        (loo − ref)/ref, total [-].
+        """
+    @property
+    def loo_internal_error(self) -> float:
+        """
+        (loo − ref)/ref [-].
+        """
+    @property
+    def loo_parameters(self) -> list[float]:
+        ...
+    @property
+    def reference(self) -> CaseLosses:
+        ...
+class CalibrationResult:
+    """
+    Fitted values, standard errors, correlation, per-case outcome.
+    """
+    @property
+    def at_bound(self) -> list[bool]:
+        ...
+    @property
+    def cases(self) -> list[CaseCalibration]:
+        ...
+    @property
+    def consistency(self) -> list[str]:
+        """
+        Series-check findings.
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def correlation(self) -> list[list[float]]:
+        ...
+    @property
+    def cost(self) -> float:
+        """
+        ½ Σ r².
+        """
+    @property
+    def covariance(self) -> list[list[float]]:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def fit_seconds(self) -> float:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def loo_seconds(self) -> float:
+        ...
+    @property
+    def parameters(self) -> list[CalibrationParameter]:
+        ...
+    @property
+    def prepare_seconds(self) -> float:
+        ...
+    @property
+    def residual_variance(self) -> float:
+        ...
+    @property
+    def residuals(self) -> int:
+        ...
+    @property
+    def solver_report(self) -> str:
+        ...
+    @property
+    def standard_error(self) -> list[float]:
+        ...
+    @property
+    def value(self) -> list[float]:
+        """
+        Optimum [unit of each key].
+        """
+def calibrate_cases(cases: collections.abc.Sequence[CalibrationCase], predict: collections.abc.Callable, calibration: CalibrationOptions) -> CalibrationResult:
+    """
+    Calibrate with a model written in Python: predict(case_index, theta) -> CaseLosses.
+    """
+def calibrate_table(table: CaseTable, options: PipelineOptions | None = None, calibration: CalibrationOptions = ..., jobs: typing.SupportsInt | typing.SupportsIndex = 1) -> CalibrationResult:
+    """
+    Calibrate the loss parameters against the table's reference losses (as belt_sim calibrate).
+    """
+def calibration_cases(table: CaseTable) -> list[CalibrationCase]:
+    """
+    The table's cases with their reference losses.
+    """
 def case_table_from_yaml_text(text: str, name: str = '<string>', base_dir: os.PathLike | str | bytes = ...) -> CaseTable:
     """
     Parse case-table YAML text; `base_dir` resolves the drive file it names.
@@ -5664,6 +5991,10 @@ def contact_decay_length(drive: Drive, tension: typing.SupportsFloat | typing.Su
 def convection_coefficient(speed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], poly: ConvectionPolynomial = ...) -> typing.Any:
     """
     h_b(V) of eq. 4 [W/(m^2 K)] for belt speed(s) V >= 0 [m/s] (scalar or array).
+    """
+def default_calibration_parameters(source: LossSource) -> list[CalibrationParameter]:
+    """
+    The default parameter set of a loss source.
     """
 def default_sensor_point(mesh: Mesh) -> tuple[float, float]:
     """
@@ -5908,6 +6239,10 @@ def top_midpoint(section: BeltSection) -> tuple[float, float]:
 def trace_path(circles: collections.abc.Sequence[Circle]) -> Path:
     """
     Trace the tangent path around `circles` in order (closed). Raises InvalidInputError if a tangent does not exist or a wrap angle is zero.
+    """
+def write_calibration(dir: os.PathLike | str | bytes, table: CaseTable, result: CalibrationResult, command: str = 'vbeltcore.calibrate') -> None:
+    """
+    Write calibration.yaml and calibration_report.csv into dir (each atomically).
     """
 def write_field_csv(path: os.PathLike | str | bytes, mesh: Mesh, temperature: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
     """

@@ -49,21 +49,19 @@ void fill_residuals(const CaseLosses& pred, const CaseLosses& ref, const Calibra
       r[i++] = w.pulley * ((j < pred.external.size() ? pred.external[j] : 0.0) - ref.external[j]) / ext_ref;
 }
 
-struct CaseResidual {
-  const LossPredictor* model;
+struct BlockResidual {
+  const ResidualBlocks* blocks;
   std::size_t index;
-  const CalibrationCase* c;
-  CalibrationWeights w;
   std::vector<double> scale;
   bool operator()(double const* const* u, double* r) const {
     std::vector<double> theta(scale.size());
     for (std::size_t k = 0; k < scale.size(); ++k) theta[k] = u[0][k] * scale[k];
     try {
-      fill_residuals(model->predict(index, theta), c->reference, w, r);
+      blocks->eval(index, theta, r);
     } catch (const std::exception&) {
       return false;  // the step is rejected, the trust region shrinks
     }
-    for (int i = 0; i < residual_count(*c, w); ++i)
+    for (int i = 0; i < blocks->count(index); ++i)
       if (!std::isfinite(r[i])) return false;
     return true;
   }
@@ -79,11 +77,10 @@ struct Fit {
   Eigen::VectorXd residuals;
 };
 
-/// Least squares over the reference cases not `excluded` (empty: none),
-/// started from `u0`.
-Fit solve(const std::vector<CalibrationCase>& cases, const LossPredictor& model, const CalibrationOptions& o,
-          const std::vector<double>& scale, std::vector<double> u0, const std::vector<bool>& excluded,
-          bool want_jacobian) {
+/// Least squares over the blocks not `excluded` (empty: none), started
+/// from `u0` (scaled variables).
+Fit solve_blocks(const ResidualBlocks& blocks, const CalibrationOptions& o, const std::vector<double>& scale,
+                 std::vector<double> u0, const std::vector<bool>& excluded, bool want_jacobian) {
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
@@ -92,12 +89,12 @@ Fit solve(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
   problem.AddParameterBlock(u, p);
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = o.relative_step;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (!cases[i].has_reference || (i < excluded.size() && excluded[i])) continue;
-    auto* f = new ceres::DynamicNumericDiffCostFunction<CaseResidual, ceres::CENTRAL>(
-        new CaseResidual{&model, i, &cases[i], o.weights, scale}, ceres::TAKE_OWNERSHIP, nd);
+  for (std::size_t i = 0; i < blocks.cases; ++i) {
+    if ((i < excluded.size() && excluded[i]) || blocks.count(i) == 0) continue;
+    auto* f = new ceres::DynamicNumericDiffCostFunction<BlockResidual, ceres::CENTRAL>(
+        new BlockResidual{&blocks, i, scale}, ceres::TAKE_OWNERSHIP, nd);
     f->AddParameterBlock(p);
-    f->SetNumResiduals(residual_count(cases[i], o.weights));
+    f->SetNumResiduals(blocks.count(i));
     problem.AddResidualBlock(f, nullptr, u);
   }
   for (int k = 0; k < p; ++k) {
@@ -132,6 +129,25 @@ Fit solve(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
     fit.residuals = Eigen::Map<Eigen::VectorXd>(res.data(), static_cast<Eigen::Index>(res.size()));
   }
   return fit;
+}
+
+/// The loss residuals of the reference cases as blocks.
+ResidualBlocks loss_blocks(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
+                           const CalibrationWeights& w) {
+  ResidualBlocks b;
+  b.cases = cases.size();
+  b.count = [&cases, w](std::size_t i) { return cases[i].has_reference ? residual_count(cases[i], w) : 0; };
+  b.eval = [&cases, &model, w](std::size_t i, const std::vector<double>& theta, double* r) {
+    fill_residuals(model.predict(i, theta), cases[i].reference, w, r);
+  };
+  return b;
+}
+
+Fit solve(const std::vector<CalibrationCase>& cases, const LossPredictor& model, const CalibrationOptions& o,
+          const std::vector<double>& scale, std::vector<double> u0, const std::vector<bool>& excluded,
+          bool want_jacobian) {
+  const ResidualBlocks b = loss_blocks(cases, model, o.weights);
+  return solve_blocks(b, o, scale, std::move(u0), excluded, want_jacobian);
 }
 
 std::vector<double> to_theta(const std::vector<double>& u, const std::vector<double>& scale) {
@@ -290,7 +306,8 @@ void flag_inconsistent(const std::vector<CalibrationCase>& cases, const LossPred
   }
   std::vector<bool> flagged(cases.size(), false);
   std::vector<std::size_t> pool = ref;
-  while (pool.size() >= 4 && 2 * (ref.size() - pool.size()) < ref.size()) {
+  // At most three rounds (each refits every remaining case).
+  for (int round = 0; round < 3 && pool.size() >= 4 && 2 * (ref.size() - pool.size()) < ref.size(); ++round) {
     double worst = 0.0, med = 0.0, sigma = 0.0;
     std::size_t which = 0;
     const char* what = "";
@@ -328,9 +345,8 @@ void flag_inconsistent(const std::vector<CalibrationCase>& cases, const LossPred
 
 }  // namespace
 
-CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
-                            const CalibrationOptions& o) {
-  check_options(cases, model, o);
+CalibrationResult least_squares(const ResidualBlocks& blocks, const CalibrationOptions& o,
+                                const std::vector<bool>& excluded) {
   const std::size_t p = o.parameters.size();
   std::vector<double> scale(p), u0(p);
   for (std::size_t k = 0; k < p; ++k) {
@@ -340,8 +356,8 @@ CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const Los
   CalibrationResult res;
   res.parameters = o.parameters;
   res.weights = o.weights;
-  auto t0 = Clock::now();
-  const Fit full = solve(cases, model, o, scale, u0, {}, true);
+  const auto t0 = Clock::now();
+  const Fit full = solve_blocks(blocks, o, scale, u0, excluded, true);
   res.fit_seconds = since(t0);
   res.value = to_theta(full.u, scale);
   res.cost = full.cost;
@@ -373,6 +389,19 @@ CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const Los
     res.at_bound.push_back(std::abs(res.value[k] - o.parameters[k].lower) < 1e-6 * span ||
                            std::abs(res.value[k] - o.parameters[k].upper) < 1e-6 * span);
   }
+  return res;
+}
+
+CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
+                            const CalibrationOptions& o) {
+  check_options(cases, model, o);
+  const std::size_t p = o.parameters.size();
+  std::vector<double> scale(p);
+  for (std::size_t k = 0; k < p; ++k) scale[k] = parameter_scale(o.parameters[k]);
+  CalibrationResult res = least_squares(loss_blocks(cases, model, o.weights), o);
+  std::vector<double> u_full(p);
+  for (std::size_t k = 0; k < p; ++k) u_full[k] = res.value[k] / scale[k];
+  auto t0 = Clock::now();
   // Fitted predictions, then leave-one-out.
   std::vector<std::size_t> ref;
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -390,7 +419,7 @@ CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const Los
     for (std::size_t i : ref) {
       std::vector<bool> ex(cases.size(), false);
       ex[i] = true;
-      const Fit f = solve(cases, model, o, scale, full.u, ex, false);
+      const Fit f = solve(cases, model, o, scale, u_full, ex, false);
       auto& cc = res.cases[i];
       cc.loo_parameters = to_theta(f.u, scale);
       cc.loo = model.predict(i, cc.loo_parameters);
@@ -400,7 +429,7 @@ CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const Los
     cc.loo_internal_error = cc.loo.internal / cc.reference.internal - 1.0;
     cc.loo_external_error = cc.loo.external_total() / cc.reference.external_total() - 1.0;
   }
-  if (o.leave_one_out) flag_inconsistent(cases, model, o, scale, full.u, ref, res.cases);
+  if (o.leave_one_out) flag_inconsistent(cases, model, o, scale, u_full, ref, res.cases);
   res.loo_seconds = since(t0);
   res.consistency = series_check(cases, o.series_tolerance);
   return res;

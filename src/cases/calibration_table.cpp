@@ -5,25 +5,25 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "detail/calibration_detail.hpp"
 #include "vbelt/cases/calibration.hpp"
 #include "vbelt/cases/static_state.hpp"
 #include "vbelt/core/error.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/core/version.hpp"
 #include "vbelt/io/output.hpp"
-#include "vbelt/losses/quasi_static.hpp"
+#include "vbelt/losses/loss_model.hpp"
+#include "detail/stages.hpp"
 
 namespace vbelt::cases {
 
-namespace {
-
-/// The accessor of the numeric settings key `key` inside PipelineOptions.
-FieldRef<PipelineOptions, double> real_ref(const std::string& key) {
+FieldRef<PipelineOptions, double> detail::setting_ref(const std::string& key) {
   const SettingInfo* info = find_setting(key);
   if (!info) throw InvalidInput("calibration: unknown settings key '" + key + "' (keys: belt_sim --list-settings)");
   if (info->kind != FieldKind::Quantity)
@@ -34,6 +34,9 @@ FieldRef<PipelineOptions, double> real_ref(const std::string& key) {
   } else if (info->section == "dynamics") {
     for (const auto& f : dynamics::dynamics_option_fields())
       if (f.name == info->name) return f.real.within(&PipelineOptions::dynamics);
+  } else if (info->section == "loss_model") {
+    for (const auto& f : losses::loss_model_option_fields())
+      if (f.name == info->name) return f.real.within(&PipelineOptions::loss_model);
   } else if (info->section == "life") {
     for (const auto& f : life::life_option_fields())
       if (f.name == info->name) return f.real.within(&PipelineOptions::life);
@@ -41,17 +44,48 @@ FieldRef<PipelineOptions, double> real_ref(const std::string& key) {
   throw InvalidInput("calibration: settings key '" + key + "' cannot be calibrated");
 }
 
-/// The mechanics of a case solved once (dynamics source).
-LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const PipelineOptions& o) {
-  (void)c, (void)lay, (void)o;
-  throw InvalidInput("calibration: the loss source 'dynamics' needs the re-evaluable loss model; use --losses quasi_static");
+namespace {
+
+FieldRef<PipelineOptions, double> real_ref(const std::string& key) { return detail::setting_ref(key); }
+
+}  // namespace
+
+/// The belt temperature [K] of the pipeline's loss <-> temperature fixed
+/// point for the loss-model parameters of `o` (run_case's iteration:
+/// steady mean temperature under the losses, losses re-evaluated there).
+double detail::fixed_point_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                                       const PipelineOptions& o) {
+  const auto mesh = detail::section_mesh(c, o);
+  double T = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
+  LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+  for (int it = 0; it < o.loss_model.max_temperature_iterations; ++it) {
+    const LoadResult loads = detail::compute_loads(c, lay, o, l, *mesh);
+    const double Tn = detail::steady_mean_temperature(c, lay, o, l, loads, *mesh);
+    const double change = std::abs(Tn - T);
+    T = Tn;
+    l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+    if (change <= o.loss_model.temperature_tolerance) break;
+  }
+  return T;
 }
 
-std::vector<double> load_torques(const Case& c) {
-  std::vector<double> t;
-  for (const auto& p : c.drive.pulleys) t.push_back(c.load_torque.count(p.name) ? c.load_torque.at(p.name) : 0.0);
-  return t;
+namespace {
+
+/// The losses stage once (the mechanics: dynamics or the quasi-static
+/// theory), its belt temperature set to the fixed point of `o`'s parameters.
+LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const PipelineOptions& o) {
+  LossResult l = detail::compute_losses(c, lay, o);
+  detail::check_settled(l);
+  if (l.state.empty()) throw InvalidInput("calibration: case " + c.id + " has no solved running state");
+  // Only the running state is re-evaluated: drop the chain's node state
+  // (copied with every re-evaluation otherwise).
+  l.belt_state = {};
+  l.belt_state_pulleys.clear();
+  l.dynamics.reset();
+  l.belt_temperature = detail::fixed_point_temperature(c, lay, l, o);
+  return l;
 }
+
 
 /// The table's cases solved once (layout; the mechanics for the dynamics
 /// source), then predict_case_losses with the settings keys set to θ.
@@ -59,57 +93,27 @@ class SolvedTablePredictor : public LossPredictor {
  public:
   SolvedTablePredictor(const CaseTable& table, const PipelineOptions& base, const std::vector<std::string>& keys,
                        int jobs, const std::function<void(const std::string&, double)>& progress)
-      : table_(table), base_(base) {
+      : table_(table), base_(base), prepared_(detail::prepare_cases(table.cases, base, jobs, progress)) {
     for (const auto& k : keys) refs_.push_back(real_ref(k));
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t n = table_.cases.size();
-    layouts_.resize(n);
-    solved_.resize(n);
-    std::vector<std::string> errors(n);
-    std::mutex lock;
-    std::size_t next = 0;
-    auto work = [&] {
-      for (;;) {
-        std::size_t i;
-        {
-          std::lock_guard<std::mutex> g(lock);
-          if (next >= n) return;
-          i = next++;
-        }
-        try {
-          solve_case(i);
-        } catch (const std::exception& e) {
-          errors[i] = e.what();
-        }
-        std::lock_guard<std::mutex> g(lock);
-        if (progress) progress(table_.cases[i].id, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::max(1, jobs); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    for (std::size_t i = 0; i < n; ++i)
-      if (!errors[i].empty()) throw SolverError("calibration: case " + table_.cases[i].id + ": " + errors[i], 0.0, "");
   }
   std::size_t num_cases() const override { return table_.cases.size(); }
+  /// The losses at the case's loss-temperature fixed point for θ (as run_case iterates it).
   CaseLosses predict(std::size_t i, const std::vector<double>& theta) const override {
+    const auto& p = prepared_[i];
+    const LossResult l = p.at_fixed_point(table_.cases[i], options(theta), p.solved.belt_temperature);
+    return {l.external, l.internal};
+  }
+  PipelineOptions options(const std::vector<double>& theta) const {
     PipelineOptions o = base_;
     for (std::size_t k = 0; k < refs_.size(); ++k) refs_[k](o) = theta[k];
-    return predict_case_losses(table_.cases[i], layouts_[i], solved_[i], o);
+    return o;
   }
 
  private:
-  void solve_case(std::size_t i) {
-    const Case& c = table_.cases[i];
-    layouts_[i] = solve_layout(c, base_.dynamics);
-    if (base_.loss_source == LossSource::Dynamics) solved_[i] = solve_mechanics(c, layouts_[i], base_);
-  }
   CaseTable table_;
   PipelineOptions base_;
+  std::vector<detail::PreparedCase> prepared_;
   std::vector<FieldRef<PipelineOptions, double>> refs_;
-  std::vector<LayoutResult> layouts_;
-  std::vector<LossResult> solved_;
 };
 
 std::string with_unit(double v, const std::string& unit) {
@@ -128,22 +132,112 @@ void emit_losses(YAML::Emitter& y, const char* key, const CaseLosses& l, const s
 
 }  // namespace
 
-CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
-                               const PipelineOptions& o) {
-  (void)solved;
-  if (o.loss_source != LossSource::QuasiStatic)
-    throw InvalidInput("calibration: the loss source 'dynamics' needs the re-evaluable loss model; use --losses quasi_static");
-  losses::QuasiStaticOptions q;
-  q.eta0 = o.dynamics.hysteresis.eta0;
-  q.f0 = o.dynamics.hysteresis.f0;
-  q.n = o.dynamics.hysteresis.n;
-  const auto r = losses::quasi_static(c.drive, lay.rest_layout, c.driving_speed, lay.rest_tension, load_torques(c), q);
-  if (r.gross_slip) throw SolverError("quasi-static belt theory: " + r.message, 0.0, "a higher tension");
-  return {r.losses.external, r.losses.internal};
+detail::PreparedCase detail::prepare_case(const Case& c, const PipelineOptions& base) {
+  PreparedCase p;
+  p.layout = solve_layout(c, base.dynamics);
+  p.solved = solve_mechanics(c, p.layout, base);
+  // Unit-loss responses of the steady mean temperature.
+  const auto mesh = detail::section_mesh(c, base);
+  p.ambient = c.drive.ambient.temperature;
+  losses::PowerLosses unit;
+  unit.pulley_names = p.solved.pulley_names;
+  unit.source = p.solved.source;
+  auto response = [&](double internal, std::size_t j) {
+    unit.internal = internal;
+    unit.external.assign(unit.pulley_names.size(), 0.0);
+    if (j < unit.external.size()) unit.external[j] = 1.0;
+    const LoadResult loads = detail::compute_loads(c, p.layout, base, unit, *mesh);
+    return detail::steady_mean_temperature(c, p.layout, base, unit, loads, *mesh) - p.ambient;
+  };
+  p.c_int = response(1.0, static_cast<std::size_t>(-1));
+  for (std::size_t j = 0; j < unit.pulley_names.size(); ++j) p.c_ext.push_back(response(0.0, j));
+  return p;
 }
 
-void set_setting_value(PipelineOptions& o, const std::string& key, double value) { real_ref(key)(o) = value; }
-double setting_value(const PipelineOptions& o, const std::string& key) { return real_ref(key)(o); }
+LossResult detail::PreparedCase::at_fixed_point(const Case& c, const PipelineOptions& o, double T_start,
+                                                double* T_out) const {
+  // f(T) = g(T) − T with g the steady mean temperature under the losses at
+  // T; secant steps from one plain fixed-point step (g is smooth and
+  // nearly constant: a few evaluations to 1e-7 K).
+  LossResult l;
+  auto f = [&](double T) {
+    l = reevaluate_losses(c, layout, solved, o.loss_model, T);
+    double g = ambient + c_int * l.internal;
+    for (std::size_t j = 0; j < c_ext.size() && j < l.external.size(); ++j) g += c_ext[j] * l.external[j];
+    return g - T;
+  };
+  double T0 = T_start, f0 = f(T0);
+  double T1 = T0 + f0, f1 = f(T1);
+  for (int it = 0; it < 50 && std::abs(f1) > 1e-7; ++it) {
+    const double T2 = f1 != f0 ? T1 - f1 * (T1 - T0) / (f1 - f0) : T1 + f1;
+    T0 = T1, f0 = f1;
+    T1 = T2, f1 = f(T1);
+  }
+  if (T_out) *T_out = T1;
+  return l;
+}
+
+std::vector<detail::PreparedCase> detail::prepare_cases(const std::vector<Case>& cases, const PipelineOptions& base,
+                                                        int jobs,
+                                                        const std::function<void(const std::string&, double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = cases.size();
+  std::vector<PreparedCase> out(n);
+  std::vector<std::string> errors(n);
+  std::mutex lock;
+  std::size_t next = 0;
+  auto work = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        if (next >= n) return;
+        i = next++;
+      }
+      try {
+        out[i] = prepare_case(cases[i], base);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      std::lock_guard<std::mutex> g(lock);
+      if (progress) progress(cases[i].id, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, jobs); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!errors[i].empty()) throw SolverError("calibration: case " + cases[i].id + ": " + errors[i], 0.0, "");
+  return out;
+}
+
+std::pair<LayoutResult, LossResult> prepare_calibration_case(const Case& c, const PipelineOptions& o) {
+  auto p = detail::prepare_case(c, o);
+  return {std::move(p.layout), std::move(p.solved)};
+}
+
+void detail::complete_parameters(std::vector<CalibrationParameter>& parameters) {
+  for (auto& p : parameters) {
+    const SettingInfo* info = find_setting(p.key);
+    if (!info) throw InvalidInput("calibration: unknown settings key '" + p.key + "' (keys: belt_sim --list-settings)");
+    if (p.unit.empty()) p.unit = info->unit;
+    if (!info->range.contains(p.lower) || !info->range.contains(p.upper))
+      throw InvalidInput("calibration parameter " + p.key + ": bounds [" + format_number(p.lower) + ", " +
+                         format_number(p.upper) + "] must lie in the key's range " + info->allowed_text);
+  }
+}
+
+CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                               const PipelineOptions& o) {
+  if (solved.state.empty()) throw InvalidInput("calibration: case " + c.id + " has no solved running state");
+  const double T = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : o.loss_model.reference_temperature;
+  const LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+  return {l.external, l.internal};
+}
+
+void set_setting_value(PipelineOptions& o, const std::string& key, double value) { detail::setting_ref(key)(o) = value; }
+double setting_value(const PipelineOptions& o, const std::string& key) { return detail::setting_ref(key)(o); }
 
 std::vector<CalibrationCase> calibration_cases(const CaseTable& table) {
   std::vector<CalibrationCase> out;
@@ -183,27 +277,39 @@ CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions&
   if (ref.cases.empty())
     throw InvalidInput(table.source_file + ": no case gives reference losses (`losses:`) to calibrate against");
   if (options.parameters.empty()) options.parameters = default_calibration_parameters(base.loss_source);
+  detail::complete_parameters(options.parameters);
   std::vector<std::string> keys;
-  for (auto& p : options.parameters) {
-    const SettingInfo* info = find_setting(p.key);
-    if (!info) throw InvalidInput("calibration: unknown settings key '" + p.key + "' (keys: belt_sim --list-settings)");
-    if (p.unit.empty()) p.unit = info->unit;
-    if (!info->range.contains(p.lower) || !info->range.contains(p.upper))
-      throw InvalidInput("calibration parameter " + p.key + ": bounds [" + format_number(p.lower) + ", " +
-                         format_number(p.upper) + "] must lie in the key's range " + info->allowed_text);
-    keys.push_back(p.key);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto model = make_table_predictor(ref, base, keys, jobs, progress);
-  const double prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CalibrationResult r = calibrate(calibration_cases(ref), *model, options);
+  for (const auto& p : options.parameters) keys.push_back(p.key);
+  if (base.loss_source == LossSource::Given)
+    throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
+  // The cases are prepared at the start values (whatever calibration the
+  // table itself names), so that a calibration does not depend on an earlier one.
+  PipelineOptions start = base;
+  for (const auto& p : options.parameters) set_setting_value(start, p.key, p.initial);
+  auto t0 = std::chrono::steady_clock::now();
+  SolvedTablePredictor model(ref, start, keys, jobs, progress);
+  double prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto cases = calibration_cases(ref);
+  // Every prediction is at the case's own loss-temperature fixed point
+  // (PreparedCase::at_fixed_point), so the fit is consistent with run_case.
+  CalibrationResult r = calibrate(cases, model, options);
   r.prepare_seconds = prepare;
+  (void)t0;
   return r;
 }
 
 std::vector<CalibrationParameter> default_calibration_parameters(LossSource source) {
+  // The loss model (docs/model/losses.md): the loss factor tanδ_ref, its
+  // frequency exponent and the WLF constant C1 (internal: level, growth
+  // with speed, fall with the belt temperature), the flank micro-slip
+  // coefficient and the radial stiffness (external: the linear and the
+  // quadratic growth with tension).
   if (source == LossSource::QuasiStatic || source == LossSource::Dynamics)
-    return {{"dynamics.hysteresis_eta0", "1", 0.179, 0.01, 1.0}, {"dynamics.hysteresis_n", "1", 0.476, 0.0, 1.5}};
+    return {{"loss_model.loss_factor", "1", 0.4, 0.01, 2.0},
+            {"loss_model.loss_factor_exponent", "1", 0.1, 0.0, 1.0},
+            {"loss_model.wlf_c1", "1", 6.84, 0.0, 20.0},
+            {"loss_model.flank_slip_coefficient", "1", 0.15, 0.0, 1.0},
+            {"loss_model.radial_stiffness", "N/m^2", 5e7, 1e6, 1e9}};
   return {};
 }
 

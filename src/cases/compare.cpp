@@ -1,5 +1,6 @@
 #include "vbelt/cases/compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -78,10 +79,11 @@ std::string calibration_section(const CaseTable& table, const std::vector<CaseRe
       const double T0 = steady_sensor(*c, r, cal, cal.value, profile);
       double var = 0.0;
       for (std::size_t k = 0; band && k < p; ++k) {
+        // θ̂ ± L e_k, clamped to the fit's bounds (the loss model's valid range).
         std::vector<double> tp = cal.value, tm = cal.value;
         for (std::size_t a = 0; a < p; ++a) {
-          tp[a] += L(a, k);
-          tm[a] -= L(a, k);
+          tp[a] = std::clamp(tp[a] + L(a, k), cal.lower[a], cal.upper[a]);
+          tm[a] = std::clamp(tm[a] - L(a, k), cal.lower[a], cal.upper[a]);
         }
         const double d = 0.5 * (steady_sensor(*c, r, cal, tp, profile) - steady_sensor(*c, r, cal, tm, profile));
         var += d * d;

@@ -82,7 +82,8 @@ LoadResult compute_loads(const Case& c, const LayoutResult& st, const PipelineOp
   r.belt_speed = c.driving_speed * driving_radius;  // pitch-line speed [m/s]
   const double alpha = losses::heat_partition(belt, c.drive.pulley_material);
   const auto profile = o.load_profile == "paper" ? losses::LoadProfile::paper() : losses::LoadProfile::physical();
-  const auto eq = losses::equivalent_loads(power, r.belt_speed, profile, geometry, alpha);
+  auto eq = losses::equivalent_loads(power, r.belt_speed, profile, geometry, alpha);
+  eq.heat_transfer_coeff *= o.convection_factor;  // settings.convection_factor (1: h_b(V) as given)
   r.alpha = eq.alpha;
   r.Pf_bar = eq.flank_flux;
   r.Ph_bar = eq.volumetric_source;

@@ -64,6 +64,9 @@ CalibrationSummary read_calibration_summary(const std::string& path) {
     if (!info) pr.fail("key", "unknown settings key '" + key + "'");
     s.keys.push_back(key);
     s.value.push_back(pr.quantity("value", info->unit));
+    const auto bounds = pr.quantity_list("bounds", info->unit, 2);
+    s.lower.push_back(bounds[0]);
+    s.upper.push_back(bounds[1]);
     const YAML::Node se = pr.node("standard_error");
     s.standard_error.push_back(se.IsScalar() && se.Scalar().rfind("nan", 0) == 0 ? std::nan("")
                                                                                   : pr.quantity("standard_error", info->unit));

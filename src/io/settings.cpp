@@ -46,6 +46,8 @@ const std::vector<FieldDescriptor<PipelineOptions>>& pipeline_option_fields() {
         bool_field<O>("pulley_coupling", &O::pulley_coupling, "thermal coupling of belt and pulleys"),
         quantity_field<O>("contact_conductance", &O::contact_conductance, "W/(m^2 K)", right_open(0, 1e6),
                           "belt-groove contact conductance h_c"),
+        quantity_field<O>("convection_factor", &O::convection_factor, "1", closed(0.1, 10),
+                          "factor on the convection coefficient h_b(V) (1: the correlation as given)"),
         quantity_field<O>("default_face_width", &O::default_face_width, "m", above(0),
                           "pulley width when not given"),
         quantity_field<O>("early_window", &O::early_window, "s", above(0), "unsteady phase for the coupling report"),

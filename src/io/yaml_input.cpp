@@ -371,6 +371,14 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
                                                            : cases::TensionMeaning::AtRest;
   c.duration = r.quantity_or("duration", "s", 0.0);
   if (c.duration < 0.0) r.fail("duration", "must be >= 0");
+  if (auto m = r.opt_str("measured_temperature")) {
+    // A measured sensor temperature history (CSV time_s, T_C), relative to the table.
+    std::filesystem::path p(*m);
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    c.measured_temperature = p.lexically_normal().string();
+    if (!std::filesystem::exists(c.measured_temperature))
+      r.fail("measured_temperature", "the file '" + c.measured_temperature + "' does not exist");
+  }
   if (auto l = r.opt_node("losses")) {
     MapReader lr(*l, file, r.key_path("losses"));
     cases::GivenLosses g;

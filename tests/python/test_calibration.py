@@ -10,7 +10,9 @@ import vbeltcore
 
 def test_calibrate_table_writes_the_report(data_dir, tmp_path):
     r = vbeltcore.calibrate(data_dir / "table4.yaml", losses="quasi_static", out=tmp_path, plot=False)
-    assert [p.key for p in r.parameters] == ["dynamics.hysteresis_eta0", "dynamics.hysteresis_n"]
+    assert [p.key for p in r.parameters] == ["loss_model.loss_factor", "loss_model.loss_factor_exponent",
+                                             "loss_model.wlf_c1", "loss_model.flank_slip_coefficient",
+                                             "loss_model.radial_stiffness"]
     assert all(s > 0 for s in r.standard_error)
     assert r.correlation[0][0] == pytest.approx(1.0)
     rows = list(csv.DictReader(open(tmp_path / "calibration_report.csv")))
@@ -19,11 +21,11 @@ def test_calibrate_table_writes_the_report(data_dir, tmp_path):
         assert float(row["P_int_fit_W"]) == pytest.approx(c.fit.internal, rel=1e-9)
         assert float(row["P_int_loo_W"]) == pytest.approx(c.loo.internal, rel=1e-9)
         assert float(row["P_int_ref_W"]) == pytest.approx(c.reference.internal, rel=1e-9)
-    # The quasi-static hysteresis model fits the internal losses within 7 %.
-    assert max(abs(c.loo_internal_error) for c in r.cases) < 0.07
+    # The loss model's internal loss predicts each case left out within 10 %.
+    assert max(abs(c.loo_internal_error) for c in r.cases) < 0.10
     assert any("INCONSISTENT" in n and n.startswith("total external") for n in r.consistency)
     text = (tmp_path / "calibration.yaml").read_text()
-    assert "overrides:" in text and "dynamics.hysteresis_eta0:" in text
+    assert "overrides:" in text and "loss_model.loss_factor:" in text
 
 
 def test_calibrate_cases_with_a_python_model_recovers_its_parameters():

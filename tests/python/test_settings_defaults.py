@@ -20,6 +20,7 @@ def sub_table(path, ids) -> str:
     text = path.read_text()
     head, cases = text.split("\ncases:\n", 1)
     head = head.replace("drive: drive_4lz6a.yaml", f"drive: {DATA_DIR / 'drive_4lz6a.yaml'}")
+    head = head.replace("calibration: calibration/", f"calibration: {DATA_DIR / 'calibration'}/")
     blocks = ["  - id:" + b for b in cases.split("  - id:")[1:]]
     keep = [b for b in blocks if b.split("\n", 1)[0].split(":", 1)[1].split("#")[0].strip() in ids]
     assert len(keep) == len(ids)
@@ -36,6 +37,7 @@ def test_cases_carry_the_table_settings():
         assert c.settings.to_dict() == vb.read_settings(TABLE4).to_dict()
     # a table without settings: none, so the defaults apply
     text = TABLE4.read_text().split("\nsettings:\n")[0] + "\ncases:\n  - {id: a, speed: 300 rpm, tension: 120 N}\n"
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("calibration:"))
     bare = vb.case_table_from_yaml_text(text.replace("drive: drive_4lz6a.yaml",
                                                      f"drive: {DATA_DIR / 'drive_4lz6a.yaml'}"))
     assert bare.settings is None and bare.cases[0].settings is None

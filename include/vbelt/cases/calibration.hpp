@@ -29,6 +29,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vbelt/cases/pipeline.hpp"
@@ -137,6 +138,23 @@ struct CalibrationResult {
   double fit_seconds = 0.0, loo_seconds = 0.0, prepare_seconds = 0.0;  ///< wall times [s]
 };
 
+/// Residuals grouped per case, for least_squares(): case i has count(i)
+/// residuals (0: not fitted), eval fills them for parameters θ (throws when
+/// the model fails there: the step is rejected). eval must be thread-safe.
+struct ResidualBlocks {
+  std::size_t cases = 0;
+  std::function<int(std::size_t)> count;
+  std::function<void(std::size_t, const std::vector<double>&, double*)> eval;
+};
+
+/// The bounded least squares of the calibration on any residuals: the fit
+/// of `options.parameters` over the blocks not `excluded`, with the
+/// covariance at the optimum (value, standard_error, covariance,
+/// correlation, at_bound, cost, residual_variance, residuals, dof,
+/// iterations, converged, solver_report of the result; `cases` empty).
+CalibrationResult least_squares(const ResidualBlocks& blocks, const CalibrationOptions& options,
+                                const std::vector<bool>& excluded = {});
+
 /// Fit `options.parameters` to the reference cases of `cases` with `model`
 /// (model.num_cases() == cases.size()). Throws InvalidInput on bad options
 /// (bounds, fewer residuals than parameters).
@@ -172,6 +190,11 @@ CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions&
 CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
                                const PipelineOptions& o);
 
+/// A case prepared as the calibration prepares it: its layout and the
+/// losses stage's result on the solved mechanics (predict_case_losses'
+/// `solved`); solved once per case.
+std::pair<LayoutResult, LossResult> prepare_calibration_case(const Case& c, const PipelineOptions& o);
+
 /// The default parameter set for a loss source (keys, start values, bounds).
 std::vector<CalibrationParameter> default_calibration_parameters(LossSource source);
 
@@ -186,5 +209,55 @@ double setting_value(const PipelineOptions& o, const std::string& key);
 /// `dir`/calibration_report.csv (one row per case), each atomically.
 void write_calibration(const std::string& dir, const CaseTable& table, const CalibrationResult& result,
                        const std::string& command);
+
+// ---- calibration against measured temperatures (--target temperature) ----
+//
+// A case may carry a measured sensor temperature history (Case::
+// measured_temperature, CSV `time_s, T_C`). The fit: thermal and
+// loss-scale settings keys θ, residuals (T_model,k(t_i; θ) − T_meas,k(t_i)) / 1 K
+// at the measured times, T_model the sensor temperature of the transient
+// from ambient (the case's losses solved once, re-evaluated with θ, then
+// loads and the transient FEM); covariance and leave-one-out as above.
+
+/// A measured history: times [s] and temperatures [K] from a CSV with the
+/// header `time_s,T_C` (rows increasing in time); InvalidInput naming
+/// file:line on a bad row.
+void read_measured_temperature(const std::string& path, std::vector<double>& time, std::vector<double>& T);
+
+/// The model's sensor temperature [K] of a solved case at `times` [s] for
+/// the settings `o` (the transient from ambient up to the last time).
+std::vector<double> predict_sensor_history(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                                           const PipelineOptions& o, const std::vector<double>& times);
+
+struct TemperatureCaseCalibration {
+  std::string id;
+  std::vector<double> time;      ///< measured times [s]
+  std::vector<double> measured;  ///< [K]
+  std::vector<double> fit;       ///< model with the fitted parameters [K]
+  std::vector<double> loo;       ///< model with the parameters fitted without this case [K]
+  double rms_fit = 0.0;          ///< RMS(fit − measured) [K]
+  double rms_loo = 0.0;          ///< RMS(loo − measured) [K]
+};
+
+struct TemperatureCalibrationResult {
+  CalibrationResult fit;                         ///< parameters, covariance, timing (its `cases` empty)
+  std::vector<TemperatureCaseCalibration> cases; ///< the cases with a measured history
+};
+
+/// Default parameters of the temperature target: convection_factor,
+/// contact_conductance and the loss scale of the loss source
+/// (quasi_static: dynamics.hysteresis_eta0).
+std::vector<CalibrationParameter> default_temperature_parameters(LossSource source);
+
+/// Fit the settings keys of `options.parameters` (default:
+/// default_temperature_parameters) to the measured histories of the table's
+/// cases (at least one); leave-one-out when options.leave_one_out.
+TemperatureCalibrationResult calibrate_temperature(const CaseTable& table, const PipelineOptions& base,
+                                                   CalibrationOptions options, int jobs = 1);
+
+/// calibration.yaml (overrides, parameters, correlation, fit, per-case RMS)
+/// and calibration_report.csv (case, points, rms_fit_K, rms_loo_K), atomically.
+void write_temperature_calibration(const std::string& dir, const CaseTable& table,
+                                   const TemperatureCalibrationResult& result, const std::string& command);
 
 }  // namespace vbelt::cases

@@ -31,6 +31,7 @@ struct CalibrationSummary {
   std::vector<std::string> keys;          ///< the calibrated settings keys
   std::vector<double> value;              ///< [SI unit of each key]
   std::vector<double> standard_error;     ///< [SI unit of each key]
+  std::vector<double> lower, upper;       ///< the fit's bounds [SI unit of each key]
   std::vector<std::vector<double>> correlation;  ///< [-]
   std::vector<std::string> consistency;   ///< series-check lines
   std::vector<std::pair<std::string, std::string>> flagged;  ///< (case id, reason)

@@ -36,6 +36,10 @@ struct PipelineOptions {
   int element_order = 1;                   ///< 1 or 2
   bool pulley_coupling = true;             ///< docs/model/thermal.md#pulley-thermal-coupling
   double contact_conductance = 500.0;      ///< h_c belt–groove [W/(m^2 K)]
+  /// Factor on the convection coefficient h_b(V) of the belt section (and
+  /// the pulleys) [-]: 1 is the correlation as given (docs/model/loads.md);
+  /// a calibration parameter against measured temperatures.
+  double convection_factor = 1.0;
   double default_face_width = 0.025;       ///< pulley width when not given [m]
   double early_window = 475.0;             ///< unsteady phase for the coupling report [s]
   /// Snapshots of the transient field for case_<id>/field.pvd: every

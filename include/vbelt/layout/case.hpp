@@ -51,6 +51,10 @@ struct Case {
   TensionMeaning tension_meaning = TensionMeaning::SlackSpan;
   double duration = 0.0;                    ///< duration in a duty cycle [s] (0 = not given)
   std::optional<GivenLosses> given_losses;
+  /// A measured temperature history at the sensor point (CSV `time_s, T_C`,
+  /// resolved path; empty: none): the target of `belt_sim calibrate
+  /// --target temperature`.
+  std::string measured_temperature;
   Drive drive;                              ///< the drive with this case's overrides applied
   SourceLocation where;                     ///< where the case is defined
   /// The case's definition as read (its YAML with the table's defaults

@@ -85,9 +85,15 @@ TEST(LossModelPipeline, LossTemperatureFixedPointConvergesAndIsSelfConsistent) {
   EXPECT_NEAR(r.thermal.T_steady_mean, l.belt_temperature, 5.0 * r.options.loss_model.temperature_tolerance);
   EXPECT_GT(l.belt_temperature, r.thermal.ambient + 5.0);
   const auto table = io::load_case_table(table4());
-  const auto cold = cases::reevaluate_losses(table.cases.at(5), r.layout, l, r.options.loss_model, r.thermal.ambient);
-  EXPECT_LT(l.internal, cold.internal);
-  EXPECT_LT(l.shift_factor, cold.shift_factor);
+  // Warm rubber loses less: with a temperature shift (WLF C1 > 0; the
+  // calibration to Tables V/VI, which have none, sets C1 = 0, so the
+  // default C1 is used then).
+  auto m = r.options.loss_model;
+  if (m.wlf_c1 == 0.0) m.wlf_c1 = losses::LossModelOptions{}.wlf_c1;
+  const auto warm = cases::reevaluate_losses(table.cases.at(5), r.layout, l, m, l.belt_temperature);
+  const auto cold = cases::reevaluate_losses(table.cases.at(5), r.layout, l, m, r.thermal.ambient);
+  EXPECT_LT(warm.internal, cold.internal);
+  EXPECT_LT(warm.shift_factor, cold.shift_factor);
   // The internal loss is the loss model's hysteresis only: the chain's
   // dampers are numerical damping, no second heat source.
   EXPECT_NEAR(l.internal, l.bending_hysteresis + l.tension_hysteresis, 1e-12 * l.internal);

@@ -131,6 +131,7 @@ TEST(OptionsTables, ListTheExpectedFields) {
   EXPECT_EQ(names(cases::pipeline_option_fields()),
             (std::vector<std::string>{"losses", "load_profile", "duration", "settle", "max_duration", "time_step",
                                       "element_size", "element_order", "pulley_coupling", "contact_conductance",
+                                      "convection_factor",
                                       "default_face_width", "early_window", "snapshot_intervals",
                                       "progress_interval"}));
   EXPECT_EQ(names(dynamics::dynamics_option_fields()),
