@@ -18,6 +18,7 @@
 #include <string>
 
 #include "map_command.hpp"
+#include "calibrate_command.hpp"
 #include "vbelt/cases/compare.hpp"
 #include "vbelt/cases/duty_cycle.hpp"
 #include "vbelt/cases/pipeline.hpp"
@@ -217,9 +218,11 @@ int main(int argc, char** argv) {
         throw CLI::Success();
       },
       "print the table of the `settings:` keys (Markdown, as in docs/input_format.md) and exit");
-  // required unless a subcommand runs (checked after parsing)
-  app.add_option("--case", case_file, "case table YAML file (it references its drive file) (required)")
+  // --case is required for the plain run (checked after parsing: the
+  // subcommands take their own --case).
+  app.add_option("--case", case_file, "case table YAML file (it references its drive file)")
       ->check(CLI::ExistingFile);
+  auto* calibrate_command = belt_sim::add_calibrate_command(app);
   app.add_option("--out", out_dir, "output folder (summary.csv, summary.json, run.log, case_<id>/...)")
       ->capture_default_str()
       ->check([](const std::string& v) { return v.empty() ? std::string("the output folder name is empty") : std::string(); });
@@ -262,6 +265,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (map_command.app->parsed()) return belt_sim::run_map_command(map_command, argc, argv);
+    if (calibrate_command->parsed()) return belt_sim::run_calibrate_command(argc, argv);
     if (case_file.empty()) throw CLI::RequiredError("--case");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

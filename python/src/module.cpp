@@ -19,5 +19,6 @@ PYBIND11_MODULE(_core, m) {
   vbelt::python::init_dynamics(m);
   vbelt::python::init_cases(m);
   vbelt::python::init_map(m);
+  vbelt::python::init_calibration(m);
   vbelt::python::init_io(m);
 }

@@ -62,8 +62,13 @@ from ._core import (  # noqa: F401
     OperatingMapOptions, MapStatus, MapPoint, EnvelopeLimit, EnvelopeValue, EnvelopeRow, OperatingMap,
     map_torque_pulley, map_strips, run_map_strip, map_envelope, run_operating_map, write_operating_map, parse_range,
     apply_settings, DutyCycleShare, DutyCycleReport, duty_cycle, duty_cycle_text,
+    # calibration
+    CalibrationParameter, CaseLosses, CalibrationCase, CalibrationWeights, CalibrationOptions, CaseCalibration,
+    CalibrationResult, calibrate_table, calibrate_cases, calibration_cases, default_calibration_parameters,
+    write_calibration,
 )
 from ._map import operating_map, run_table_on  # noqa: F401
+from .calibration import calibrate  # noqa: F401
 from ._yaml import drive_to_yaml_text, save_drive  # noqa: F401
 
 _dicts.install()

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "detail/settings.hpp"
+#include "vbelt/io/calibration_file.hpp"
 #include "detail/yaml_reader.hpp"
 #include "vbelt/core/limits.hpp"
 #include "vbelt/core/units.hpp"
@@ -370,6 +371,14 @@ cases::Case read_case(const YAML::Node& n, const std::string& file, const std::s
                                                            : cases::TensionMeaning::AtRest;
   c.duration = r.quantity_or("duration", "s", 0.0);
   if (c.duration < 0.0) r.fail("duration", "must be >= 0");
+  if (auto m = r.opt_str("measured_temperature")) {
+    // A measured sensor temperature history (CSV time_s, T_C), relative to the table.
+    std::filesystem::path p(*m);
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    c.measured_temperature = p.lexically_normal().string();
+    if (!std::filesystem::exists(c.measured_temperature))
+      r.fail("measured_temperature", "the file '" + c.measured_temperature + "' does not exist");
+  }
   if (auto l = r.opt_node("losses")) {
     MapReader lr(*l, file, r.key_path("losses"));
     cases::GivenLosses g;
@@ -453,10 +462,17 @@ cases::CaseTable parse_case_table(const std::string& yaml_text, const std::strin
         throw InvalidInput(table.cases.back().where, "cases[" + std::to_string(i) + "].id",
                            "case id '" + table.cases.back().id + "' is used twice");
   }
-  if (auto s = r.opt_node("settings")) {
+  std::optional<cases::PipelineOptions> settings;
+  if (auto s = r.opt_node("settings")) settings = io::detail::read_settings_node(*s, name, {});
+  if (auto cal = r.opt_node("calibration")) {
+    // A calibration file (belt_sim calibrate): its overrides on top of the settings.
+    table.calibration_file = detail::calibration_path(*cal, name);
+    settings = io::apply_calibration_file(table.calibration_file, settings.value_or(cases::PipelineOptions{}));
+  }
+  if (settings) {
     // Stage settings, parsed now so that every case remembers the table's
     // options (run without explicit options, a case runs as belt_sim runs it).
-    table.settings = std::make_shared<const cases::PipelineOptions>(io::detail::read_settings_node(*s, name, {}));
+    table.settings = std::make_shared<const cases::PipelineOptions>(*settings);
     for (auto& c : table.cases) c.settings = table.settings;
   }
   r.finish();

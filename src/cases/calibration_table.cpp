@@ -1,0 +1,427 @@
+// Calibration of a case table: the settings keys as parameters, the table's
+// predictor, and the calibration.yaml / calibration_report.csv writers; see
+// include/vbelt/cases/calibration.hpp.
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "detail/calibration_detail.hpp"
+#include "vbelt/cases/calibration.hpp"
+#include "vbelt/cases/static_state.hpp"
+#include "vbelt/core/error.hpp"
+#include "vbelt/core/units.hpp"
+#include "vbelt/core/version.hpp"
+#include "vbelt/io/output.hpp"
+#include "vbelt/losses/loss_model.hpp"
+#include "detail/stages.hpp"
+
+namespace vbelt::cases {
+
+FieldRef<PipelineOptions, double> detail::setting_ref(const std::string& key) {
+  const SettingInfo* info = find_setting(key);
+  if (!info) throw InvalidInput("calibration: unknown settings key '" + key + "' (keys: belt_sim --list-settings)");
+  if (info->kind != FieldKind::Quantity)
+    throw InvalidInput("calibration: settings key '" + key + "' is not a numeric quantity");
+  if (info->section.empty()) {
+    for (const auto& f : pipeline_option_fields())
+      if (f.name == info->name) return f.real;
+  } else if (info->section == "dynamics") {
+    for (const auto& f : dynamics::dynamics_option_fields())
+      if (f.name == info->name) return f.real.within(&PipelineOptions::dynamics);
+  } else if (info->section == "loss_model") {
+    for (const auto& f : losses::loss_model_option_fields())
+      if (f.name == info->name) return f.real.within(&PipelineOptions::loss_model);
+  } else if (info->section == "life") {
+    for (const auto& f : life::life_option_fields())
+      if (f.name == info->name) return f.real.within(&PipelineOptions::life);
+  }
+  throw InvalidInput("calibration: settings key '" + key + "' cannot be calibrated");
+}
+
+namespace {
+
+FieldRef<PipelineOptions, double> real_ref(const std::string& key) { return detail::setting_ref(key); }
+
+}  // namespace
+
+/// The belt temperature [K] of the pipeline's loss <-> temperature fixed
+/// point for the loss-model parameters of `o` (run_case's iteration:
+/// steady mean temperature under the losses, losses re-evaluated there).
+double detail::fixed_point_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                                       const PipelineOptions& o) {
+  const auto mesh = detail::section_mesh(c, o);
+  double T = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
+  LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+  for (int it = 0; it < o.loss_model.max_temperature_iterations; ++it) {
+    const LoadResult loads = detail::compute_loads(c, lay, o, l, *mesh);
+    const double Tn = detail::steady_mean_temperature(c, lay, o, l, loads, *mesh);
+    const double change = std::abs(Tn - T);
+    T = Tn;
+    l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+    if (change <= o.loss_model.temperature_tolerance) break;
+  }
+  return T;
+}
+
+namespace {
+
+/// The losses stage once (the mechanics: dynamics or the quasi-static
+/// theory), its belt temperature set to the fixed point of `o`'s parameters.
+LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const PipelineOptions& o) {
+  LossResult l = detail::compute_losses(c, lay, o);
+  detail::check_settled(l);
+  if (l.state.empty()) throw InvalidInput("calibration: case " + c.id + " has no solved running state");
+  // Only the running state is re-evaluated: drop the chain's node state
+  // (copied with every re-evaluation otherwise).
+  l.belt_state = {};
+  l.belt_state_pulleys.clear();
+  l.dynamics.reset();
+  l.belt_temperature = detail::fixed_point_temperature(c, lay, l, o);
+  return l;
+}
+
+
+/// The table's cases solved once (layout; the mechanics for the dynamics
+/// source), then predict_case_losses with the settings keys set to θ.
+class SolvedTablePredictor : public LossPredictor {
+ public:
+  SolvedTablePredictor(const CaseTable& table, const PipelineOptions& base, const std::vector<std::string>& keys,
+                       int jobs, const std::function<void(const std::string&, double)>& progress)
+      : table_(table), base_(base), prepared_(detail::prepare_cases(table.cases, base, jobs, progress)) {
+    for (const auto& k : keys) refs_.push_back(real_ref(k));
+  }
+  std::size_t num_cases() const override { return table_.cases.size(); }
+  /// The losses at the case's loss-temperature fixed point for θ (as run_case iterates it).
+  CaseLosses predict(std::size_t i, const std::vector<double>& theta) const override {
+    const auto& p = prepared_[i];
+    const LossResult l = p.at_fixed_point(table_.cases[i], options(theta), p.solved.belt_temperature);
+    return {l.external, l.internal};
+  }
+  PipelineOptions options(const std::vector<double>& theta) const {
+    PipelineOptions o = base_;
+    for (std::size_t k = 0; k < refs_.size(); ++k) refs_[k](o) = theta[k];
+    return o;
+  }
+
+ private:
+  CaseTable table_;
+  PipelineOptions base_;
+  std::vector<detail::PreparedCase> prepared_;
+  std::vector<FieldRef<PipelineOptions, double>> refs_;
+};
+
+std::string with_unit(double v, const std::string& unit) {
+  return unit == "1" || unit.empty() ? exact_number(v) : exact_number(v) + " " + unit;
+}
+
+void emit_losses(YAML::Emitter& y, const char* key, const CaseLosses& l, const std::vector<std::string>& names) {
+  y << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "internal" << YAML::Value << with_unit(l.internal, "W");
+  y << YAML::Key << "external_total" << YAML::Value << with_unit(l.external_total(), "W");
+  y << YAML::Key << "external" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (std::size_t j = 0; j < l.external.size() && j < names.size(); ++j)
+    y << YAML::Key << names[j] << YAML::Value << with_unit(l.external[j], "W");
+  y << YAML::EndMap << YAML::EndMap;
+}
+
+}  // namespace
+
+detail::PreparedCase detail::prepare_case(const Case& c, const PipelineOptions& base) {
+  PreparedCase p;
+  p.layout = solve_layout(c, base.dynamics);
+  p.solved = solve_mechanics(c, p.layout, base);
+  // Unit-loss responses of the steady mean temperature.
+  const auto mesh = detail::section_mesh(c, base);
+  p.ambient = c.drive.ambient.temperature;
+  losses::PowerLosses unit;
+  unit.pulley_names = p.solved.pulley_names;
+  unit.source = p.solved.source;
+  auto response = [&](double internal, std::size_t j) {
+    unit.internal = internal;
+    unit.external.assign(unit.pulley_names.size(), 0.0);
+    if (j < unit.external.size()) unit.external[j] = 1.0;
+    const LoadResult loads = detail::compute_loads(c, p.layout, base, unit, *mesh);
+    return detail::steady_mean_temperature(c, p.layout, base, unit, loads, *mesh) - p.ambient;
+  };
+  p.c_int = response(1.0, static_cast<std::size_t>(-1));
+  for (std::size_t j = 0; j < unit.pulley_names.size(); ++j) p.c_ext.push_back(response(0.0, j));
+  return p;
+}
+
+LossResult detail::PreparedCase::at_fixed_point(const Case& c, const PipelineOptions& o, double T_start,
+                                                double* T_out) const {
+  // f(T) = g(T) − T with g the steady mean temperature under the losses at
+  // T; secant steps from one plain fixed-point step (g is smooth and
+  // nearly constant: a few evaluations to 1e-7 K).
+  LossResult l;
+  auto f = [&](double T) {
+    l = reevaluate_losses(c, layout, solved, o.loss_model, T);
+    double g = ambient + c_int * l.internal;
+    for (std::size_t j = 0; j < c_ext.size() && j < l.external.size(); ++j) g += c_ext[j] * l.external[j];
+    return g - T;
+  };
+  double T0 = T_start, f0 = f(T0);
+  double T1 = T0 + f0, f1 = f(T1);
+  for (int it = 0; it < 50 && std::abs(f1) > 1e-7; ++it) {
+    const double T2 = f1 != f0 ? T1 - f1 * (T1 - T0) / (f1 - f0) : T1 + f1;
+    T0 = T1, f0 = f1;
+    T1 = T2, f1 = f(T1);
+  }
+  if (T_out) *T_out = T1;
+  return l;
+}
+
+std::vector<detail::PreparedCase> detail::prepare_cases(const std::vector<Case>& cases, const PipelineOptions& base,
+                                                        int jobs,
+                                                        const std::function<void(const std::string&, double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = cases.size();
+  std::vector<PreparedCase> out(n);
+  std::vector<std::string> errors(n);
+  std::mutex lock;
+  std::size_t next = 0;
+  auto work = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        if (next >= n) return;
+        i = next++;
+      }
+      try {
+        out[i] = prepare_case(cases[i], base);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      std::lock_guard<std::mutex> g(lock);
+      if (progress) progress(cases[i].id, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, jobs); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!errors[i].empty()) throw SolverError("calibration: case " + cases[i].id + ": " + errors[i], 0.0, "");
+  return out;
+}
+
+std::pair<LayoutResult, LossResult> prepare_calibration_case(const Case& c, const PipelineOptions& o) {
+  auto p = detail::prepare_case(c, o);
+  return {std::move(p.layout), std::move(p.solved)};
+}
+
+void detail::complete_parameters(std::vector<CalibrationParameter>& parameters) {
+  for (auto& p : parameters) {
+    const SettingInfo* info = find_setting(p.key);
+    if (!info) throw InvalidInput("calibration: unknown settings key '" + p.key + "' (keys: belt_sim --list-settings)");
+    if (p.unit.empty()) p.unit = info->unit;
+    if (!info->range.contains(p.lower) || !info->range.contains(p.upper))
+      throw InvalidInput("calibration parameter " + p.key + ": bounds [" + format_number(p.lower) + ", " +
+                         format_number(p.upper) + "] must lie in the key's range " + info->allowed_text);
+  }
+}
+
+CaseLosses predict_case_losses(const Case& c, const LayoutResult& lay, const LossResult& solved,
+                               const PipelineOptions& o) {
+  if (solved.state.empty()) throw InvalidInput("calibration: case " + c.id + " has no solved running state");
+  const double T = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : o.loss_model.reference_temperature;
+  const LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
+  return {l.external, l.internal};
+}
+
+void set_setting_value(PipelineOptions& o, const std::string& key, double value) { detail::setting_ref(key)(o) = value; }
+double setting_value(const PipelineOptions& o, const std::string& key) { return detail::setting_ref(key)(o); }
+
+std::vector<CalibrationCase> calibration_cases(const CaseTable& table) {
+  std::vector<CalibrationCase> out;
+  for (const auto& c : table.cases) {
+    CalibrationCase cc;
+    cc.id = c.id;
+    cc.speed_rpm = c.driving_speed * 60.0 / (2.0 * units::pi);
+    for (const auto& [n, m] : c.load_torque) cc.load_torque += m;
+    for (const auto& p : c.drive.pulleys) cc.pulley_names.push_back(p.name);
+    if (c.given_losses) {
+      cc.has_reference = true;
+      for (const auto& p : c.drive.pulleys) {
+        auto it = c.given_losses->external.find(p.name);
+        cc.reference.external.push_back(it == c.given_losses->external.end() ? 0.0 : it->second);
+      }
+      cc.reference.internal = c.given_losses->internal;
+    }
+    out.push_back(std::move(cc));
+  }
+  return out;
+}
+
+std::unique_ptr<LossPredictor> make_table_predictor(const CaseTable& table, const PipelineOptions& base,
+                                                    const std::vector<std::string>& keys, int jobs,
+                                                    const std::function<void(const std::string&, double)>& progress) {
+  if (base.loss_source == LossSource::Given)
+    throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
+  return std::make_unique<SolvedTablePredictor>(table, base, keys, jobs, progress);
+}
+
+CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions& base, CalibrationOptions options,
+                                  int jobs, const std::function<void(const std::string&, double)>& progress) {
+  CaseTable ref = table;
+  ref.cases.clear();
+  for (const auto& c : table.cases)
+    if (c.given_losses) ref.cases.push_back(c);
+  if (ref.cases.empty())
+    throw InvalidInput(table.source_file + ": no case gives reference losses (`losses:`) to calibrate against");
+  if (options.parameters.empty()) options.parameters = default_calibration_parameters(base.loss_source);
+  detail::complete_parameters(options.parameters);
+  std::vector<std::string> keys;
+  for (const auto& p : options.parameters) keys.push_back(p.key);
+  if (base.loss_source == LossSource::Given)
+    throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
+  // The cases are prepared at the start values (whatever calibration the
+  // table itself names), so that a calibration does not depend on an earlier one.
+  PipelineOptions start = base;
+  for (const auto& p : options.parameters) set_setting_value(start, p.key, p.initial);
+  auto t0 = std::chrono::steady_clock::now();
+  SolvedTablePredictor model(ref, start, keys, jobs, progress);
+  double prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto cases = calibration_cases(ref);
+  // Every prediction is at the case's own loss-temperature fixed point
+  // (PreparedCase::at_fixed_point), so the fit is consistent with run_case.
+  CalibrationResult r = calibrate(cases, model, options);
+  r.prepare_seconds = prepare;
+  (void)t0;
+  return r;
+}
+
+std::vector<CalibrationParameter> default_calibration_parameters(LossSource source) {
+  // The loss model (docs/model/losses.md): the loss factor tanδ_ref, its
+  // frequency exponent and the WLF constant C1 (internal: level, growth
+  // with speed, fall with the belt temperature), the flank micro-slip
+  // coefficient and the radial stiffness (external: the linear and the
+  // quadratic growth with tension).
+  if (source == LossSource::QuasiStatic || source == LossSource::Dynamics)
+    return {{"loss_model.loss_factor", "1", 0.4, 0.01, 2.0},
+            {"loss_model.loss_factor_exponent", "1", 0.1, 0.0, 1.0},
+            {"loss_model.wlf_c1", "1", 6.84, 0.0, 20.0},
+            {"loss_model.flank_slip_coefficient", "1", 0.15, 0.0, 1.0},
+            {"loss_model.radial_stiffness", "N/m^2", 5e7, 1e6, 1e9}};
+  return {};
+}
+
+void write_calibration(const std::string& dir, const CaseTable& table, const CalibrationResult& r,
+                       const std::string& command) {
+  std::vector<std::string> names;
+  if (!table.cases.empty())
+    for (const auto& p : table.cases.front().drive.pulleys) names.push_back(p.name);
+  YAML::Emitter y;
+  y.SetDoublePrecision(8);
+  y << YAML::Comment(
+      "Calibrated loss parameters (docs/model/calibration.md). Regenerate with the command below;\n"
+      "a case table applies `overrides` (settings keys, values with units) with `calibration: <this file>`.");
+  y << YAML::BeginMap;
+  y << YAML::Key << "command" << YAML::Value << command;
+  y << YAML::Key << "version" << YAML::Value << version_string();
+  y << YAML::Key << "case_table" << YAML::Value << table.source_file;
+  y << YAML::Key << "overrides" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < r.parameters.size(); ++k)
+    y << YAML::Key << r.parameters[k].key << YAML::Value << with_unit(r.value[k], r.parameters[k].unit);
+  y << YAML::EndMap;
+  y << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+    const auto& p = r.parameters[k];
+    y << YAML::BeginMap << YAML::Key << "key" << YAML::Value << p.key;
+    y << YAML::Key << "value" << YAML::Value << with_unit(r.value[k], p.unit);
+    y << YAML::Key << "standard_error" << YAML::Value << with_unit(r.standard_error[k], p.unit);
+    y << YAML::Key << "initial" << YAML::Value << with_unit(p.initial, p.unit);
+    y << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << with_unit(p.lower, p.unit)
+      << with_unit(p.upper, p.unit) << YAML::EndSeq;
+    y << YAML::Key << "at_bound" << YAML::Value << static_cast<bool>(r.at_bound[k]);
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
+  for (const auto& row : r.correlation) {
+    y << YAML::Flow << YAML::BeginSeq;
+    for (double v : row) y << std::round(v * 1e4) / 1e4;
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "fit" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "internal"
+    << YAML::Value << r.weights.internal << YAML::Key << "external_total" << YAML::Value << r.weights.external
+    << YAML::Key << "per_pulley" << YAML::Value << r.weights.pulley << YAML::EndMap;
+  y << YAML::Key << "residuals" << YAML::Value << r.residuals << YAML::Key << "dof" << YAML::Value << r.dof;
+  y << YAML::Key << "cost" << YAML::Value << r.cost;
+  y << YAML::Key << "residual_variance" << YAML::Value << r.residual_variance;
+  y << YAML::Key << "rms_relative_residual" << YAML::Value
+    << (r.residuals > 0 ? std::sqrt(2.0 * r.cost / r.residuals) : std::nan(""));
+  y << YAML::Key << "iterations" << YAML::Value << r.iterations << YAML::Key << "converged" << YAML::Value
+    << r.converged;
+  y << YAML::Key << "solver" << YAML::Value << r.solver_report;
+  y << YAML::EndMap;
+  y << YAML::Key << "consistency" << YAML::Value << YAML::BeginSeq;
+  for (const auto& n : r.consistency) y << n;
+  y << YAML::EndSeq;
+  y << YAML::Key << "flagged_cases" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : r.cases)
+    if (c.flagged) y << YAML::Flow << YAML::BeginMap << YAML::Key << "case" << YAML::Value << c.id << YAML::Key
+                     << "reason" << YAML::Value << c.flag_reason << YAML::EndMap;
+  y << YAML::EndSeq;
+  y << YAML::Key << "cases" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : r.cases) {
+    y << YAML::BeginMap << YAML::Key << "id" << YAML::Value << c.id;
+    if (!c.has_reference) {
+      y << YAML::Key << "note" << YAML::Value << "no reference losses: predicted, not fitted";
+      emit_losses(y, "fit", c.fit, names);
+      y << YAML::EndMap;
+      continue;
+    }
+    emit_losses(y, "reference", c.reference, names);
+    emit_losses(y, "fit", c.fit, names);
+    emit_losses(y, "leave_one_out", c.loo, names);
+    y << YAML::Key << "leave_one_out_error" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "internal" << YAML::Value << c.loo_internal_error << YAML::Key << "external_total" << YAML::Value
+      << c.loo_external_error << YAML::EndMap;
+    y << YAML::Key << "flagged" << YAML::Value << c.flagged;
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "prepare"
+    << YAML::Value << with_unit(r.prepare_seconds, "s") << YAML::Key << "fit" << YAML::Value
+    << with_unit(r.fit_seconds, "s") << YAML::Key << "leave_one_out" << YAML::Value << with_unit(r.loo_seconds, "s")
+    << YAML::EndMap;
+  y << YAML::EndMap;
+  // calibration_report.csv: one row per case (W; errors relative).
+  std::ostringstream csv;
+  csv << "case,has_reference,P_int_ref_W,P_int_fit_W,P_int_loo_W,P_ext_ref_W,P_ext_fit_W,P_ext_loo_W,"
+         "P_int_loo_rel_error,P_ext_loo_rel_error,flagged";
+  for (const auto& n : names) csv << ",P_ext_" << n << "_ref_W,P_ext_" << n << "_fit_W,P_ext_" << n << "_loo_W";
+  csv << ",flag_reason\n";
+  auto num = [](double v) { return io::number(v); };
+  for (const auto& c : r.cases) {
+    const bool ref = c.has_reference;
+    csv << c.id << "," << (ref ? "true" : "false") << "," << (ref ? num(c.reference.internal) : "") << ","
+        << num(c.fit.internal) << "," << (ref ? num(c.loo.internal) : "") << ","
+        << (ref ? num(c.reference.external_total()) : "") << "," << num(c.fit.external_total()) << ","
+        << (ref ? num(c.loo.external_total()) : "") << "," << (ref ? num(c.loo_internal_error) : "") << ","
+        << (ref ? num(c.loo_external_error) : "") << "," << (c.flagged ? "true" : "false");
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      auto at = [j](const CaseLosses& l) { return j < l.external.size() ? l.external[j] : std::nan(""); };
+      csv << "," << (ref ? num(at(c.reference)) : "") << "," << num(at(c.fit)) << "," << (ref ? num(at(c.loo)) : "");
+    }
+    std::string reason = c.flag_reason;
+    for (auto& ch : reason)
+      if (ch == '"') ch = '\'';
+    csv << ",\"" << reason << "\"\n";
+  }
+  std::filesystem::create_directories(dir);
+  io::write_file_atomic(dir + "/calibration_report.csv", csv.str());
+  io::write_file_atomic(dir + "/calibration.yaml", std::string(y.c_str()) + "\n");
+}
+
+}  // namespace vbelt::cases
