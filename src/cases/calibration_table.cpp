@@ -23,6 +23,8 @@
 
 namespace vbelt::cases {
 
+using detail::with_unit;
+
 FieldRef<PipelineOptions, double> detail::setting_ref(const std::string& key) {
   const SettingInfo* info = find_setting(key);
   if (!info) throw InvalidInput("calibration: unknown settings key '" + key + "' (keys: belt_sim --list-settings)");
@@ -116,9 +118,6 @@ class SolvedTablePredictor : public LossPredictor {
   std::vector<FieldRef<PipelineOptions, double>> refs_;
 };
 
-std::string with_unit(double v, const std::string& unit) {
-  return unit == "1" || unit.empty() ? exact_number(v) : exact_number(v) + " " + unit;
-}
 
 void emit_losses(YAML::Emitter& y, const char* key, const CaseLosses& l, const std::vector<std::string>& names) {
   y << YAML::Key << key << YAML::Value << YAML::BeginMap;
@@ -319,38 +318,11 @@ void write_calibration(const std::string& dir, const CaseTable& table, const Cal
   if (!table.cases.empty())
     for (const auto& p : table.cases.front().drive.pulleys) names.push_back(p.name);
   YAML::Emitter y;
-  y.SetDoublePrecision(8);
-  y << YAML::Comment(
+  detail::emit_calibration_head(
+      y,
       "Calibrated loss parameters (docs/model/calibration.md). Regenerate with the command below;\n"
-      "a case table applies `overrides` (settings keys, values with units) with `calibration: <this file>`.");
-  y << YAML::BeginMap;
-  y << YAML::Key << "command" << YAML::Value << command;
-  y << YAML::Key << "version" << YAML::Value << version_string();
-  y << YAML::Key << "case_table" << YAML::Value << table.source_file;
-  y << YAML::Key << "overrides" << YAML::Value << YAML::BeginMap;
-  for (std::size_t k = 0; k < r.parameters.size(); ++k)
-    y << YAML::Key << r.parameters[k].key << YAML::Value << with_unit(r.value[k], r.parameters[k].unit);
-  y << YAML::EndMap;
-  y << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
-  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
-    const auto& p = r.parameters[k];
-    y << YAML::BeginMap << YAML::Key << "key" << YAML::Value << p.key;
-    y << YAML::Key << "value" << YAML::Value << with_unit(r.value[k], p.unit);
-    y << YAML::Key << "standard_error" << YAML::Value << with_unit(r.standard_error[k], p.unit);
-    y << YAML::Key << "initial" << YAML::Value << with_unit(p.initial, p.unit);
-    y << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << with_unit(p.lower, p.unit)
-      << with_unit(p.upper, p.unit) << YAML::EndSeq;
-    y << YAML::Key << "at_bound" << YAML::Value << static_cast<bool>(r.at_bound[k]);
-    y << YAML::EndMap;
-  }
-  y << YAML::EndSeq;
-  y << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
-  for (const auto& row : r.correlation) {
-    y << YAML::Flow << YAML::BeginSeq;
-    for (double v : row) y << std::round(v * 1e4) / 1e4;
-    y << YAML::EndSeq;
-  }
-  y << YAML::EndSeq;
+      "a case table applies `overrides` (settings keys, values with units) with `calibration: <this file>`.",
+      command, table, "", r);
   y << YAML::Key << "fit" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "internal"
     << YAML::Value << r.weights.internal << YAML::Key << "external_total" << YAML::Value << r.weights.external
@@ -391,11 +363,7 @@ void write_calibration(const std::string& dir, const CaseTable& table, const Cal
     y << YAML::EndMap;
   }
   y << YAML::EndSeq;
-  y << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "prepare"
-    << YAML::Value << with_unit(r.prepare_seconds, "s") << YAML::Key << "fit" << YAML::Value
-    << with_unit(r.fit_seconds, "s") << YAML::Key << "leave_one_out" << YAML::Value << with_unit(r.loo_seconds, "s")
-    << YAML::EndMap;
-  y << YAML::EndMap;
+  detail::emit_calibration_tail(y, r);
   // calibration_report.csv: one row per case (W; errors relative).
   std::ostringstream csv;
   csv << "case,has_reference,P_int_ref_W,P_int_fit_W,P_int_loo_W,P_ext_ref_W,P_ext_fit_W,P_ext_loo_W,"
@@ -425,3 +393,54 @@ void write_calibration(const std::string& dir, const CaseTable& table, const Cal
 }
 
 }  // namespace vbelt::cases
+
+namespace vbelt::cases::detail {
+
+std::string with_unit(double v, const std::string& unit) {
+  return unit == "1" || unit.empty() ? exact_number(v) : exact_number(v) + " " + unit;
+}
+
+void emit_calibration_head(YAML::Emitter& y, const std::string& comment, const std::string& command,
+                           const CaseTable& table, const std::string& target, const CalibrationResult& r) {
+  y.SetDoublePrecision(8);
+  y << YAML::Comment(comment);
+  y << YAML::BeginMap;
+  y << YAML::Key << "command" << YAML::Value << command;
+  y << YAML::Key << "version" << YAML::Value << version_string();
+  y << YAML::Key << "case_table" << YAML::Value << table.source_file;
+  if (!target.empty()) y << YAML::Key << "target" << YAML::Value << target;
+  y << YAML::Key << "overrides" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < r.parameters.size(); ++k)
+    y << YAML::Key << r.parameters[k].key << YAML::Value << with_unit(r.value[k], r.parameters[k].unit);
+  y << YAML::EndMap;
+  y << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+    const auto& p = r.parameters[k];
+    y << YAML::BeginMap << YAML::Key << "key" << YAML::Value << p.key;
+    y << YAML::Key << "value" << YAML::Value << with_unit(r.value[k], p.unit);
+    y << YAML::Key << "standard_error" << YAML::Value << with_unit(r.standard_error[k], p.unit);
+    y << YAML::Key << "initial" << YAML::Value << with_unit(p.initial, p.unit);
+    y << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << with_unit(p.lower, p.unit)
+      << with_unit(p.upper, p.unit) << YAML::EndSeq;
+    y << YAML::Key << "at_bound" << YAML::Value << static_cast<bool>(r.at_bound[k]);
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
+  for (const auto& row : r.correlation) {
+    y << YAML::Flow << YAML::BeginSeq;
+    for (double v : row) y << std::round(v * 1e4) / 1e4;
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndSeq;
+}
+
+void emit_calibration_tail(YAML::Emitter& y, const CalibrationResult& r) {
+  y << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "prepare"
+    << YAML::Value << with_unit(r.prepare_seconds, "s") << YAML::Key << "fit" << YAML::Value
+    << with_unit(r.fit_seconds, "s") << YAML::Key << "leave_one_out" << YAML::Value << with_unit(r.loo_seconds, "s")
+    << YAML::EndMap;
+  y << YAML::EndMap;
+}
+
+}  // namespace vbelt::cases::detail

@@ -20,6 +20,8 @@
 
 namespace vbelt::cases {
 
+using detail::with_unit;
+
 namespace {
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& y, double x) {
@@ -37,9 +39,6 @@ double rms(const std::vector<double>& a, const std::vector<double>& b) {
   return a.empty() ? std::nan("") : std::sqrt(s / static_cast<double>(a.size()));
 }
 
-std::string with_unit(double v, const std::string& unit) {
-  return unit == "1" || unit.empty() ? exact_number(v) : exact_number(v) + " " + unit;
-}
 
 }  // namespace
 
@@ -166,38 +165,11 @@ void write_temperature_calibration(const std::string& dir, const CaseTable& tabl
                                    const TemperatureCalibrationResult& result, const std::string& command) {
   const CalibrationResult& r = result.fit;
   YAML::Emitter y;
-  y.SetDoublePrecision(8);
-  y << YAML::Comment(
+  detail::emit_calibration_head(
+      y,
       "Calibrated thermal and loss-scale parameters against measured temperatures (docs/model/calibration.md).\n"
-      "A case table applies `overrides` (settings keys, values with units) with `calibration: <this file>`.");
-  y << YAML::BeginMap;
-  y << YAML::Key << "command" << YAML::Value << command;
-  y << YAML::Key << "version" << YAML::Value << version_string();
-  y << YAML::Key << "case_table" << YAML::Value << table.source_file;
-  y << YAML::Key << "target" << YAML::Value << "temperature";
-  y << YAML::Key << "overrides" << YAML::Value << YAML::BeginMap;
-  for (std::size_t k = 0; k < r.parameters.size(); ++k)
-    y << YAML::Key << r.parameters[k].key << YAML::Value << with_unit(r.value[k], r.parameters[k].unit);
-  y << YAML::EndMap;
-  y << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
-  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
-    const auto& p = r.parameters[k];
-    y << YAML::BeginMap << YAML::Key << "key" << YAML::Value << p.key;
-    y << YAML::Key << "value" << YAML::Value << with_unit(r.value[k], p.unit);
-    y << YAML::Key << "standard_error" << YAML::Value << with_unit(r.standard_error[k], p.unit);
-    y << YAML::Key << "initial" << YAML::Value << with_unit(p.initial, p.unit);
-    y << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << with_unit(p.lower, p.unit)
-      << with_unit(p.upper, p.unit) << YAML::EndSeq;
-    y << YAML::Key << "at_bound" << YAML::Value << static_cast<bool>(r.at_bound[k]) << YAML::EndMap;
-  }
-  y << YAML::EndSeq;
-  y << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
-  for (const auto& row : r.correlation) {
-    y << YAML::Flow << YAML::BeginSeq;
-    for (double v : row) y << std::round(v * 1e4) / 1e4;
-    y << YAML::EndSeq;
-  }
-  y << YAML::EndSeq;
+      "A case table applies `overrides` (settings keys, values with units) with `calibration: <this file>`.",
+      command, table, "temperature", r);
   y << YAML::Key << "fit" << YAML::Value << YAML::BeginMap << YAML::Key << "residual" << YAML::Value
     << "(T_model - T_measured) / 1 K at the measured times" << YAML::Key << "residuals" << YAML::Value << r.residuals
     << YAML::Key << "dof" << YAML::Value << r.dof << YAML::Key << "residual_variance" << YAML::Value
@@ -209,11 +181,7 @@ void write_temperature_calibration(const std::string& dir, const CaseTable& tabl
       << YAML::Value << c.time.size() << YAML::Key << "rms_fit" << YAML::Value << with_unit(c.rms_fit, "K")
       << YAML::Key << "rms_leave_one_out" << YAML::Value << with_unit(c.rms_loo, "K") << YAML::EndMap;
   y << YAML::EndSeq;
-  y << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "prepare"
-    << YAML::Value << with_unit(r.prepare_seconds, "s") << YAML::Key << "fit" << YAML::Value
-    << with_unit(r.fit_seconds, "s") << YAML::Key << "leave_one_out" << YAML::Value << with_unit(r.loo_seconds, "s")
-    << YAML::EndMap;
-  y << YAML::EndMap;
+  detail::emit_calibration_tail(y, r);
   std::ostringstream csv;
   csv << "case,points,rms_fit_K,rms_loo_K\n";
   for (const auto& c : result.cases)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "vbelt/cases/calibration.hpp"
 
 namespace vbelt::cases::detail {
@@ -43,5 +45,16 @@ FieldRef<PipelineOptions, double> setting_ref(const std::string& key);
 /// The parameters with their units filled from the settings table and
 /// bounds checked against the keys' ranges.
 void complete_parameters(std::vector<CalibrationParameter>& parameters);
+
+/// `v` with its unit ("1" and "": the bare number), exactly round-tripping.
+std::string with_unit(double v, const std::string& unit);
+
+/// What both calibration files begin with: the comment, then (opening the
+/// top-level map) command, version, case table, `target` (when not empty),
+/// overrides, parameters with standard errors and bounds, correlation.
+void emit_calibration_head(YAML::Emitter& y, const std::string& comment, const std::string& command,
+                           const CaseTable& table, const std::string& target, const CalibrationResult& r);
+/// What both end with: the timing, then the top-level map closes.
+void emit_calibration_tail(YAML::Emitter& y, const CalibrationResult& r);
 
 }  // namespace vbelt::cases::detail

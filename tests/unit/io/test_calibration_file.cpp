@@ -36,6 +36,18 @@ std::string table_text(const std::string& settings) {
 
 }  // namespace
 
+// The InvalidInput message of loading the case table `table` (empty, and a
+// test failure, when it loads).
+static std::string load_error(const fs::path& table) {
+  try {
+    io::load_case_table(table.string());
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "loading " << table << " gave no error";
+  return "";
+}
+
 TEST(CalibrationFile, OverridesApplyOnTopOfTheTableSettings) {
   const auto d = folder("apply");
   write(d / "calibration/fit.yaml",
@@ -57,26 +69,17 @@ TEST(CalibrationFile, UnknownKeyNamesTheCalibrationFileLine) {
   const auto d = folder("unknown");
   write(d / "calibration/fit.yaml", "overrides:\n  dynamics.hysteresis_eta0: 0.25\n  dynamics.no_such: 3\n");
   write(d / "table.yaml", table_text(""));
-  try {
-    io::load_case_table((d / "table.yaml").string());
-    FAIL() << "no error";
-  } catch (const InvalidInput& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("fit.yaml:3:"), std::string::npos) << m;
-    EXPECT_NE(m.find("dynamics.no_such"), std::string::npos) << m;
-  }
+  const std::string m = load_error(d / "table.yaml");
+  EXPECT_NE(m.find("fit.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("dynamics.no_such"), std::string::npos) << m;
 }
 
 TEST(CalibrationFile, BadUnitAndRangeNameTheCalibrationFileLine) {
   const auto d = folder("unit");
   write(d / "calibration/fit.yaml", "overrides:\n  contact_conductance: 750 W\n");
   write(d / "table.yaml", table_text(""));
-  try {
-    io::load_case_table((d / "table.yaml").string());
-    FAIL() << "no error";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("fit.yaml:2:"), std::string::npos) << e.what();
-  }
+  const std::string m = load_error(d / "table.yaml");
+  EXPECT_NE(m.find("fit.yaml:2:"), std::string::npos) << m;
   write(d / "calibration/fit.yaml", "overrides:\n  dynamics.hysteresis_eta0: 5\n");
   EXPECT_THROW(io::load_case_table((d / "table.yaml").string()), InvalidInput);
 }
@@ -84,12 +87,7 @@ TEST(CalibrationFile, BadUnitAndRangeNameTheCalibrationFileLine) {
 TEST(CalibrationFile, MissingFileNamesTheTableLine) {
   const auto d = folder("missing");
   write(d / "table.yaml", table_text(""));
-  try {
-    io::load_case_table((d / "table.yaml").string());
-    FAIL() << "no error";
-  } catch (const InvalidInput& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("table.yaml:2:"), std::string::npos) << m;
-    EXPECT_NE(m.find("does not exist"), std::string::npos) << m;
-  }
+  const std::string m = load_error(d / "table.yaml");
+  EXPECT_NE(m.find("table.yaml:2:"), std::string::npos) << m;
+  EXPECT_NE(m.find("does not exist"), std::string::npos) << m;
 }
