@@ -6,6 +6,8 @@
 # temperatures (docs/operating_map.md#duty-cycles, docs/model/life.md).
 title: 4LZ-6A harvester duty cycle (idle, field, road, peak)
 drive: drive_4lz6a.yaml
+# the loss-model parameters calibrated on Tables V/VI (docs/model/calibration.md)
+calibration: calibration/calibration.yaml
 settings:
   losses: dynamics
   load_profile: physical
