@@ -21,12 +21,15 @@ NICE=${NICE:-10}
 JOBS=${VBELT_ASAN_JOBS:-2}
 cmake -S "$ROOT" -B "$ROOT/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVBELT_SANITIZE=ON \
   -DVBELT_BUILD_PYTHON=OFF -DVBELT_BUILD_BENCH=OFF >/dev/null
-ctest_args=(-LE python)
+# install/find_package_consumer is left out too: it links an ordinary
+# (uninstrumented) consumer project against the instrumented libvbelt.a,
+# which cannot resolve the __asan_/__ubsan_ runtime symbols.
+ctest_args=(-LE python -E "^install/")
 if [ "${VBELT_ASAN_SCOPE:-all}" = unit ]; then
   targets=(belt_sim thermal_run)
   for d in "$ROOT"/tests/unit/*/; do targets+=("unit_$(basename "$d")"); done
   nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS" --target "${targets[@]}"
-  ctest_args=(-LE python -R "^(unit/|cli/)")
+  ctest_args=(-LE python -E "^install/" -R "^(unit/|cli/)")
 else
   nice -n "$NICE" cmake --build "$ROOT/build-asan" -j "$JOBS"
 fi
