@@ -1061,9 +1061,7 @@ std::vector<double> level_slips(const Level& Lv) {
 }  // namespace
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const DynamicsOptions& options) {
-  options.validate();
-  detail::check_operating_point(drive, op);
-  return solve_steady(drive, op, installation(drive, op, options), options);
+  return solve_steady(drive, op, detail::checked_installation(drive, op, options), options);
 }
 
 DynamicsResult solve_steady(const Drive& drive, const OperatingPoint& op, const Installation& installed,
