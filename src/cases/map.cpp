@@ -164,8 +164,6 @@ double life_temperature(const ThermalResult& t, life::LifeTemperature which) {
   return t.T_steady_hotspot;
 }
 
-bool is_gross_slip(const std::string& message) { return message.find("gross slip") != std::string::npos; }
-
 // One grid point; `seed` the strip's last solved belt state (empty: none),
 // `solved` receives this point's (left as it was when the point fails).
 MapPoint run_point(StripContext& ctx, double speed, double torque, dynamics::SteadySeed& seed) {
@@ -207,9 +205,13 @@ MapPoint run_point(StripContext& ctx, double speed, double torque, dynamics::Ste
     p.T_mean = th.T_steady_mean;
     p.life_factor = life::life_factor(life_temperature(th, ctx.options.life.temperature), ctx.options.life);
     p.status = MapStatus::Ok;
+  } catch (const GrossSlipError& e) {
+    p.error = e.what();
+    p.status = MapStatus::GrossSlip;
+    p.P_ext_total = p.P_int = std::nan("");
   } catch (const std::exception& e) {
     p.error = e.what();
-    p.status = is_gross_slip(p.error) ? MapStatus::GrossSlip : MapStatus::Failed;
+    p.status = MapStatus::Failed;
     p.P_ext_total = p.P_int = std::nan("");
   }
   p.seconds = seconds_since(t0);

@@ -1098,7 +1098,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   } catch (const SolverError& e) {
     const std::string gross = level->S.model.pulleys.empty() ? "" : gross_slip_estimate(level->S, op);
     if (gross.empty()) throw;
-    throw SolverError("no steady running state: " + gross, 0.0, slip_advice);
+    throw GrossSlipError("no steady running state: " + gross, 0.0, slip_advice);
   }
   Level& Lv = *level;
   ChainModel& m = Lv.S.model;
@@ -1171,7 +1171,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
       set_load_fraction(m, full, 1.0);
       if (gross.empty()) gross = gross_slip_estimate(Lv.S, op);
       if (!gross.empty())
-        throw SolverError("no steady running state: the loads exceed the friction capacity (gross slip): " + gross +
+        throw GrossSlipError("no steady running state: the loads exceed the friction capacity (gross slip): " + gross +
                               " (" + cont.str() + ", " + std::to_string(Lv.iterations) + " Newton iterations)",
                           0.0, slip_advice);
       const std::string cont_failure = c.failure;

@@ -55,6 +55,13 @@ class SolverError : public Error {
   std::string hint_;
 };
 
+/// The loads exceed the friction capacity: no running state without gross
+/// slip exists (the message names the pulley and the capstan ratios).
+class GrossSlipError : public SolverError {
+ public:
+  using SolverError::SolverError;
+};
+
 /// A sparse factorization failed (e.g. matrix not positive definite).
 class FactorizationError : public Error {
  public:

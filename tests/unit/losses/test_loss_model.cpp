@@ -63,7 +63,9 @@ TEST(LossModel, CreepLimitsAndRadialComplianceTerm) {
     const auto e = evaluate_losses(two_pulley(dT), o, o.reference_temperature);
     const double excess = e.wraps[0].creep - elastic;
     EXPECT_GT(excess, 0.0);
-    if (previous > 0.0) EXPECT_NEAR(excess, previous / 10.0, 1e-9 * previous);
+    if (previous > 0.0) {
+      EXPECT_NEAR(excess, previous / 10.0, 1e-9 * previous);
+    }
     previous = excess;
   }
   EXPECT_LT(previous, 0.02 * elastic);
