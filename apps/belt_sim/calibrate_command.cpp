@@ -33,7 +33,8 @@ namespace {
 struct Args {
   std::string case_file, out_dir, losses, target = "losses";
   std::vector<std::string> set_args, parameter_args;
-  double w_int = 1.0, w_ext = 1.0, w_pulley = 0.0;
+  double w_int = 1.0, w_ext = 1.0, w_pulley = 0.0, robust_scale = 0.1;
+  std::string loss_temperature = "reference";
   bool no_loo = false, no_plot = false, quiet = false;
   int jobs = 2;
 };
@@ -162,6 +163,15 @@ CLI::App* add_calibrate_command(CLI::App& app) {
                   "weight of the per-pulley external residuals (relative to the case's total external)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e3));
+  sub->add_option("--robust-scale", a.robust_scale,
+                  "scale a of the Cauchy loss on each relative residual, a^2 ln(1 + r^2/a^2) (0: plain least squares)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--loss-temperature", a.loss_temperature,
+                  "belt temperature of the loss model for the reference losses: the loss model's reference_temperature, "
+                  "or each case's loss-temperature fixed point")
+      ->check(CLI::IsMember({"reference", "fixed_point"}))
+      ->capture_default_str();
   sub->add_flag("--no-loo", a.no_loo, "skip leave-one-out (the _loo_ columns repeat the fit)");
   sub->add_flag("--no-plot", a.no_plot, "do not write calibration.png");
   sub->add_option("--jobs,-j", a.jobs, "threads for preparing the cases and the Jacobians")
@@ -189,6 +199,9 @@ int run_calibrate_command(int argc, char** argv) {
     for (const auto& s : a.parameter_args) o.parameters.push_back(parse_parameter(s));
     o.weights = {a.w_int, a.w_ext, a.w_pulley};
     o.leave_one_out = !a.no_loo;
+    o.robust_scale = a.robust_scale;
+    o.loss_temperature =
+        a.loss_temperature == "fixed_point" ? cases::LossTemperature::FixedPoint : cases::LossTemperature::Reference;
     o.threads = a.jobs;
     auto progress = [&](const std::string& id, double t) {
       if (!a.quiet) std::fprintf(stderr, "[%7.1f s] case %-8s prepared\n", t, id.c_str());

@@ -66,6 +66,8 @@ void init_losses(py::module_& m) {
       .def_readonly("creep_radial", &WrapLosses::creep_radial, "The radial-compliance creep term [W].")
       .def_readonly("seating", &WrapLosses::seating, "Radial sliding at seating and unseating [W].")
       .def_readonly("flank", &WrapLosses::flank, "Tangential flank micro-slip at entry and exit [W].")
+      .def_readonly("distortion", &WrapLosses::distortion,
+                    "Flank friction of the section's bending distortion at entry and exit [W].")
       .def("total", &WrapLosses::total, "Sum of the mechanisms [W].");
 
   py::class_<BendingCycle>(m, "BendingCycle", "One bending cycle per revolution.")

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'CalibrationCase', 'CalibrationOptions', 'CalibrationParameter', 'CalibrationResult', 'CalibrationWeights', 'Case', 'CaseCalibration', 'CaseInputs', 'CaseList', 'CaseLosses', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyCycleReport', 'DutyCycleShare', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EnvelopeLimit', 'EnvelopeRow', 'EnvelopeValue', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'MapPoint', 'MapStatus', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingMap', 'OperatingMapOptions', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'apply_settings', 'calibrate_cases', 'calibrate_table', 'calibration_cases', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_calibration_parameters', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle', 'duty_cycle_life', 'duty_cycle_text', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'losses_at_steady_temperature', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'map_envelope', 'map_strips', 'map_torque_pulley', 'miner_damage', 'operating_point', 'parse_range', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_map_strip', 'run_operating_map', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_calibration', 'write_field_csv', 'write_history_csv', 'write_operating_map', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'CalibrationCase', 'CalibrationOptions', 'CalibrationParameter', 'CalibrationResult', 'CalibrationWeights', 'Case', 'CaseCalibration', 'CaseInputs', 'CaseList', 'CaseLosses', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyCycleReport', 'DutyCycleShare', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EnvelopeLimit', 'EnvelopeRow', 'EnvelopeValue', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'LossTemperature', 'MapPoint', 'MapStatus', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingMap', 'OperatingMapOptions', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'apply_settings', 'calibrate_cases', 'calibrate_table', 'calibration_cases', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_calibration_parameters', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle', 'duty_cycle_life', 'duty_cycle_text', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'losses_at_steady_temperature', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'map_envelope', 'map_strips', 'map_torque_pulley', 'miner_damage', 'operating_point', 'parse_range', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_map_strip', 'run_operating_map', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_calibration', 'write_field_csv', 'write_history_csv', 'write_operating_map', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -1403,6 +1403,14 @@ class LossModelOptions:
         Raise InvalidInputError naming a bad field.
         """
     @property
+    def distortion_coefficient(self) -> float:
+        """
+        Section-distortion coefficient c_d: flank friction work c_d mu_s EI/(r^2 sin(beta/2)) per belt length and wrap (entry + exit) [-]; allowed [0, 5], default 0.3.
+        """
+    @distortion_coefficient.setter
+    def distortion_coefficient(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def flank_height(self) -> float:
         """
         Flank contact height h_c [m]; allowed [0, 0.05] m, default 0.009 m.
@@ -1473,6 +1481,14 @@ class LossModelOptions:
         """
     @seating_friction.setter
     def seating_friction(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def temperature_exponent(self) -> float:
+        """
+        Exponent n_T of the WLF shift factor in tan(delta) ~ a_T^n_T (n_T = loss_factor_exponent: strict time-temperature superposition) [-]; allowed [0, 1], default 0.1.
+        """
+    @temperature_exponent.setter
+    def temperature_exponent(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def temperature_tolerance(self) -> float:
@@ -1651,6 +1667,11 @@ class WrapLosses:
     def creep_radial(self) -> float:
         """
         The radial-compliance creep term [W].
+        """
+    @property
+    def distortion(self) -> float:
+        """
+        Flank friction of the section's bending distortion at entry and exit [W].
         """
     @property
     def flank(self) -> float:
@@ -6143,6 +6164,53 @@ class CalibrationWeights:
     @pulley.setter
     def pulley(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class LossTemperature:
+    """
+    Belt temperature at which the table predictor evaluates the loss model.
+    
+    Members:
+    
+      REFERENCE : The loss model's reference temperature T_ref.
+    
+      FIXED_POINT : Each case's loss-temperature fixed point (as run_case).
+    """
+    FIXED_POINT: typing.ClassVar[LossTemperature]
+    REFERENCE: typing.ClassVar[LossTemperature]
+    __members__: typing.ClassVar[dict[str, LossTemperature]]
+    @typing.overload
+    def __eq__(self, other: LossTemperature) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LossTemperature) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class CalibrationOptions:
     """
     Options of calibrate().
@@ -6150,6 +6218,14 @@ class CalibrationOptions:
     leave_one_out: bool
     weights: CalibrationWeights
     def __init__(self) -> None:
+        ...
+    @property
+    def loss_temperature(self) -> LossTemperature:
+        """
+        LossTemperature of the table predictor (default REFERENCE).
+        """
+    @loss_temperature.setter
+    def loss_temperature(self, arg0: LossTemperature) -> None:
         ...
     @property
     def max_iterations(self) -> int:
@@ -6180,6 +6256,14 @@ class CalibrationOptions:
         """
     @relative_step.setter
     def relative_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robust_scale(self) -> float:
+        """
+        Cauchy loss scale a of the relative residuals [-] (0: plain least squares).
+        """
+    @robust_scale.setter
+    def robust_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def series_tolerance(self) -> float:

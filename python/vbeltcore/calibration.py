@@ -17,7 +17,8 @@ from . import _core
 def calibrate(table: Any, *, options: Any = None, losses: str | None = None,
               parameters: Iterable[Any] | None = None, weights: Sequence[float] = (1.0, 1.0, 0.0),
               leave_one_out: bool = True, jobs: int = 1, out: str | os.PathLike | None = None,
-              plot: bool = True, command: str = "vbeltcore.calibrate") -> Any:
+              plot: bool = True, command: str = "vbeltcore.calibrate", robust_scale: float = 0.1,
+              loss_temperature: str = "reference") -> Any:
     """Fit loss parameters to the reference losses (``losses:``) of a case table.
 
     ``table``: a :class:`CaseTable` or the path of a case-table file.
@@ -26,7 +27,10 @@ def calibrate(table: Any, *, options: Any = None, losses: str | None = None,
     ``parameters``: :class:`CalibrationParameter` objects or ``(key, initial,
     lower, upper)`` tuples in the SI unit of each settings key (default: the
     loss source's parameter set). ``weights``: (internal, total external,
-    per pulley). With ``out`` the folder gets calibration.yaml,
+    per pulley). ``robust_scale``: scale a of the Cauchy loss on each relative
+    residual (0: plain least squares). ``loss_temperature``: 'reference' (the
+    loss model at its reference temperature T_ref) or 'fixed_point' (at each
+    case's loss-temperature fixed point). With ``out`` the folder gets calibration.yaml,
     calibration_report.csv and, with ``plot`` and matplotlib, calibration.png.
     Returns the :class:`CalibrationResult`.
     """
@@ -42,6 +46,13 @@ def calibrate(table: Any, *, options: Any = None, losses: str | None = None,
                          for p in parameters]
     co.weights = _core.CalibrationWeights(*weights)
     co.leave_one_out = leave_one_out
+    if not (isinstance(robust_scale, (int, float)) and 0.0 <= robust_scale < float("inf")):
+        raise ValueError(f"calibrate: robust_scale must be a number >= 0, got {robust_scale!r}")
+    co.robust_scale = float(robust_scale)
+    temperatures = {"reference": _core.LossTemperature.REFERENCE, "fixed_point": _core.LossTemperature.FIXED_POINT}
+    if loss_temperature not in temperatures:
+        raise ValueError(f"calibrate: loss_temperature must be one of {sorted(temperatures)}, got {loss_temperature!r}")
+    co.loss_temperature = temperatures[loss_temperature]
     co.threads = jobs
     result = _core.calibrate_table(table, opts, co, jobs)
     if out is not None:

@@ -39,7 +39,14 @@ int residual_count(const CalibrationCase& c, const CalibrationWeights& w) {
   return 1 + (w.external > 0.0 ? 1 : 0) + (w.pulley > 0.0 ? static_cast<int>(c.reference.external.size()) : 0);
 }
 
-void fill_residuals(const CaseLosses& pred, const CaseLosses& ref, const CalibrationWeights& w, double* r) {
+/// The Cauchy-robustified residual sign(r) √(a² ln(1 + r²/a²)) (r for a = 0).
+double robust(double r, double a) {
+  if (a <= 0.0) return r;
+  return std::copysign(a * std::sqrt(std::log1p((r / a) * (r / a))), r);
+}
+
+void fill_residuals(const CaseLosses& pred, const CaseLosses& ref, const CalibrationWeights& w, double a,
+                    double* r) {
   int i = 0;
   r[i++] = w.internal * (pred.internal / ref.internal - 1.0);
   const double ext_ref = ref.external_total();
@@ -47,6 +54,7 @@ void fill_residuals(const CaseLosses& pred, const CaseLosses& ref, const Calibra
   if (w.pulley > 0.0)
     for (std::size_t j = 0; j < ref.external.size(); ++j)
       r[i++] = w.pulley * ((j < pred.external.size() ? pred.external[j] : 0.0) - ref.external[j]) / ext_ref;
+  for (int k = 0; k < i; ++k) r[k] = robust(r[k], a);
 }
 
 struct BlockResidual {
@@ -133,12 +141,12 @@ Fit solve_blocks(const ResidualBlocks& blocks, const CalibrationOptions& o, cons
 
 /// The loss residuals of the reference cases as blocks.
 ResidualBlocks loss_blocks(const std::vector<CalibrationCase>& cases, const LossPredictor& model,
-                           const CalibrationWeights& w) {
+                           const CalibrationWeights& w, double robust_scale) {
   ResidualBlocks b;
   b.cases = cases.size();
   b.count = [&cases, w](std::size_t i) { return cases[i].has_reference ? residual_count(cases[i], w) : 0; };
-  b.eval = [&cases, &model, w](std::size_t i, const std::vector<double>& theta, double* r) {
-    fill_residuals(model.predict(i, theta), cases[i].reference, w, r);
+  b.eval = [&cases, &model, w, robust_scale](std::size_t i, const std::vector<double>& theta, double* r) {
+    fill_residuals(model.predict(i, theta), cases[i].reference, w, robust_scale, r);
   };
   return b;
 }
@@ -146,7 +154,7 @@ ResidualBlocks loss_blocks(const std::vector<CalibrationCase>& cases, const Loss
 Fit solve(const std::vector<CalibrationCase>& cases, const LossPredictor& model, const CalibrationOptions& o,
           const std::vector<double>& scale, std::vector<double> u0, const std::vector<bool>& excluded,
           bool want_jacobian) {
-  const ResidualBlocks b = loss_blocks(cases, model, o.weights);
+  const ResidualBlocks b = loss_blocks(cases, model, o.weights, o.robust_scale);
   return solve_blocks(b, o, scale, std::move(u0), excluded, want_jacobian);
 }
 
@@ -270,6 +278,9 @@ void check_options(const std::vector<CalibrationCase>& cases, const LossPredicto
                    const CalibrationOptions& o) {
   require(model.num_cases() == cases.size(), "calibration: the model's case count equals the cases'");
   require(!o.parameters.empty(), "calibration: at least one parameter");
+  if (!(o.robust_scale >= 0.0 && std::isfinite(o.robust_scale)))
+    throw InvalidInput("calibration: robust_scale must be >= 0 (0: plain least squares), got " +
+                       format_number(o.robust_scale));
   for (const auto& p : o.parameters)
     if (!(p.lower <= p.initial && p.initial <= p.upper && p.lower < p.upper))
       throw InvalidInput("calibration parameter " + p.key + ": bounds must satisfy lower <= initial <= upper and "
@@ -356,6 +367,8 @@ CalibrationResult least_squares(const ResidualBlocks& blocks, const CalibrationO
   CalibrationResult res;
   res.parameters = o.parameters;
   res.weights = o.weights;
+  res.robust_scale = o.robust_scale;
+  res.loss_temperature = o.loss_temperature;
   const auto t0 = Clock::now();
   const Fit full = solve_blocks(blocks, o, scale, u0, excluded, true);
   res.fit_seconds = since(t0);
@@ -364,30 +377,45 @@ CalibrationResult least_squares(const ResidualBlocks& blocks, const CalibrationO
   res.iterations = full.iterations;
   res.converged = full.converged;
   res.solver_report = full.report;
-  res.residuals = static_cast<int>(full.residuals.size());
-  res.dof = res.residuals - static_cast<int>(p);
-  res.residual_variance = res.dof > 0 ? full.residuals.squaredNorm() / res.dof : std::nan("");
-  // Covariance C_u = s² (JᵀJ)⁻¹ in the scaled variables, then C_θ = S C_u S.
-  const Eigen::MatrixXd JtJ = full.jacobian.transpose() * full.jacobian;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const double smax = svd.singularValues().size() ? svd.singularValues()(0) : 0.0;
-  const bool identifiable = smax > 0.0 && svd.singularValues()(static_cast<Eigen::Index>(p) - 1) > 1e-12 * smax;
-  res.covariance.assign(p, std::vector<double>(p, std::nan("")));
-  res.correlation.assign(p, std::vector<double>(p, std::nan("")));
-  res.standard_error.assign(p, std::nan(""));
-  if (identifiable && res.dof > 0) {
-    const Eigen::MatrixXd Cu = res.residual_variance * JtJ.inverse();
-    for (std::size_t a = 0; a < p; ++a)
-      for (std::size_t b = 0; b < p; ++b) res.covariance[a][b] = Cu(a, b) * scale[a] * scale[b];
-    for (std::size_t a = 0; a < p; ++a) res.standard_error[a] = std::sqrt(res.covariance[a][a]);
-    for (std::size_t a = 0; a < p; ++a)
-      for (std::size_t b = 0; b < p; ++b)
-        res.correlation[a][b] = res.covariance[a][b] / (res.standard_error[a] * res.standard_error[b]);
-  }
   for (std::size_t k = 0; k < p; ++k) {
     const double span = o.parameters[k].upper - o.parameters[k].lower;
     res.at_bound.push_back(std::abs(res.value[k] - o.parameters[k].lower) < 1e-6 * span ||
                            std::abs(res.value[k] - o.parameters[k].upper) < 1e-6 * span);
+  }
+  // A parameter on a bound is held fixed there: the covariance is that of
+  // the free parameters (its row and column 0).
+  std::vector<std::size_t> free;
+  for (std::size_t k = 0; k < p; ++k)
+    if (!res.at_bound[k]) free.push_back(k);
+  const std::size_t q = free.size();
+  res.residuals = static_cast<int>(full.residuals.size());
+  res.dof = res.residuals - static_cast<int>(q);
+  res.residual_variance = res.dof > 0 ? full.residuals.squaredNorm() / res.dof : std::nan("");
+  // Covariance C_u = s² (JᵀJ)⁻¹ in the scaled variables, then C_θ = S C_u S.
+  Eigen::MatrixXd J(full.jacobian.rows(), static_cast<Eigen::Index>(q));
+  for (std::size_t c = 0; c < q; ++c) J.col(static_cast<Eigen::Index>(c)) = full.jacobian.col(static_cast<Eigen::Index>(free[c]));
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ);
+  const double smax = svd.singularValues().size() ? svd.singularValues()(0) : 0.0;
+  const bool identifiable =
+      q == 0 || (smax > 0.0 && svd.singularValues()(static_cast<Eigen::Index>(q) - 1) > 1e-12 * smax);
+  res.covariance.assign(p, std::vector<double>(p, std::nan("")));
+  res.correlation.assign(p, std::vector<double>(p, std::nan("")));
+  res.standard_error.assign(p, std::nan(""));
+  if (identifiable && res.dof > 0) {
+    const Eigen::MatrixXd Cu = q ? Eigen::MatrixXd(res.residual_variance * JtJ.inverse()) : Eigen::MatrixXd();
+    for (std::size_t a = 0; a < p; ++a)
+      for (std::size_t b = 0; b < p; ++b) res.covariance[a][b] = 0.0;
+    for (std::size_t a = 0; a < q; ++a)
+      for (std::size_t b = 0; b < q; ++b)
+        res.covariance[free[a]][free[b]] = Cu(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) *
+                                           scale[free[a]] * scale[free[b]];
+    for (std::size_t a = 0; a < p; ++a) res.standard_error[a] = std::sqrt(res.covariance[a][a]);
+    for (std::size_t a = 0; a < p; ++a)
+      for (std::size_t b = 0; b < p; ++b)
+        res.correlation[a][b] = res.at_bound[a] || res.at_bound[b]
+                                    ? (a == b ? 1.0 : 0.0)
+                                    : res.covariance[a][b] / (res.standard_error[a] * res.standard_error[b]);
   }
   return res;
 }
@@ -398,7 +426,7 @@ CalibrationResult calibrate(const std::vector<CalibrationCase>& cases, const Los
   const std::size_t p = o.parameters.size();
   std::vector<double> scale(p);
   for (std::size_t k = 0; k < p; ++k) scale[k] = parameter_scale(o.parameters[k]);
-  CalibrationResult res = least_squares(loss_blocks(cases, model, o.weights), o);
+  CalibrationResult res = least_squares(loss_blocks(cases, model, o.weights, o.robust_scale), o);
   std::vector<double> u_full(p);
   for (std::size_t k = 0; k < p; ++k) u_full[k] = res.value[k] / scale[k];
   auto t0 = Clock::now();

@@ -58,17 +58,15 @@ FieldRef<PipelineOptions, double> real_ref(const std::string& key) { return deta
 double detail::fixed_point_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
                                        const PipelineOptions& o) {
   const auto mesh = detail::section_mesh(c, o);
-  double T = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
-  LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
-  for (int it = 0; it < o.loss_model.max_temperature_iterations; ++it) {
+  auto g = [&](double T) {
+    const LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
     const LoadResult loads = detail::compute_loads(c, lay, o, l, *mesh);
-    const double Tn = detail::steady_mean_temperature(c, lay, o, l, loads, *mesh);
-    const double change = std::abs(Tn - T);
-    T = Tn;
-    l = reevaluate_losses(c, lay, solved, o.loss_model, T);
-    if (change <= o.loss_model.temperature_tolerance) break;
-  }
-  return T;
+    return detail::steady_mean_temperature(c, lay, o, l, loads, *mesh);
+  };
+  int n = 0;
+  double residual = 0.0;
+  return detail::temperature_fixed_point(g, c.drive.ambient.temperature, o.loss_model.temperature_tolerance,
+                                         o.loss_model.max_temperature_iterations, &n, &residual);
 }
 
 namespace {
@@ -94,15 +92,22 @@ LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const Pipelin
 class SolvedTablePredictor : public LossPredictor {
  public:
   SolvedTablePredictor(const CaseTable& table, const PipelineOptions& base, const std::vector<std::string>& keys,
-                       int jobs, const std::function<void(const std::string&, double)>& progress)
-      : table_(table), base_(base), prepared_(detail::prepare_cases(table.cases, base, jobs, progress)) {
+                       int jobs, const std::function<void(const std::string&, double)>& progress,
+                       LossTemperature temperature)
+      : table_(table), base_(base), prepared_(detail::prepare_cases(table.cases, base, jobs, progress)),
+        temperature_(temperature) {
     for (const auto& k : keys) refs_.push_back(real_ref(k));
   }
   std::size_t num_cases() const override { return table_.cases.size(); }
-  /// The losses at the case's loss-temperature fixed point for θ (as run_case iterates it).
+  /// The losses for θ at the loss model's reference temperature, or at the
+  /// case's loss-temperature fixed point (as run_case iterates it).
   CaseLosses predict(std::size_t i, const std::vector<double>& theta) const override {
     const auto& p = prepared_[i];
-    const LossResult l = p.at_fixed_point(table_.cases[i], options(theta), p.solved.belt_temperature);
+    const PipelineOptions o = options(theta);
+    const LossResult l = temperature_ == LossTemperature::Reference
+                             ? reevaluate_losses(table_.cases[i], p.layout, p.solved, o.loss_model,
+                                                 o.loss_model.reference_temperature)
+                             : p.at_fixed_point(table_.cases[i], o);
     return {l.external, l.internal};
   }
   PipelineOptions options(const std::vector<double>& theta) const {
@@ -116,6 +121,7 @@ class SolvedTablePredictor : public LossPredictor {
   PipelineOptions base_;
   std::vector<detail::PreparedCase> prepared_;
   std::vector<FieldRef<PipelineOptions, double>> refs_;
+  LossTemperature temperature_;
 };
 
 
@@ -153,26 +159,19 @@ detail::PreparedCase detail::prepare_case(const Case& c, const PipelineOptions& 
   return p;
 }
 
-LossResult detail::PreparedCase::at_fixed_point(const Case& c, const PipelineOptions& o, double T_start,
-                                                double* T_out) const {
-  // f(T) = g(T) − T with g the steady mean temperature under the losses at
-  // T; secant steps from one plain fixed-point step (g is smooth and
-  // nearly constant: a few evaluations to 1e-7 K).
+LossResult detail::PreparedCase::at_fixed_point(const Case& c, const PipelineOptions& o, double* T_out) const {
+  // g(T) from the affine map of the steady mean temperature (no FEM solve).
   LossResult l;
-  auto f = [&](double T) {
+  auto g = [&](double T) {
     l = reevaluate_losses(c, layout, solved, o.loss_model, T);
-    double g = ambient + c_int * l.internal;
-    for (std::size_t j = 0; j < c_ext.size() && j < l.external.size(); ++j) g += c_ext[j] * l.external[j];
-    return g - T;
+    double Tg = ambient + c_int * l.internal;
+    for (std::size_t j = 0; j < c_ext.size() && j < l.external.size(); ++j) Tg += c_ext[j] * l.external[j];
+    return Tg;
   };
-  double T0 = T_start, f0 = f(T0);
-  double T1 = T0 + f0, f1 = f(T1);
-  for (int it = 0; it < 50 && std::abs(f1) > 1e-7; ++it) {
-    const double T2 = f1 != f0 ? T1 - f1 * (T1 - T0) / (f1 - f0) : T1 + f1;
-    T0 = T1, f0 = f1;
-    T1 = T2, f1 = f(T1);
-  }
-  if (T_out) *T_out = T1;
+  int n = 0;
+  double residual = 0.0;
+  const double T = detail::temperature_fixed_point(g, ambient, 1e-7, 100, &n, &residual);
+  if (T_out) *T_out = T;
   return l;
 }
 
@@ -261,10 +260,11 @@ std::vector<CalibrationCase> calibration_cases(const CaseTable& table) {
 
 std::unique_ptr<LossPredictor> make_table_predictor(const CaseTable& table, const PipelineOptions& base,
                                                     const std::vector<std::string>& keys, int jobs,
-                                                    const std::function<void(const std::string&, double)>& progress) {
+                                                    const std::function<void(const std::string&, double)>& progress,
+                                                    LossTemperature temperature) {
   if (base.loss_source == LossSource::Given)
     throw InvalidInput("calibration: the loss source 'given' has no parameters (use dynamics or quasi_static)");
-  return std::make_unique<SolvedTablePredictor>(table, base, keys, jobs, progress);
+  return std::make_unique<SolvedTablePredictor>(table, base, keys, jobs, progress, temperature);
 }
 
 CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions& base, CalibrationOptions options,
@@ -286,28 +286,27 @@ CalibrationResult calibrate_table(const CaseTable& table, const PipelineOptions&
   PipelineOptions start = base;
   for (const auto& p : options.parameters) set_setting_value(start, p.key, p.initial);
   auto t0 = std::chrono::steady_clock::now();
-  SolvedTablePredictor model(ref, start, keys, jobs, progress);
-  double prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolvedTablePredictor model(ref, start, keys, jobs, progress, options.loss_temperature);
+  const double prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto cases = calibration_cases(ref);
-  // Every prediction is at the case's own loss-temperature fixed point
-  // (PreparedCase::at_fixed_point), so the fit is consistent with run_case.
+  // Every prediction is at T_ref (the reference losses read as those of an
+  // isothermal model, so the fitted loss factor is tanδ at T_ref and the
+  // WLF shift keeps its meaning), or at the case's own loss-temperature
+  // fixed point (PreparedCase::at_fixed_point, consistent with run_case).
   CalibrationResult r = calibrate(cases, model, options);
   r.prepare_seconds = prepare;
-  (void)t0;
   return r;
 }
 
 std::vector<CalibrationParameter> default_calibration_parameters(LossSource source) {
-  // The loss model (docs/model/losses.md): the loss factor tanδ_ref, its
-  // frequency exponent and the WLF constant C1 (internal: level, growth
-  // with speed, fall with the belt temperature), the flank micro-slip
-  // coefficient and the radial stiffness (external: the linear and the
-  // quadratic growth with tension).
+  // The loss model (docs/model/losses.md): the loss factor tanδ_ref and
+  // its frequency exponent (internal: level and growth with speed), the
+  // section-distortion coefficient and the radial stiffness (external: the
+  // tension-independent part and the growth with tension).
   if (source == LossSource::QuasiStatic || source == LossSource::Dynamics)
     return {{"loss_model.loss_factor", "1", 0.4, 0.01, 2.0},
             {"loss_model.loss_factor_exponent", "1", 0.1, 0.0, 1.0},
-            {"loss_model.wlf_c1", "1", 6.84, 0.0, 20.0},
-            {"loss_model.flank_slip_coefficient", "1", 0.15, 0.0, 1.0},
+            {"loss_model.distortion_coefficient", "1", 0.3, 0.0, 5.0},
             {"loss_model.radial_stiffness", "N/m^2", 5e7, 1e6, 1e9}};
   return {};
 }
@@ -327,11 +326,22 @@ void write_calibration(const std::string& dir, const CaseTable& table, const Cal
   y << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "internal"
     << YAML::Value << r.weights.internal << YAML::Key << "external_total" << YAML::Value << r.weights.external
     << YAML::Key << "per_pulley" << YAML::Value << r.weights.pulley << YAML::EndMap;
+  y << YAML::Key << "robust_scale" << YAML::Value << r.robust_scale;
+  y << YAML::Key << "loss_temperature" << YAML::Value
+    << (r.loss_temperature == LossTemperature::Reference ? "reference" : "fixed_point");
   y << YAML::Key << "residuals" << YAML::Value << r.residuals << YAML::Key << "dof" << YAML::Value << r.dof;
   y << YAML::Key << "cost" << YAML::Value << r.cost;
   y << YAML::Key << "residual_variance" << YAML::Value << r.residual_variance;
-  y << YAML::Key << "rms_relative_residual" << YAML::Value
-    << (r.residuals > 0 ? std::sqrt(2.0 * r.cost / r.residuals) : std::nan(""));
+  // RMS of the plain relative errors of the fit (internal and total external).
+  double sq = 0.0;
+  int count = 0;
+  for (const auto& c : r.cases) {
+    if (!c.has_reference) continue;
+    sq += std::pow(c.fit.internal / c.reference.internal - 1.0, 2) +
+          std::pow(c.fit.external_total() / c.reference.external_total() - 1.0, 2);
+    count += 2;
+  }
+  y << YAML::Key << "rms_relative_error" << YAML::Value << (count > 0 ? std::sqrt(sq / count) : std::nan(""));
   y << YAML::Key << "iterations" << YAML::Value << r.iterations << YAML::Key << "converged" << YAML::Value
     << r.converged;
   y << YAML::Key << "solver" << YAML::Value << r.solver_report;

@@ -48,7 +48,7 @@ double steady_sensor(const Case& c, const CaseRecord& r, const io::CalibrationSu
 
 /// The calibration the table uses, and the extreme case's steady temperature
 /// under both load profiles with a ±1σ band from the parameters' covariance:
-/// sigma points θ̂ ± L e_k (L the Cholesky factor of C), σ_T² = Σ_k ((T_k+ − T_k−)/2)²
+/// sigma points θ̂ ± L e_k (L Lᵀ = C), σ_T² = Σ_k ((T_k+ − T_k−)/2)²
 /// (first-order propagation, exact for a linear response).
 std::string calibration_section(const CaseTable& table, const std::vector<CaseRecord>& results,
                                 const std::optional<double>& paper_T) {
@@ -66,9 +66,14 @@ std::string calibration_section(const CaseTable& table, const std::vector<CaseRe
   const auto cov = cal.covariance();
   for (std::size_t a = 0; a < p; ++a)
     for (std::size_t b = 0; b < p; ++b) C(a, b) = cov[a][b];
-  Eigen::LLT<Eigen::MatrixXd> llt(C);
-  const bool band = C.allFinite() && llt.info() == Eigen::Success;
-  const Eigen::MatrixXd L = band ? Eigen::MatrixXd(llt.matrixL()) : Eigen::MatrixXd::Zero(p, p);
+  // L Lᵀ = C from the eigen-decomposition (C is only semidefinite when a
+  // parameter was held fixed on a bound).
+  const bool band = p > 0 && C.allFinite();
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(p, p);
+  if (band) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(C);
+    L = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  }
   for (const auto& r : results) {
     if (r.id != "extreme" || !r.ok) continue;
     const Case* c = nullptr;

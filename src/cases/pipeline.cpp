@@ -68,26 +68,60 @@ namespace detail {
 // factor; starting from the losses at ambient, re-evaluate the losses at the
 // steady mean belt temperature under the current losses until that
 // temperature changes by less than settings.loss_model.temperature_tolerance.
+double temperature_fixed_point(const std::function<double(double)>& g, double T_start, double tolerance,
+                               int max_evaluations, int* evaluations, double* residual) {
+  int n = 0;
+  auto f = [&](double T) {
+    ++n;
+    return g(T) - T;
+  };
+  double a = T_start, fa = f(a);
+  double b = a, fb = fa;
+  if (std::abs(fa) > tolerance && n < max_evaluations) {
+    b = a + fa;  // g(T_start): the other end of the bracket
+    fb = f(b);
+  }
+  while (std::abs(fb) > tolerance && n < max_evaluations) {
+    double c;
+    if (fa * fb < 0.0) {
+      c = (a * fb - b * fa) / (fb - fa);  // false position inside [a, b]
+    } else {
+      c = b + fb;  // not bracketed (g rising): a plain step
+    }
+    const double fc = f(c);
+    if (fc * fb < 0.0) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;  // Illinois: the retained end's value halved
+    }
+    b = c;
+    fb = fc;
+  }
+  *evaluations = n;
+  *residual = std::abs(fb);
+  return b;
+}
+
 void loss_temperature_fixed_point(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                                   const thermal::Mesh& mesh, LossResult& losses, LoadResult& loads) {
   if (losses.state.empty()) return;  // given losses: no temperature dependence
   const auto& m = o.loss_model;
-  double T = losses.belt_temperature, change = std::nan("");
-  int it = 0;
-  while (it < m.max_temperature_iterations) {
-    ++it;
-    const double Tn = detail::steady_mean_temperature(c, lay, o, losses, loads, mesh);
-    change = std::abs(Tn - T);
-    T = Tn;
+  // g(T): the steady mean belt temperature under the losses at T.
+  auto g = [&](double T) {
     losses = reevaluate_losses(c, lay, losses, m, T);
     loads = detail::compute_loads(c, lay, o, losses, mesh);
-    if (change <= m.temperature_tolerance) break;
-  }
+    return detail::steady_mean_temperature(c, lay, o, losses, loads, mesh);
+  };
+  int it = 0;
+  double change = std::nan("");
+  const double T0 = std::isfinite(losses.belt_temperature) ? losses.belt_temperature : c.drive.ambient.temperature;
+  temperature_fixed_point(g, T0, m.temperature_tolerance, m.max_temperature_iterations, &it, &change);
   losses.temperature_iterations = it;
   losses.temperature_change = change;
   if (!(change <= m.temperature_tolerance))
     throw SolverError("the loss-temperature fixed point did not converge in " + std::to_string(it) +
-                          " iterations (last change " + std::to_string(change) + " K)",
+                          " steady thermal solves (last |T_steady - T| " + std::to_string(change) + " K)",
                       0.0, "more settings.loss_model.max_temperature_iterations");
 }
 
@@ -326,7 +360,7 @@ std::vector<std::string> summary_header(const CaseTable& table) {
   h.push_back("P_ext_total_W");
   h.push_back("P_int_W");
   for (const auto& n : pulley_names(table))
-    for (const char* m : {"creep", "seating", "flank"}) h.push_back("P_ext_" + n + "_" + m + "_W");
+    for (const char* m : {"creep", "seating", "flank", "distortion"}) h.push_back("P_ext_" + n + "_" + m + "_W");
   for (const char* k : {"P_int_bending_W", "P_int_tension_W", "T_loss_C", "loss_temperature_iterations",
                         "loss_temperature_change_K"})
     h.push_back(k);
@@ -370,7 +404,8 @@ std::vector<std::pair<std::string, SummaryValue>> summary_values(const CaseTable
       const losses::WrapLosses* w = nullptr;
       for (std::size_t i = 0; i < r.losses.mechanisms.size() && i < r.losses.pulley_names.size(); ++i)
         if (r.losses.pulley_names[i] == n) w = &r.losses.mechanisms[i];
-      for (double v : {w ? w->creep : std::nan(""), w ? w->seating : std::nan(""), w ? w->flank : std::nan("")})
+      for (double v : {w ? w->creep : std::nan(""), w ? w->seating : std::nan(""), w ? w->flank : std::nan(""),
+                       w ? w->distortion : std::nan("")})
         row.push_back(value(v));
     }
     row.push_back(value(r.losses.bending_hysteresis));
@@ -466,6 +501,7 @@ void write_case_files(const std::string& cdir, const CaseRecord& r) {
       lt.add_row({ls.source, "external", name, "creep_radial", io::number(w.creep_radial), "1"});
       lt.add_row({ls.source, "external", name, "seating", io::number(w.seating), "1"});
       lt.add_row({ls.source, "external", name, "flank", io::number(w.flank), "1"});
+      lt.add_row({ls.source, "external", name, "distortion", io::number(w.distortion), "1"});
     }
     if (i < ls.friction.size()) lt.add_row({ls.source, "external", name, "chain_friction", io::number(ls.friction[i]), "1"});
     if (i < ls.contact_damping.size())

@@ -19,10 +19,16 @@ const std::vector<FieldDescriptor<LossModelOptions>>& loss_model_option_fields()
       quantity_field<O>("flank_slip_coefficient", &O::flank_slip_coefficient, "1", closed(0, 1),
                         "flank micro-slip coefficient c_f = mu chi_1 (friction x ramp fraction in contact)"),
       quantity_field<O>("flank_height", &O::flank_height, "m", closed(0, 0.05), "flank contact height h_c"),
+      quantity_field<O>("distortion_coefficient", &O::distortion_coefficient, "1", closed(0, 5),
+                        "section-distortion coefficient c_d: flank friction work c_d mu_s EI/(r^2 sin(beta/2)) per "
+                        "belt length and wrap (entry + exit)"),
       quantity_field<O>("loss_factor", &O::loss_factor, "1", closed(0, 2),
                         "rubber loss factor tan(delta) at reference_frequency and reference_temperature"),
       quantity_field<O>("loss_factor_exponent", &O::loss_factor_exponent, "1", closed(0, 1),
                         "frequency exponent n of tan(delta) ~ f^n"),
+      quantity_field<O>("temperature_exponent", &O::temperature_exponent, "1", closed(0, 1),
+                        "exponent n_T of the WLF shift factor in tan(delta) ~ a_T^n_T (n_T = loss_factor_exponent: "
+                        "strict time-temperature superposition)"),
       quantity_field<O>("reference_frequency", &O::reference_frequency, "Hz", left_open(0, 1e4),
                         "frequency f_ref of the reference loss factor"),
       quantity_field<O>("reference_temperature", &O::reference_temperature, "K", closed(200, 500),
@@ -49,8 +55,8 @@ double shift_factor(double temperature, const LossModelOptions& o) {
 
 double loss_factor(double frequency, double temperature, const LossModelOptions& o) {
   if (o.loss_factor == 0.0) return 0.0;
-  const double reduced = shift_factor(temperature, o) * frequency / o.reference_frequency;
-  return o.loss_factor * std::pow(reduced, o.loss_factor_exponent);
+  return o.loss_factor * std::pow(frequency / o.reference_frequency, o.loss_factor_exponent) *
+         std::pow(shift_factor(temperature, o), o.temperature_exponent);
 }
 
 namespace {
@@ -76,6 +82,14 @@ WrapLosses wrap_losses(const WrapState& w, const LossState& s, const LossModelOp
     const double lambda = std::pow(4.0 * s.bending_stiffness * g, 0.25);
     r.flank = o.flank_slip_coefficient * V * lambda * o.flank_height * (Ti + To) /
               (8.0 * r2 * std::sin(0.5 * w.groove_angle));
+    // Section distortion: as the curvature builds up to 1/r at entry (and
+    // relaxes at exit) the compression zone bulges into the flanks and the
+    // belt's wedge angle changes; the flanks slide against the groove under
+    // the pressure of that distortion, which scales with the bending
+    // strain energy EI/(2r²) per length, not with the tension. Friction
+    // work per belt length and wrap c_d μ_s EI / (r² sin(β/2)).
+    r.distortion = o.distortion_coefficient * o.seating_friction * V * s.bending_stiffness /
+                   (r2 * std::sin(0.5 * w.groove_angle));
   }
   return r;
 }

@@ -11,9 +11,10 @@ import vbeltcore
 def test_calibrate_table_writes_the_report(data_dir, tmp_path):
     r = vbeltcore.calibrate(data_dir / "table4.yaml", losses="quasi_static", out=tmp_path, plot=False)
     assert [p.key for p in r.parameters] == ["loss_model.loss_factor", "loss_model.loss_factor_exponent",
-                                             "loss_model.wlf_c1", "loss_model.flank_slip_coefficient",
-                                             "loss_model.radial_stiffness"]
-    assert all(s > 0 for s in r.standard_error)
+                                             "loss_model.distortion_coefficient", "loss_model.radial_stiffness"]
+    # Free parameters have a standard error; one the fit leaves on a bound is held fixed there (0).
+    assert all((s == 0) if b else (s > 0) for s, b in zip(r.standard_error, r.at_bound))
+    assert not all(r.at_bound)
     assert r.correlation[0][0] == pytest.approx(1.0)
     rows = list(csv.DictReader(open(tmp_path / "calibration_report.csv")))
     assert [row["case"] for row in rows] == [str(i) for i in range(1, 11)]

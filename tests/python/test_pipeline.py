@@ -216,7 +216,7 @@ cases:
     assert lo.has_breakdown and lo.dynamics.status == vb.SteadyStatus.SETTLED
     assert lo.friction.shape == lo.contact_damping.shape == (2,)
     mech = lo.mechanisms
-    np.testing.assert_allclose([m.creep + m.seating + m.flank for m in mech], lo.external, rtol=1e-12, atol=0)
+    np.testing.assert_allclose([m.creep + m.seating + m.flank + m.distortion for m in mech], lo.external, rtol=1e-12, atol=0)
     np.testing.assert_allclose([m.creep - m.creep_radial for m in mech], lo.friction, rtol=1e-12, atol=1e-15)
     assert lo.bending_hysteresis + lo.tension_hysteresis == pytest.approx(lo.internal, rel=1e-12)
     assert lo.bending_damping > 0 and lo.temperature_iterations >= 1

@@ -14,9 +14,16 @@
 //   r_int,k = w_int (P_int,k(θ) / P_int,k^ref − 1),
 //   r_ext,k = w_ext (P_ext,k(θ) / P_ext,k^ref − 1)            (totals),
 //   r_j,k   = w_pul (P_j,k(θ) − P_j,k^ref) / P_ext,k^ref      (per pulley, w_pul = 0 by default),
-// minimising ½ Σ r². Standard errors and correlations from the covariance at
-// the optimum, C = s² (JᵀJ)⁻¹ with s² = Σ r² / (m − p) (m residuals, p
-// parameters). Leave-one-out: case k predicted from a fit on the other
+// minimising ½ Σ ρ(r²) with the Cauchy loss ρ(r²) = a² ln(1 + r²/a²) of
+// scale a (`robust_scale`, 10 % by default; a = 0: plain least squares,
+// ρ = r²): a residual well beyond a counts less than quadratically, so one
+// reference case that contradicts the others cannot drag the fit (it is
+// still reported and flagged). The fit runs on the transformed residuals
+// r̃ = sign(r) √ρ(r²), whose squares sum to the robust cost. Standard
+// errors and correlations from the covariance at the optimum,
+// C = s² (J̃ᵀJ̃)⁻¹ with s² = Σ r̃² / (m − p) (m residuals, p parameters not
+// on a bound; a parameter the fit leaves on a bound is held fixed there:
+// its row and column of C are 0). Leave-one-out: case k predicted from a fit on the other
 // reference cases only (started from the full fit). Consistency: a case
 // whose leave-one-out residual lies beyond `outlier_threshold` robust
 // standard deviations of the others' is flagged, and reference series that
@@ -95,9 +102,18 @@ struct CalibrationWeights {
   double pulley = 0.0;    ///< w_pul (per pulley, relative to the case's total external)
 };
 
+/// Temperature at which the table predictor evaluates the loss model for
+/// the reference losses.
+enum class LossTemperature {
+  Reference,   ///< the loss model's reference temperature T_ref (reference losses of an isothermal model)
+  FixedPoint,  ///< each case's own loss-temperature fixed point (as run_case)
+};
+
 struct CalibrationOptions {
   std::vector<CalibrationParameter> parameters;
   CalibrationWeights weights;
+  double robust_scale = 0.1;        ///< Cauchy loss scale a of the relative residuals [-] (0: plain least squares)
+  LossTemperature loss_temperature = LossTemperature::Reference;  ///< table predictor only
   bool leave_one_out = true;
   double relative_step = 1e-4;      ///< central-difference step, relative to the parameter scale [-]
   int max_iterations = 100;
@@ -127,12 +143,14 @@ struct CalibrationResult {
   std::vector<std::vector<double>> covariance;    ///< [unit_i unit_j]
   std::vector<std::vector<double>> correlation;   ///< [-]
   std::vector<bool> at_bound;                     ///< value on a bound
-  double cost = 0.0;                              ///< ½ Σ r² at the optimum
+  double cost = 0.0;                              ///< ½ Σ r̃² at the optimum (the robust cost)
   double residual_variance = 0.0;                 ///< s² [-]
   int residuals = 0, dof = 0, iterations = 0;
   bool converged = false;
   std::string solver_report;                      ///< Ceres' brief report of the full fit
   CalibrationWeights weights;
+  double robust_scale = 0.0;                      ///< the fit's Cauchy loss scale (0: plain least squares) [-]
+  LossTemperature loss_temperature = LossTemperature::Reference;  ///< of the table predictor
   std::vector<CaseCalibration> cases;             ///< in the order of the cases given
   std::vector<std::string> consistency;           ///< series-check findings (one line each)
   double fit_seconds = 0.0, loo_seconds = 0.0, prepare_seconds = 0.0;  ///< wall times [s]
@@ -170,9 +188,11 @@ std::vector<CalibrationCase> calibration_cases(const CaseTable& table);
 /// losses for the settings `keys` set to θ on top of `base`. Source
 /// quasi_static: the quasi-static belt theory with the hysteresis keys of
 /// settings.dynamics. Progress: (case id, seconds) as each case is prepared.
+/// `temperature`: the belt temperature the loss model is evaluated at.
 std::unique_ptr<LossPredictor> make_table_predictor(const CaseTable& table, const PipelineOptions& base,
                                                     const std::vector<std::string>& keys, int jobs = 1,
-                                                    const std::function<void(const std::string&, double)>& progress = {});
+                                                    const std::function<void(const std::string&, double)>& progress = {},
+                                                    LossTemperature temperature = LossTemperature::Reference);
 
 /// Calibrate the table's reference cases (those with `losses:`) with the
 /// loss source of `base` (make_table_predictor): fills each parameter's unit

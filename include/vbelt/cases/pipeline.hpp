@@ -80,7 +80,7 @@ struct CaseInputs {
 /// (losses/loss_model.hpp, docs/model/losses.md) evaluated on the solved
 /// running state `state`: external per pulley = creep (the mechanics'
 /// creep-arc friction + the radial-compliance term) + seating + flank
-/// micro-slip; internal = bending + tension hysteresis at the belt
+/// micro-slip + section distortion; internal = bending + tension hysteresis at the belt
 /// temperature of the loss ↔ temperature fixed point. The mechanics' own
 /// dissipation (contact dampers, axial and bending dampers, the chain's
 /// cycle-counted hysteresis estimate) is reported but is no heat source.

@@ -18,11 +18,17 @@
 //   seating  P = μ_s g V (T'_in² + T'_out²) / (r_j² sin β_j)        (V-groove)
 //   flank    P = c_f V λ h_c (T'_in + T'_out) / (8 r_j² sin(β_j/2)),
 //            λ = (4 EI g)^(1/4)                                    (V-groove)
+//   distortion P = c_d μ_s V EI / (r_j² sin(β_j/2))                (V-groove)
+//            (flank friction of the section's distortion in bending at entry
+//            and exit: independent of the tension)
 // Internal (bending and tension hysteresis, tanδ convention):
 //   P_bend = Σ_cycles (π/4) tanδ(f_c, T) EI V Δκ_c²,
 //   P_tens = (π/8) tanδ(f, T) V Σ_j ΔT_j² / EA,
-//   tanδ(f, T) = tanδ_ref (a_T f / f_ref)^n,
-//   log10 a_T = −C1 (T − T_ref) / (C2 + T − T_ref)   (WLF).
+//   tanδ(f, T) = tanδ_ref (f / f_ref)^n a_T^(n_T),
+//   log10 a_T = −C1 (T − T_ref) / (C2 + T − T_ref)   (WLF);
+//   n_T = n is strict time–temperature superposition; n_T is kept apart
+//   because a fitted n also carries the viscous (non-shifting) part of a
+//   reference's speed dependence.
 // Units: SI (temperatures in K).
 #pragma once
 
@@ -40,8 +46,10 @@ struct LossModelOptions {
   double seating_friction = 0.3;          ///< μ_s, flank friction of the radial sliding [-]
   double flank_slip_coefficient = 0.15;   ///< c_f = μ χ₁, friction × bending-ramp fraction in contact [-]
   double flank_height = 9e-3;             ///< h_c, flank contact height [m]
+  double distortion_coefficient = 0.3;    ///< c_d, section-distortion flank friction per entry + exit [-]
   double loss_factor = 0.4;               ///< tanδ_ref at f_ref and T_ref [-]
   double loss_factor_exponent = 0.1;      ///< n in tanδ ∝ f^n [-]
+  double temperature_exponent = 0.1;      ///< n_T in tanδ ∝ a_T^(n_T) [-]
   double reference_frequency = 10.0;      ///< f_ref [Hz]
   double reference_temperature = 313.15;  ///< T_ref of tanδ_ref [K]
   double wlf_c1 = 6.84;                   ///< WLF C1 at T_ref [-]
@@ -89,7 +97,8 @@ struct WrapLosses {
   double creep_radial = 0.0;     ///< of which the radial-compliance term
   double seating = 0.0;          ///< radial sliding at seating/unseating
   double flank = 0.0;            ///< tangential flank micro-slip at entry and exit
-  double total() const { return creep + seating + flank; }
+  double distortion = 0.0;       ///< flank friction of the section's bending distortion at entry and exit
+  double total() const { return creep + seating + flank + distortion; }
 };
 
 /// One bending cycle the belt runs per revolution.

@@ -25,8 +25,9 @@ struct PreparedCase {
   double c_int = 0.0;
   std::vector<double> c_ext;
   /// Losses of the loss model for `o` at its own loss-temperature fixed
-  /// point (from T_start [K]); `T` gets the temperature.
-  LossResult at_fixed_point(const Case& c, const PipelineOptions& o, double T_start, double* T = nullptr) const;
+  /// point (temperature_fixed_point on the affine map, to 1e-7 K); `T`
+  /// gets the temperature [K].
+  LossResult at_fixed_point(const Case& c, const PipelineOptions& o, double* T = nullptr) const;
 };
 PreparedCase prepare_case(const Case& c, const PipelineOptions& base);
 

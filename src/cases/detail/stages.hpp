@@ -4,6 +4,8 @@
 // stages' results as arguments.
 #pragma once
 
+#include <functional>
+
 #include <memory>
 #include <string>
 
@@ -55,9 +57,19 @@ ThermalResult compute_temperature(const Case& c, const LayoutResult& lay, const 
 /// compute_temperature's).
 double steady_mean_temperature(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                                const losses::PowerLosses& power, const LoadResult& loads, const thermal::Mesh& mesh);
-/// The loss ↔ temperature fixed point (docs/model/losses.md): re-evaluates
-/// `losses` and `loads` at the steady mean belt temperature until it changes
-/// by less than settings.loss_model.temperature_tolerance; SolverError if not.
+/// The root of f(T) = g(T) − T for a belt-temperature map g [K] that does
+/// not rise with T (the losses fall as the rubber warms): the root lies
+/// between T_start and g(T_start) (g(g(T₀)) ≤ g(T₀) when g(T₀) > T₀ and
+/// conversely), found by Illinois false position on that bracket
+/// (superlinear, never leaves it; plain iteration T ← g(T) oscillates and
+/// diverges once |g'| > 1). Returns the last T at which g was evaluated;
+/// `evaluations` and `residual` = |g(T) − T| out.
+double temperature_fixed_point(const std::function<double(double)>& g, double T_start, double tolerance,
+                               int max_evaluations, int* evaluations, double* residual);
+/// The loss ↔ temperature fixed point (docs/model/losses.md): `losses` and
+/// `loads` at the belt temperature T whose steady mean belt temperature is
+/// T within settings.loss_model.temperature_tolerance
+/// (temperature_fixed_point); SolverError if not.
 void loss_temperature_fixed_point(const Case& c, const LayoutResult& lay, const PipelineOptions& o,
                                   const thermal::Mesh& mesh, LossResult& losses, LoadResult& loads);
 /// Throws SolverError if settings.settle asks for the steady band and the

@@ -111,7 +111,7 @@ TEST(LossModelPipeline, ExternalIsTheSumOfTheMechanisms) {
   ASSERT_EQ(l.mechanisms.size(), l.external.size());
   for (std::size_t j = 0; j < l.external.size(); ++j) {
     const auto& w = l.mechanisms[j];
-    EXPECT_NEAR(l.external[j], w.creep + w.seating + w.flank, 1e-12 * (1 + l.external[j]));
+    EXPECT_NEAR(l.external[j], w.creep + w.seating + w.flank + w.distortion, 1e-12 * (1 + l.external[j]));
     EXPECT_NEAR(w.creep, l.friction[j] + w.creep_radial, 1e-12 * (1 + w.creep));
   }
 }
@@ -137,4 +137,36 @@ TEST(LossModelPipeline, FixedPointOfASolvedCaseWithOtherParameters) {
   EXPECT_GT(hot.internal, r.losses.internal);
   // Self-consistent: re-evaluated at its own temperature it is itself.
   EXPECT_EQ(cases::reevaluate_losses(c, r.layout, hot, o.loss_model, hot.belt_temperature).internal, hot.internal);
+}
+
+// A strong temperature dependence (strict time-temperature superposition
+// with n = n_T = 0.6 and a doubled loss factor): the map T -> steady mean
+// temperature under the losses at T then has a slope below -1, where the
+// plain iteration T <- g(T) oscillates ever wider; the bracketed iteration
+// converges within the tolerance, and the temperature it returns is the
+// steady temperature of its own losses (checked by one more solve started
+// there: converged at once, same temperature).
+TEST(LossModelPipeline, FixedPointConvergesUnderAStrongTemperatureDependence) {
+  const auto table = io::load_case_table(table4());
+  const auto& c = table.cases.at(5);
+  const auto& r = case6();
+  ASSERT_TRUE(r.ok) << r.error;
+  auto o = r.options;
+  o.loss_model.loss_factor *= 2.0;
+  o.loss_model.loss_factor_exponent = 0.6;
+  o.loss_model.temperature_exponent = 0.6;
+  // The slope of g: the internal loss change per kelvin times the steady
+  // temperature rise per watt, both from the solved case.
+  const double T = r.losses.belt_temperature;
+  const double dP_dT = (cases::reevaluate_losses(c, r.layout, r.losses, o.loss_model, T + 0.5).internal -
+                        cases::reevaluate_losses(c, r.layout, r.losses, o.loss_model, T - 0.5).internal);
+  const double dT_dP = (r.losses.belt_temperature - c.drive.ambient.temperature) /
+                       (r.losses.internal + r.losses.external_total());
+  EXPECT_LT(dP_dT * dT_dP, -1.0) << dP_dT << " W/K, " << dT_dP << " K/W";
+  const auto s = cases::losses_at_steady_temperature(c, r.layout, r.losses, o);
+  EXPECT_LE(s.temperature_change, o.loss_model.temperature_tolerance);
+  EXPECT_LE(s.temperature_iterations, 12);
+  const auto again = cases::losses_at_steady_temperature(c, r.layout, s, o);
+  EXPECT_EQ(again.temperature_iterations, 1);
+  EXPECT_NEAR(again.belt_temperature, s.belt_temperature, o.loss_model.temperature_tolerance);
 }

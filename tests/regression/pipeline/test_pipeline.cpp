@@ -132,7 +132,8 @@ TEST(Pipeline, TwoCaseTableEndToEnd) {
       // Given losses have no mechanisms: the loss model's columns are empty.
       const std::string& h = header[i];
       const bool model_column = h.find("_creep_W") != std::string::npos || h.find("_seating_W") != std::string::npos ||
-                                h.find("_flank_W") != std::string::npos || h == "P_int_bending_W" ||
+                                h.find("_flank_W") != std::string::npos || h.find("_distortion_W") != std::string::npos ||
+                                h == "P_int_bending_W" ||
                                 h == "P_int_tension_W" || h == "T_loss_C" || h == "loss_temperature_change_K";
       if (model_column && r.losses.source == "given") {
         EXPECT_TRUE(row[i].empty()) << h << " = " << row[i];
@@ -275,8 +276,8 @@ TEST(Pipeline, SummaryJsonNumbersAreTheTypedValues) {
     EXPECT_EQ(c.at("tension_N").get<double>(), r.inputs.tension);
     if (r.ok) {
       // All but case, status, life_temperature, error, and for given losses
-      // the loss model's columns (3 per pulley, 2 internal, T_loss, change).
-      const std::size_t model_columns = r.losses.state.empty() ? 3 * r.losses.pulley_names.size() + 4 : 0;
+      // the loss model's columns (4 per pulley, 2 internal, T_loss, change).
+      const std::size_t model_columns = r.losses.state.empty() ? 4 * r.losses.pulley_names.size() + 4 : 0;
       EXPECT_EQ(n_numbers, header.size() - 4 - model_columns) << r.id;
       EXPECT_EQ(c.at("status"), "ok");
       EXPECT_EQ(c.at("T_steady_C").get<double>(), C(r.thermal.T_steady_sensor));

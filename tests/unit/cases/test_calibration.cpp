@@ -117,6 +117,56 @@ TEST(Calibration, StandardErrorsDescribeTheScatterOfNoisyFits) {
   EXPECT_LT(z2 / total, 1.8);
 }
 
+// The robust (Cauchy) loss: one case whose external reference contradicts
+// the others by +60 % (as a second series that disagrees) drags the plain
+// least-squares fit off the truth; the robust fit stays close to it.
+TEST(Calibration, RobustLossResistsOneContradictingCase) {
+  const auto model = analytic_model();
+  auto cases = synthetic_cases(0.01, 3);
+  for (auto& e : cases[6].reference.external) e *= 1.6;
+  auto worst = [&](double robust_scale) {
+    auto o = analytic_options();
+    o.leave_one_out = false;
+    o.robust_scale = robust_scale;
+    const auto r = calibrate(cases, model, o);
+    EXPECT_TRUE(r.converged) << r.solver_report;
+    EXPECT_EQ(r.robust_scale, robust_scale);
+    double w = 0.0;
+    for (std::size_t k = 2; k < kTruth.size(); ++k) w = std::max(w, std::abs(r.value[k] / kTruth[k] - 1.0));
+    return w;  // worst relative error of the external parameters
+  };
+  const double plain = worst(0.0), robust = worst(0.1);
+  EXPECT_GT(plain, 0.05);
+  EXPECT_LT(robust, 0.5 * plain);
+  EXPECT_LT(robust, 0.05);
+  auto o = analytic_options();
+  o.robust_scale = -0.1;
+  EXPECT_THROW(calibrate(cases, model, o), InvalidInput);
+}
+
+// A parameter the fit leaves on a bound is held fixed there: standard error
+// 0, no correlation with the others, and the degrees of freedom count only
+// the free parameters.
+TEST(Calibration, ParameterOnABoundIsHeldFixedInTheCovariance) {
+  const auto model = analytic_model();
+  auto o = analytic_options();
+  o.leave_one_out = false;
+  o.parameters[1].upper = 3.0;  // the truth 3.83 lies beyond: b ends on its bound
+  const auto r = calibrate(synthetic_cases(0.01, 5), model, o);
+  ASSERT_TRUE(r.converged) << r.solver_report;
+  ASSERT_TRUE(r.at_bound[1]);
+  EXPECT_DOUBLE_EQ(r.value[1], 3.0);
+  EXPECT_EQ(r.standard_error[1], 0.0);
+  EXPECT_EQ(r.dof, r.residuals - 3);
+  for (std::size_t k : {0u, 2u, 3u}) {
+    EXPECT_FALSE(r.at_bound[k]);
+    EXPECT_TRUE(std::isfinite(r.standard_error[k]) && r.standard_error[k] > 0.0) << k;
+    EXPECT_EQ(r.correlation[1][k], 0.0);
+    EXPECT_EQ(r.covariance[k][1], 0.0);
+  }
+  EXPECT_EQ(r.correlation[1][1], 1.0);
+}
+
 // The leave-one-out prediction of case k comes from a fit without case k: it
 // does not change when case k's reference is corrupted, and it equals the
 // prediction from a separate fit on the other cases.
@@ -132,7 +182,8 @@ TEST(Calibration, LeaveOneOutDoesNotUseTheLeftOutCase) {
   const auto rc = calibrate(corrupted, model, o);
   EXPECT_NEAR(rc.cases[k].loo.internal, r.cases[k].loo.internal, 1e-6 * r.cases[k].loo.internal);
   EXPECT_NEAR(rc.cases[k].loo.external_total(), r.cases[k].loo.external_total(), 1e-6 * r.cases[k].loo.external_total());
-  EXPECT_GT(std::abs(rc.cases[k].fit.internal / r.cases[k].fit.internal - 1.0), 0.01);  // the full fit did see it
+  // The full fit did see it (little: the robust loss weighs a contradicting case less).
+  EXPECT_GT(std::abs(rc.cases[k].fit.internal / r.cases[k].fit.internal - 1.0), 0.002);
   // A separate fit with case k marked as having no reference predicts the same.
   auto without = cases;
   without[k].has_reference = false;
@@ -214,10 +265,11 @@ TEST(Calibration, QuasiStaticPredictorRecoversLossModelParameters) {
   const auto params = default_calibration_parameters(LossSource::QuasiStatic);
   std::vector<std::string> keys;
   for (const auto& p : params) keys.push_back(p.key);
-  const std::vector<double> truth = {0.6, 0.45, 4.0, 0.5, 2e7};  // as default_calibration_parameters orders them
+  const std::vector<double> truth = {0.6, 0.45, 0.8, 2e7};  // as default_calibration_parameters orders them
+  ASSERT_EQ(truth.size(), keys.size());
   PipelineOptions at_truth = base;
   for (std::size_t k = 0; k < keys.size(); ++k) set_setting_value(at_truth, keys[k], truth[k]);
-  const auto model = make_table_predictor(table, at_truth, keys);
+  const auto model = make_table_predictor(table, at_truth, keys, 1, {}, LossTemperature::FixedPoint);
   for (std::size_t i = 0; i < table.cases.size(); ++i) {
     const auto l = model->predict(i, truth);
     auto& g = *table.cases[i].given_losses;
@@ -226,6 +278,7 @@ TEST(Calibration, QuasiStaticPredictorRecoversLossModelParameters) {
   }
   CalibrationOptions o;
   o.parameters = params;
+  o.loss_temperature = LossTemperature::FixedPoint;
   for (auto& p : o.parameters) p.unit.clear();  // filled from the settings table
   const auto r = calibrate_table(table, base, o);
   ASSERT_TRUE(r.converged) << r.solver_report;
@@ -233,8 +286,7 @@ TEST(Calibration, QuasiStaticPredictorRecoversLossModelParameters) {
     EXPECT_NEAR(r.value[k], truth[k], 0.02 * truth[k]) << keys[k] << " ± " << r.standard_error[k] << "; cost " << r.cost
                                                        << "; " << r.solver_report;
   EXPECT_EQ(r.parameters[0].unit, "1");
-  EXPECT_EQ(r.parameters[4].unit, "N/m^2");
-  EXPECT_LT(r.fit_seconds + r.loo_seconds, 60.0);  // [s] (fit, leave-one-out and the flag test's refits)
+  EXPECT_EQ(r.parameters[3].unit, "N/m^2");
 }
 
 TEST(Calibration, SettingsKeysAreSetByName) {

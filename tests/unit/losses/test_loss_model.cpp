@@ -1,6 +1,7 @@
 // The loss model's sub-models against their closed forms
 // (docs/model/losses.md): creep with and without radial compliance,
-// seating scaling with μ_s and k_r, flank micro-slip scaling, bending
+// seating scaling with μ_s and k_r, flank micro-slip scaling, the section
+// distortion's tension independence and 1/r² law, bending
 // cycles (reverse bending without a straight span), the WLF shift factor.
 #include <gtest/gtest.h>
 
@@ -98,6 +99,36 @@ TEST(LossModel, SeatingScalesWithFrictionAndCompliance) {
   const auto ef = evaluate_losses(flat, o, o.reference_temperature).wraps[0];
   EXPECT_EQ(ef.seating, 0.0);
   EXPECT_EQ(ef.flank, 0.0);
+  EXPECT_EQ(ef.distortion, 0.0);
+}
+
+// Section distortion: c_d μ_s V EI / (r² sin(β/2)), independent of the
+// tensions and the torque, ∝ c_d μ_s, ∝ 1/r² at the same groove, 0 for c_d = 0.
+TEST(LossModel, SectionDistortionIsTensionIndependent) {
+  LossModelOptions o;
+  const auto s = two_pulley(400.0);
+  const auto e = evaluate_losses(s, o, o.reference_temperature);
+  const double r = s.wraps[0].radius;
+  const double P = e.wraps[0].distortion;
+  EXPECT_NEAR(P, o.distortion_coefficient * o.seating_friction * V * EI / (r * r * std::sin(units::deg(17.0))),
+              1e-12 * P);
+  // Other tensions and torque (0 and 900 N difference): the same loss.
+  for (double dT : {0.0, 900.0}) {
+    auto s2 = two_pulley(dT);
+    for (auto& w : s2.wraps) w.tension_in += 300.0, w.tension_out += 300.0;
+    EXPECT_NEAR(evaluate_losses(s2, o, o.reference_temperature).wraps[0].distortion, P, 1e-12 * P) << dT;
+  }
+  // 1/r² at the same groove angle.
+  auto s3 = s;
+  s3.wraps[0].radius = 2.0 * r;
+  EXPECT_NEAR(evaluate_losses(s3, o, o.reference_temperature).wraps[0].distortion, 0.25 * P, 1e-12 * P);
+  LossModelOptions o2 = o;
+  o2.distortion_coefficient *= 3.0;
+  o2.seating_friction *= 0.5;
+  EXPECT_NEAR(evaluate_losses(s, o2, o.reference_temperature).wraps[0].distortion, 1.5 * P, 1e-12 * P);
+  o2.distortion_coefficient = 0.0;
+  EXPECT_EQ(evaluate_losses(s, o2, o.reference_temperature).wraps[0].distortion, 0.0);
+  EXPECT_NEAR(e.wraps[0].total(), e.wraps[0].creep + e.wraps[0].seating + e.wraps[0].flank + P, 1e-12 * P);
 }
 
 // Flank micro-slip: linear in T'_in + T'_out, ∝ c_f h_c, ∝ k_r^(-1/4) through
@@ -132,6 +163,15 @@ TEST(LossModel, ShiftFactorAndLossFactor) {
   EXPECT_GT(loss_factor(10.0, o.reference_temperature - 20.0, o), o.loss_factor);
   EXPECT_NEAR(loss_factor(20.0, o.reference_temperature, o), o.loss_factor * std::pow(2.0, o.loss_factor_exponent),
               1e-12);
+  // tanδ ∝ a_T^(n_T), independent of n; n_T = n is time–temperature superposition.
+  const double aT = shift_factor(T, o);
+  EXPECT_NEAR(loss_factor(10.0, T, o), o.loss_factor * std::pow(aT, o.temperature_exponent), 1e-12);
+  LossModelOptions tts = o;
+  tts.loss_factor_exponent = 0.45;
+  tts.temperature_exponent = 0.45;
+  EXPECT_NEAR(loss_factor(10.0, T, tts), loss_factor(10.0 * aT, tts.reference_temperature, tts), 1e-12);
+  tts.temperature_exponent = 0.0;
+  EXPECT_DOUBLE_EQ(loss_factor(10.0, T, tts), tts.loss_factor);
   o.wlf_c1 = 0.0;
   EXPECT_DOUBLE_EQ(shift_factor(T, o), 1.0);
   LossModelOptions bad;

@@ -2,7 +2,8 @@
 // mechanics they are fed by (docs/model/losses.md). Two V-grooved pulleys,
 // r = 100 mm, 300 rpm, 10 N m, 300 N installed, steady solver at node
 // spacings 4, 2 and 1 mm, per pulley: seating and flank micro-slip (fed
-// by the span tensions) and the internal loss stay within 1 % over the
+// by the span tensions), the section distortion (fed by the belt speed
+// alone) and the internal loss stay within 1 % over the
 // three spacings (measured 0.6 %); creep (the chain's friction + the
 // radial term) converges at first order, the change shrinking more than 2×
 // per halving and below 5 % from 2 to 1 mm (measured 3.1×, 3.8 %: the
@@ -48,6 +49,7 @@ TEST(LossModelConvergence, EveryMechanismConvergesWithNodeSpacing) {
       {"creep", [](const losses::WrapLosses& w) { return w.creep; }},
       {"seating", [](const losses::WrapLosses& w) { return w.seating; }},
       {"flank", [](const losses::WrapLosses& w) { return w.flank; }},
+      {"distortion", [](const losses::WrapLosses& w) { return w.distortion; }},
   };
   for (std::size_t j = 0; j < 2; ++j)
     for (const auto& [name, get] : mechanisms) {
