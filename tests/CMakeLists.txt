@@ -49,6 +49,12 @@ if(VBELT_BUILD_APPS)
     sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols/calibration_report.csv"
     sh $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-plot
     --no-loo -q --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols)
+  add_test(NAME cli/calibrate_bad_loss_temperature COMMAND ${expect} 2 "--loss-temperature: hot not in \\{reference,fixed_point\\}"
+    $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --loss-temperature hot
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_badtemp)
+  add_test(NAME cli/calibrate_bad_robust_scale COMMAND ${expect} 2 "--robust-scale: Value -1 not in range 0[.0-9]* to 10"
+    $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --robust-scale -1
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_badrobust)
   add_test(NAME cli/calibrate_bad_parameter COMMAND ${expect} 2 "--parameter dynamics\\.nope=1:0:2: 'dynamics\\.nope' is not a numeric settings key"
     $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static
     --parameter dynamics.nope=1:0:2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_bad)

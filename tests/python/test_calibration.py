@@ -54,3 +54,13 @@ def test_calibrate_cases_with_a_python_model_recovers_its_parameters():
     assert r.converged
     assert r.value == pytest.approx(list(truth), rel=1e-6)
     assert all(c.loo.internal == pytest.approx(c.reference.internal, rel=1e-6) for c in r.cases)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"robust_scale": -0.1}, "robust_scale must be a number >= 0"),
+    ({"robust_scale": float("nan")}, "robust_scale must be a number >= 0"),
+    ({"loss_temperature": "hot"}, "loss_temperature must be one of"),
+])
+def test_calibrate_refuses_bad_options(data_dir, kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        vbeltcore.calibrate(data_dir / "table4.yaml", losses="quasi_static", leave_one_out=False, **kwargs)
