@@ -18,9 +18,22 @@ struct Ctx {
                           n.Mark().column >= 0 ? n.Mark().column + 1 : 0};
   }
   YAML::Node child(const YAML::Node& parent, const std::string& key) const {
+    if (!parent.IsMap())
+      throw InvalidInput(at(parent), key, "expected a mapping holding '" + key + "', got " + kind(parent));
     YAML::Node c = parent[key];
     if (!c) throw InvalidInput(at(parent), key, "missing key");
     return c;
+  }
+  YAML::Node list(const YAML::Node& parent, const std::string& key) const {
+    YAML::Node c = child(parent, key);
+    if (!c.IsSequence()) throw InvalidInput(at(c), key, "expected a list, got " + kind(c));
+    return c;
+  }
+  static std::string kind(const YAML::Node& n) {
+    if (n.IsScalar()) return "the value '" + n.Scalar() + "'";
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a mapping";
+    return "nothing";
   }
   double num(const YAML::Node& parent, const std::string& key) const {
     YAML::Node c = child(parent, key);
@@ -65,7 +78,7 @@ PaperReference load_paper_reference(const std::string& path) {
   r.belt.pitch_length = r.belt_length;
   const auto cp = c.child(s3, "convection_polynomial");
   r.convection = {c.num(cp, "k1"), c.num(cp, "k2"), c.num(cp, "k3"), c.num(cp, "k4"), c.num(cp, "k5")};
-  for (const auto& n : c.child(root, "cases")) {
+  for (const auto& n : c.list(root, "cases")) {
     PaperCase pc;
     pc.id = static_cast<int>(c.num(n, "case"));
     pc.driving_speed = units::rpm(c.num(n, "speed_rpm"));
@@ -75,7 +88,7 @@ PaperReference load_paper_reference(const std::string& path) {
     pc.losses.source = "paper Tables V/VI (" + path + ")";
     r.cases.push_back(pc);
   }
-  for (const auto& n : c.child(root, "table_VIII")) {
+  for (const auto& n : c.list(root, "table_VIII")) {
     r.table_viii.push_back({static_cast<int>(c.num(n, "case")), c.num(n, "Pf_bar_W_m2"), c.num(n, "Ph_bar_W_m3"),
                             c.num(n, "h_b_W_m2K")});
   }
