@@ -3618,7 +3618,7 @@ class IntegratorOptions:
     @property
     def steady_tolerance(self) -> float:
         """
-        Relative change of cycle averages between revolutions [-]; allowed (0, 1), default 0.005.
+        Largest relative change of the revolution averages between revolutions, met in two consecutive revolutions [-]; allowed (0, 1), default 0.005.
         """
     @steady_tolerance.setter
     def steady_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4230,7 +4230,7 @@ class DynamicsOptions:
     @property
     def steady_tolerance(self) -> float:
         """
-        Relative change of cycle averages between revolutions [-]; allowed (0, 1), default 0.005. Also .integrator.steady_tolerance.
+        Largest relative change of the revolution averages between revolutions, met in two consecutive revolutions [-]; allowed (0, 1), default 0.005. Also .integrator.steady_tolerance.
         """
     @steady_tolerance.setter
     def steady_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:

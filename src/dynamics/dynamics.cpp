@@ -986,9 +986,10 @@ struct Sampler {
   RevolutionSums sums;
   std::vector<Snapshot> marks;  ///< revolution boundaries
   std::vector<CycleAverages> revs;
-  int settled_at = -1;
-  double settle_change = 0.0;
-  double settle_time = 0.0;       ///< simulated time when the criterion was met [s]
+  int settled_at = -1;            ///< first revolution of a run of revolutions meeting the criterion (-1: none)
+  bool settled = false;           ///< the criterion met by two consecutive revolutions
+  double settle_change = 0.0;     ///< the change of revolution settled_at [-]
+  double settle_time = 0.0;       ///< end of the revolution that confirmed the criterion [s]
   std::string worst_change;       ///< the quantity of the last largest change, with its values
   bool finished = false;
   long passages = 0, passages_at_mark = 0;
@@ -1215,13 +1216,23 @@ struct Sampler {
     const int r = static_cast<int>(revs.size());
     rep.revolutions = r;
     if (r >= 2) rep.max_relative_change = change(revs[revs.size() - 1], revs[revs.size() - 2], &worst_change);
-    if (settled_at < 0 && r >= std::max(2, o.integrator.min_revolutions) && rep.max_relative_change < o.integrator.steady_tolerance) {
+    const bool below =
+        r >= std::max(2, o.integrator.min_revolutions) && rep.max_relative_change < o.integrator.steady_tolerance;
+    // Settled when two consecutive revolutions meet the criterion: the
+    // reported one (the second) then meets it too, and a single revolution
+    // that happens to repeat the one before does not end the run.
+    if (settled_at >= 0) {
+      if (below) {
+        settled = finished = true;
+        settle_time = t;
+      } else {
+        settled_at = -1;
+      }
+    } else if (below) {
       settled_at = r;
       settle_change = rep.max_relative_change;
-      settle_time = t;
     }
-    if (settled_at >= 0 && r >= settled_at + 1) finished = true;
-    // settled at the cap: still average over one more revolution
+    // the cap (criterion first met at the cap: one more revolution to confirm it)
     if (r >= o.integrator.max_revolutions && settled_at < 0) finished = true;
   }
 };
@@ -1326,19 +1337,26 @@ std::string settle_message(const Sampler& smp, const SampleGrid& g, bool partial
     msg << "no whole belt revolution after the ramp: " << (smp.passages - smp.passages_at_mark) << " of " << N
         << " node passages at the reference point in " << (smp.last_sample_time - marks.front().t)
         << " s (gross slip or stalled belt?); averages are over that time";
-  } else if (smp.settled_at >= 0) {
+  } else if (smp.settled) {
     rep.status = SteadyStatus::Settled;
-    msg << "settled after " << smp.settled_at << " belt revolutions after the load ramp (which ended at t = "
-        << g.t_ramped << " s), at t = " << smp.settle_time << " s simulated (largest relative change "
-        << smp.settle_change << " < tolerance " << o.integrator.steady_tolerance
-        << "); reported averages are those of revolution " << rep.revolutions << " (change "
-        << rep.max_relative_change << ", largest in " << smp.worst_change << ")";
+    msg << "settled after " << rep.revolutions << " belt revolutions after the load ramp (which ended at t = "
+        << g.t_ramped << " s), at t = " << smp.settle_time << " s (" << rep.time_reached
+        << " s simulated): the largest relative change of the revolution averages was " << smp.settle_change
+        << " in revolution " << smp.settled_at << " and " << rep.max_relative_change << " in revolution "
+        << rep.revolutions << ", both < tolerance " << o.integrator.steady_tolerance
+        << "; reported averages are those of revolution " << rep.revolutions << " (largest change in "
+        << smp.worst_change << ")";
   } else {
     rep.status = SteadyStatus::NotSettled;
-    msg << "not settled in " << rep.revolutions << " belt revolutions after the load ramp (which ended at t = "
-        << g.t_ramped << " s; " << smp.last_sample_time << " s simulated, max_revolutions "
+    msg << "not settled after " << rep.revolutions << " belt revolutions after the load ramp (which ended at t = "
+        << g.t_ramped << " s; t = " << rep.time_reached << " s simulated, max_revolutions "
         << o.integrator.max_revolutions << "): the largest relative change between the last two revolutions, "
-        << rep.max_relative_change << " > tolerance " << o.integrator.steady_tolerance << ", is in "
+        << rep.max_relative_change
+        << (rep.max_relative_change < o.integrator.steady_tolerance
+                ? " < tolerance " + format_number(o.integrator.steady_tolerance) +
+                      " in the last revolution only (two consecutive ones are needed)"
+                : " >= tolerance " + format_number(o.integrator.steady_tolerance))
+        << ", is in "
         << (smp.worst_change.empty() ? std::string("(fewer than two revolutions to compare)") : smp.worst_change)
         << "; averages are those of the last revolution";
   }

@@ -42,7 +42,7 @@ const std::vector<FieldDescriptor<IntegratorOptions>>& integrator_option_fields(
       integer_field<O>("min_revolutions", &O::min_revolutions, at_least(1),
                        "revolutions after the ramp before settling is tested, < max_revolutions"),
       quantity_field<O>("steady_tolerance", &O::steady_tolerance, "1", open(0, 1),
-                        "relative change of cycle averages between revolutions"),
+                        "largest relative change of the revolution averages between revolutions, met in two consecutive revolutions"),
       bool_field<O>("initial_spin", &O::initial_spin, "start with the belt and pulleys at the nominal speeds"),
       bool_field<O>("initial_loaded", &O::initial_loaded, "with initial_spin: start from the loaded running state"),
       bool_field<O>("record_histories", &O::record_histories, "keep the time histories"),

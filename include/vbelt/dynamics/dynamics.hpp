@@ -107,7 +107,10 @@ struct IntegratorOptions {
   double settle_time = 0.05;        ///< time at rest before the ramp starts (contact seating) [s]
   int max_revolutions = 12;         ///< give up (status NotSettled) after this many belt revolutions after the ramp (one more when the criterion is first met at the cap)
   int min_revolutions = 2;          ///< revolutions after the ramp before settling is tested
-  double steady_tolerance = 0.005;  ///< relative change of cycle averages between revolutions [-]
+  /// Largest relative change of the revolution averages between revolutions
+  /// [-] (each quantity against a scale of its kind, no absolute floor);
+  /// settled when two consecutive revolutions meet it.
+  double steady_tolerance = 0.005;
   /// Start with the belt and all pulleys running at the nominal speeds (the
   /// driving speed held from t = 0, only the load torques ramp over
   /// ramp_time). Skips the slow friction spin-up of heavy idlers (the 4LZ-6A
