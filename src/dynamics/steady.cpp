@@ -123,10 +123,21 @@ struct SteadyProblem {
     if (m->has_arm) y[static_cast<std::size_t>(m->itheta())] = z[ith()];
   }
 
+  // y at z and the model's contact candidates for it (update_candidates
+  // only if the positions or the arm angle differ from its last call:
+  // KINSOL evaluates the Jacobian at the iterate whose residual it has)
+  void set_state(const double* z) {
+    to_state(z);
+    const std::vector<double>& cs = m->candidate_state;
+    bool same = cs.size() == static_cast<std::size_t>(2 * N + 1) &&
+                cs[static_cast<std::size_t>(2 * N)] == (m->has_arm ? y[static_cast<std::size_t>(m->itheta())] : 0.0);
+    for (int k = 0; k < 2 * N && same; ++k) same = cs[static_cast<std::size_t>(k)] == y[static_cast<std::size_t>(m->iq(0) + k)];
+    if (!same) m->update_candidates(y.data());
+  }
+
   void residual(const double* z, double* F) {
     ++num_residuals;
-    to_state(z);
-    m->update_candidates(y.data());
+    set_state(z);
     ydot.resize(y.size());  // rhs() fills all of it
     m->rhs(0.0, y.data(), ydot.data());
     const double v = z[iv()], mass = m->node_mass, c2 = v * v / (l0 * l0);
@@ -161,11 +172,11 @@ struct SteadyProblem {
   // linear solver keeps its symbolic analysis for the whole solve.
   std::vector<long long> jz_col_ptr, jz_row_idx;  ///< CSC pattern of ∂F/∂z (nz × nz)
   struct Term {
-    long long slot, model_slot;
+    int slot, model_slot;
     int dyz;  ///< entry of ∂y/∂z
-    double scale;
   };
   std::vector<Term> terms;
+  std::vector<double> jac_scale;  ///< S per model Jacobian slot: the scale of its row (0: not a residual row)
   std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
   std::vector<double> dyz_val;        ///< their values at the current z
   std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
@@ -258,6 +269,12 @@ struct SteadyProblem {
     // column by column (Gustavson's symbolic product): the rows reached
     // through the model columns of ∂y/∂z's entries and the extra terms,
     // then the terms with their slots
+    jac_scale.resize(static_cast<std::size_t>(m->nnz()));
+    for (int c = 0; c < n; ++c)
+      for (long long s = m->col_ptr[static_cast<std::size_t>(c)]; s < m->col_ptr[static_cast<std::size_t>(c) + 1]; ++s) {
+        const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
+        jac_scale[static_cast<std::size_t>(s)] = zrow[yr] >= 0 ? rscale[yr] : 0.0;
+      }
     jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
     jz_row_idx.clear();
     jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
@@ -296,7 +313,8 @@ struct SteadyProblem {
         for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
           const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
           const int r = zrow[yr];
-          if (r >= 0) terms.push_back({pos[static_cast<std::size_t>(r)], s, e, rscale[yr]});
+          if (r >= 0)
+            terms.push_back({static_cast<int>(pos[static_cast<std::size_t>(r)]), static_cast<int>(s), e});
         }
       }
       for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
@@ -310,15 +328,15 @@ struct SteadyProblem {
   void jacobian(const double* z, double* values) {
     ++num_jacobians;
     if (jz_col_ptr.empty()) build_jacobian_map();
-    to_state(z);
-    m->update_candidates(y.data());
+    set_state(z);
     jac.resize(static_cast<std::size_t>(m->nnz()));  // jacobian() fills all of it
     m->jacobian(0.0, y.data(), jac.data());
     std::size_t e = 0;
     for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
+    for (std::size_t s = 0; s < jac.size(); ++s) jac[s] *= jac_scale[s];  // S ∂ẏ/∂y
     std::fill(values, values + jz_nnz(), 0.0);
     for (const Term& t : terms)
-      values[t.slot] += t.scale * jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
+      values[t.slot] += jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
     std::size_t k = 0;
     for_each_extra(z, [&](int, int, double val) { values[extra_slot[k++]] += val; });
   }
@@ -432,6 +450,13 @@ struct LevelSolver {
   std::string failure;  ///< what the last failed attempt reported
   int last_flag = 0;    ///< KINSol's flag of the last attempt
   static constexpr double fnorm_tol = 1e-9;
+  // The slip refinement's solve (refine_slips) only yields slips. From its
+  // interpolated start Newton converges quadratically (scaled residual
+  // 4 → 0.8 → 0.07 → 2e-3 → 3e-6 → round-off, 5e-9, on case 7), so
+  // stopping at 1e-5 leaves the slips within ~1e-5 of their value at the
+  // round-off floor (6e-6 relative there) for one iteration less.
+  static constexpr double fine_fnorm_tol = 1e-5;
+  double tol = fnorm_tol;  ///< scaled-residual tolerance of the Newton solves (see refine_slips)
   static constexpr double klu_pivot_tolerance = 1e-6;
   static constexpr double ptc_step_reduction = 1e-2;
   static constexpr long newton_chunk = 20;
@@ -448,6 +473,10 @@ struct LevelSolver {
     if (P.jz_col_ptr.empty()) P.build_jacobian_map();
     J.reset(SUNSparseMatrix(P.nz, P.nz, P.jz_nnz(), CSC_MAT, *ctx));
     if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
+    // KINSOL zeroes the matrix before every Jacobian evaluation; the
+    // Jacobian callback writes the whole pattern and every value, so the
+    // zeroing (~5 % of a solve) is skipped
+    J->ops->zero = [](SUNMatrix) { return 0; };
     LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
     if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
     // KLU's default partial-pivoting threshold (1e-3) leaves the diagonal
@@ -511,7 +540,7 @@ struct LevelSolver {
   // scaled residual tol; on success L.z is the solution, else failure says
   // why (and with keep_last L.z is the last iterate if the iteration limit
   // stopped it).
-  bool attempt(long iters, double tol = fnorm_tol, bool keep_last = false) {
+  bool attempt(long iters, bool keep_last = false) {
     std::vector<double>& z = L.z;
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
     sun::KinsolPtr kin(KINCreate(*ctx));
@@ -541,7 +570,7 @@ struct LevelSolver {
     // iteration cap stops it, has converged (round-off floor; solve_steady
     // polishes the latter, see newton())
     if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) &&
-                      fnorm < 100.0 * tol)) {
+                      fnorm < std::max(tol, 100.0 * fnorm_tol))) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
@@ -569,7 +598,7 @@ struct LevelSolver {
     long used = 0;
     while (used < budget) {
       const long before = L.iterations;
-      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), fnorm_tol, true)) return true;
+      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), true)) return true;
       used += L.iterations - before;
       if (L.iterations == before || !(last_fnorm < 0.5 * prev)) break;
       prev = last_fnorm;
@@ -1037,6 +1066,7 @@ std::vector<double> level_slips(const Level& Lv) {
     // cases; a budget of 200 keeps a failing one cheap
     const long budget = std::min(options.steady.max_iterations, 200);
     LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
+    solver.tol = LevelSolver::fine_fnorm_tol;
     solver.set_ptc_scale();
     bool ok = solver.newton(budget);
     if (!ok && warm) {  // back to the interpolated start

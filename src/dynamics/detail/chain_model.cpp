@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "dual.hpp"
@@ -95,6 +96,11 @@ S contact_power(const S& x, double e) {
 }
 constexpr int kContactInputs = 15;
 constexpr int kContactOutputs = 8;
+// Slots of a contact block outside its node rows × node columns (which
+// are those of the bending block of the same node): rows 0..5 × inputs
+// 12..14, then rows 6, 7 × inputs 0..14.
+constexpr int kContactExtraSlots = 6 * 3 + 2 * kContactInputs;
+constexpr int contact_extra_slot(int r, int k) { return r < 6 ? 3 * r + (k - 12) : 18 + (r - 6) * kContactInputs + k; }
 struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
   double normal = 0.0, tangential = 0.0, slip = 0.0;  ///< F_N, F_t along t, v_t
@@ -391,18 +397,20 @@ void ChainModel::finalize() {
     col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
   }
 
+  if (nnz() > std::numeric_limits<int>::max())
+    throw std::length_error("belt-chain Jacobian pattern beyond 2^31 entries: too many nodes");
   // slot tables of the element blocks (same orderings as in jacobian())
   const int nn = num_nodes;
   axial_slots_.assign(static_cast<std::size_t>(nn) * 32, -1);
   bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
-  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactOutputs * kContactInputs, -1);
+  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactExtraSlots, -1);
   for (int i = 0; i < nn; ++i) {
     const int b = (i + 1 == nn) ? 0 : i + 1;
     const int acols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
     const int arows[4] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1};
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 8; ++k)
-        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = slot(arows[r], acols[k]);
+        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = static_cast<int>(slot(arows[r], acols[k]));
     // q and u of the three nodes (i−1, i, i+1): the columns of the bending
     // element of node i and the first 12 inputs of its contact piece
     int idx[3];
@@ -417,7 +425,9 @@ void ChainModel::finalize() {
       }
     for (int r = 0; r < 6; ++r)
       for (int k = 0; k < 12; ++k)
-        bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)] = slot(crows[r], ccols[k]);
+        bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)] = static_cast<int>(slot(crows[r], ccols[k]));
+    // the contact block's node rows × node columns are the bending block;
+    // only its pulley and arm rows and columns have slots of their own
     for (std::size_t j = 0; j < pulleys.size(); ++j) {
       const auto& p = pulleys[j];
       ccols[12] = p.state;
@@ -425,13 +435,12 @@ void ChainModel::finalize() {
       ccols[14] = p.on_arm ? itheta_dot() : -1;
       crows[6] = p.state;
       crows[7] = p.on_arm ? itheta_dot() : -1;
-      const std::size_t base = (j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs * kContactInputs;
+      int* sl = &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
       for (int r = 0; r < kContactOutputs; ++r)
-        for (int k = 0; k < kContactInputs; ++k)
-          if (crows[r] >= 0 && ccols[k] >= 0)
-            contact_slots_[base + static_cast<std::size_t>(r * kContactInputs + k)] =
-                r < 6 && k < 12 ? bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)]  // the same block
-                                : slot(crows[r], ccols[k]);
+        for (int k = 0; k < kContactInputs; ++k) {
+          if (r < 6 && k < 12) continue;
+          if (crows[r] >= 0 && ccols[k] >= 0) sl[contact_extra_slot(r, k)] = static_cast<int>(slot(crows[r], ccols[k]));
+        }
     }
   }
 }
@@ -586,7 +595,7 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     }
     D8 fa[2], fb[2];
     axial<D8>(*this, qa, qb, ua, ub, fa, fb, nullptr);
-    const long long* sl = &axial_slots_[static_cast<std::size_t>(i) * 32];
+    const int* sl = &axial_slots_[static_cast<std::size_t>(i) * 32];
     for (int r = 0; r < 2; ++r)
       for (int k = 0; k < 8; ++k) {
         values[sl[r * 8 + k]] += fa[r].d[static_cast<std::size_t>(k)] * inv_m;
@@ -607,7 +616,7 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     const D12* u[3] = {uv[0], uv[1], uv[2]};
     D12* f[3] = {fv[0], fv[1], fv[2]};
     bending<D12>(*this, q, u, f, nullptr);
-    const long long* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
+    const int* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int a = 0; a < 3; ++a)
       for (int r = 0; r < 2; ++r)
         for (int k = 0; k < 12; ++k)
@@ -664,12 +673,12 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         }
       }
       if (!any) continue;
-      const long long* sl =
-          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
-                          kContactInputs];
+      const int* bsl = &bending_slots_[static_cast<std::size_t>(i) * 72];
+      const int* esl =
+          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
       for (int r = 0; r < kContactOutputs; ++r)
         for (int k = 0; k < kContactInputs; ++k) {
-          const long long sk = sl[r * kContactInputs + k];
+          const int sk = r < 6 && k < 12 ? bsl[r * 12 + k] : esl[contact_extra_slot(r, k)];
           if (sk >= 0 && block[r][k] != 0.0) values[sk] += block[r][k] * scale[r];
         }
     }

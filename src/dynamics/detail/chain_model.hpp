@@ -156,8 +156,11 @@ class ChainModel {
   long long slot(int row, int col) const;
   // Positions in the CSC values of every element's Jacobian block, found
   // once in finalize() (−1: no entry): axial [i][4 rows][8 cols], bending
-  // [i][6 rows][12 cols], contact [pulley][piece][8 rows][15 cols].
-  std::vector<long long> axial_slots_, bending_slots_, contact_slots_;
+  // [i][6 rows][12 cols], contact [pulley][piece][the 48 entries outside
+  // the node rows × node columns, which are the bending block's]. (int:
+  // half the memory of long long, and the pattern of a chain stays far
+  // below 2^31 entries.)
+  std::vector<int> axial_slots_, bending_slots_, contact_slots_;
 };
 
 }  // namespace vbelt::dynamics::detail
