@@ -420,33 +420,57 @@ struct Placement {
   // point beyond the previous one whose distance to it is the local chord:
   // the root of |x(s) − x0| − l_c(s) on (s0, s0 + 2l], bracketed first
   // tightly around the free-span estimate s0 + l_c(s0).
+  // (The root find ends on an evaluation at the root, whose node is the
+  // next one's start: it is kept, not evaluated again; the wide bracket's
+  // end is only evaluated where the tight one fails.)
   double march(double l) {
+    if (l == marched_chord) return marched_gap;
     arc[0] = 0.5 * guess;
+    double s_last = std::numeric_limits<double>::quiet_NaN();
+    NodeAt n_last{};
     for (int i = 1; i <= N; ++i) {
       const double s0 = arc[static_cast<std::size_t>(i) - 1];
-      const NodeAt n0 = node_at(s0, l);
+      const NodeAt n0 = s0 == s_last ? n_last : node_at(s0, l);
       const Vec2 x0 = n0.position;
       auto gap = [&](double s) {
         const NodeAt nd = node_at(s, l);
+        s_last = s;
+        n_last = nd;
         return norm(nd.position - x0) - nd.chord;
       };
-      double lo = s0, hi = s0 + 2.0 * l, flo = -n0.chord, fhi = gap(hi);
       const double est = s0 + n0.chord, d = 0.02 * l;
       const double fa = gap(est - d), fb = gap(est + d);
+      double lo = s0, hi = s0 + 2.0 * l, flo = -n0.chord, fhi = 0.0;
       if (fa < 0 && fb > 0) {
         lo = est - d;
         flo = fa;
         hi = est + d;
         fhi = fb;
+      } else {
+        fhi = gap(hi);
       }
       arc[static_cast<std::size_t>(i)] = illinois(gap, lo, hi, flo, fhi, 1e-14 * l);
     }
-    return arc[static_cast<std::size_t>(N)] - arc[0] - L;
+    marched_chord = l;
+    marched_gap = arc[static_cast<std::size_t>(N)] - arc[0] - L;
+    return marched_gap;
   }
+  double marched_chord = std::numeric_limits<double>::quiet_NaN();  ///< chord of the last march (arc holds its nodes)
+  double marched_gap = 0.0;                                         ///< and its gap
   // the chord that closes the loop, the node positions and path points
   void place() {
-    const double lo_l = 0.8 * guess, hi_l = 1.05 * guess;
-    chord = illinois([&](double l) { return march(l); }, lo_l, hi_l, march(lo_l), march(hi_l), 1e-10 * guess);
+    // the chord is a little shorter than L/N (the polygon cuts the wraps'
+    // arcs by ~φ²/24): a tight bracket first, which the first regula-falsi
+    // step already nearly closes, else the wide one
+    double lo_l = 0.99 * guess, hi_l = 1.001 * guess;
+    double f_lo = march(lo_l), f_hi = march(hi_l);
+    if (!(f_lo < 0 && f_hi > 0)) {
+      lo_l = 0.8 * guess;
+      hi_l = 1.05 * guess;
+      f_lo = march(lo_l);
+      f_hi = march(hi_l);
+    }
+    chord = illinois([&](double l) { return march(l); }, lo_l, hi_l, f_lo, f_hi, 1e-10 * guess);
     const double gap = march(chord);
     pos.resize(static_cast<std::size_t>(N));
     for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;

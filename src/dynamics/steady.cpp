@@ -108,19 +108,20 @@ struct SteadyProblem {
   double inv_dtau = 0.0;
   std::vector<double> zk, dscale;
 
-  void to_state(const double* z) {
+  void to_state(const double* z) { state_at(z, y); }
+  void state_at(const double* z, std::vector<double>& out) const {
     const int n = m->size();
-    y.assign(static_cast<std::size_t>(n), 0.0);
+    out.assign(static_cast<std::size_t>(n), 0.0);
     const double v = z[iv()];
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        y[static_cast<std::size_t>(m->iq(i) + c)] = z[2 * i + c];
-        y[static_cast<std::size_t>(m->iu(i) + c)] = v * (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0);
+        out[static_cast<std::size_t>(m->iq(i) + c)] = z[2 * i + c];
+        out[static_cast<std::size_t>(m->iu(i) + c)] = v * (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0);
       }
     }
-    for (int k = 0; k < nf; ++k) y[static_cast<std::size_t>(4 * N + k)] = z[iw(k)];
-    if (m->has_arm) y[static_cast<std::size_t>(m->itheta())] = z[ith()];
+    for (int k = 0; k < nf; ++k) out[static_cast<std::size_t>(4 * N + k)] = z[iw(k)];
+    if (m->has_arm) out[static_cast<std::size_t>(m->itheta())] = z[ith()];
   }
 
   // y at z and the model's contact candidates for it (update_candidates
@@ -594,12 +595,13 @@ struct LevelSolver {
   // start.
   bool newton(long budget) {
     const std::vector<double> start = L.z;
-    double prev = scaled_norm(L.z);
+    double prev = -1.0;  // the start's scaled residual, once a first attempt has failed
     long used = 0;
     while (used < budget) {
       const long before = L.iterations;
       if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), true)) return true;
       used += L.iterations - before;
+      if (prev < 0.0) prev = scaled_norm(start);
       if (L.iterations == before || !(last_fnorm < 0.5 * prev)) break;
       prev = last_fnorm;
     }
@@ -1011,6 +1013,40 @@ std::vector<double> level_slips(const Level& Lv) {
   return slip;
 }
 
+// Start of the refinement solve, on the wraps. There the coarse chain's
+// nodes are the vertices of its seated polygon, at ρ/cos(φ_c/2) from the
+// pulley centre (φ = 2 atan(l/(2ρ)) the angular pitch), and so are the
+// nodes interpolated between them; the fine polygon's vertices sit at
+// ρ/cos(φ_f/2), lower by ρ (φ_c² − φ_f²)/8 (~15 µm on the 4LZ-6A at 3 mm
+// and 2 mm, more than the contact deflection). Every interpolated node of
+// z (fine chain, nf nodes, rest length lf) between two coarse nodes in
+// contact with the same pulley is moved to it radially. From there Newton
+// needs one iteration less (case 7: scaled residual 9.9 → 0.2 → 5e-3 →
+// 3e-5, against 4.2 → 0.8 → 0.07 → 2e-3 → 3e-6).
+void seat_on_fine_polygon(const Level& coarse, int nf, double lf, std::vector<double>& z) {
+  const ChainModel& m = coarse.S.model;
+  const int nc = coarse.P.N;
+  std::vector<double> y;
+  coarse.P.state_at(coarse.z.data(), y);
+  std::vector<int> pulley;
+  std::vector<double> normal, friction, slip;
+  m.contact_state(0.0, y.data(), pulley, normal, friction, slip);
+  const double lc = coarse.P.l0;
+  for (int k = 0; k < nf; ++k) {
+    const double t = (k + 0.5) * nc / nf - 0.5;
+    const int i0 = ((static_cast<int>(std::floor(t)) % nc) + nc) % nc, i1 = (i0 + 1) % nc;
+    const int j = pulley[static_cast<std::size_t>(i0)];
+    if (j < 0 || pulley[static_cast<std::size_t>(i1)] != j) continue;
+    const auto& p = m.pulleys[static_cast<std::size_t>(j)];
+    const Vec2 c = m.centre(j, y.data());
+    const double scale = std::cos(std::atan(0.5 * lc / p.radius)) / std::cos(std::atan(0.5 * lf / p.radius));
+    double& x = z[static_cast<std::size_t>(2 * k)];
+    double& yk = z[static_cast<std::size_t>(2 * k + 1)];
+    x = c.x + scale * (x - c.x);
+    yk = c.y + scale * (yk - c.y);
+  }
+}
+
 // Slip refinement. The slips converge slowly with the node spacing h:
 // the fixed mesh's material velocity, the central difference
 // v (q_{i+1} − q_{i−1})/(2 l0), sees a wrap of radius R at sin φ/φ of its
@@ -1055,6 +1091,7 @@ std::vector<double> level_slips(const Level& Lv) {
             p1 + 0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
       }
     }
+    seat_on_fine_polygon(coarse, Nf, fine->P.l0, fine->z);
     fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
     for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
     if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];

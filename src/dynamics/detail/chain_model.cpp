@@ -342,104 +342,145 @@ void ChainModel::finalize() {
     if (static_cast<int>(j) != driving) pulleys[j].state = 4 * num_nodes + num_free++;
   candidates.assign(pulleys.size(), {});
 
-  // Pattern: collect (col, row) pairs per column, then sort.
+  // Pattern: the (row, col) pairs, generated twice (counted per column,
+  // then stored by column), each column sorted.
   const int n = size();
-  std::vector<std::vector<long long>> cols(static_cast<std::size_t>(n));
-  auto add = [&](int row, int col) { cols[static_cast<std::size_t>(col)].push_back(row); };
-  for (int k = 0; k < n; ++k) add(k, k);
-  for (int i = 0; i < num_nodes; ++i)
-    for (int c = 0; c < 2; ++c) add(iq(i) + c, iu(i) + c);
-  // node–node couplings through axial and bending elements: i with i±1, i±2
-  for (int i = 0; i < num_nodes; ++i)
-    for (int o = -2; o <= 2; ++o) {
-      const int k = wrap(i + o, num_nodes);
-      for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c) {
-          add(iu(i) + r, iq(k) + c);
-          add(iu(i) + r, iu(k) + c);
+  auto for_each_entry = [&](auto&& add) {
+    for (int k = 0; k < n; ++k) add(k, k);
+    for (int i = 0; i < num_nodes; ++i)
+      for (int c = 0; c < 2; ++c) add(iq(i) + c, iu(i) + c);
+    // node–node couplings through axial and bending elements: i with i±1, i±2
+    for (int i = 0; i < num_nodes; ++i)
+      for (int o = -2; o <= 2; ++o) {
+        const int k = wrap(i + o, num_nodes);
+        for (int r = 0; r < 2; ++r)
+          for (int c = 0; c < 2; ++c) {
+            add(iu(i) + r, iq(k) + c);
+            add(iu(i) + r, iu(k) + c);
+          }
+      }
+    // contacts: every node with every pulley
+    for (const auto& p : pulleys) {
+      int ext_cols[3], ext_rows[2], ne = 0, nr = 0;
+      if (p.state >= 0) {
+        ext_cols[ne++] = p.state;
+        ext_rows[nr++] = p.state;
+      }
+      if (p.on_arm) {
+        ext_cols[ne++] = itheta();
+        ext_cols[ne++] = itheta_dot();
+        ext_rows[nr++] = itheta_dot();
+      }
+      for (int i = 0; i < num_nodes; ++i) {
+        const int node_cols[4] = {iq(i), iq(i) + 1, iu(i), iu(i) + 1};
+        const int node_rows[2] = {iu(i), iu(i) + 1};
+        for (int r : node_rows)
+          for (int e = 0; e < ne; ++e) add(r, ext_cols[e]);
+        for (int x = 0; x < nr; ++x) {
+          for (int c : node_cols) add(ext_rows[x], c);
+          for (int e = 0; e < ne; ++e) add(ext_rows[x], ext_cols[e]);
         }
-    }
-  // contacts: every node with every pulley
-  for (const auto& p : pulleys) {
-    std::vector<int> ext_cols;
-    std::vector<int> ext_rows;
-    if (p.state >= 0) {
-      ext_cols.push_back(p.state);
-      ext_rows.push_back(p.state);
-    }
-    if (p.on_arm) {
-      ext_cols.push_back(itheta());
-      ext_cols.push_back(itheta_dot());
-      ext_rows.push_back(itheta_dot());
-    }
-    for (int i = 0; i < num_nodes; ++i) {
-      std::vector<int> node_cols{iq(i), iq(i) + 1, iu(i), iu(i) + 1};
-      std::vector<int> node_rows{iu(i), iu(i) + 1};
-      for (int r : node_rows)
-        for (int c : ext_cols) add(r, c);
-      for (int r : ext_rows) {
-        for (int c : node_cols) add(r, c);
-        for (int c : ext_cols) add(r, c);
       }
     }
-  }
-  if (has_arm) {
-    add(itheta(), itheta_dot());
-    add(itheta_dot(), itheta());
+    if (has_arm) {
+      add(itheta(), itheta_dot());
+      add(itheta_dot(), itheta());
+    }
+  };
+  std::vector<long long> start(static_cast<std::size_t>(n) + 1, 0);
+  for_each_entry([&](int, int col) { ++start[static_cast<std::size_t>(col) + 1]; });
+  for (int c = 0; c < n; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
+  std::vector<long long> entries(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
+  {
+    std::vector<long long> fill(start.begin(), start.end() - 1);
+    for_each_entry([&](int row, int col) { entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
   }
   col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
   row_idx.clear();
+  row_idx.reserve(entries.size());
   for (int c = 0; c < n; ++c) {
-    auto& v = cols[static_cast<std::size_t>(c)];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    row_idx.insert(row_idx.end(), v.begin(), v.end());
+    const auto b = entries.begin() + start[static_cast<std::size_t>(c)];
+    const auto e = entries.begin() + start[static_cast<std::size_t>(c) + 1];
+    std::sort(b, e);
+    row_idx.insert(row_idx.end(), b, std::unique(b, e));
     col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
   }
-
   if (nnz() > std::numeric_limits<int>::max())
     throw std::length_error("belt-chain Jacobian pattern beyond 2^31 entries: too many nodes");
-  // slot tables of the element blocks (same orderings as in jacobian())
+  build_slot_tables();
+}
+
+// The slot tables of the element blocks (same orderings as in jacobian()).
+void ChainModel::build_slot_tables() {
   const int nn = num_nodes;
   axial_slots_.assign(static_cast<std::size_t>(nn) * 32, -1);
   bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
   contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactExtraSlots, -1);
   for (int i = 0; i < nn; ++i) {
-    const int b = (i + 1 == nn) ? 0 : i + 1;
-    const int acols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
-    const int arows[4] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1};
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 8; ++k)
-        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = static_cast<int>(slot(arows[r], acols[k]));
     // q and u of the three nodes (i−1, i, i+1): the columns of the bending
     // element of node i and the first 12 inputs of its contact piece
     int idx[3];
     piece_nodes(*this, i, idx);
-    int ccols[kContactInputs];
-    int crows[kContactOutputs];
+    int ccols[12], crows[6];
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 2; ++c) {
         ccols[2 * a + c] = iq(idx[a]) + c;
         ccols[6 + 2 * a + c] = iu(idx[a]) + c;
         crows[2 * a + c] = iu(idx[a]) + c;
       }
+    int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int r = 0; r < 6; ++r)
-      for (int k = 0; k < 12; ++k)
-        bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)] = static_cast<int>(slot(crows[r], ccols[k]));
-    // the contact block's node rows × node columns are the bending block;
-    // only its pulley and arm rows and columns have slots of their own
-    for (std::size_t j = 0; j < pulleys.size(); ++j) {
-      const auto& p = pulleys[j];
-      ccols[12] = p.state;
-      ccols[13] = p.on_arm ? itheta() : -1;
-      ccols[14] = p.on_arm ? itheta_dot() : -1;
-      crows[6] = p.state;
-      crows[7] = p.on_arm ? itheta_dot() : -1;
+      for (int k = 0; k < 12; ++k) bs[r * 12 + k] = static_cast<int>(slot(crows[r], ccols[k]));
+    // the axial element i (nodes i, i+1; rows u_i, u_{i+1}; columns q_i,
+    // q_{i+1}, u_i, u_{i+1}) is the part of that block at rows 2..5 and
+    // columns 2..5, 8..11
+    static constexpr int axial_col[8] = {2, 3, 4, 5, 8, 9, 10, 11};
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 8; ++k)
+        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = bs[(2 + r) * 12 + axial_col[k]];
+  }
+  // the contact blocks' pulley and arm rows and columns, through the slots
+  // of those rows and columns at every node row and column (each node's is
+  // shared by three pieces)
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const auto& p = pulleys[j];
+    const int ext_cols[3] = {p.state, p.on_arm ? itheta() : -1, p.on_arm ? itheta_dot() : -1};
+    const int ext_rows[2] = {p.state, p.on_arm ? itheta_dot() : -1};
+    const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
+    std::vector<int> at_col(3 * nu, -1), at_row(2 * nc, -1);  // node rows × ext columns, ext rows × node columns
+    int corner[2][3] = {{-1, -1, -1}, {-1, -1, -1}};
+    for (int e = 0; e < 3; ++e) {
+      if (ext_cols[e] < 0) continue;
+      for (std::size_t k = 0; k < nu; ++k)
+        at_col[e * nu + k] = static_cast<int>(slot(iu(0) + static_cast<int>(k), ext_cols[e]));
+    }
+    for (int x = 0; x < 2; ++x) {
+      if (ext_rows[x] < 0) continue;
+      for (std::size_t k = 0; k < nc; ++k) at_row[x * nc + k] = static_cast<int>(slot(ext_rows[x], static_cast<int>(k)));
+      for (int e = 0; e < 3; ++e)
+        if (ext_cols[e] >= 0) corner[x][e] = static_cast<int>(slot(ext_rows[x], ext_cols[e]));
+    }
+    for (int i = 0; i < nn; ++i) {
+      int idx[3];
+      piece_nodes(*this, i, idx);
+      int ccols[12];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          ccols[2 * a + c] = iq(idx[a]) + c;
+          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
+        }
       int* sl = &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
       for (int r = 0; r < kContactOutputs; ++r)
         for (int k = 0; k < kContactInputs; ++k) {
-          if (r < 6 && k < 12) continue;
-          if (crows[r] >= 0 && ccols[k] >= 0) sl[contact_extra_slot(r, k)] = static_cast<int>(slot(crows[r], ccols[k]));
+          if (r < 6 && k < 12) continue;  // the bending block's
+          int v = -1;
+          if (r < 6)  // node row (u of node idx[r / 2]) × ext column k − 12
+            v = at_col[static_cast<std::size_t>(k - 12) * nu + static_cast<std::size_t>(iu(idx[r / 2]) + r % 2 - iu(0))];
+          else if (k < 12)  // ext row × node column
+            v = at_row[static_cast<std::size_t>(r - 6) * nc + static_cast<std::size_t>(ccols[k])];
+          else
+            v = corner[r - 6][k - 12];
+          sl[contact_extra_slot(r, k)] = v;
         }
     }
   }

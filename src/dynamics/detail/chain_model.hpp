@@ -154,6 +154,7 @@ class ChainModel {
 
  private:
   long long slot(int row, int col) const;
+  void build_slot_tables();
   // Positions in the CSC values of every element's Jacobian block, found
   // once in finalize() (−1: no entry): axial [i][4 rows][8 cols], bending
   // [i][6 rows][12 cols], contact [pulley][piece][the 48 entries outside
