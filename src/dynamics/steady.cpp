@@ -452,10 +452,11 @@ struct LevelSolver {
   int last_flag = 0;    ///< KINSol's flag of the last attempt
   static constexpr double fnorm_tol = 1e-9;
   // The slip refinement's solve (refine_slips) only yields slips. From its
-  // interpolated start Newton converges quadratically (scaled residual
-  // 4 → 0.8 → 0.07 → 2e-3 → 3e-6 → round-off, 5e-9, on case 7), so
-  // stopping at 1e-5 leaves the slips within ~1e-5 of their value at the
-  // round-off floor (6e-6 relative there) for one iteration less.
+  // start Newton converges quadratically (scaled residual, l2, on case 7:
+  // 7.7 → 0.2 → 5e-3 → 3e-5, whose max norm meets 1e-5; the round-off
+  // floor, 5e-9, took two iterations more): the slips are then ~5e-8 off
+  // their value at the floor (1e-4 of the smallest), far below the
+  // extrapolation's own error (~1.5 %).
   static constexpr double fine_fnorm_tol = 1e-5;
   double tol = fnorm_tol;  ///< scaled-residual tolerance of the Newton solves (see refine_slips)
   static constexpr double klu_pivot_tolerance = 1e-6;
@@ -1021,7 +1022,7 @@ std::vector<double> level_slips(const Level& Lv) {
 // and 2 mm, more than the contact deflection). Every interpolated node of
 // z (fine chain, nf nodes, rest length lf) between two coarse nodes in
 // contact with the same pulley is moved to it radially. From there Newton
-// needs one iteration less (case 7: scaled residual 9.9 → 0.2 → 5e-3 →
+// needs one iteration less (case 7: scaled residual 7.7 → 0.2 → 5e-3 →
 // 3e-5, against 4.2 → 0.8 → 0.07 → 2e-3 → 3e-6).
 void seat_on_fine_polygon(const Level& coarse, int nf, double lf, std::vector<double>& z) {
   const ChainModel& m = coarse.S.model;
@@ -1099,8 +1100,8 @@ void seat_on_fine_polygon(const Level& coarse, int nf, double lf, std::vector<do
     const std::vector<double> coarse_start = fine->z;
     const bool warm = seed && seed->fine_nodes == Nf && seed->z_fine.size() == fine->z.size();
     if (warm) fine->z = seed->z_fine;
-    // from that start it converges in 5–60 iterations on the Table IV
-    // cases; a budget of 200 keeps a failing one cheap
+    // from that start it converges in 3–10 iterations on the Table IV
+    // cases (to fine_fnorm_tol); a budget of 200 keeps a failing one cheap
     const long budget = std::min(options.steady.max_iterations, 200);
     LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
     solver.tol = LevelSolver::fine_fnorm_tol;

@@ -514,6 +514,21 @@ void ChainModel::update_candidates(const double* y) {
   // wrap arc ± wrap_margin).
   candidate_state.assign(y, y + 2 * num_nodes);
   candidate_state.push_back(has_arm ? y[itheta()] : 0.0);
+  // A piece's points are within its longer chord of its centre node (the
+  // B-spline weights are positive and sum to 1): a node farther than
+  // reach + that chord from a centre has no point within reach (quick
+  // reject, same lists).
+  piece_extent_.resize(static_cast<std::size_t>(num_nodes));
+  for (int i = 0; i < num_nodes; ++i) {
+    int idx[3];
+    piece_nodes(*this, i, idx);
+    double l2 = 0.0;
+    for (int a : {idx[0], idx[2]}) {
+      const double dx = y[iq(a)] - y[iq(i)], dy = y[iq(a) + 1] - y[iq(i) + 1];
+      l2 = std::max(l2, dx * dx + dy * dy);
+    }
+    piece_extent_[static_cast<std::size_t>(i)] = 1.001 * std::sqrt(l2) + 1e-9;
+  }
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     auto& list = candidates[j];
     list.clear();
@@ -522,6 +537,11 @@ void ChainModel::update_candidates(const double* y) {
     const double reach = p.radius + contact_margin;
     const double reach2 = reach * reach;
     for (int i = 0; i < num_nodes; ++i) {
+      {
+        const double far = reach + piece_extent_[static_cast<std::size_t>(i)];
+        const double dx = y[iq(i)] - c.x, dy = y[iq(i) + 1] - c.y;
+        if (dx * dx + dy * dy > far * far) continue;
+      }
       int idx[3];
       piece_nodes(*this, i, idx);
       bool near = false;

@@ -162,6 +162,7 @@ class ChainModel {
   // half the memory of long long, and the pattern of a chain stays far
   // below 2^31 entries.)
   std::vector<int> axial_slots_, bending_slots_, contact_slots_;
+  std::vector<double> piece_extent_;  ///< update_candidates: bound on each piece's points' distance from its centre node [m]
 };
 
 }  // namespace vbelt::dynamics::detail
