@@ -275,6 +275,54 @@ void for_each_contact(const ChainModel& m, std::size_t j, double t, const double
   }
 }
 
+// The Jacobian block of one contact piece (inputs in as gathered, outputs
+// and inputs as in contact(), summed over the contact points; block zero on
+// entry): the law at each point differentiated with K derivatives, in the
+// point's position and material velocity (0..3), ω (4, if om_variable) and
+// θ, θ̇ (5, 6, if K = 7), spread over the three nodes. False if no point
+// touches.
+template <int K>
+bool contact_block(const ChainModel& m, const PulleyModel& p, const double in[kContactInputs], bool om_variable,
+                   double block[kContactOutputs][kContactInputs]) {
+  using DC = Dual<K>;
+  const DC om_d = om_variable ? DC::variable(in[12], 4) : DC(in[12]);
+  DC th_d(in[13]), thd_d(in[14]);
+  if constexpr (K >= 7) {
+    th_d = DC::variable(in[13], 5);
+    thd_d = DC::variable(in[14], 6);
+  }
+  bool any = false;
+  for (const auto& g : m.contact_quadrature) {
+    const double w[3] = {g.w0, g.w1, g.w2};
+    const DC px = DC::variable(w[0] * in[0] + w[1] * in[2] + w[2] * in[4], 0);
+    const DC py = DC::variable(w[0] * in[1] + w[1] * in[3] + w[2] * in[5], 1);
+    const DC bvx = DC::variable(w[0] * in[6] + w[1] * in[8] + w[2] * in[10], 2);
+    const DC bvy = DC::variable(w[0] * in[7] + w[1] * in[9] + w[2] * in[11], 3);
+    DC f[4];
+    if (!contact_at(m, p, px, py, bvx, bvy, om_d, th_d, thd_d, g.weight, f, nullptr)) continue;
+    any = true;
+    // output rows: node a's force w_a f, the torque f[2], the arm moment f[3]
+    for (int r = 0; r < kContactOutputs; ++r) {
+      const DC& fr = r < 6 ? f[r % 2] : f[r - 4];
+      const double wr = r < 6 ? w[r / 2] : 1.0;
+      double* row = block[r];
+      for (int b = 0; b < 3; ++b) {
+        const double wb = wr * w[b];
+        row[2 * b] += wb * fr.d[0];
+        row[2 * b + 1] += wb * fr.d[1];
+        row[6 + 2 * b] += wb * fr.d[2];
+        row[6 + 2 * b + 1] += wb * fr.d[3];
+      }
+      if constexpr (K >= 5) row[12] += wr * fr.d[4];
+      if constexpr (K >= 7) {
+        row[13] += wr * fr.d[5];
+        row[14] += wr * fr.d[6];
+      }
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -688,7 +736,6 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
   // piece's three nodes with the B-spline weights (chain rule of contact()),
   // summed over the points into the piece's block (inputs and outputs as in
   // contact()), then added at its slots
-  using DC = Dual<7>;
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
@@ -698,41 +745,17 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     for (int r = 0; r < 6; ++r) scale[r] = inv_m;
     scale[6] = 1.0 / p.inertia;
     scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
-    const DC om_d = p.state < 0 ? DC(om) : DC::variable(om, 4);
-    const DC th_d = DC::variable(theta, 5), thd_d = DC::variable(theta_dot, 6);
     for (int i : candidates[j]) {
       int idx[3];
       piece_nodes(*this, i, idx);
       double inv[kContactInputs];
       gather(*this, idx, om, theta, theta_dot, y, inv);
       double block[kContactOutputs][kContactInputs] = {};
-      bool any = false;
-      for (const auto& g : contact_quadrature) {
-        const double w[3] = {g.w0, g.w1, g.w2};
-        const DC px = DC::variable(w[0] * inv[0] + w[1] * inv[2] + w[2] * inv[4], 0);
-        const DC py = DC::variable(w[0] * inv[1] + w[1] * inv[3] + w[2] * inv[5], 1);
-        const DC bvx = DC::variable(w[0] * inv[6] + w[1] * inv[8] + w[2] * inv[10], 2);
-        const DC bvy = DC::variable(w[0] * inv[7] + w[1] * inv[9] + w[2] * inv[11], 3);
-        DC f[4];
-        if (!contact_at(*this, p, px, py, bvx, bvy, om_d, th_d, thd_d, g.weight, f, nullptr)) continue;
-        any = true;
-        // output rows: node a's force w_a f, the torque f[2], the arm moment f[3]
-        for (int r = 0; r < kContactOutputs; ++r) {
-          const DC& fr = r < 6 ? f[r % 2] : f[r - 4];
-          const double wr = r < 6 ? w[r / 2] : 1.0;
-          double* row = block[r];
-          for (int b = 0; b < 3; ++b) {
-            const double wb = wr * w[b];
-            row[2 * b] += wb * fr.d[0];
-            row[2 * b + 1] += wb * fr.d[1];
-            row[6 + 2 * b] += wb * fr.d[2];
-            row[6 + 2 * b + 1] += wb * fr.d[3];
-          }
-          row[12] += wr * fr.d[4];
-          row[13] += wr * fr.d[5];
-          row[14] += wr * fr.d[6];
-        }
-      }
+      // derivatives in (p, v, ω, θ, θ̇): those of a pulley's constant ω and
+      // of a fixed pulley's unused θ, θ̇ are zero and left out
+      const bool any = p.on_arm ? contact_block<7>(*this, p, inv, p.state >= 0, block)
+                       : p.state >= 0 ? contact_block<5>(*this, p, inv, true, block)
+                                      : contact_block<4>(*this, p, inv, false, block);
       if (!any) continue;
       const int* bsl = &bending_slots_[static_cast<std::size_t>(i) * 72];
       const int* esl =
