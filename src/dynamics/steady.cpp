@@ -177,7 +177,7 @@ struct SteadyProblem {
     int dyz;  ///< entry of ∂y/∂z
   };
   std::vector<Term> terms;
-  std::vector<double> jac_scale;  ///< S per model Jacobian slot: the scale of its row (0: not a residual row)
+  std::vector<double> row_scale;  ///< S per model state row: node mass, inertia (0: not a residual row)
   std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
   std::vector<double> dyz_val;        ///< their values at the current z
   std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
@@ -270,12 +270,7 @@ struct SteadyProblem {
     // column by column (Gustavson's symbolic product): the rows reached
     // through the model columns of ∂y/∂z's entries and the extra terms,
     // then the terms with their slots
-    jac_scale.resize(static_cast<std::size_t>(m->nnz()));
-    for (int c = 0; c < n; ++c)
-      for (long long s = m->col_ptr[static_cast<std::size_t>(c)]; s < m->col_ptr[static_cast<std::size_t>(c) + 1]; ++s) {
-        const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
-        jac_scale[static_cast<std::size_t>(s)] = zrow[yr] >= 0 ? rscale[yr] : 0.0;
-      }
+    row_scale = rscale;
     jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
     jz_row_idx.clear();
     jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
@@ -334,7 +329,7 @@ struct SteadyProblem {
     m->jacobian(0.0, y.data(), jac.data());
     std::size_t e = 0;
     for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
-    for (std::size_t s = 0; s < jac.size(); ++s) jac[s] *= jac_scale[s];  // S ∂ẏ/∂y
+    for (std::size_t s = 0; s < jac.size(); ++s) jac[s] *= row_scale[static_cast<std::size_t>(m->row_idx[s])];  // S ∂ẏ/∂y
     std::fill(values, values + jz_nnz(), 0.0);
     for (const Term& t : terms)
       values[t.slot] += jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];

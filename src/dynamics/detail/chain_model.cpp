@@ -438,7 +438,7 @@ void ChainModel::finalize() {
   std::vector<long long> start(static_cast<std::size_t>(n) + 1, 0);
   for_each_entry([&](int, int col) { ++start[static_cast<std::size_t>(col) + 1]; });
   for (int c = 0; c < n; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
-  std::vector<long long> entries(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
+  std::vector<int> entries(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
   {
     std::vector<long long> fill(start.begin(), start.end() - 1);
     for_each_entry([&](int row, int col) { entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
