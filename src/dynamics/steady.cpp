@@ -108,25 +108,37 @@ struct SteadyProblem {
   double inv_dtau = 0.0;
   std::vector<double> zk, dscale;
 
-  void to_state(const double* z) {
+  void to_state(const double* z) { state_at(z, y); }
+  void state_at(const double* z, std::vector<double>& out) const {
     const int n = m->size();
-    y.assign(static_cast<std::size_t>(n), 0.0);
+    out.assign(static_cast<std::size_t>(n), 0.0);
     const double v = z[iv()];
     for (int i = 0; i < N; ++i) {
       const int a = (i == 0) ? N - 1 : i - 1, b = (i + 1 == N) ? 0 : i + 1;
       for (int c = 0; c < 2; ++c) {
-        y[static_cast<std::size_t>(m->iq(i) + c)] = z[2 * i + c];
-        y[static_cast<std::size_t>(m->iu(i) + c)] = v * (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0);
+        out[static_cast<std::size_t>(m->iq(i) + c)] = z[2 * i + c];
+        out[static_cast<std::size_t>(m->iu(i) + c)] = v * (z[2 * b + c] - z[2 * a + c]) / (2.0 * l0);
       }
     }
-    for (int k = 0; k < nf; ++k) y[static_cast<std::size_t>(4 * N + k)] = z[iw(k)];
-    if (m->has_arm) y[static_cast<std::size_t>(m->itheta())] = z[ith()];
+    for (int k = 0; k < nf; ++k) out[static_cast<std::size_t>(4 * N + k)] = z[iw(k)];
+    if (m->has_arm) out[static_cast<std::size_t>(m->itheta())] = z[ith()];
+  }
+
+  // y at z and the model's contact candidates for it (update_candidates
+  // only if the positions or the arm angle differ from its last call:
+  // KINSOL evaluates the Jacobian at the iterate whose residual it has)
+  void set_state(const double* z) {
+    to_state(z);
+    const std::vector<double>& cs = m->candidate_state;
+    bool same = cs.size() == static_cast<std::size_t>(2 * N + 1) &&
+                cs[static_cast<std::size_t>(2 * N)] == (m->has_arm ? y[static_cast<std::size_t>(m->itheta())] : 0.0);
+    for (int k = 0; k < 2 * N && same; ++k) same = cs[static_cast<std::size_t>(k)] == y[static_cast<std::size_t>(m->iq(0) + k)];
+    if (!same) m->update_candidates(y.data());
   }
 
   void residual(const double* z, double* F) {
     ++num_residuals;
-    to_state(z);
-    m->update_candidates(y.data());
+    set_state(z);
     ydot.resize(y.size());  // rhs() fills all of it
     m->rhs(0.0, y.data(), ydot.data());
     const double v = z[iv()], mass = m->node_mass, c2 = v * v / (l0 * l0);
@@ -161,11 +173,11 @@ struct SteadyProblem {
   // linear solver keeps its symbolic analysis for the whole solve.
   std::vector<long long> jz_col_ptr, jz_row_idx;  ///< CSC pattern of ∂F/∂z (nz × nz)
   struct Term {
-    long long slot, model_slot;
+    int slot, model_slot;
     int dyz;  ///< entry of ∂y/∂z
-    double scale;
   };
   std::vector<Term> terms;
+  std::vector<double> row_scale;  ///< S per model state row: node mass, inertia (0: not a residual row)
   std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
   std::vector<double> dyz_val;        ///< their values at the current z
   std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
@@ -258,6 +270,7 @@ struct SteadyProblem {
     // column by column (Gustavson's symbolic product): the rows reached
     // through the model columns of ∂y/∂z's entries and the extra terms,
     // then the terms with their slots
+    row_scale = rscale;
     jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
     jz_row_idx.clear();
     jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
@@ -296,7 +309,8 @@ struct SteadyProblem {
         for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
           const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
           const int r = zrow[yr];
-          if (r >= 0) terms.push_back({pos[static_cast<std::size_t>(r)], s, e, rscale[yr]});
+          if (r >= 0)
+            terms.push_back({static_cast<int>(pos[static_cast<std::size_t>(r)]), static_cast<int>(s), e});
         }
       }
       for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
@@ -310,15 +324,15 @@ struct SteadyProblem {
   void jacobian(const double* z, double* values) {
     ++num_jacobians;
     if (jz_col_ptr.empty()) build_jacobian_map();
-    to_state(z);
-    m->update_candidates(y.data());
+    set_state(z);
     jac.resize(static_cast<std::size_t>(m->nnz()));  // jacobian() fills all of it
     m->jacobian(0.0, y.data(), jac.data());
     std::size_t e = 0;
     for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
+    for (std::size_t s = 0; s < jac.size(); ++s) jac[s] *= row_scale[static_cast<std::size_t>(m->row_idx[s])];  // S ∂ẏ/∂y
     std::fill(values, values + jz_nnz(), 0.0);
     for (const Term& t : terms)
-      values[t.slot] += t.scale * jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
+      values[t.slot] += jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
     std::size_t k = 0;
     for_each_extra(z, [&](int, int, double val) { values[extra_slot[k++]] += val; });
   }
@@ -432,6 +446,14 @@ struct LevelSolver {
   std::string failure;  ///< what the last failed attempt reported
   int last_flag = 0;    ///< KINSol's flag of the last attempt
   static constexpr double fnorm_tol = 1e-9;
+  // The slip refinement's solve (refine_slips) only yields slips. From its
+  // start Newton converges quadratically (scaled residual, l2, on case 7:
+  // 7.7 → 0.2 → 5e-3 → 3e-5, whose max norm meets 1e-5; the round-off
+  // floor, 5e-9, took two iterations more): the slips are then ~5e-8 off
+  // their value at the floor (1e-4 of the smallest), far below the
+  // extrapolation's own error (~1.5 %).
+  static constexpr double fine_fnorm_tol = 1e-5;
+  double tol = fnorm_tol;  ///< scaled-residual tolerance of the Newton solves (see refine_slips)
   static constexpr double klu_pivot_tolerance = 1e-6;
   static constexpr double ptc_step_reduction = 1e-2;
   static constexpr long newton_chunk = 20;
@@ -448,6 +470,10 @@ struct LevelSolver {
     if (P.jz_col_ptr.empty()) P.build_jacobian_map();
     J.reset(SUNSparseMatrix(P.nz, P.nz, P.jz_nnz(), CSC_MAT, *ctx));
     if (!J) throw SolverError("SUNSparseMatrix failed", 0.0, "out of memory?");
+    // KINSOL zeroes the matrix before every Jacobian evaluation; the
+    // Jacobian callback writes the whole pattern and every value, so the
+    // zeroing (~5 % of a solve) is skipped
+    J->ops->zero = [](SUNMatrix) { return 0; };
     LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
     if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
     // KLU's default partial-pivoting threshold (1e-3) leaves the diagonal
@@ -511,7 +537,7 @@ struct LevelSolver {
   // scaled residual tol; on success L.z is the solution, else failure says
   // why (and with keep_last L.z is the last iterate if the iteration limit
   // stopped it).
-  bool attempt(long iters, double tol = fnorm_tol, bool keep_last = false) {
+  bool attempt(long iters, bool keep_last = false) {
     std::vector<double>& z = L.z;
     std::copy(z.begin(), z.end(), N_VGetArrayPointer(zv.get()));
     sun::KinsolPtr kin(KINCreate(*ctx));
@@ -541,7 +567,7 @@ struct LevelSolver {
     // iteration cap stops it, has converged (round-off floor; solve_steady
     // polishes the latter, see newton())
     if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) &&
-                      fnorm < 100.0 * tol)) {
+                      fnorm < std::max(tol, 100.0 * fnorm_tol))) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
@@ -565,12 +591,13 @@ struct LevelSolver {
   // start.
   bool newton(long budget) {
     const std::vector<double> start = L.z;
-    double prev = scaled_norm(L.z);
+    double prev = -1.0;  // the start's scaled residual, once a first attempt has failed
     long used = 0;
     while (used < budget) {
       const long before = L.iterations;
-      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), fnorm_tol, true)) return true;
+      if (attempt(std::min(used == 0 ? 2 * newton_chunk : newton_chunk, budget - used), true)) return true;
       used += L.iterations - before;
+      if (prev < 0.0) prev = scaled_norm(start);
       if (L.iterations == before || !(last_fnorm < 0.5 * prev)) break;
       prev = last_fnorm;
     }
@@ -982,6 +1009,40 @@ std::vector<double> level_slips(const Level& Lv) {
   return slip;
 }
 
+// Start of the refinement solve, on the wraps. There the coarse chain's
+// nodes are the vertices of its seated polygon, at ρ/cos(φ_c/2) from the
+// pulley centre (φ = 2 atan(l/(2ρ)) the angular pitch), and so are the
+// nodes interpolated between them; the fine polygon's vertices sit at
+// ρ/cos(φ_f/2), lower by ρ (φ_c² − φ_f²)/8 (~15 µm on the 4LZ-6A at 3 mm
+// and 2 mm, more than the contact deflection). Every interpolated node of
+// z (fine chain, nf nodes, rest length lf) between two coarse nodes in
+// contact with the same pulley is moved to it radially. From there Newton
+// needs one iteration less (case 7: scaled residual 7.7 → 0.2 → 5e-3 →
+// 3e-5, against 4.2 → 0.8 → 0.07 → 2e-3 → 3e-6).
+void seat_on_fine_polygon(const Level& coarse, int nf, double lf, std::vector<double>& z) {
+  const ChainModel& m = coarse.S.model;
+  const int nc = coarse.P.N;
+  std::vector<double> y;
+  coarse.P.state_at(coarse.z.data(), y);
+  std::vector<int> pulley;
+  std::vector<double> normal, friction, slip;
+  m.contact_state(0.0, y.data(), pulley, normal, friction, slip);
+  const double lc = coarse.P.l0;
+  for (int k = 0; k < nf; ++k) {
+    const double t = (k + 0.5) * nc / nf - 0.5;
+    const int i0 = ((static_cast<int>(std::floor(t)) % nc) + nc) % nc, i1 = (i0 + 1) % nc;
+    const int j = pulley[static_cast<std::size_t>(i0)];
+    if (j < 0 || pulley[static_cast<std::size_t>(i1)] != j) continue;
+    const auto& p = m.pulleys[static_cast<std::size_t>(j)];
+    const Vec2 c = m.centre(j, y.data());
+    const double scale = std::cos(std::atan(0.5 * lc / p.radius)) / std::cos(std::atan(0.5 * lf / p.radius));
+    double& x = z[static_cast<std::size_t>(2 * k)];
+    double& yk = z[static_cast<std::size_t>(2 * k + 1)];
+    x = c.x + scale * (x - c.x);
+    yk = c.y + scale * (yk - c.y);
+  }
+}
+
 // Slip refinement. The slips converge slowly with the node spacing h:
 // the fixed mesh's material velocity, the central difference
 // v (q_{i+1} − q_{i−1})/(2 l0), sees a wrap of radius R at sin φ/φ of its
@@ -1026,6 +1087,7 @@ std::vector<double> level_slips(const Level& Lv) {
             p1 + 0.5 * f * (p2 - p0 + f * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + f * (3.0 * (p1 - p2) + p3 - p0)));
       }
     }
+    seat_on_fine_polygon(coarse, Nf, fine->P.l0, fine->z);
     fine->z[static_cast<std::size_t>(Pf.iv())] = zc[static_cast<std::size_t>(coarse.P.iv())];
     for (int k = 0; k < Pf.nf; ++k) fine->z[static_cast<std::size_t>(Pf.iw(k))] = zc[static_cast<std::size_t>(coarse.P.iw(k))];
     if (fine->S.model.has_arm) fine->z[static_cast<std::size_t>(Pf.ith())] = zc[static_cast<std::size_t>(coarse.P.ith())];
@@ -1033,10 +1095,11 @@ std::vector<double> level_slips(const Level& Lv) {
     const std::vector<double> coarse_start = fine->z;
     const bool warm = seed && seed->fine_nodes == Nf && seed->z_fine.size() == fine->z.size();
     if (warm) fine->z = seed->z_fine;
-    // from that start it converges in 5–60 iterations on the Table IV
-    // cases; a budget of 200 keeps a failing one cheap
+    // from that start it converges in 3–10 iterations on the Table IV
+    // cases (to fine_fnorm_tol); a budget of 200 keeps a failing one cheap
     const long budget = std::min(options.steady.max_iterations, 200);
     LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
+    solver.tol = LevelSolver::fine_fnorm_tol;
     solver.set_ptc_scale();
     bool ok = solver.newton(budget);
     if (!ok && warm) {  // back to the interpolated start

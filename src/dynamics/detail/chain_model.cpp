@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "dual.hpp"
@@ -95,6 +96,11 @@ S contact_power(const S& x, double e) {
 }
 constexpr int kContactInputs = 15;
 constexpr int kContactOutputs = 8;
+// Slots of a contact block outside its node rows × node columns (which
+// are those of the bending block of the same node): rows 0..5 × inputs
+// 12..14, then rows 6, 7 × inputs 0..14.
+constexpr int kContactExtraSlots = 6 * 3 + 2 * kContactInputs;
+constexpr int contact_extra_slot(int r, int k) { return r < 6 ? 3 * r + (k - 12) : 18 + (r - 6) * kContactInputs + k; }
 struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
   double normal = 0.0, tangential = 0.0, slip = 0.0;  ///< F_N, F_t along t, v_t
@@ -269,6 +275,54 @@ void for_each_contact(const ChainModel& m, std::size_t j, double t, const double
   }
 }
 
+// The Jacobian block of one contact piece (inputs in as gathered, outputs
+// and inputs as in contact(), summed over the contact points; block zero on
+// entry): the law at each point differentiated with K derivatives, in the
+// point's position and material velocity (0..3), ω (4, if om_variable) and
+// θ, θ̇ (5, 6, if K = 7), spread over the three nodes. False if no point
+// touches.
+template <int K>
+bool contact_block(const ChainModel& m, const PulleyModel& p, const double in[kContactInputs], bool om_variable,
+                   double block[kContactOutputs][kContactInputs]) {
+  using DC = Dual<K>;
+  const DC om_d = om_variable ? DC::variable(in[12], 4) : DC(in[12]);
+  DC th_d(in[13]), thd_d(in[14]);
+  if constexpr (K >= 7) {
+    th_d = DC::variable(in[13], 5);
+    thd_d = DC::variable(in[14], 6);
+  }
+  bool any = false;
+  for (const auto& g : m.contact_quadrature) {
+    const double w[3] = {g.w0, g.w1, g.w2};
+    const DC px = DC::variable(w[0] * in[0] + w[1] * in[2] + w[2] * in[4], 0);
+    const DC py = DC::variable(w[0] * in[1] + w[1] * in[3] + w[2] * in[5], 1);
+    const DC bvx = DC::variable(w[0] * in[6] + w[1] * in[8] + w[2] * in[10], 2);
+    const DC bvy = DC::variable(w[0] * in[7] + w[1] * in[9] + w[2] * in[11], 3);
+    DC f[4];
+    if (!contact_at(m, p, px, py, bvx, bvy, om_d, th_d, thd_d, g.weight, f, nullptr)) continue;
+    any = true;
+    // output rows: node a's force w_a f, the torque f[2], the arm moment f[3]
+    for (int r = 0; r < kContactOutputs; ++r) {
+      const DC& fr = r < 6 ? f[r % 2] : f[r - 4];
+      const double wr = r < 6 ? w[r / 2] : 1.0;
+      double* row = block[r];
+      for (int b = 0; b < 3; ++b) {
+        const double wb = wr * w[b];
+        row[2 * b] += wb * fr.d[0];
+        row[2 * b + 1] += wb * fr.d[1];
+        row[6 + 2 * b] += wb * fr.d[2];
+        row[6 + 2 * b + 1] += wb * fr.d[3];
+      }
+      if constexpr (K >= 5) row[12] += wr * fr.d[4];
+      if constexpr (K >= 7) {
+        row[13] += wr * fr.d[5];
+        row[14] += wr * fr.d[6];
+      }
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -336,102 +390,146 @@ void ChainModel::finalize() {
     if (static_cast<int>(j) != driving) pulleys[j].state = 4 * num_nodes + num_free++;
   candidates.assign(pulleys.size(), {});
 
-  // Pattern: collect (col, row) pairs per column, then sort.
+  // Pattern: the (row, col) pairs, generated twice (counted per column,
+  // then stored by column), each column sorted.
   const int n = size();
-  std::vector<std::vector<long long>> cols(static_cast<std::size_t>(n));
-  auto add = [&](int row, int col) { cols[static_cast<std::size_t>(col)].push_back(row); };
-  for (int k = 0; k < n; ++k) add(k, k);
-  for (int i = 0; i < num_nodes; ++i)
-    for (int c = 0; c < 2; ++c) add(iq(i) + c, iu(i) + c);
-  // node–node couplings through axial and bending elements: i with i±1, i±2
-  for (int i = 0; i < num_nodes; ++i)
-    for (int o = -2; o <= 2; ++o) {
-      const int k = wrap(i + o, num_nodes);
-      for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c) {
-          add(iu(i) + r, iq(k) + c);
-          add(iu(i) + r, iu(k) + c);
+  auto for_each_entry = [&](auto&& add) {
+    for (int k = 0; k < n; ++k) add(k, k);
+    for (int i = 0; i < num_nodes; ++i)
+      for (int c = 0; c < 2; ++c) add(iq(i) + c, iu(i) + c);
+    // node–node couplings through axial and bending elements: i with i±1, i±2
+    for (int i = 0; i < num_nodes; ++i)
+      for (int o = -2; o <= 2; ++o) {
+        const int k = wrap(i + o, num_nodes);
+        for (int r = 0; r < 2; ++r)
+          for (int c = 0; c < 2; ++c) {
+            add(iu(i) + r, iq(k) + c);
+            add(iu(i) + r, iu(k) + c);
+          }
+      }
+    // contacts: every node with every pulley
+    for (const auto& p : pulleys) {
+      int ext_cols[3], ext_rows[2], ne = 0, nr = 0;
+      if (p.state >= 0) {
+        ext_cols[ne++] = p.state;
+        ext_rows[nr++] = p.state;
+      }
+      if (p.on_arm) {
+        ext_cols[ne++] = itheta();
+        ext_cols[ne++] = itheta_dot();
+        ext_rows[nr++] = itheta_dot();
+      }
+      for (int i = 0; i < num_nodes; ++i) {
+        const int node_cols[4] = {iq(i), iq(i) + 1, iu(i), iu(i) + 1};
+        const int node_rows[2] = {iu(i), iu(i) + 1};
+        for (int r : node_rows)
+          for (int e = 0; e < ne; ++e) add(r, ext_cols[e]);
+        for (int x = 0; x < nr; ++x) {
+          for (int c : node_cols) add(ext_rows[x], c);
+          for (int e = 0; e < ne; ++e) add(ext_rows[x], ext_cols[e]);
         }
-    }
-  // contacts: every node with every pulley
-  for (const auto& p : pulleys) {
-    std::vector<int> ext_cols;
-    std::vector<int> ext_rows;
-    if (p.state >= 0) {
-      ext_cols.push_back(p.state);
-      ext_rows.push_back(p.state);
-    }
-    if (p.on_arm) {
-      ext_cols.push_back(itheta());
-      ext_cols.push_back(itheta_dot());
-      ext_rows.push_back(itheta_dot());
-    }
-    for (int i = 0; i < num_nodes; ++i) {
-      std::vector<int> node_cols{iq(i), iq(i) + 1, iu(i), iu(i) + 1};
-      std::vector<int> node_rows{iu(i), iu(i) + 1};
-      for (int r : node_rows)
-        for (int c : ext_cols) add(r, c);
-      for (int r : ext_rows) {
-        for (int c : node_cols) add(r, c);
-        for (int c : ext_cols) add(r, c);
       }
     }
-  }
-  if (has_arm) {
-    add(itheta(), itheta_dot());
-    add(itheta_dot(), itheta());
+    if (has_arm) {
+      add(itheta(), itheta_dot());
+      add(itheta_dot(), itheta());
+    }
+  };
+  std::vector<long long> start(static_cast<std::size_t>(n) + 1, 0);
+  for_each_entry([&](int, int col) { ++start[static_cast<std::size_t>(col) + 1]; });
+  for (int c = 0; c < n; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
+  std::vector<int> entries(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
+  {
+    std::vector<long long> fill(start.begin(), start.end() - 1);
+    for_each_entry([&](int row, int col) { entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
   }
   col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
   row_idx.clear();
+  row_idx.reserve(entries.size());
   for (int c = 0; c < n; ++c) {
-    auto& v = cols[static_cast<std::size_t>(c)];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    row_idx.insert(row_idx.end(), v.begin(), v.end());
+    const auto b = entries.begin() + start[static_cast<std::size_t>(c)];
+    const auto e = entries.begin() + start[static_cast<std::size_t>(c) + 1];
+    std::sort(b, e);
+    row_idx.insert(row_idx.end(), b, std::unique(b, e));
     col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
   }
+  if (nnz() > std::numeric_limits<int>::max())
+    throw std::length_error("belt-chain Jacobian pattern beyond 2^31 entries: too many nodes");
+  build_slot_tables();
+}
 
-  // slot tables of the element blocks (same orderings as in jacobian())
+// The slot tables of the element blocks (same orderings as in jacobian()).
+void ChainModel::build_slot_tables() {
   const int nn = num_nodes;
   axial_slots_.assign(static_cast<std::size_t>(nn) * 32, -1);
   bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
-  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactOutputs * kContactInputs, -1);
+  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactExtraSlots, -1);
   for (int i = 0; i < nn; ++i) {
-    const int b = (i + 1 == nn) ? 0 : i + 1;
-    const int acols[8] = {iq(i), iq(i) + 1, iq(b), iq(b) + 1, iu(i), iu(i) + 1, iu(b), iu(b) + 1};
-    const int arows[4] = {iu(i), iu(i) + 1, iu(b), iu(b) + 1};
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 8; ++k)
-        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = slot(arows[r], acols[k]);
     // q and u of the three nodes (i−1, i, i+1): the columns of the bending
     // element of node i and the first 12 inputs of its contact piece
     int idx[3];
     piece_nodes(*this, i, idx);
-    int ccols[kContactInputs];
-    int crows[kContactOutputs];
+    int ccols[12], crows[6];
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 2; ++c) {
         ccols[2 * a + c] = iq(idx[a]) + c;
         ccols[6 + 2 * a + c] = iu(idx[a]) + c;
         crows[2 * a + c] = iu(idx[a]) + c;
       }
+    int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int r = 0; r < 6; ++r)
-      for (int k = 0; k < 12; ++k)
-        bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)] = slot(crows[r], ccols[k]);
-    for (std::size_t j = 0; j < pulleys.size(); ++j) {
-      const auto& p = pulleys[j];
-      ccols[12] = p.state;
-      ccols[13] = p.on_arm ? itheta() : -1;
-      ccols[14] = p.on_arm ? itheta_dot() : -1;
-      crows[6] = p.state;
-      crows[7] = p.on_arm ? itheta_dot() : -1;
-      const std::size_t base = (j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs * kContactInputs;
+      for (int k = 0; k < 12; ++k) bs[r * 12 + k] = static_cast<int>(slot(crows[r], ccols[k]));
+    // the axial element i (nodes i, i+1; rows u_i, u_{i+1}; columns q_i,
+    // q_{i+1}, u_i, u_{i+1}) is the part of that block at rows 2..5 and
+    // columns 2..5, 8..11
+    static constexpr int axial_col[8] = {2, 3, 4, 5, 8, 9, 10, 11};
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 8; ++k)
+        axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = bs[(2 + r) * 12 + axial_col[k]];
+  }
+  // the contact blocks' pulley and arm rows and columns, through the slots
+  // of those rows and columns at every node row and column (each node's is
+  // shared by three pieces)
+  for (std::size_t j = 0; j < pulleys.size(); ++j) {
+    const auto& p = pulleys[j];
+    const int ext_cols[3] = {p.state, p.on_arm ? itheta() : -1, p.on_arm ? itheta_dot() : -1};
+    const int ext_rows[2] = {p.state, p.on_arm ? itheta_dot() : -1};
+    const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
+    std::vector<int> at_col(3 * nu, -1), at_row(2 * nc, -1);  // node rows × ext columns, ext rows × node columns
+    int corner[2][3] = {{-1, -1, -1}, {-1, -1, -1}};
+    for (int e = 0; e < 3; ++e) {
+      if (ext_cols[e] < 0) continue;
+      for (std::size_t k = 0; k < nu; ++k)
+        at_col[e * nu + k] = static_cast<int>(slot(iu(0) + static_cast<int>(k), ext_cols[e]));
+    }
+    for (int x = 0; x < 2; ++x) {
+      if (ext_rows[x] < 0) continue;
+      for (std::size_t k = 0; k < nc; ++k) at_row[x * nc + k] = static_cast<int>(slot(ext_rows[x], static_cast<int>(k)));
+      for (int e = 0; e < 3; ++e)
+        if (ext_cols[e] >= 0) corner[x][e] = static_cast<int>(slot(ext_rows[x], ext_cols[e]));
+    }
+    for (int i = 0; i < nn; ++i) {
+      int idx[3];
+      piece_nodes(*this, i, idx);
+      int ccols[12];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          ccols[2 * a + c] = iq(idx[a]) + c;
+          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
+        }
+      int* sl = &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
       for (int r = 0; r < kContactOutputs; ++r)
-        for (int k = 0; k < kContactInputs; ++k)
-          if (crows[r] >= 0 && ccols[k] >= 0)
-            contact_slots_[base + static_cast<std::size_t>(r * kContactInputs + k)] =
-                r < 6 && k < 12 ? bending_slots_[static_cast<std::size_t>(i * 72 + r * 12 + k)]  // the same block
-                                : slot(crows[r], ccols[k]);
+        for (int k = 0; k < kContactInputs; ++k) {
+          if (r < 6 && k < 12) continue;  // the bending block's
+          int v = -1;
+          if (r < 6)  // node row (u of node idx[r / 2]) × ext column k − 12
+            v = at_col[static_cast<std::size_t>(k - 12) * nu + static_cast<std::size_t>(iu(idx[r / 2]) + r % 2 - iu(0))];
+          else if (k < 12)  // ext row × node column
+            v = at_row[static_cast<std::size_t>(r - 6) * nc + static_cast<std::size_t>(ccols[k])];
+          else
+            v = corner[r - 6][k - 12];
+          sl[contact_extra_slot(r, k)] = v;
+        }
     }
   }
 }
@@ -464,6 +562,21 @@ void ChainModel::update_candidates(const double* y) {
   // wrap arc ± wrap_margin).
   candidate_state.assign(y, y + 2 * num_nodes);
   candidate_state.push_back(has_arm ? y[itheta()] : 0.0);
+  // A piece's points are within its longer chord of its centre node (the
+  // B-spline weights are positive and sum to 1): a node farther than
+  // reach + that chord from a centre has no point within reach (quick
+  // reject, same lists).
+  piece_extent_.resize(static_cast<std::size_t>(num_nodes));
+  for (int i = 0; i < num_nodes; ++i) {
+    int idx[3];
+    piece_nodes(*this, i, idx);
+    double l2 = 0.0;
+    for (int a : {idx[0], idx[2]}) {
+      const double dx = y[iq(a)] - y[iq(i)], dy = y[iq(a) + 1] - y[iq(i) + 1];
+      l2 = std::max(l2, dx * dx + dy * dy);
+    }
+    piece_extent_[static_cast<std::size_t>(i)] = 1.001 * std::sqrt(l2) + 1e-9;
+  }
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     auto& list = candidates[j];
     list.clear();
@@ -472,6 +585,11 @@ void ChainModel::update_candidates(const double* y) {
     const double reach = p.radius + contact_margin;
     const double reach2 = reach * reach;
     for (int i = 0; i < num_nodes; ++i) {
+      {
+        const double far = reach + piece_extent_[static_cast<std::size_t>(i)];
+        const double dx = y[iq(i)] - c.x, dy = y[iq(i) + 1] - c.y;
+        if (dx * dx + dy * dy > far * far) continue;
+      }
       int idx[3];
       piece_nodes(*this, i, idx);
       bool near = false;
@@ -586,7 +704,7 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     }
     D8 fa[2], fb[2];
     axial<D8>(*this, qa, qb, ua, ub, fa, fb, nullptr);
-    const long long* sl = &axial_slots_[static_cast<std::size_t>(i) * 32];
+    const int* sl = &axial_slots_[static_cast<std::size_t>(i) * 32];
     for (int r = 0; r < 2; ++r)
       for (int k = 0; k < 8; ++k) {
         values[sl[r * 8 + k]] += fa[r].d[static_cast<std::size_t>(k)] * inv_m;
@@ -607,7 +725,7 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     const D12* u[3] = {uv[0], uv[1], uv[2]};
     D12* f[3] = {fv[0], fv[1], fv[2]};
     bending<D12>(*this, q, u, f, nullptr);
-    const long long* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
+    const int* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int a = 0; a < 3; ++a)
       for (int r = 0; r < 2; ++r)
         for (int k = 0; k < 12; ++k)
@@ -618,7 +736,6 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
   // piece's three nodes with the B-spline weights (chain rule of contact()),
   // summed over the points into the piece's block (inputs and outputs as in
   // contact()), then added at its slots
-  using DC = Dual<7>;
   const double theta = has_arm ? y[itheta()] : 0.0;
   const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
@@ -628,48 +745,24 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     for (int r = 0; r < 6; ++r) scale[r] = inv_m;
     scale[6] = 1.0 / p.inertia;
     scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
-    const DC om_d = p.state < 0 ? DC(om) : DC::variable(om, 4);
-    const DC th_d = DC::variable(theta, 5), thd_d = DC::variable(theta_dot, 6);
     for (int i : candidates[j]) {
       int idx[3];
       piece_nodes(*this, i, idx);
       double inv[kContactInputs];
       gather(*this, idx, om, theta, theta_dot, y, inv);
       double block[kContactOutputs][kContactInputs] = {};
-      bool any = false;
-      for (const auto& g : contact_quadrature) {
-        const double w[3] = {g.w0, g.w1, g.w2};
-        const DC px = DC::variable(w[0] * inv[0] + w[1] * inv[2] + w[2] * inv[4], 0);
-        const DC py = DC::variable(w[0] * inv[1] + w[1] * inv[3] + w[2] * inv[5], 1);
-        const DC bvx = DC::variable(w[0] * inv[6] + w[1] * inv[8] + w[2] * inv[10], 2);
-        const DC bvy = DC::variable(w[0] * inv[7] + w[1] * inv[9] + w[2] * inv[11], 3);
-        DC f[4];
-        if (!contact_at(*this, p, px, py, bvx, bvy, om_d, th_d, thd_d, g.weight, f, nullptr)) continue;
-        any = true;
-        // output rows: node a's force w_a f, the torque f[2], the arm moment f[3]
-        for (int r = 0; r < kContactOutputs; ++r) {
-          const DC& fr = r < 6 ? f[r % 2] : f[r - 4];
-          const double wr = r < 6 ? w[r / 2] : 1.0;
-          double* row = block[r];
-          for (int b = 0; b < 3; ++b) {
-            const double wb = wr * w[b];
-            row[2 * b] += wb * fr.d[0];
-            row[2 * b + 1] += wb * fr.d[1];
-            row[6 + 2 * b] += wb * fr.d[2];
-            row[6 + 2 * b + 1] += wb * fr.d[3];
-          }
-          row[12] += wr * fr.d[4];
-          row[13] += wr * fr.d[5];
-          row[14] += wr * fr.d[6];
-        }
-      }
+      // derivatives in (p, v, ω, θ, θ̇): those of a pulley's constant ω and
+      // of a fixed pulley's unused θ, θ̇ are zero and left out
+      const bool any = p.on_arm ? contact_block<7>(*this, p, inv, p.state >= 0, block)
+                       : p.state >= 0 ? contact_block<5>(*this, p, inv, true, block)
+                                      : contact_block<4>(*this, p, inv, false, block);
       if (!any) continue;
-      const long long* sl =
-          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactOutputs *
-                          kContactInputs];
+      const int* bsl = &bending_slots_[static_cast<std::size_t>(i) * 72];
+      const int* esl =
+          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
       for (int r = 0; r < kContactOutputs; ++r)
         for (int k = 0; k < kContactInputs; ++k) {
-          const long long sk = sl[r * kContactInputs + k];
+          const int sk = r < 6 && k < 12 ? bsl[r * 12 + k] : esl[contact_extra_slot(r, k)];
           if (sk >= 0 && block[r][k] != 0.0) values[sk] += block[r][k] * scale[r];
         }
     }
