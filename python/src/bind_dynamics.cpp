@@ -120,6 +120,8 @@ void init_dynamics(py::module_& m) {
                     "solve_steady: Newton iterations in all, pseudo-transient steps included (0 from simulate).")
       .def_readonly("num_ptc_steps", &DynamicsReport::num_ptc_steps,
                     "solve_steady: pseudo-transient continuation steps.")
+      .def_readonly("warm_start", &DynamicsReport::warm_start,
+                    "solve_steady: solved by Newton from a neighbouring solved state (SteadySeed).")
       .def_readonly("num_residual_evals", &DynamicsReport::num_residual_evals,
                     "solve_steady: evaluations of the steady residual.")
       .def_readonly("wall_time", &DynamicsReport::wall_time, "[s].")

@@ -4414,6 +4414,11 @@ class DynamicsReport:
         """
         [s].
         """
+    @property
+    def warm_start(self) -> bool:
+        """
+        solve_steady: solved by Newton from a neighbouring solved state (SteadySeed).
+        """
 class TimeHistory:
     """
     Time histories sampled every output_interval.

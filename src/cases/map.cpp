@@ -188,7 +188,7 @@ MapPoint run_point(StripContext& ctx, double speed, double torque, dynamics::Ste
     dynamics::SteadySeed solved;
     LossResult losses = detail::compute_losses(c, lay, ctx.options, {}, &seed, &solved);
     detail::check_settled(losses);
-    p.warm_start = !seed.empty() && losses.report.find("from a neighbouring solved state") != std::string::npos;
+    p.warm_start = losses.dynamics && losses.dynamics->warm_start;
     if (!solved.empty()) seed = std::move(solved);
     LoadResult loads = detail::compute_loads(c, lay, ctx.options, losses, *ctx.mesh);
     detail::loss_temperature_fixed_point(c, lay, ctx.options, *ctx.mesh, losses, loads);

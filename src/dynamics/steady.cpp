@@ -381,6 +381,7 @@ struct Level {
   std::vector<double> z;
   long iterations = 0;
   int ptc_steps = 0;
+  bool warm_start = false;  ///< solved from a neighbour's state (SteadySeed)
 };
 
 // Set up the N-node chain and its initial guess, the loaded running state.
@@ -1184,7 +1185,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   if (seed && seed->num_nodes == N && seed->z.size() == Lv.z.size()) {
     Lv.z = seed->z;
     ok = newton(solver, std::min<long>(budget, 60)) && accept().empty();
-    if (ok) route = "; from a neighbouring solved state";
+    if (ok) route = "; from a neighbouring solved state", Lv.warm_start = true;
     else Lv.z = z_start;
   }
   std::string direct;
@@ -1267,6 +1268,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   rep.status = SteadyStatus::Settled;
   rep.num_newton_iterations = Lv.iterations;
   rep.num_ptc_steps = Lv.ptc_steps;
+  rep.warm_start = Lv.warm_start;
   rep.num_residual_evals = Lv.P.num_residuals;
   rep.num_jac_evals = Lv.P.num_jacobians;
   std::ostringstream msg;

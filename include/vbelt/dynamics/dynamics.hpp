@@ -249,6 +249,7 @@ struct DynamicsReport {
   // steady solver (solve_steady; 0 from simulate)
   long num_newton_iterations = 0;   ///< Newton iterations in all, those of the pseudo-transient steps included
   int num_ptc_steps = 0;            ///< pseudo-transient continuation steps (0: plain Newton converged)
+  bool warm_start = false;          ///< solved by Newton from a neighbouring solved state (SteadySeed)
   long num_residual_evals = 0;      ///< evaluations of the steady residual
   double wall_time = 0.0;           ///< [s]
   double jacobian_time = 0.0;       ///< wall time in Jacobian evaluation [s]
