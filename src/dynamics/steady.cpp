@@ -1044,6 +1044,10 @@ void seat_on_fine_polygon(const Level& coarse, int nf, double lf, std::vector<do
   }
 }
 
+// What to try when no steady running state exists (gross slip).
+constexpr const char* slip_advice =
+    "lower the load torque or raise the tension; the time-domain model (method transient) shows the slipping drive";
+
 // Slip refinement. The slips converge slowly with the node spacing h:
 // the fixed mesh's material velocity, the central difference
 // v (q_{i+1} − q_{i−1})/(2 l0), sees a wrap of radius R at sin φ/φ of its
@@ -1154,8 +1158,6 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   }
   // No steady state exists beyond the friction capacity: say so if the
   // loads ask for more than the capstan ratio of a wrap.
-  const std::string slip_advice =
-      "lower the load torque or raise the tension; the time-domain model (method transient) shows the slipping drive";
   auto level = std::make_unique<Level>();
   try {
     init_level(drive, op, installed, options, N, *level);
