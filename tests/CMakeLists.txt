@@ -49,6 +49,11 @@ if(VBELT_BUILD_APPS)
     sh -c "\"\$@\" >/dev/null && head -n 1 ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols/calibration_report.csv"
     sh $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-plot
     --no-loo -q --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_cols)
+  # The plot: belt_sim calibrate runs python/tools/plot_calibration.py (matplotlib in .venv).
+  add_test(NAME cli/calibrate_writes_the_plot COMMAND ${expect} 0 "^calibration\\.png$"
+    sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_plot && \"\$@\" >/dev/null && ls ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_plot"
+    sh $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --losses quasi_static --no-loo -q
+    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_plot)
   add_test(NAME cli/calibrate_bad_loss_temperature COMMAND ${expect} 2 "--loss-temperature: hot not in \\{reference,fixed_point\\}"
     $<TARGET_FILE:belt_sim> calibrate --case ${PROJECT_SOURCE_DIR}/data/table4.yaml --loss-temperature hot
     --out ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate_badtemp)

@@ -26,7 +26,10 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from .map_plots import plot_operating_map  # noqa: F401
+try:
+    from .map_plots import plot_operating_map  # noqa: F401  (re-exported)
+except ImportError:  # loaded by path outside the package (python/tools/plot_calibration.py)
+    pass
 
 
 def _pyplot():
