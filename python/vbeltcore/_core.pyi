@@ -6350,7 +6350,7 @@ class CalibrationResult:
     @property
     def cost(self) -> float:
         """
-        ½ Σ r².
+        ½ Σ r̃² at the optimum (the robust cost; ½ Σ r² for robust_scale 0).
         """
     @property
     def covariance(self) -> list[list[float]]:
@@ -6368,6 +6368,11 @@ class CalibrationResult:
     def loo_seconds(self) -> float:
         ...
     @property
+    def loss_temperature(self) -> LossTemperature:
+        """
+        LossTemperature of the table predictor.
+        """
+    @property
     def parameters(self) -> list[CalibrationParameter]:
         ...
     @property
@@ -6379,6 +6384,11 @@ class CalibrationResult:
     @property
     def residuals(self) -> int:
         ...
+    @property
+    def robust_scale(self) -> float:
+        """
+        The fit's Cauchy loss scale (0: plain least squares) [-].
+        """
     @property
     def solver_report(self) -> str:
         ...
