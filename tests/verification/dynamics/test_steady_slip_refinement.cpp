@@ -24,11 +24,7 @@ using namespace vbelt::testing;
 // 8.0e-4, driven2 8.6e-4, idler 3.9e-4, driven1 3.8e-4.
 TEST(SteadySlipRefinement, DefaultSpacingSlipsWithinFivePercentOfConverged) {
   const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
-  dynamics::OperatingPoint op;
-  op.driving_speed = units::rpm(600);
-  op.load_torque["driven2"] = 30.0;
-  op.tension = 120.0;
-  op.tension_meaning = cases::TensionMeaning::SlackSpan;
+  const dynamics::OperatingPoint op = vbelt::testing::table4_case7_point();
   const dynamics::DynamicsOptions defaults;
   ASSERT_DOUBLE_EQ(defaults.steady.node_spacing, 3e-3);
   // as in data/table4.yaml: contact on the wrap arcs (the span tensioner ->

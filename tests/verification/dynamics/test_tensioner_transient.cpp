@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "two_pulley.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
 #include "vbelt/io/yaml_input.hpp"
@@ -47,11 +48,7 @@ double window_mean(const std::vector<double>& t, const std::vector<double>& x, d
 // of node-passing noise).
 TEST(TensionerTransient, ArmTransientDecaysWithinTwoRevolutions) {
   const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
-  dynamics::OperatingPoint op;
-  op.driving_speed = units::rpm(600.0);
-  op.load_torque["driven2"] = 30.0;
-  op.tension = 120.0;
-  op.tension_meaning = cases::TensionMeaning::SlackSpan;
+  const dynamics::OperatingPoint op = vbelt::testing::table4_case7_point();
   dynamics::DynamicsOptions o;
   o.num_nodes = 100;
   o.contact.wraps_only = true;

@@ -92,6 +92,17 @@ inline dynamics::OperatingPoint loaded_point(double rpm, double torque, double t
   return op;
 }
 
+/// Table IV case 7 on the 4LZ-6A (data/drive_4lz6a.yaml): 600 rpm, 30 N m
+/// on driven2, 120 N slack-span tension.
+inline dynamics::OperatingPoint table4_case7_point() {
+  dynamics::OperatingPoint op;
+  op.driving_speed = units::rpm(600.0);
+  op.load_torque["driven2"] = 30.0;
+  op.tension = 120.0;
+  op.tension_meaning = cases::TensionMeaning::SlackSpan;
+  return op;
+}
+
 /// The creep test drive: two_pulley_drive() in the string limit (EI =
 /// 0.001 N m², EA = 1e5 N) with 10× Table II's contact stiffness.
 inline Drive creep_test_drive() {
