@@ -50,27 +50,6 @@ namespace {
 
 FieldRef<PipelineOptions, double> real_ref(const std::string& key) { return detail::setting_ref(key); }
 
-}  // namespace
-
-/// The belt temperature [K] of the pipeline's loss <-> temperature fixed
-/// point for the loss-model parameters of `o` (run_case's iteration:
-/// steady mean temperature under the losses, losses re-evaluated there).
-double detail::fixed_point_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
-                                       const PipelineOptions& o) {
-  const auto mesh = detail::section_mesh(c, o);
-  auto g = [&](double T) {
-    const LossResult l = reevaluate_losses(c, lay, solved, o.loss_model, T);
-    const LoadResult loads = detail::compute_loads(c, lay, o, l, *mesh);
-    return detail::steady_mean_temperature(c, lay, o, l, loads, *mesh);
-  };
-  int n = 0;
-  double residual = 0.0;
-  return detail::temperature_fixed_point(g, c.drive.ambient.temperature, o.loss_model.temperature_tolerance,
-                                         o.loss_model.max_temperature_iterations, &n, &residual);
-}
-
-namespace {
-
 /// The losses stage once (the mechanics: dynamics or the quasi-static
 /// theory), its belt temperature set to the fixed point of `o`'s parameters.
 LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const PipelineOptions& o) {
@@ -82,7 +61,7 @@ LossResult solve_mechanics(const Case& c, const LayoutResult& lay, const Pipelin
   l.belt_state = {};
   l.belt_state_pulleys.clear();
   l.dynamics.reset();
-  l.belt_temperature = detail::fixed_point_temperature(c, lay, l, o);
+  l.belt_temperature = losses_at_steady_temperature(c, lay, l, o).belt_temperature;
   return l;
 }
 

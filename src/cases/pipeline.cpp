@@ -132,9 +132,10 @@ LossResult losses_at_steady_temperature(const Case& c, const LayoutResult& lay, 
   o.validate();
   if (solved.state.empty()) return solved;
   const auto mesh = detail::section_mesh(c, o);
-  const double T0 = std::isfinite(solved.belt_temperature) ? solved.belt_temperature : c.drive.ambient.temperature;
-  LossResult losses = reevaluate_losses(c, lay, solved, o.loss_model, T0);
-  LoadResult loads = detail::compute_loads(c, lay, o, losses, *mesh);
+  // From the solved belt temperature (ambient when it has none); the fixed
+  // point re-evaluates the losses and loads at each temperature it tries.
+  LossResult losses = solved;
+  LoadResult loads;
   detail::loss_temperature_fixed_point(c, lay, o, *mesh, losses, loads);
   return losses;
 }

@@ -35,11 +35,6 @@ PreparedCase prepare_case(const Case& c, const PipelineOptions& base);
 std::vector<PreparedCase> prepare_cases(const std::vector<Case>& cases, const PipelineOptions& base, int jobs,
                                         const std::function<void(const std::string&, double)>& progress = {});
 
-/// The belt temperature [K] of the loss <-> temperature fixed point of a
-/// solved case for the loss-model parameters of `o`.
-double fixed_point_temperature(const Case& c, const LayoutResult& lay, const LossResult& solved,
-                               const PipelineOptions& o);
-
 /// Accessor of the numeric settings key `key` (InvalidInput when unknown or not a quantity).
 FieldRef<PipelineOptions, double> setting_ref(const std::string& key);
 
