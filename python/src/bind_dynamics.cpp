@@ -84,6 +84,15 @@ void init_dynamics(py::module_& m) {
   group(type_tag<HysteresisOptions>{}, "HysteresisOptions",
         "Hysteresis model eta = eta0 (f/f0)^n and its cycle-counting thresholds.", hysteresis_option_fields());
   group(type_tag<SteadyOptions>{}, "SteadyOptions", "The steady solver solve_steady().", steady_option_fields());
+  py::native_enum<SteadyLinearSolver>(m, "SteadyLinearSolver", "enum.Enum",
+                                      "Linear solver of the steady solver's Newton steps (same solution, other cost).")
+      .value("BAND", SteadyLinearSolver::Band)
+      .value("KLU", SteadyLinearSolver::Klu)
+      .finalize();
+  py::reinterpret_borrow<py::class_<SteadyOptions>>(m.attr("SteadyOptions"))
+      .def_readwrite("linear_solver", &SteadyOptions::linear_solver,
+                     "SteadyLinearSolver: BAND (bordered band LU where the Jacobian is banded, else KLU) or KLU. "
+                     "Key `steady_linear_solver`.");
 
   py::class_<DynamicsOptions> o(m, "DynamicsOptions", "Options of the dynamic simulation (SI).");
   def_kwargs_init<DynamicsOptions>(o);
@@ -95,6 +104,10 @@ void init_dynamics(py::module_& m) {
       .def_readwrite("steady", &DynamicsOptions::steady, "SteadyOptions (solve_steady()).");
   o.def_readwrite("method", &DynamicsOptions::method,
                   "How the pipeline reaches the steady state: TRANSIENT (simulate) or STEADY (solve_steady).")
+      .def_property(
+          "steady_linear_solver", [](const DynamicsOptions& x) { return x.steady.linear_solver; },
+          [](DynamicsOptions& x, SteadyLinearSolver v) { x.steady.linear_solver = v; },
+          "SteadyLinearSolver of the steady solver's Newton steps. Also .steady.linear_solver.")
       .def("validate", &DynamicsOptions::validate, "InvalidInputError naming the field, value and range.");
 
   py::native_enum<SteadyStatus>(m, "SteadyStatus", "enum.Enum", "Whether the run reached steady state.")

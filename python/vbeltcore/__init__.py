@@ -52,7 +52,7 @@ from ._core import (  # noqa: F401
     write_field_csv, write_history_csv, section_load_geometry, BeltLoadOptions, make_heat_loads,
     PaperCaseOptions, PaperCaseResult, run_paper_case,
     # dynamics
-    OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
+    OperatingPoint, DynamicsOptions, DynamicsMethod, SteadyLinearSolver, SteadyStatus, DynamicsReport, TimeHistory, PulleyResult, CycleAverages,
     BeltState, DynamicsResult, simulate, solve_steady_running, run_dynamics, contact_decay_length, operating_point, to_power_losses, hysteresis_loss_factor,
     # pipeline
     LossSource, PipelineOptions, ProgressInfo, StageTiming, CaseInputs, LossResult, LoadResult, ThermalResult,

@@ -31,7 +31,7 @@ class FactorizationError(VbeltError, RuntimeError):
 class IoError(VbeltError, OSError):
     """A file could not be opened, read or written."""
 
-__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'CalibrationCase', 'CalibrationOptions', 'CalibrationParameter', 'CalibrationResult', 'CalibrationWeights', 'Case', 'CaseCalibration', 'CaseInputs', 'CaseList', 'CaseLosses', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyCycleReport', 'DutyCycleShare', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EnvelopeLimit', 'EnvelopeRow', 'EnvelopeValue', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'LossTemperature', 'MapPoint', 'MapStatus', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingMap', 'OperatingMapOptions', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'apply_settings', 'calibrate_cases', 'calibrate_table', 'calibration_cases', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_calibration_parameters', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle', 'duty_cycle_life', 'duty_cycle_text', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'losses_at_steady_temperature', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'map_envelope', 'map_strips', 'map_torque_pulley', 'miner_damage', 'operating_point', 'parse_range', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_map_strip', 'run_operating_map', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_calibration', 'write_field_csv', 'write_history_csv', 'write_operating_map', 'write_results', 'write_vtu']
+__all__: list[str] = ['AdaptiveOptions', 'Ambient', 'Belt', 'BeltLayer', 'BeltLayerList', 'BeltLoadOptions', 'BeltSection', 'BeltState', 'BendingCycle', 'BoundaryLoad', 'CalibrationCase', 'CalibrationOptions', 'CalibrationParameter', 'CalibrationResult', 'CalibrationWeights', 'Case', 'CaseCalibration', 'CaseInputs', 'CaseList', 'CaseLosses', 'CaseRecord', 'CaseTable', 'CholmodMode', 'CholmodOrdering', 'Circle', 'ContactOptions', 'ContactParams', 'ConvectionPolynomial', 'CycleAverages', 'Drive', 'DutyCycleLife', 'DutyCycleReport', 'DutyCycleShare', 'DutyPoint', 'DynamicsMethod', 'DynamicsOptions', 'DynamicsReport', 'DynamicsResult', 'EnvelopeLimit', 'EnvelopeRow', 'EnvelopeValue', 'EquivalentLoads', 'FactorizationError', 'GivenLosses', 'GmshReadOptions', 'GrooveType', 'HeatLoads', 'HeatSolver', 'HysteresisOptions', 'IntegratorOptions', 'InvalidInputError', 'IoError', 'Layout', 'LayoutResult', 'LifeModel', 'LifeOptions', 'LifeResult', 'LifeTemperature', 'LoadGeometry', 'LoadProfile', 'LoadResult', 'LossEvaluation', 'LossModelOptions', 'LossResult', 'LossSource', 'LossState', 'LossTemperature', 'MapPoint', 'MapStatus', 'MassType', 'Material', 'Mesh', 'MeshOptions', 'Monitor', 'OperatingMap', 'OperatingMapOptions', 'OperatingPoint', 'PaperCase', 'PaperCaseOptions', 'PaperCaseResult', 'PaperReference', 'PaperTableVIIIRow', 'Path', 'PathPoint', 'PipelineOptions', 'PowerLosses', 'ProgressInfo', 'Pulley', 'PulleyList', 'PulleyMaterial', 'PulleyResult', 'PulleyRole', 'QuasiStaticOptions', 'QuasiStaticResult', 'SectionGeometry', 'SectionShape', 'SolverError', 'SolverOptions', 'SolverStats', 'SourceLocation', 'Span', 'StageTiming', 'SteadyLinearSolver', 'SteadyOptions', 'SteadyStatus', 'TensionMeaning', 'Tensioner', 'TensionerOptions', 'TensionerSolution', 'ThermalResult', 'TimeHistory', 'TimeScheme', 'TransientOptions', 'TransientResult', 'VbeltError', 'Wrap', 'WrapLosses', 'WrapSide', 'WrapState', 'apply_settings', 'calibrate_cases', 'calibrate_table', 'calibration_cases', 'case_table_from_yaml_text', 'compare_report', 'compute_layout', 'contact_decay_length', 'convection_coefficient', 'default_calibration_parameters', 'default_sensor_point', 'drive_from_yaml_text', 'duty_cycle', 'duty_cycle_life', 'duty_cycle_text', 'effusivity', 'equivalent_loads', 'evaluate', 'evaluate_losses', 'fig1_layers', 'format_side_by_side', 'heat_partition', 'hub_force', 'hysteresis_loss_factor', 'layout_report', 'life', 'life_factor', 'load_case_table', 'load_drive', 'load_paper_reference', 'loss_factor', 'losses_at_steady_temperature', 'make_heat_loads', 'make_quadratic', 'make_rectangle_mesh', 'make_section_mesh', 'map_envelope', 'map_strips', 'map_torque_pulley', 'miner_damage', 'operating_point', 'parse_range', 'point_at', 'quasi_static', 'read_gmsh', 'read_settings', 'reevaluate_losses', 'run_case', 'run_dynamics', 'run_map_strip', 'run_operating_map', 'run_paper_case', 'run_table', 'run_transient', 'run_transient_adaptive', 'section_geometry', 'section_load_geometry', 'shift_factor', 'simulate', 'solve_layout', 'solve_steady', 'solve_steady_running', 'solve_tensioner', 'static_state', 'steady_balance_rise', 'steady_lumped_rise', 'steady_lumped_temperature', 'stretched_length', 'summary_header', 'summary_row', 'summary_values', 'tensioner_belt_moment', 'tensioner_centre', 'time_to_steady', 'to_power_losses', 'top_midpoint', 'trace_path', 'units', 'write_calibration', 'write_field_csv', 'write_history_csv', 'write_operating_map', 'write_results', 'write_vtu']
 class PulleyRole(enum.Enum):
     """
     Role of a pulley in the drive.
@@ -3909,6 +3909,14 @@ class SteadyOptions:
     def copy(self) -> SteadyOptions:
         ...
     @property
+    def linear_solver(self) -> SteadyLinearSolver:
+        """
+        SteadyLinearSolver: BAND (bordered band LU where the Jacobian is banded, else KLU) or KLU. Key `steady_linear_solver`.
+        """
+    @linear_solver.setter
+    def linear_solver(self, arg0: SteadyLinearSolver) -> None:
+        ...
+    @property
     def max_iterations(self) -> int:
         """
         Steady solver: Newton iterations in all; allowed [1, 100000], default 2000. Key `steady_max_iterations`.
@@ -3923,6 +3931,15 @@ class SteadyOptions:
         """
     @node_spacing.setter
     def node_spacing(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SteadyLinearSolver(enum.Enum):
+    """
+    Linear solver of the steady solver's Newton steps (same solution, other cost).
+    """
+    BAND: typing.ClassVar[SteadyLinearSolver]
+    KLU: typing.ClassVar[SteadyLinearSolver]
+    @classmethod
+    def __new__(cls, value):
         ...
 class DynamicsOptions:
     """
@@ -4231,6 +4248,14 @@ class DynamicsOptions:
         """
     @steady.setter
     def steady(self, arg0: SteadyOptions) -> None:
+        ...
+    @property
+    def steady_linear_solver(self) -> SteadyLinearSolver:
+        """
+        SteadyLinearSolver of the steady solver's Newton steps. Also .steady.linear_solver.
+        """
+    @steady_linear_solver.setter
+    def steady_linear_solver(self, arg1: SteadyLinearSolver) -> None:
         ...
     @property
     def steady_max_iterations(self) -> int:

@@ -88,7 +88,8 @@ ENUMS: dict[tuple[type, str], type] = _per_field({
     _core.LifeOptions: {"model": _core.LifeModel, "temperature": _core.LifeTemperature},
     _core.OperatingPoint: {"tension_meaning": _core.TensionMeaning},
     _core.PipelineOptions: {"loss_source": _core.LossSource},
-    _core.DynamicsOptions: {"method": _core.DynamicsMethod},
+    _core.DynamicsOptions: {"method": _core.DynamicsMethod, "steady_linear_solver": _core.SteadyLinearSolver},
+    _core.SteadyOptions: {"linear_solver": _core.SteadyLinearSolver},
     _core.SolverOptions: {"scheme": _core.TimeScheme, "mass": _core.MassType, "cholmod": _core.CholmodMode,
                           "ordering": _core.CholmodOrdering},
 })

@@ -108,6 +108,11 @@ const std::vector<FieldDescriptor<SteadyOptions>>& steady_option_fields() {
                               "steady solver: largest node spacing, 0 or >= 0.1 mm (0: num_nodes exactly)")),
       keyed("steady_max_iterations", integer_field<O>("max_iterations", &O::max_iterations, closed(1, 100000),
                                                       "steady solver: Newton iterations in all")),
+      keyed("steady_linear_solver",
+            choice_field<O, SteadyLinearSolver>("linear_solver", &O::linear_solver,
+                                                {{"band", SteadyLinearSolver::Band}, {"klu", SteadyLinearSolver::Klu}},
+                                                "steady solver: linear solver of the Newton steps, bordered band LU "
+                                                "(where the Jacobian is banded, else KLU) or KLU sparse LU")),
   };
   return fields;
 }

@@ -36,8 +36,12 @@
 // element power; the residual is reported.
 // Solver: KINSOL (Newton with line search) on the sparse Jacobian, chain
 // rule of the exact model Jacobian ∂ẏ/∂y with ∂y/∂z (pattern and chain-rule
-// map built once per chain), factored by KLU (symbolic analysis once per
-// chain, a pivot threshold that keeps the diagonal).
+// map built once per chain), factored by the bordered band LU of
+// numerics/bordered_band.hpp (the chain's node block is banded once v, ω,
+// θ and the first three nodes are set apart; steady_linear_solver: band,
+// the default) or by KLU (symbolic analysis once per chain, a pivot
+// threshold that keeps the diagonal; steady_linear_solver: klu, and where
+// the pattern is not banded).
 // Initial guess: the loaded running state of the time-domain start
 // (initial_loaded: torque-balance span tensions, creep-theory wraps). If
 // Newton stalls from there or finds a non-physical root, continuation in
@@ -68,6 +72,7 @@
 #include <iomanip>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "dynamics/detail/chain_model.hpp"
@@ -75,6 +80,7 @@
 #include "dynamics/detail/result.hpp"
 #include "dynamics/detail/setup.hpp"
 #include "dynamics/detail/steady_check.hpp"
+#include "numerics/bordered_band.hpp"
 #include "numerics/sundials.hpp"
 #include "vbelt/core/units.hpp"
 #include "vbelt/dynamics/dynamics.hpp"
@@ -182,6 +188,27 @@ struct SteadyProblem {
   std::vector<double> dyz_val;        ///< their values at the current z
   std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
   long long jz_nnz() const { return static_cast<long long>(jz_row_idx.size()); }
+
+  // The unknowns the bordered band LU sets apart (numerics/bordered_band.hpp):
+  // v, ω_free, θ (their rows and columns reach every node in contact) and
+  // the first w nodes, w the largest distance around the loop between the
+  // nodes of a row and a column of the pattern (3: the bending stencil,
+  // widened by one node by the material velocity's central difference).
+  // Without them the node block is that of an open chain, banded.
+  std::vector<long long> band_border() const {
+    int w = 0;
+    for (int c = 0; c < 2 * N; ++c)
+      for (long long s = jz_col_ptr[static_cast<std::size_t>(c)]; s < jz_col_ptr[static_cast<std::size_t>(c) + 1]; ++s) {
+        const long long r = jz_row_idx[static_cast<std::size_t>(s)];
+        if (r >= 2 * N) continue;
+        const int d = std::abs(static_cast<int>(r / 2) - c / 2);
+        w = std::max(w, std::min(d, N - d));
+      }
+    std::vector<long long> border;
+    for (int k = 0; k < std::min(2 * w, 2 * N); ++k) border.push_back(k);
+    for (int k = 2 * N; k < nz; ++k) border.push_back(k);
+    return border;
+  }
 
   // values of ∂y/∂z at z, in the order of dyz_y / dyz_z (the order of add_dyz below)
   template <class F>
@@ -440,7 +467,10 @@ struct LevelSolver {
   sun::ContextPtr ctx;
   sun::VectorPtr zv, us, fs;
   sun::MatrixPtr J;
-  sun::SolverPtr LS;
+  std::optional<numerics::BorderedBandLU> band;  ///< the bordered band LU, where it applies (before its wrapper)
+  sun::EmptySolverPtr band_ls;                   ///< its SUNDIALS wrapper
+  sun::SolverPtr klu_ls;                         ///< else KLU
+  SUNLinearSolver LS = nullptr;                  ///< the one in use
   KinsolData data;
   ProgressThrottle throttle;
   long jacobians = 0;
@@ -456,11 +486,13 @@ struct LevelSolver {
   static constexpr double fine_fnorm_tol = 1e-5;
   double tol = fnorm_tol;  ///< scaled-residual tolerance of the Newton solves (see refine_slips)
   static constexpr double klu_pivot_tolerance = 1e-6;
+  static constexpr int band_limit = 32;  ///< widest band (each side) taken by the band LU
   static constexpr double ptc_step_reduction = 1e-2;
   static constexpr long newton_chunk = 20;
   double last_fnorm = 0.0;  ///< scaled residual (l2) at the end of the last attempt  ///< per pseudo-time step, of the steady residual at its start
 
-  LevelSolver(Level& level, long iterations, const ProgressCallback& progress, double progress_interval)
+  LevelSolver(Level& level, long iterations, SteadyLinearSolver linear_solver, const ProgressCallback& progress,
+              double progress_interval)
       : L(level), m(level.S.model), P(level.P), max_iters(iterations), ctx(sun::make_context()),
         throttle(progress, progress_interval) {
     zv.reset(N_VNew_Serial(P.nz, *ctx));
@@ -475,8 +507,29 @@ struct LevelSolver {
     // Jacobian callback writes the whole pattern and every value, so the
     // zeroing (~5 % of a solve) is skipped
     J->ops->zero = [](SUNMatrix) { return 0; };
-    LS.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
-    if (!LS) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    // The linear solver: on the chain's pattern the bordered band LU (per
+    // factorization about a fifth of KLU's refactorization on the 4LZ-6A
+    // at 3 mm, no symbolic analysis; the same solution to round-off),
+    // else KLU.
+    if (linear_solver == SteadyLinearSolver::Band)
+      band = numerics::BorderedBandLU::analyze(P.nz, P.jz_col_ptr, P.jz_row_idx, P.band_border(), band_limit);
+    if (band) {
+      band_ls = numerics::make_sundials_solver(*band, *ctx);
+      if (!band_ls) throw SolverError("SUNLinSolNewEmpty failed", 0.0, "out of memory?");
+      LS = band_ls.get();
+    } else {
+      use_klu();
+    }
+    data.problem = &P;
+    data.on_jacobian = [this] { on_jacobian(); };
+  }
+  LevelSolver(const LevelSolver&) = delete;
+  LevelSolver& operator=(const LevelSolver&) = delete;
+
+  void use_klu() {
+    klu_ls.reset(SUNLinSol_KLU(zv.get(), J.get(), *ctx));
+    if (!klu_ls) throw SolverError("SUNLinSol_KLU failed", 0.0, "out of memory?");
+    LS = klu_ls.get();
     // KLU's default partial-pivoting threshold (1e-3) leaves the diagonal
     // for off-diagonal pivots in the contact rows (the friction slope
     // μ' F_N / v_s makes their ω and velocity entries large against the
@@ -486,12 +539,8 @@ struct LevelSolver {
     // keeps the diagonal where it is not negligible; a zero diagonal (the
     // gauge row) still pivots, and SUNDIALS refactors with a full pivot
     // search whenever the refactored matrix's condition estimate is poor.
-    SUNLinSol_KLUGetCommon(LS.get())->tol = klu_pivot_tolerance;
-    data.problem = &P;
-    data.on_jacobian = [this] { on_jacobian(); };
+    SUNLinSol_KLUGetCommon(LS)->tol = klu_pivot_tolerance;
   }
-  LevelSolver(const LevelSolver&) = delete;
-  LevelSolver& operator=(const LevelSolver&) = delete;
 
   // scales: positions by l0, v by its guess, speeds by theirs; node forces
   // by the installed tension, torques by tension × radius
@@ -547,7 +596,7 @@ struct LevelSolver {
     auto check = [&](int flag, const char* call) { sun::check(sun::Solver::Kinsol, flag, call, -1); };
     check(KINInit(mem, residual_cb, zv.get()), "KINInit");
     check(KINSetUserData(mem, &data), "KINSetUserData");
-    check(KINSetLinearSolver(mem, LS.get(), J.get()), "KINSetLinearSolver");
+    check(KINSetLinearSolver(mem, LS, J.get()), "KINSetLinearSolver");
     check(KINSetJacFn(mem, jacobian_cb), "KINSetJacFn");
     check(KINSetFuncNormTol(mem, tol), "KINSetFuncNormTol");
     check(KINSetScaledStepTol(mem, 1e-13), "KINSetScaledStepTol");
@@ -1103,7 +1152,7 @@ constexpr const char* slip_advice =
     // from that start it converges in 3–10 iterations on the Table IV
     // cases (to fine_fnorm_tol); a budget of 200 keeps a failing one cheap
     const long budget = std::min(options.steady.max_iterations, 200);
-    LevelSolver solver(*fine, budget, options.progress, options.progress_interval);
+    LevelSolver solver(*fine, budget, options.steady.linear_solver, options.progress, options.progress_interval);
     solver.tol = LevelSolver::fine_fnorm_tol;
     solver.set_ptc_scale();
     bool ok = solver.newton(budget);
@@ -1179,7 +1228,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   // capstan limit in sight, pseudo-transient continuation from the loaded
   // start with the iterations left (see the globalization notes above).
   const std::vector<double> z_start = Lv.z;
-  LevelSolver solver(Lv, budget, options.progress, options.progress_interval);
+  LevelSolver solver(Lv, budget, options.steady.linear_solver, options.progress, options.progress_interval);
   solver.set_ptc_scale();
   std::string route;  // how the state was reached, for the message
   bool ok = false;

@@ -139,3 +139,12 @@ def test_solve_steady_running():
     assert d["method"] == "steady" and vb.DynamicsOptions.from_dict(d) == options
     with pytest.raises(vb.InvalidInputError, match="steady_node_spacing"):
         vb.DynamicsOptions(steady_node_spacing=-1.0).validate()
+    # the linear solver of the Newton steps: same state with KLU as with the band LU
+    klu = vb.DynamicsOptions.from_dict({**d, "steady_linear_solver": "klu"})
+    assert klu.steady.linear_solver == vb.SteadyLinearSolver.KLU
+    assert options.steady_linear_solver == vb.SteadyLinearSolver.BAND        # the default
+    rk = vb.solve_steady_running(drive, point, klu)
+    assert rk.average.span_tension[1] == pytest.approx(a.span_tension[1], rel=1e-7)
+    assert rk.average.pulleys[1].slip == pytest.approx(a.pulleys[1].slip, rel=1e-6)
+    with pytest.raises(vb.InvalidInputError, match="steady_linear_solver"):
+        vb.DynamicsOptions.from_dict({"steady_linear_solver": "lapack"})

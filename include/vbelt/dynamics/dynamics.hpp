@@ -181,6 +181,13 @@ struct HysteresisOptions {
 };
 
 /// The steady solver solve_steady().
+/// Linear solver of the steady solver's Newton iterations. Band: a
+/// bordered band LU (the chain's Jacobian is banded once the belt speed,
+/// pulley speeds, arm angle and the first nodes are set apart; LAPACK
+/// dgbtrf and a small Schur complement), where the pattern is banded, else
+/// KLU. Klu: always KLU's general sparse LU (SuiteSparse).
+enum class SteadyLinearSolver { Band, Klu };
+
 struct SteadyOptions {
   /// Largest node spacing along the belt [m]; the chain gets
   /// max(num_nodes, L/node_spacing) nodes (0: num_nodes exactly).
@@ -188,6 +195,8 @@ struct SteadyOptions {
   /// Newton iterations allowed in all (direct attempt and pseudo-transient
   /// continuation) [-].
   int max_iterations = 2000;
+  /// Linear solver of the Newton iterations (same solution, other cost).
+  SteadyLinearSolver linear_solver = SteadyLinearSolver::Band;
 };
 
 /// Options of the dynamic simulation, grouped by what they set: integrator

@@ -136,8 +136,8 @@ TEST(OptionsTables, ListTheExpectedFields) {
                                       "progress_interval"}));
   EXPECT_EQ(names(dynamics::dynamics_option_fields()),
             (std::vector<std::string>{
-                "method", "num_nodes", "steady_node_spacing", "steady_max_iterations", "rtol", "atol_position",
-                "atol_velocity", "max_step", "max_order", "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency",
+                "method", "num_nodes", "steady_node_spacing", "steady_max_iterations", "steady_linear_solver", "rtol",
+                "atol_position", "atol_velocity", "max_step", "max_order", "max_nonlin_iters", "nonlin_conv_coef", "lsetup_frequency",
                 "jac_eval_frequency", "output_interval", "ramp_time", "settle_time", "max_revolutions",
                 "min_revolutions", "steady_tolerance", "initial_spin", "initial_loaded", "record_histories",
                 "contact_points", "contact_margin", "contact_on_wraps_only", "wrap_margin_angle", "stiction_velocity",
@@ -150,7 +150,7 @@ TEST(OptionsTables, ListTheExpectedFields) {
     if (!f.group.empty() && f.member != f.name) grouped.push_back(f.name + "->" + f.group + "." + f.member);
   EXPECT_EQ(grouped, (std::vector<std::string>{
                          "steady_node_spacing->steady.node_spacing", "steady_max_iterations->steady.max_iterations",
-                         "contact_points->contact.points", "contact_margin->contact.margin",
+                         "steady_linear_solver->steady.linear_solver", "contact_points->contact.points", "contact_margin->contact.margin",
                          "contact_on_wraps_only->contact.wraps_only",
                          "tensioner_friction_torque->tensioner.friction_torque", "hysteresis_eta0->hysteresis.eta0",
                          "hysteresis_f0->hysteresis.f0", "hysteresis_n->hysteresis.n",

@@ -167,3 +167,38 @@ TEST(SteadyPhysics, ErrorsNameWhatAndWhatToTry) {
     EXPECT_NE(m.find("steady_max_iterations"), std::string::npos) << m;
   }
 }
+
+// The two linear solvers of the Newton steps (steady_linear_solver: the
+// bordered band LU and KLU) solve the same equations: on the 4LZ-6A, Table
+// IV case 7 (five pulleys, a free tensioner arm) they end on the same
+// state, span tensions, speeds, slips and losses within 1e-7 relative (both
+// stop at the scaled residual 1e-9 from the same start; they differ only in
+// round-off and so, at most, by one Newton iteration).
+TEST(SteadyPhysics, BandAndSparseLinearSolversGiveTheSameState) {
+  const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
+  const dynamics::OperatingPoint op = vbelt::testing::table4_case7_point();
+  dynamics::DynamicsOptions band = steady_options(), klu = steady_options();
+  band.contact.wraps_only = klu.contact.wraps_only = true;
+  ASSERT_EQ(band.steady.linear_solver, dynamics::SteadyLinearSolver::Band);  // the default
+  klu.steady.linear_solver = dynamics::SteadyLinearSolver::Klu;
+  const auto rb = dynamics::solve_steady(d, op, band);
+  const auto rk = dynamics::solve_steady(d, op, klu);
+  ASSERT_EQ(rb.report.status, dynamics::SteadyStatus::Settled) << rb.report.message;
+  ASSERT_EQ(rk.report.status, dynamics::SteadyStatus::Settled) << rk.report.message;
+  EXPECT_LE(std::abs(rb.report.num_newton_iterations - rk.report.num_newton_iterations), 1);
+  auto near = [](double a, double b, const std::string& what) {
+    EXPECT_NEAR(a, b, 1e-7 * std::max(std::abs(b), 1e-3)) << what;
+  };
+  ASSERT_EQ(rb.average.span_tension.size(), rk.average.span_tension.size());
+  for (std::size_t k = 0; k < rk.average.span_tension.size(); ++k)
+    near(rb.average.span_tension[k], rk.average.span_tension[k], "span " + std::to_string(k));
+  ASSERT_EQ(rb.average.pulleys.size(), rk.average.pulleys.size());
+  for (std::size_t j = 0; j < rk.average.pulleys.size(); ++j) {
+    const auto &b = rb.average.pulleys[j], &k = rk.average.pulleys[j];
+    near(b.speed, k.speed, k.name + " speed");
+    EXPECT_NEAR(b.slip, k.slip, 1e-7 * std::max(std::abs(k.slip), 1e-4)) << k.name << " slip";
+    near(b.friction_loss, k.friction_loss, k.name + " friction loss");
+  }
+  near(rb.average.internal_loss(), rk.average.internal_loss(), "internal loss");
+  near(rb.average.external_loss(), rk.average.external_loss(), "external loss");
+}
