@@ -389,12 +389,10 @@ int jacobian_cb(N_Vector z, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vecto
   auto* d = static_cast<KinsolData*>(user);
   return d->guard([&] {
     SteadyProblem& P = *d->problem;
-    if (SUNSparseMatrix_NNZ(J) < P.jz_nnz()) return -1;  // sized for the pattern in LevelSolver
-    // the fixed pattern (KLU keeps its symbolic analysis), then the values
-    sunindextype* cp = SUNSparseMatrix_IndexPointers(J);
-    sunindextype* ri = SUNSparseMatrix_IndexValues(J);
-    std::copy(P.jz_col_ptr.begin(), P.jz_col_ptr.end(), cp);
-    std::copy(P.jz_row_idx.begin(), P.jz_row_idx.end(), ri);
+    // the fixed pattern, written into J once by LevelSolver (nothing
+    // changes it: the matrix zeroing is off, the linear solvers only read
+    // it), then the values
+    if (SUNSparseMatrix_NNZ(J) < P.jz_nnz() || SUNSparseMatrix_IndexPointers(J)[P.nz] != P.jz_nnz()) return -1;
     P.jacobian(N_VGetArrayPointer(z), SUNSparseMatrix_Data(J));
     if (d->on_jacobian) d->on_jacobian();
     return 0;
@@ -507,6 +505,8 @@ struct LevelSolver {
     // Jacobian callback writes the whole pattern and every value, so the
     // zeroing (~5 % of a solve) is skipped
     J->ops->zero = [](SUNMatrix) { return 0; };
+    std::copy(P.jz_col_ptr.begin(), P.jz_col_ptr.end(), SUNSparseMatrix_IndexPointers(J.get()));
+    std::copy(P.jz_row_idx.begin(), P.jz_row_idx.end(), SUNSparseMatrix_IndexValues(J.get()));
     // The linear solver: on the chain's pattern the bordered band LU (per
     // factorization about a fifth of KLU's refactorization on the 4LZ-6A
     // at 3 mm, no symbolic analysis; the same solution to round-off),
