@@ -365,22 +365,25 @@ struct Placement {
   }
   // A node at path coordinate s and its chord to the previous node (for the
   // chord l of the installed tension); on a wrap the node sits at the vertex
-  // of the seated polygon.
+  // of the seated polygon. step: the path distance to the next node where
+  // the tension stays that of this node (the chord on a span; on a wrap the
+  // arc R·2 atan(l_c/(2ρ)) of the regular seated polygon's angular pitch).
   struct NodeAt {
     Vec2 position;
     double chord;
+    double step;
   };
   NodeAt node_at(double s, double l) const {
     const auto pt = layout::point_at(lay, s);
     const double T_local = tension_at(pt);
     const double lc = chord_for(T_local, l);
-    if (!pt.on_pulley) return NodeAt{pt.position, lc};
+    if (!pt.on_pulley) return NodeAt{pt.position, lc, lc};
     const std::size_t j = pt.index;
     const Vec2 c = lay.centres[j];
     const double R = in.drive.pulleys[j].radius;
     const double rho = seated_radius(R, lc, T_local);
     const double half = std::atan(0.5 * lc / rho);
-    return NodeAt{c + (rho / std::cos(half) / R) * (pt.position - c), lc};
+    return NodeAt{c + (rho / std::cos(half) / R) * (pt.position - c), lc, 2.0 * R * half};
   }
   // Root of f on [lo, hi] with f(lo) < 0 < f(hi), by the Illinois variant
   // of regula falsi (superlinear, always bracketed), to |f| ≤ ftol or a
@@ -418,18 +421,35 @@ struct Placement {
   }
   // the nodes marched at chord l; > 0: chord too long. Each node is the
   // point beyond the previous one whose distance to it is the local chord:
-  // the root of |x(s) − x0| − l_c(s) on (s0, s0 + 2l], bracketed first
-  // tightly around the free-span estimate s0 + l_c(s0).
-  // (The root find ends on an evaluation at the root, whose node is the
-  // next one's start: it is kept, not evaluated again; the wide bracket's
-  // end is only evaluated where the tight one fails.)
+  // the root of g(s) = |x(s) − x0| − l_c(s) on (s0, s0 + 2l]. g has slope
+  // ≈ 1 (1 on a span, ρ/R on a wrap) and is nearly linear over the
+  // thousandths of l by which the local step changes from node to node:
+  // - first guess s0 + the previous node's step (NodeAt::step), the root
+  //   itself where the tension is uniform (spans, adhesion arcs; to
+  //   round-off) and within ~1e-3 l of it elsewhere (slip arcs, the ends of
+  //   the wraps): one evaluation for most nodes, where the fixed ±2 % bracket
+  //   took nine or ten;
+  // - if g there is beyond tolerance, a unit-slope (Newton) step overshot by
+  //   half, where g has the opposite sign: that bracket is a few
+  //   thousandths of l wide or less, and its first regula-falsi step nearly
+  //   closes it;
+  // - only if those two do not bracket the root, the wide bracket
+  //   (s0, s0 + 2l].
+  // Tolerance: |g| ≤ 1e-14 l, or the resolution of s itself (g has slope
+  // ≈ 1 and s, some metres, is resolved to ~2e-16 |s|, ~1e-13 l: the root
+  // cannot be located more finely; the regula falsi stops there too, at a
+  // bracket of 4 ulps). The nodes thus do not depend on the guesses beyond
+  // round-off. (The root find ends on an evaluation at the root, whose
+  // node is the next one's start: it is kept, not evaluated again.)
   double march(double l) {
     if (l == marched_chord) return marched_gap;
     arc[0] = 0.5 * guess;
     double s_last = std::numeric_limits<double>::quiet_NaN();
     NodeAt n_last{};
+    constexpr double eps = std::numeric_limits<double>::epsilon();
     for (int i = 1; i <= N; ++i) {
-      const double s0 = arc[static_cast<std::size_t>(i) - 1];
+      const auto k = static_cast<std::size_t>(i);
+      const double s0 = arc[k - 1];
       const NodeAt n0 = s0 == s_last ? n_last : node_at(s0, l);
       const Vec2 x0 = n0.position;
       auto gap = [&](double s) {
@@ -438,18 +458,24 @@ struct Placement {
         n_last = nd;
         return norm(nd.position - x0) - nd.chord;
       };
-      const double est = s0 + n0.chord, d = 0.02 * l;
-      const double fa = gap(est - d), fb = gap(est + d);
+      const double sa = s0 + n0.step;
+      const double ftol = std::max(1e-14 * l, 4.0 * eps * std::abs(sa));
+      const double fa = gap(sa);
+      if (std::abs(fa) <= ftol) {
+        arc[k] = sa;
+        continue;
+      }
+      const double sb = sa - (fa > 0 ? 1.0 : -1.0) * std::max(1.5 * std::abs(fa), 16.0 * eps * std::abs(sa));
+      const double fb = gap(sb);
       double lo = s0, hi = s0 + 2.0 * l, flo = -n0.chord, fhi = 0.0;
       if (fa < 0 && fb > 0) {
-        lo = est - d;
-        flo = fa;
-        hi = est + d;
-        fhi = fb;
+        lo = sa, flo = fa, hi = sb, fhi = fb;
+      } else if (fb < 0 && fa > 0) {
+        lo = sb, flo = fb, hi = sa, fhi = fa;
       } else {
         fhi = gap(hi);
       }
-      arc[static_cast<std::size_t>(i)] = illinois(gap, lo, hi, flo, fhi, 1e-14 * l);
+      arc[k] = illinois(gap, lo, hi, flo, fhi, ftol);
     }
     marched_chord = l;
     marched_gap = arc[static_cast<std::size_t>(N)] - arc[0] - L;
@@ -459,18 +485,40 @@ struct Placement {
   double marched_gap = 0.0;                                         ///< and its gap
   // the chord that closes the loop, the node positions and path points
   void place() {
-    // the chord is a little shorter than L/N (the polygon cuts the wraps'
-    // arcs by ~φ²/24): a tight bracket first, which the first regula-falsi
-    // step already nearly closes, else the wide one
-    double lo_l = 0.99 * guess, hi_l = 1.001 * guess;
-    double f_lo = march(lo_l), f_hi = march(hi_l);
-    if (!(f_lo < 0 && f_hi > 0)) {
-      lo_l = 0.8 * guess;
-      hi_l = 1.05 * guess;
-      f_lo = march(lo_l);
-      f_hi = march(hi_l);
+    // The gap grows like N l (each node's step grows like its chord, by a
+    // factor within a few 1e-3 of 1), so one march at L/N predicts the
+    // root: a step of slope N, overshot by 2 % so that it brackets the
+    // root; regula falsi from there (the gap is nearly linear in l: on the
+    // 4LZ-6A the secant leaves a gap of ~1e-8 m, the next step one within
+    // tolerance, four marches in all, where the fixed brackets below took
+    // five or six). If the first two do not bracket the root, those: a
+    // tight one (the chord is a little shorter than L/N: the polygon cuts
+    // the wraps' arcs by ~φ²/24), else the wide one. Either way the chord
+    // is the root to the same tolerance, |gap| ≤ 1e-10 L/N.
+    const double ftol = 1e-10 * guess;
+    double lo_l = guess, f_lo = march(guess);
+    double hi_l = guess - 1.02 * f_lo / N, f_hi = march(hi_l);
+    if (f_lo > 0) {
+      std::swap(lo_l, hi_l);
+      std::swap(f_lo, f_hi);
     }
-    chord = illinois([&](double l) { return march(l); }, lo_l, hi_l, f_lo, f_hi, 1e-10 * guess);
+    if (std::abs(f_lo) <= ftol || std::abs(f_hi) <= ftol) {
+      chord = std::abs(f_lo) <= std::abs(f_hi) ? lo_l : hi_l;
+    } else {
+      if (!(f_lo < 0 && f_hi > 0)) {
+        lo_l = 0.99 * guess;
+        hi_l = 1.001 * guess;
+        f_lo = march(lo_l);
+        f_hi = march(hi_l);
+      }
+      if (!(f_lo < 0 && f_hi > 0)) {
+        lo_l = 0.8 * guess;
+        hi_l = 1.05 * guess;
+        f_lo = march(lo_l);
+        f_hi = march(hi_l);
+      }
+      chord = illinois([&](double l) { return march(l); }, lo_l, hi_l, f_lo, f_hi, ftol);
+    }
     const double gap = march(chord);
     pos.resize(static_cast<std::size_t>(N));
     for (int i = 0; i < N; ++i) pos[static_cast<std::size_t>(i)] = node_at(arc[static_cast<std::size_t>(i)], chord).position;
