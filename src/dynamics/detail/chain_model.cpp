@@ -96,11 +96,6 @@ S contact_power(const S& x, double e) {
 }
 constexpr int kContactInputs = 15;
 constexpr int kContactOutputs = 8;
-// Slots of a contact block outside its node rows × node columns (which
-// are those of the bending block of the same node): rows 0..5 × inputs
-// 12..14, then rows 6, 7 × inputs 0..14.
-constexpr int kContactExtraSlots = 6 * 3 + 2 * kContactInputs;
-constexpr int contact_extra_slot(int r, int k) { return r < 6 ? 3 * r + (k - 12) : 18 + (r - 6) * kContactInputs + k; }
 struct ContactPower {
   double friction = 0.0, damping = 0.0, potential = 0.0;
   double normal = 0.0, tangential = 0.0, slip = 0.0;  ///< F_N, F_t along t, v_t
@@ -458,12 +453,43 @@ void ChainModel::finalize() {
   build_slot_tables();
 }
 
-// The slot tables of the element blocks (same orderings as in jacobian()).
+// Slots of one column at a time: scatter(col) writes the slot of every
+// entry of the column into a table indexed by row, at(row) reads it back
+// and checks that it lies in that column and holds that row (a stale value
+// of another column, or the initial −1, fails the check: the pattern lacks
+// the entry). A column costs one pass over its entries (~16 for a node
+// column), where a binary search per entry cost ~80 instructions each.
+struct ChainModel::ColumnSlots {
+  const std::vector<long long>& col_ptr;
+  const std::vector<long long>& row_idx;
+  std::vector<long long> where;
+  long long begin = 0, end = 0;
+  int col = -1;
+  ColumnSlots(const std::vector<long long>& cp, const std::vector<long long>& ri, int n)
+      : col_ptr(cp), row_idx(ri), where(static_cast<std::size_t>(n), -1) {}
+  void scatter(int c) {
+    col = c;
+    begin = col_ptr[static_cast<std::size_t>(c)];
+    end = col_ptr[static_cast<std::size_t>(c) + 1];
+    for (long long s = begin; s < end; ++s) where[static_cast<std::size_t>(row_idx[static_cast<std::size_t>(s)])] = s;
+  }
+  int at(int row) const {
+    const long long s = where[static_cast<std::size_t>(row)];
+    if (s < begin || s >= end || row_idx[static_cast<std::size_t>(s)] != row)
+      throw std::logic_error("Jacobian entry (" + std::to_string(row) + ", " + std::to_string(col) +
+                             ") is missing from the sparsity pattern");
+    return static_cast<int>(s);
+  }
+};
+
+// The slot tables of the element blocks (same orderings as in jacobian()),
+// of the identity block ∂q̇/∂u and of the arm's entries.
 void ChainModel::build_slot_tables() {
   const int nn = num_nodes;
   axial_slots_.assign(static_cast<std::size_t>(nn) * 32, -1);
   bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
-  contact_slots_.assign(pulleys.size() * static_cast<std::size_t>(nn) * kContactExtraSlots, -1);
+  identity_slots_.assign(2 * static_cast<std::size_t>(nn), -1);
+  ColumnSlots cs(col_ptr, row_idx, size());
   for (int i = 0; i < nn; ++i) {
     // q and u of the three nodes (i−1, i, i+1): the columns of the bending
     // element of node i and the first 12 inputs of its contact piece
@@ -477,8 +503,12 @@ void ChainModel::build_slot_tables() {
         crows[2 * a + c] = iu(idx[a]) + c;
       }
     int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
-    for (int r = 0; r < 6; ++r)
-      for (int k = 0; k < 12; ++k) bs[r * 12 + k] = static_cast<int>(slot(crows[r], ccols[k]));
+    for (int k = 0; k < 12; ++k) {
+      cs.scatter(ccols[k]);
+      for (int r = 0; r < 6; ++r) bs[r * 12 + k] = cs.at(crows[r]);
+      // the column of u_i (k = 8, 9) holds the identity entry of q_i
+      if (k == 8 || k == 9) identity_slots_[static_cast<std::size_t>(2 * i + k - 8)] = cs.at(iq(i) + k - 8);
+    }
     // the axial element i (nodes i, i+1; rows u_i, u_{i+1}; columns q_i,
     // q_{i+1}, u_i, u_{i+1}) is the part of that block at rows 2..5 and
     // columns 2..5, 8..11
@@ -487,51 +517,63 @@ void ChainModel::build_slot_tables() {
       for (int k = 0; k < 8; ++k)
         axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = bs[(2 + r) * 12 + axial_col[k]];
   }
-  // the contact blocks' pulley and arm rows and columns, through the slots
-  // of those rows and columns at every node row and column (each node's is
-  // shared by three pieces)
+  if (has_arm) {
+    arm_slots_[0] = static_cast<int>(slot(itheta(), itheta_dot()));
+    arm_slots_[1] = static_cast<int>(slot(itheta_dot(), itheta()));
+    arm_slots_[2] = static_cast<int>(slot(itheta_dot(), itheta_dot()));
+  }
+  build_contact_slot_tables(cs);
+}
+
+// The slots of the contact blocks outside the node rows × node columns:
+// the node rows × the pulley's speed and arm columns, the speed and arm
+// rows × the node columns and their corner (see ext_col_slots_ …). A
+// piece's block entry is found from these by its node (jacobian()), so
+// there is no table per piece.
+void ChainModel::build_contact_slot_tables(ColumnSlots& cs) {
+  const int nn = num_nodes;
+  const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
+  // rows of the states from 4N on (pulley speeds, arm) × node columns, for
+  // all pulleys at once: one pass over each node column
+  const int first_ext = 4 * nn, num_ext = dynamic_size() - first_ext;
+  ext_row_slots_.assign(static_cast<std::size_t>(num_ext) * nc, -1);
+  for (std::size_t k = 0; k < nc; ++k)
+    for (long long s = col_ptr[k]; s < col_ptr[k + 1]; ++s) {
+      const long long r = row_idx[static_cast<std::size_t>(s)];
+      if (r >= first_ext && r < first_ext + num_ext)
+        ext_row_slots_[static_cast<std::size_t>(r - first_ext) * nc + k] = static_cast<int>(s);
+    }
+  ext_col_slots_.assign(pulleys.size() * 3 * nu, -1);
+  ext_corner_slots_.assign(pulleys.size() * 6, -1);
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
-    const auto& p = pulleys[j];
-    const int ext_cols[3] = {p.state, p.on_arm ? itheta() : -1, p.on_arm ? itheta_dot() : -1};
-    const int ext_rows[2] = {p.state, p.on_arm ? itheta_dot() : -1};
-    const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
-    std::vector<int> at_col(3 * nu, -1), at_row(2 * nc, -1);  // node rows × ext columns, ext rows × node columns
-    int corner[2][3] = {{-1, -1, -1}, {-1, -1, -1}};
+    int ext_cols[3], ext_rows[2];
+    contact_ext_states(static_cast<int>(j), ext_cols, ext_rows);
     for (int e = 0; e < 3; ++e) {
       if (ext_cols[e] < 0) continue;
-      for (std::size_t k = 0; k < nu; ++k)
-        at_col[e * nu + k] = static_cast<int>(slot(iu(0) + static_cast<int>(k), ext_cols[e]));
+      cs.scatter(ext_cols[e]);
+      int* col = &ext_col_slots_[(3 * j + static_cast<std::size_t>(e)) * nu];
+      for (std::size_t k = 0; k < nu; ++k) col[k] = cs.at(iu(0) + static_cast<int>(k));
+      for (int x = 0; x < 2; ++x)
+        if (ext_rows[x] >= 0) ext_corner_slots_[6 * j + static_cast<std::size_t>(3 * x + e)] = cs.at(ext_rows[x]);
     }
+    // every node column holds the pulley's rows (the pattern couples every
+    // node with every pulley)
     for (int x = 0; x < 2; ++x) {
       if (ext_rows[x] < 0) continue;
-      for (std::size_t k = 0; k < nc; ++k) at_row[x * nc + k] = static_cast<int>(slot(ext_rows[x], static_cast<int>(k)));
-      for (int e = 0; e < 3; ++e)
-        if (ext_cols[e] >= 0) corner[x][e] = static_cast<int>(slot(ext_rows[x], ext_cols[e]));
-    }
-    for (int i = 0; i < nn; ++i) {
-      int idx[3];
-      piece_nodes(*this, i, idx);
-      int ccols[12];
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 2; ++c) {
-          ccols[2 * a + c] = iq(idx[a]) + c;
-          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
-        }
-      int* sl = &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
-      for (int r = 0; r < kContactOutputs; ++r)
-        for (int k = 0; k < kContactInputs; ++k) {
-          if (r < 6 && k < 12) continue;  // the bending block's
-          int v = -1;
-          if (r < 6)  // node row (u of node idx[r / 2]) × ext column k − 12
-            v = at_col[static_cast<std::size_t>(k - 12) * nu + static_cast<std::size_t>(iu(idx[r / 2]) + r % 2 - iu(0))];
-          else if (k < 12)  // ext row × node column
-            v = at_row[static_cast<std::size_t>(r - 6) * nc + static_cast<std::size_t>(ccols[k])];
-          else
-            v = corner[r - 6][k - 12];
-          sl[contact_extra_slot(r, k)] = v;
-        }
+      const int* row = &ext_row_slots_[static_cast<std::size_t>(ext_rows[x] - first_ext) * nc];
+      for (std::size_t k = 0; k < nc; ++k)
+        if (row[k] < 0) (void)slot(ext_rows[x], static_cast<int>(k));  // throws: missing from the pattern
     }
   }
+}
+
+void ChainModel::contact_ext_states(int j, int ext_cols[3], int ext_rows[2]) const {
+  const auto& p = pulleys[static_cast<std::size_t>(j)];
+  ext_cols[0] = p.state;
+  ext_cols[1] = p.on_arm ? itheta() : -1;
+  ext_cols[2] = p.on_arm ? itheta_dot() : -1;
+  ext_rows[0] = p.state;
+  ext_rows[1] = p.on_arm ? itheta_dot() : -1;
 }
 
 long long ChainModel::slot(int row, int col) const {
@@ -690,7 +732,7 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
   std::fill(values, values + nnz(), 0.0);
   const int nn = num_nodes;
   const double inv_m = 1.0 / node_mass;
-  for (int k = 0; k < 2 * nn; ++k) values[slot(k, 2 * nn + k)] += 1.0;
+  for (int k = 0; k < 2 * nn; ++k) values[identity_slots_[static_cast<std::size_t>(k)]] += 1.0;
   // axial: inputs qa(0,1) qb(2,3) ua(4,5) ub(6,7)
   using D8 = Dual<8>;
   for (int i = 0; i < nn; ++i) {
@@ -745,6 +787,14 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
     for (int r = 0; r < 6; ++r) scale[r] = inv_m;
     scale[6] = 1.0 / p.inertia;
     scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
+    const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
+    int ext_cols[3], ext_rows[2];
+    contact_ext_states(static_cast<int>(j), ext_cols, ext_rows);
+    const int* csl = &ext_col_slots_[3 * j * nu];
+    const int* rsl[2] = {nullptr, nullptr};
+    for (int x = 0; x < 2; ++x)
+      if (ext_rows[x] >= 0) rsl[x] = &ext_row_slots_[static_cast<std::size_t>(ext_rows[x] - 4 * nn) * nc];
+    const int* corner = &ext_corner_slots_[6 * j];
     for (int i : candidates[j]) {
       int idx[3];
       piece_nodes(*this, i, idx);
@@ -757,22 +807,39 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
                        : p.state >= 0 ? contact_block<5>(*this, p, inv, true, block)
                                       : contact_block<4>(*this, p, inv, false, block);
       if (!any) continue;
+      // slots: node rows × node columns those of the bending element of
+      // node i; node rows × speed and arm columns by the node's row; speed
+      // and arm rows × node columns by the column; their corner
       const int* bsl = &bending_slots_[static_cast<std::size_t>(i) * 72];
-      const int* esl =
-          &contact_slots_[(j * static_cast<std::size_t>(nn) + static_cast<std::size_t>(i)) * kContactExtraSlots];
-      for (int r = 0; r < kContactOutputs; ++r)
-        for (int k = 0; k < kContactInputs; ++k) {
-          const int sk = r < 6 && k < 12 ? bsl[r * 12 + k] : esl[contact_extra_slot(r, k)];
-          if (sk >= 0 && block[r][k] != 0.0) values[sk] += block[r][k] * scale[r];
+      int ccols[12];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          ccols[2 * a + c] = iq(idx[a]) + c;
+          ccols[6 + 2 * a + c] = iu(idx[a]) + c;
         }
+      // (each entry of a piece's block is a distinct (row, column): the
+      // order of the additions within a piece does not matter)
+      auto add = [&](int sk, double v, double sc) {
+        if (sk >= 0 && v != 0.0) values[sk] += v * sc;
+      };
+      for (int r = 0; r < 6; ++r) {  // node rows
+        const auto row = static_cast<std::size_t>(ccols[6 + r] - iu(0));
+        for (int k = 0; k < 12; ++k) add(bsl[r * 12 + k], block[r][k], scale[r]);
+        for (int e = 0; e < 3; ++e) add(csl[static_cast<std::size_t>(e) * nu + row], block[r][12 + e], scale[r]);
+      }
+      for (int x = 0; x < 2; ++x) {  // speed and arm rows
+        if (!rsl[x]) continue;
+        for (int k = 0; k < 12; ++k) add(rsl[x][ccols[k]], block[6 + x][k], scale[6 + x]);
+        for (int e = 0; e < 3; ++e) add(corner[3 * x + e], block[6 + x][12 + e], scale[6 + x]);
+      }
     }
   }
   if (has_arm) {
-    values[slot(itheta(), itheta_dot())] += 1.0;
+    values[arm_slots_[0]] += 1.0;
     using D2 = Dual<2>;
     const D2 m = arm_moment<D2>(*this, D2::variable(theta, 0), D2::variable(theta_dot, 1), nullptr);
-    values[slot(itheta_dot(), itheta())] += m.d[0] / arm_inertia;
-    values[slot(itheta_dot(), itheta_dot())] += m.d[1] / arm_inertia;
+    values[arm_slots_[1]] += m.d[0] / arm_inertia;
+    values[arm_slots_[2]] += m.d[1] / arm_inertia;
   }
 }
 

@@ -154,14 +154,26 @@ class ChainModel {
 
  private:
   long long slot(int row, int col) const;
+  struct ColumnSlots;  ///< slot finder of one column at a time (chain_model.cpp)
   void build_slot_tables();
+  void build_contact_slot_tables(ColumnSlots& cs);
   // Positions in the CSC values of every element's Jacobian block, found
   // once in finalize() (−1: no entry): axial [i][4 rows][8 cols], bending
-  // [i][6 rows][12 cols], contact [pulley][piece][the 48 entries outside
-  // the node rows × node columns, which are the bending block's]. (int:
+  // [i][6 rows][12 cols]. A contact block's node rows × node columns are
+  // those of the bending block of its node; its other entries are in
+  // ext_col_slots_ [pulley][its speed, θ, θ̇ column][node row, 2N],
+  // ext_row_slots_ [state − 4N: speeds and arm][node column, 4N] and
+  // ext_corner_slots_ [pulley][its speed, θ̇ row][its 3 columns]. (int:
   // half the memory of long long, and the pattern of a chain stays far
   // below 2^31 entries.)
-  std::vector<int> axial_slots_, bending_slots_, contact_slots_;
+  std::vector<int> axial_slots_, bending_slots_;
+  std::vector<int> ext_col_slots_, ext_row_slots_, ext_corner_slots_;
+  std::vector<int> identity_slots_;  ///< of ∂q̇_k/∂u_k, k < 2N
+  int arm_slots_[3] = {-1, -1, -1};  ///< of ∂θ̇/∂θ̇ (the θ row), ∂θ̈/∂θ, ∂θ̈/∂θ̇
+  /// The states of pulley j's contacts besides the nodes: the columns of its
+  /// speed (if a state), θ and θ̇ (if on the arm), the rows of its speed and
+  /// of θ̇; −1 where absent.
+  void contact_ext_states(int j, int ext_cols[3], int ext_rows[2]) const;
   std::vector<double> piece_extent_;  ///< update_candidates: bound on each piece's points' distance from its centre node [m]
 };
 
