@@ -385,8 +385,11 @@ void ChainModel::finalize() {
     if (static_cast<int>(j) != driving) pulleys[j].state = 4 * num_nodes + num_free++;
   candidates.assign(pulleys.size(), {});
 
-  // Pattern: the (row, col) pairs, generated twice (counted per column,
-  // then stored by column), each column sorted.
+  // Pattern: the (row, col) pairs, bucketed by row (generated twice:
+  // counted, then stored), then transposed into columns: walking the rows
+  // in ascending order appends every column's rows in ascending order (a
+  // counting sort, without a comparison sort per column), with repeated
+  // pairs adjacent, which are dropped.
   const int n = size();
   auto for_each_entry = [&](auto&& add) {
     for (int k = 0; k < n; ++k) add(k, k);
@@ -430,23 +433,33 @@ void ChainModel::finalize() {
       add(itheta_dot(), itheta());
     }
   };
-  std::vector<long long> start(static_cast<std::size_t>(n) + 1, 0);
-  for_each_entry([&](int, int col) { ++start[static_cast<std::size_t>(col) + 1]; });
-  for (int c = 0; c < n; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
-  std::vector<int> entries(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
+  const auto un = static_cast<std::size_t>(n);
+  std::vector<long long> rstart(un + 1, 0);
+  for_each_entry([&](int row, int) { ++rstart[static_cast<std::size_t>(row) + 1]; });
+  for (std::size_t r = 0; r < un; ++r) rstart[r + 1] += rstart[r];
+  const auto total = static_cast<std::size_t>(rstart[un]);
+  std::vector<int> cols_by_row(total);
   {
-    std::vector<long long> fill(start.begin(), start.end() - 1);
-    for_each_entry([&](int row, int col) { entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
+    std::vector<long long> fill(rstart.begin(), rstart.end() - 1);
+    for_each_entry([&](int row, int col) { cols_by_row[static_cast<std::size_t>(fill[static_cast<std::size_t>(row)]++)] = col; });
   }
-  col_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<long long> cstart(un + 1, 0);
+  for (int c : cols_by_row) ++cstart[static_cast<std::size_t>(c) + 1];
+  for (std::size_t c = 0; c < un; ++c) cstart[c + 1] += cstart[c];
+  std::vector<int> rows_by_col(total);
+  {
+    std::vector<long long> fill(cstart.begin(), cstart.end() - 1);
+    for (std::size_t r = 0; r < un; ++r)
+      for (auto e = static_cast<std::size_t>(rstart[r]); e < static_cast<std::size_t>(rstart[r + 1]); ++e)
+        rows_by_col[static_cast<std::size_t>(fill[static_cast<std::size_t>(cols_by_row[e])]++)] = static_cast<int>(r);
+  }
+  col_ptr.assign(un + 1, 0);
   row_idx.clear();
-  row_idx.reserve(entries.size());
-  for (int c = 0; c < n; ++c) {
-    const auto b = entries.begin() + start[static_cast<std::size_t>(c)];
-    const auto e = entries.begin() + start[static_cast<std::size_t>(c) + 1];
-    std::sort(b, e);
-    row_idx.insert(row_idx.end(), b, std::unique(b, e));
-    col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(row_idx.size());
+  row_idx.reserve(total);
+  for (std::size_t c = 0; c < un; ++c) {
+    for (auto e = static_cast<std::size_t>(cstart[c]); e < static_cast<std::size_t>(cstart[c + 1]); ++e)
+      if (e == static_cast<std::size_t>(cstart[c]) || rows_by_col[e] != rows_by_col[e - 1]) row_idx.push_back(rows_by_col[e]);
+    col_ptr[c + 1] = static_cast<long long>(row_idx.size());
   }
   if (nnz() > std::numeric_limits<int>::max())
     throw std::length_error("belt-chain Jacobian pattern beyond 2^31 entries: too many nodes");
