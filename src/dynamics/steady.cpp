@@ -93,6 +93,32 @@ void silent_error_handler(int, const char*, const char*, char*, void*) {}
 
 
 
+// A sparse pattern (n_rows × n_cols, CSC: col_ptr, rows, no row twice in a
+// column) with the rows of every column in ascending order: transposed
+// twice by counting sorts (bucketed by row walking the columns in order,
+// then by column walking the rows in order), linear in the entries where a
+// sort per column is not.
+void sort_columns(int n_rows, const std::vector<long long>& col_ptr, const std::vector<int>& rows,
+                  std::vector<long long>& sorted_ptr, std::vector<long long>& sorted_rows) {
+  const std::size_t nc = col_ptr.size() - 1, nr = static_cast<std::size_t>(n_rows), total = rows.size();
+  std::vector<long long> row_ptr(nr + 1, 0);
+  for (int r : rows) ++row_ptr[static_cast<std::size_t>(r) + 1];
+  for (std::size_t r = 0; r < nr; ++r) row_ptr[r + 1] += row_ptr[r];
+  std::vector<int> cols(total);  // the columns of each row, ascending
+  {
+    std::vector<long long> fill(row_ptr.begin(), row_ptr.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (auto e = static_cast<std::size_t>(col_ptr[c]); e < static_cast<std::size_t>(col_ptr[c + 1]); ++e)
+        cols[static_cast<std::size_t>(fill[static_cast<std::size_t>(rows[e])]++)] = static_cast<int>(c);
+  }
+  sorted_ptr.assign(col_ptr.begin(), col_ptr.end());  // the same column counts
+  sorted_rows.resize(total);
+  std::vector<long long> fill(sorted_ptr.begin(), sorted_ptr.end() - 1);
+  for (std::size_t r = 0; r < nr; ++r)
+    for (auto e = static_cast<std::size_t>(row_ptr[r]); e < static_cast<std::size_t>(row_ptr[r + 1]); ++e)
+      sorted_rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(cols[e])]++)] = static_cast<long long>(r);
+}
+
 // The steady problem on z = (q, v, ω_free, θ).
 struct SteadyProblem {
   ChainModel* m = nullptr;
@@ -243,6 +269,8 @@ struct SteadyProblem {
     // ∂y/∂z and the extra terms by column (z index)
     dyz_y.clear();
     dyz_z.clear();
+    dyz_y.reserve(8 * static_cast<std::size_t>(N) + static_cast<std::size_t>(nf) + 1);  // 4 per node coordinate
+    dyz_z.reserve(dyz_y.capacity());
     for_each_dyz(nullptr, [&](int yi, int zc, double) {
       dyz_y.push_back(yi);
       dyz_z.push_back(zc);
@@ -251,6 +279,7 @@ struct SteadyProblem {
     std::vector<int> dyz_ptr(static_cast<std::size_t>(nz) + 1, 0), dyz_of(dyz_y.size());
     for (int zc : dyz_z) ++dyz_ptr[static_cast<std::size_t>(zc) + 1];
     std::vector<int> extra_row, extra_ptr(static_cast<std::size_t>(nz) + 1, 0), extra_of;
+    extra_row.reserve(10 * static_cast<std::size_t>(N) + static_cast<std::size_t>(nz));  // 5 per node coordinate, the diagonal
     for_each_extra(nullptr, [&](int r, int c, double) {
       extra_row.push_back(r);
       ++extra_ptr[static_cast<std::size_t>(c) + 1];
@@ -268,51 +297,47 @@ struct SteadyProblem {
       for_each_extra(nullptr, [&](int, int c, double) { extra_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<int>(k++); });
     }
     // column by column (Gustavson's symbolic product): the rows reached
-    // through the model columns of ∂y/∂z's entries and the extra terms,
-    // then the terms with their slots
+    // through the model columns of ∂y/∂z's entries and the extra terms, in
+    // the order reached, and the terms, in one pass over the model columns
+    // (a term holds its row until the pattern is sorted)
     row_scale = rscale;
-    jz_col_ptr.assign(static_cast<std::size_t>(nz) + 1, 0);
-    jz_row_idx.clear();
-    jz_row_idx.reserve(static_cast<std::size_t>(m->nnz()));
     terms.clear();
     terms.reserve(static_cast<std::size_t>(2 * m->nnz()));
-    extra_slot.assign(extra_row.size(), -1);
-    std::vector<int> mark(static_cast<std::size_t>(nz), -1);
-    std::vector<long long> pos(static_cast<std::size_t>(nz), -1);
-    std::vector<int> rows;
+    std::vector<long long> unsorted_ptr(static_cast<std::size_t>(nz) + 1, 0);
+    std::vector<int> unsorted_rows, mark(static_cast<std::size_t>(nz), -1);
+    unsorted_rows.reserve(static_cast<std::size_t>(m->nnz()));
+    std::vector<std::size_t> term_ptr(static_cast<std::size_t>(nz) + 1, 0);
     for (int c = 0; c < nz; ++c) {
-      rows.clear();
       auto visit = [&](int r) {
         if (mark[static_cast<std::size_t>(r)] != c) {
           mark[static_cast<std::size_t>(r)] = c;
-          rows.push_back(r);
+          unsorted_rows.push_back(r);
         }
       };
-      for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
-        const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(dyz_of[static_cast<std::size_t>(q)])]);
-        for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
-          const int r = zrow[static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)])];
-          if (r >= 0) visit(r);
-        }
-      }
-      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q)
-        visit(extra_row[static_cast<std::size_t>(extra_of[static_cast<std::size_t>(q)])]);
-      std::sort(rows.begin(), rows.end());
-      for (int r : rows) {
-        pos[static_cast<std::size_t>(r)] = static_cast<long long>(jz_row_idx.size());
-        jz_row_idx.push_back(r);
-      }
-      jz_col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(jz_row_idx.size());
       for (int q = dyz_ptr[static_cast<std::size_t>(c)]; q < dyz_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
         const int e = dyz_of[static_cast<std::size_t>(q)];
         const auto yc = static_cast<std::size_t>(dyz_y[static_cast<std::size_t>(e)]);
         for (long long s = m->col_ptr[yc]; s < m->col_ptr[yc + 1]; ++s) {
-          const auto yr = static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)]);
-          const int r = zrow[yr];
-          if (r >= 0)
-            terms.push_back({static_cast<int>(pos[static_cast<std::size_t>(r)]), static_cast<int>(s), e});
+          const int r = zrow[static_cast<std::size_t>(m->row_idx[static_cast<std::size_t>(s)])];
+          if (r < 0) continue;
+          visit(r);
+          terms.push_back({r, static_cast<int>(s), e});
         }
       }
+      for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q)
+        visit(extra_row[static_cast<std::size_t>(extra_of[static_cast<std::size_t>(q)])]);
+      unsorted_ptr[static_cast<std::size_t>(c) + 1] = static_cast<long long>(unsorted_rows.size());
+      term_ptr[static_cast<std::size_t>(c) + 1] = terms.size();
+    }
+    sort_columns(nz, unsorted_ptr, unsorted_rows, jz_col_ptr, jz_row_idx);
+    // the slots of the terms and of the extra terms, column by column
+    extra_slot.assign(extra_row.size(), -1);
+    std::vector<long long> pos(static_cast<std::size_t>(nz), -1);
+    for (int c = 0; c < nz; ++c) {
+      for (long long s = jz_col_ptr[static_cast<std::size_t>(c)]; s < jz_col_ptr[static_cast<std::size_t>(c) + 1]; ++s)
+        pos[static_cast<std::size_t>(jz_row_idx[static_cast<std::size_t>(s)])] = s;
+      for (std::size_t t = term_ptr[static_cast<std::size_t>(c)]; t < term_ptr[static_cast<std::size_t>(c) + 1]; ++t)
+        terms[t].slot = static_cast<int>(pos[static_cast<std::size_t>(terms[t].slot)]);
       for (int q = extra_ptr[static_cast<std::size_t>(c)]; q < extra_ptr[static_cast<std::size_t>(c) + 1]; ++q) {
         const int k = extra_of[static_cast<std::size_t>(q)];
         extra_slot[static_cast<std::size_t>(k)] = pos[static_cast<std::size_t>(extra_row[static_cast<std::size_t>(k)])];
