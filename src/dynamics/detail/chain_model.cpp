@@ -422,11 +422,11 @@ void ChainModel::finalize() {
         const int node_rows[2] = {iu(i), iu(i) + 1};
         for (int r : node_rows)
           for (int e = 0; e < ne; ++e) add(r, ext_cols[e]);
-        for (int x = 0; x < nr; ++x) {
+        for (int x = 0; x < nr; ++x)
           for (int c : node_cols) add(ext_rows[x], c);
-          for (int e = 0; e < ne; ++e) add(ext_rows[x], ext_cols[e]);
-        }
       }
+      for (int x = 0; x < nr; ++x)
+        for (int e = 0; e < ne; ++e) add(ext_rows[x], ext_cols[e]);
     }
     if (has_arm) {
       add(itheta(), itheta_dot());
@@ -434,8 +434,11 @@ void ChainModel::finalize() {
     }
   };
   const auto un = static_cast<std::size_t>(n);
-  std::vector<long long> rstart(un + 1, 0);
-  for_each_entry([&](int row, int) { ++rstart[static_cast<std::size_t>(row) + 1]; });
+  std::vector<long long> rstart(un + 1, 0), cstart(un + 1, 0);
+  for_each_entry([&](int row, int col) {
+    ++rstart[static_cast<std::size_t>(row) + 1];
+    ++cstart[static_cast<std::size_t>(col) + 1];
+  });
   for (std::size_t r = 0; r < un; ++r) rstart[r + 1] += rstart[r];
   const auto total = static_cast<std::size_t>(rstart[un]);
   std::vector<int> cols_by_row(total);
@@ -443,8 +446,6 @@ void ChainModel::finalize() {
     std::vector<long long> fill(rstart.begin(), rstart.end() - 1);
     for_each_entry([&](int row, int col) { cols_by_row[static_cast<std::size_t>(fill[static_cast<std::size_t>(row)]++)] = col; });
   }
-  std::vector<long long> cstart(un + 1, 0);
-  for (int c : cols_by_row) ++cstart[static_cast<std::size_t>(c) + 1];
   for (std::size_t c = 0; c < un; ++c) cstart[c + 1] += cstart[c];
   std::vector<int> rows_by_col(total);
   {
@@ -454,13 +455,14 @@ void ChainModel::finalize() {
         rows_by_col[static_cast<std::size_t>(fill[static_cast<std::size_t>(cols_by_row[e])]++)] = static_cast<int>(r);
   }
   col_ptr.assign(un + 1, 0);
-  row_idx.clear();
-  row_idx.reserve(total);
+  row_idx.resize(total);
+  std::size_t kept = 0;
   for (std::size_t c = 0; c < un; ++c) {
     for (auto e = static_cast<std::size_t>(cstart[c]); e < static_cast<std::size_t>(cstart[c + 1]); ++e)
-      if (e == static_cast<std::size_t>(cstart[c]) || rows_by_col[e] != rows_by_col[e - 1]) row_idx.push_back(rows_by_col[e]);
-    col_ptr[c + 1] = static_cast<long long>(row_idx.size());
+      if (e == static_cast<std::size_t>(cstart[c]) || rows_by_col[e] != rows_by_col[e - 1]) row_idx[kept++] = rows_by_col[e];
+    col_ptr[c + 1] = static_cast<long long>(kept);
   }
+  row_idx.resize(kept);
   if (nnz() > std::numeric_limits<int>::max())
     throw std::length_error("belt-chain Jacobian pattern beyond 2^31 entries: too many nodes");
   build_slot_tables();
@@ -503,29 +505,32 @@ void ChainModel::build_slot_tables() {
   bending_slots_.assign(static_cast<std::size_t>(nn) * 72, -1);
   identity_slots_.assign(2 * static_cast<std::size_t>(nn), -1);
   ColumnSlots cs(col_ptr, row_idx, size());
-  for (int i = 0; i < nn; ++i) {
-    // q and u of the three nodes (i−1, i, i+1): the columns of the bending
-    // element of node i and the first 12 inputs of its contact piece
-    int idx[3];
-    piece_nodes(*this, i, idx);
-    int ccols[12], crows[6];
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 2; ++c) {
-        ccols[2 * a + c] = iq(idx[a]) + c;
-        ccols[6 + 2 * a + c] = iu(idx[a]) + c;
-        crows[2 * a + c] = iu(idx[a]) + c;
+  // The bending element of node i has the rows u and the columns q, u of
+  // its three nodes idx = (i−1, i, i+1) (also the first 12 inputs of its
+  // contact piece): every node column, scattered once, serves the three
+  // elements i = k+1, k, k−1 in which node k is idx[0], idx[1], idx[2].
+  for (int k = 0; k < nn; ++k)
+    for (int col = 0; col < 4; ++col) {  // q_k (x, y), u_k (x, y)
+      const int c = col % 2;
+      cs.scatter(col < 2 ? iq(k) + c : iu(k) + c);
+      // the column of u_k holds the identity entry of q_k
+      if (col >= 2) identity_slots_[static_cast<std::size_t>(2 * k + c)] = cs.at(iq(k) + c);
+      for (int a = 0; a < 3; ++a) {
+        const int i = wrap(k + 1 - a, nn);  // the element in which node k is idx[a]
+        int idx[3];
+        piece_nodes(*this, i, idx);
+        const int kk = (col < 2 ? 0 : 6) + 2 * a + c;  // the block's column
+        int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
+        for (int b = 0; b < 3; ++b)
+          for (int r = 0; r < 2; ++r) bs[(2 * b + r) * 12 + kk] = cs.at(iu(idx[b]) + r);
       }
-    int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
-    for (int k = 0; k < 12; ++k) {
-      cs.scatter(ccols[k]);
-      for (int r = 0; r < 6; ++r) bs[r * 12 + k] = cs.at(crows[r]);
-      // the column of u_i (k = 8, 9) holds the identity entry of q_i
-      if (k == 8 || k == 9) identity_slots_[static_cast<std::size_t>(2 * i + k - 8)] = cs.at(iq(i) + k - 8);
     }
-    // the axial element i (nodes i, i+1; rows u_i, u_{i+1}; columns q_i,
-    // q_{i+1}, u_i, u_{i+1}) is the part of that block at rows 2..5 and
-    // columns 2..5, 8..11
-    static constexpr int axial_col[8] = {2, 3, 4, 5, 8, 9, 10, 11};
+  // the axial element i (nodes i, i+1; rows u_i, u_{i+1}; columns q_i,
+  // q_{i+1}, u_i, u_{i+1}) is the part of the bending block of node i at
+  // rows 2..5 and columns 2..5, 8..11
+  static constexpr int axial_col[8] = {2, 3, 4, 5, 8, 9, 10, 11};
+  for (int i = 0; i < nn; ++i) {
+    const int* bs = &bending_slots_[static_cast<std::size_t>(i) * 72];
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 8; ++k)
         axial_slots_[static_cast<std::size_t>(i * 32 + r * 8 + k)] = bs[(2 + r) * 12 + axial_col[k]];
