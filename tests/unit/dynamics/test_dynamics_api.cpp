@@ -1,9 +1,11 @@
 // Unit tests of the dynamics module's API: option validation, input checks,
 // the hysteresis loss factor, the hand-over to PowerLosses, the exact sparse
-// Jacobian against central finite differences of the right-hand side, and
-// the Newton system reduced to the velocities against a direct solve.
+// Jacobian against central finite differences of the right-hand side, the
+// initial placement's chords, and the Newton system reduced to the
+// velocities against a direct solve.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -98,27 +100,11 @@ TEST(DynamicsResult, ConvertsToPowerLosses) {
   EXPECT_EQ(pl.source, "dynamics");
 }
 
-// The analytic (dual-number) Jacobian equals central differences of the
-// right-hand side at a perturbed, moving state with active contacts.
-TEST(DynamicsJacobian, MatchesFiniteDifferences) {
-  const Drive d = vbelt::testing::two_pulley_drive(0.1, 0.5, 0.3);
-  auto o = vbelt::testing::quick_options(30);
-  dynamics::detail::Setup S;
-  dynamics::detail::setup_drive(d, vbelt::testing::loaded_point(600, 20, 300), o, S);
-  auto& m = S.model;
-  std::vector<double> y = S.y0;
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int i = 0; i < m.num_nodes; ++i) {
-    for (int c = 0; c < 2; ++c) {
-      y[static_cast<std::size_t>(m.iu(i) + c)] = 3.0 * u(gen);
-      y[static_cast<std::size_t>(m.iq(i) + c)] += 5e-5 * u(gen);
-    }
-  }
-  for (const auto& p : m.pulleys)
-    if (p.state >= 0) y[static_cast<std::size_t>(p.state)] = 50.0;
-  m.update_candidates(y.data());
-  const double t = 0.5;
+// The analytic (dual-number) Jacobian of model m at y, t equals central
+// differences of the right-hand side in every dynamic column: entries
+// within the pattern to 1e-4 relative (finite-difference noise ~1e-7 of the
+// largest entry), entries outside it zero. Returns the entries checked.
+int check_jacobian_against_differences(dynamics::detail::ChainModel& m, const std::vector<double>& y, double t) {
   const int n = m.size();
   std::vector<double> J(static_cast<std::size_t>(m.nnz())), fp(static_cast<std::size_t>(n)),
       fm(static_cast<std::size_t>(n));
@@ -151,7 +137,88 @@ TEST(DynamicsJacobian, MatchesFiniteDifferences) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 1000);
+  return checked;
+}
+
+// ... at a perturbed, moving state with active contacts.
+TEST(DynamicsJacobian, MatchesFiniteDifferences) {
+  const Drive d = vbelt::testing::two_pulley_drive(0.1, 0.5, 0.3);
+  auto o = vbelt::testing::quick_options(30);
+  dynamics::detail::Setup S;
+  dynamics::detail::setup_drive(d, vbelt::testing::loaded_point(600, 20, 300), o, S);
+  auto& m = S.model;
+  std::vector<double> y = S.y0;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < m.num_nodes; ++i) {
+    for (int c = 0; c < 2; ++c) {
+      y[static_cast<std::size_t>(m.iu(i) + c)] = 3.0 * u(gen);
+      y[static_cast<std::size_t>(m.iq(i) + c)] += 5e-5 * u(gen);
+    }
+  }
+  for (const auto& p : m.pulleys)
+    if (p.state >= 0) y[static_cast<std::size_t>(p.state)] = 50.0;
+  m.update_candidates(y.data());
+  EXPECT_GT(check_jacobian_against_differences(m, y, 0.5), 1000);
+}
+
+// ... and on the 4LZ-6A (five pulleys, four with a speed state, the
+// tensioner pulley on its arm): the contact entries in the pulley speed,
+// arm angle and arm rate rows and columns, and the arm's own entries.
+TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
+  const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
+  auto o = vbelt::testing::quick_options(40);
+  dynamics::OperatingPoint op;
+  op.driving_speed = units::rpm(600);
+  op.load_torque["driven2"] = 30.0;
+  op.tension = 120.0;
+  dynamics::detail::Setup S;
+  dynamics::detail::setup_drive(d, op, o, S);
+  auto& m = S.model;
+  ASSERT_TRUE(m.has_arm);
+  std::vector<double> y = S.y0;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < m.num_nodes; ++i)
+    for (int c = 0; c < 2; ++c) {
+      y[static_cast<std::size_t>(m.iu(i) + c)] = 3.0 * u(gen);
+      y[static_cast<std::size_t>(m.iq(i) + c)] += 5e-5 * u(gen);
+    }
+  for (const auto& p : m.pulleys)
+    if (p.state >= 0) y[static_cast<std::size_t>(p.state)] = p.sense * 40.0;
+  y[static_cast<std::size_t>(m.itheta_dot())] = 0.2;
+  m.update_candidates(y.data());
+  ASSERT_GE(m.arm_pulley, 0);
+  EXPECT_FALSE(m.candidates[static_cast<std::size_t>(m.arm_pulley)].empty())
+      << "no contact on the tensioner pulley: the arm entries are not exercised";
+  EXPECT_GT(check_jacobian_against_differences(m, y, 0.5), 2000);
+}
+
+// The initial placement at a uniform tension (no initial_loaded profile):
+// every node sits one chord from the previous one (the root of each node's
+// march, to the round-off of the path coordinate, ~1e-13 of a chord), and
+// the chord closes the loop (the loop's gap is at most 1e-10 of L/N, which
+// the closing chord takes up).
+TEST(DynamicsPlacement, NodesAreOneChordApartAndCloseTheLoop) {
+  const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
+  auto o = vbelt::testing::quick_options(300);
+  o.integrator.initial_loaded = false;
+  dynamics::OperatingPoint op;
+  op.driving_speed = units::rpm(600);
+  op.tension = 120.0;
+  dynamics::detail::Setup S;
+  dynamics::detail::setup_drive(d, op, o, S);
+  const auto& m = S.model;
+  const int N = m.num_nodes;
+  auto dist = [&](int a, int b) {
+    return std::hypot(S.y0[static_cast<std::size_t>(m.iq(b))] - S.y0[static_cast<std::size_t>(m.iq(a))],
+                      S.y0[static_cast<std::size_t>(m.iq(b) + 1)] - S.y0[static_cast<std::size_t>(m.iq(a) + 1)]);
+  };
+  const double l = dist(0, 1);
+  double worst = 0.0;
+  for (int i = 1; i + 1 < N; ++i) worst = std::max(worst, std::abs(dist(i, i + 1) - l) / l);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(dist(N - 1, 0), l, 1e-9 * l);
 }
 
 // The reduced Newton solve (S x_U = b_U + γ K b_P, then x_P = b_P + γ x_U(P))
