@@ -119,7 +119,7 @@ bool BorderedBandLU::factor_band() {
 // operations are fixed-length, which the compiler vectorizes.
 namespace {
 template <int B>
-void band_solve(const double* a, long long n, long long kl, long long smu, long long ldab, const long long* ipiv,
+[[gnu::always_inline]] inline void band_solve(const double* a, long long n, long long kl, long long smu, long long ldab, const long long* ipiv,
                 double* x, long long stride) {
   auto axpy = [stride](double* __restrict xi, const double* __restrict xj, double f) {
     for (long long k = 0; k < stride; k += B)
@@ -144,11 +144,19 @@ void band_solve(const double* a, long long n, long long kl, long long smu, long 
       if (col[-i] != 0.0) axpy(x + (j - i) * stride, xj, col[-i]);
   }
 }
+
+// the blocks-of-4 kernel, also compiled for AVX2 and chosen at load time
+// where the CPU has it (4 doubles a vector instead of 2)
+[[gnu::target_clones("avx2", "default")]] void band_solve4(const double* a, long long n, long long kl, long long smu,
+                                                             long long ldab, const long long* ipiv, double* x,
+                                                             long long stride) {
+  band_solve<4>(a, n, kl, smu, ldab, ipiv, x, stride);
+}
 }  // namespace
 
 void BorderedBandLU::solve_band(double* x, long long stride) const {
   if (stride % 4 == 0)
-    band_solve<4>(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
+    band_solve4(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
   else
     band_solve<1>(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
 }
