@@ -121,14 +121,19 @@ namespace {
 template <int B>
 [[gnu::always_inline]] inline void band_solve(const double* a, long long n, long long kl, long long smu, long long ldab, const long long* ipiv,
                 double* x, long long stride) {
+  // B = 1 is the single right-hand side (stride 1) of every Newton step
   auto axpy = [stride](double* __restrict xi, const double* __restrict xj, double f) {
-    for (long long k = 0; k < stride; k += B)
-      for (int q = 0; q < B; ++q) xi[k + q] -= f * xj[k + q];
+    if constexpr (B == 1) {
+      xi[0] -= f * xj[0];
+    } else {
+      for (long long k = 0; k < stride; k += B)
+        for (int q = 0; q < B; ++q) xi[k + q] -= f * xj[k + q];
+    }
   };
   for (long long j = 0; j < n; ++j) {  // L: the steps' swaps and multipliers in order
     const long long p = ipiv[j];
     double* xj = x + j * stride;
-    if (p != j) std::swap_ranges(xj, xj + stride, x + p * stride);
+    if (p != j) std::swap_ranges(xj, xj + (B == 1 ? 1 : stride), x + p * stride);
     const double* col = a + j * ldab + smu;
     const long long km = std::min(kl, n - 1 - j);
     for (long long i = 1; i <= km; ++i)
@@ -138,7 +143,7 @@ template <int B>
     const double* col = a + j * ldab + smu;  // col[−i] = U(j − i, j)
     double* xj = x + j * stride;
     const double inv = 1.0 / col[0];
-    for (long long k = 0; k < stride; ++k) xj[k] *= inv;
+    for (long long k = 0; k < (B == 1 ? 1 : stride); ++k) xj[k] *= inv;
     const long long top = std::min(smu, j);
     for (long long i = 1; i <= top; ++i)
       if (col[-i] != 0.0) axpy(x + (j - i) * stride, xj, col[-i]);
@@ -155,10 +160,11 @@ template <int B>
 }  // namespace
 
 void BorderedBandLU::solve_band(double* x, long long stride) const {
-  if (stride % 4 == 0)
-    band_solve4(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
+  // stride: 1 (a Newton step's right-hand side) or xs_, a multiple of 4 (X)
+  if (stride == 1)
+    band_solve<1>(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, 1);
   else
-    band_solve<1>(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
+    band_solve4(buf_.data(), ni_, kl_, smu_, ldab_, ipiv_.data(), x, stride);
 }
 
 bool BorderedBandLU::factor(const double* values) {

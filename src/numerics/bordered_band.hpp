@@ -59,7 +59,7 @@ class BorderedBandLU {
 
  private:
   bool factor_band();
-  void solve_band(double* x, long long stride) const;
+  void solve_band(double* x, long long stride) const;  ///< stride 1 or a multiple of 4
   double& at(long long i, long long j) { return buf_[static_cast<std::size_t>(j * ldab_ + smu_ + i - j)]; }
 
   long long n_ = 0;
