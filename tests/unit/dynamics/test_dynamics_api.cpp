@@ -162,18 +162,24 @@ TEST(DynamicsJacobian, MatchesFiniteDifferences) {
   EXPECT_GT(check_jacobian_against_differences(m, y, 0.5), 1000);
 }
 
-// ... and on the 4LZ-6A (five pulleys, four with a speed state, the
-// tensioner pulley on its arm): the contact entries in the pulley speed,
-// arm angle and arm rate rows and columns, and the arm's own entries.
-TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
+// The 4LZ-6A at Table IV case 7's load (600 rpm, 30 N m on driven2, 120 N)
+// on a chain of `nodes` nodes, set up as the time-domain model starts it.
+void setup_4lz6a_case7(int nodes, dynamics::detail::Setup& S) {
   const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
-  auto o = vbelt::testing::quick_options(40);
+  const auto o = vbelt::testing::quick_options(nodes);
   dynamics::OperatingPoint op;
   op.driving_speed = units::rpm(600);
   op.load_torque["driven2"] = 30.0;
   op.tension = 120.0;
-  dynamics::detail::Setup S;
   dynamics::detail::setup_drive(d, op, o, S);
+}
+
+// ... and on the 4LZ-6A (five pulleys, four with a speed state, the
+// tensioner pulley on its arm): the contact entries in the pulley speed,
+// arm angle and arm rate rows and columns, and the arm's own entries.
+TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
+  dynamics::detail::Setup S;
+  setup_4lz6a_case7(40, S);
   auto& m = S.model;
   ASSERT_TRUE(m.has_arm);
   std::vector<double> y = S.y0;
@@ -226,14 +232,8 @@ TEST(DynamicsPlacement, NodesAreOneChordApartAndCloseTheLoop) {
 // SparseLU solves directly: 4LZ-6A drive (five pulleys, tensioner arm), 40
 // nodes, at a perturbed moving state, γ = 1e-5 s (a typical BDF2 step).
 TEST(DynamicsReducedNewton, MatchesDirectSolveOfTheFullSystem) {
-  const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
-  auto o = vbelt::testing::quick_options(40);
-  dynamics::OperatingPoint op;
-  op.driving_speed = units::rpm(600);
-  op.load_torque["driven2"] = 30.0;
-  op.tension = 120.0;
   dynamics::detail::Setup S;
-  dynamics::detail::setup_drive(d, op, o, S);
+  setup_4lz6a_case7(40, S);
   auto& m = S.model;
   ASSERT_TRUE(m.has_arm);
   std::vector<double> y = S.y0;
