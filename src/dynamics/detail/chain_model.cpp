@@ -746,10 +746,21 @@ void ChainModel::rhs(double t, const double* y, double* ydot) const {
   }
 }
 
-void ChainModel::jacobian(double t, const double* y, double* values) const {
+void ChainModel::jacobian(double t, const double* y, double* values) const { fill_jacobian(t, y, values, true); }
+
+void ChainModel::force_jacobian(double t, const double* y, double* values) const {
+  fill_jacobian(t, y, values, false);
+}
+
+// ∂ẏ/∂y (per_mass) or ∂(M ẏ)/∂y (!per_mass): one code for both. The
+// element forces' derivatives are multiplied by inv_m = 1/m (per_mass) or by
+// exactly 1 (a product by 1.0 is exact, so the force Jacobian is the
+// derivative of the forces without the round trip through 1/m and back);
+// with per_mass the operations are those of ∂ẏ/∂y as always.
+void ChainModel::fill_jacobian(double t, const double* y, double* values, bool per_mass) const {
   std::fill(values, values + nnz(), 0.0);
   const int nn = num_nodes;
-  const double inv_m = 1.0 / node_mass;
+  const double inv_m = per_mass ? 1.0 / node_mass : 1.0;
   for (int k = 0; k < 2 * nn; ++k) values[identity_slots_[static_cast<std::size_t>(k)]] += 1.0;
   // axial: inputs qa(0,1) qb(2,3) ua(4,5) ub(6,7)
   using D8 = Dual<8>;
@@ -791,6 +802,22 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         for (int k = 0; k < 12; ++k)
           values[sl[(2 * a + r) * 12 + k]] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
   }
+  add_contact_jacobian(t, y, values, inv_m, per_mass);
+  const double theta = has_arm ? y[itheta()] : 0.0;
+  const double theta_dot = has_arm ? y[itheta_dot()] : 0.0;
+  if (has_arm) {
+    values[arm_slots_[0]] += 1.0;
+    using D2 = Dual<2>;
+    const D2 m = arm_moment<D2>(*this, D2::variable(theta, 0), D2::variable(theta_dot, 1), nullptr);
+    const double arm_scale = per_mass ? arm_inertia : 1.0;  // divisor: θ̈ = moment / I_arm
+    values[arm_slots_[1]] += m.d[0] / arm_scale;
+    values[arm_slots_[2]] += m.d[1] / arm_scale;
+  }
+}
+
+void ChainModel::add_contact_jacobian(double t, const double* y, double* values, double node_scale,
+                                      bool per_mass) const {
+  const int nn = num_nodes;
   // contacts: the law at each point differentiated in its own inputs
   // (position, material velocity, ω, θ, θ̇: contact_at()), spread over the
   // piece's three nodes with the B-spline weights (chain rule of contact()),
@@ -801,10 +828,10 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
   for (std::size_t j = 0; j < pulleys.size(); ++j) {
     const auto& p = pulleys[j];
     const double om = omega(static_cast<int>(j), t, y);
-    double scale[kContactOutputs];  // outputs → rates: 1/m, 1/I_j, 1/I_arm
-    for (int r = 0; r < 6; ++r) scale[r] = inv_m;
-    scale[6] = 1.0 / p.inertia;
-    scale[7] = has_arm ? 1.0 / arm_inertia : 0.0;
+    double scale[kContactOutputs];  // outputs → rates: 1/m, 1/I_j, 1/I_arm (or forces: 1)
+    for (int r = 0; r < 6; ++r) scale[r] = node_scale;
+    scale[6] = per_mass ? 1.0 / p.inertia : 1.0;
+    scale[7] = has_arm ? (per_mass ? 1.0 / arm_inertia : 1.0) : 0.0;
     const std::size_t nu = 2 * static_cast<std::size_t>(nn), nc = 4 * static_cast<std::size_t>(nn);
     int ext_cols[3], ext_rows[2];
     contact_ext_states(static_cast<int>(j), ext_cols, ext_rows);
@@ -851,13 +878,6 @@ void ChainModel::jacobian(double t, const double* y, double* values) const {
         for (int e = 0; e < 3; ++e) add(corner[3 * x + e], block[6 + x][12 + e], scale[6 + x]);
       }
     }
-  }
-  if (has_arm) {
-    values[arm_slots_[0]] += 1.0;
-    using D2 = Dual<2>;
-    const D2 m = arm_moment<D2>(*this, D2::variable(theta, 0), D2::variable(theta_dot, 1), nullptr);
-    values[arm_slots_[1]] += m.d[0] / arm_inertia;
-    values[arm_slots_[2]] += m.d[1] / arm_inertia;
   }
 }
 

@@ -124,6 +124,12 @@ class ChainModel {
   void rhs(double t, const double* y, double* ydot) const;
   /// Fill the CSC values (pattern from col_ptr/row_idx) with ∂ẏ/∂y.
   void jacobian(double t, const double* y, double* values) const;
+  /// The same pattern filled with ∂(M ẏ)/∂y, M = diag(1 for q and θ,
+  /// node mass for u, inertias for ω and θ̇): the rows of the node
+  /// velocities, pulley speeds and arm rate are the derivatives of the
+  /// forces [N], torques and arm moment [N m] themselves, not divided by
+  /// the masses (the steady problem's residual rows are those forces).
+  void force_jacobian(double t, const double* y, double* values) const;
   void powers(double t, const double* y, PowerTerms& p) const;
   double energy(double t, const double* y) const;
   /// Axial force of element i (node i to i+1) [N].
@@ -154,6 +160,11 @@ class ChainModel {
 
  private:
   long long slot(int row, int col) const;
+  /// jacobian() (per_mass) or force_jacobian() (!per_mass).
+  void fill_jacobian(double t, const double* y, double* values, bool per_mass) const;
+  /// The contact blocks of fill_jacobian(), added to values; node rows
+  /// multiplied by node_scale, speed and arm rows by 1/inertia if per_mass.
+  void add_contact_jacobian(double t, const double* y, double* values, double node_scale, bool per_mass) const;
   struct ColumnSlots;  ///< slot finder of one column at a time (chain_model.cpp)
   void build_slot_tables();
   void build_contact_slot_tables(ColumnSlots& cs);

@@ -162,20 +162,18 @@ TEST(DynamicsJacobian, MatchesFiniteDifferences) {
   EXPECT_GT(check_jacobian_against_differences(m, y, 0.5), 1000);
 }
 
-// ... and on the 4LZ-6A (five pulleys, four with a speed state, the
-// tensioner pulley on its arm): the contact entries in the pulley speed,
-// arm angle and arm rate rows and columns, and the arm's own entries.
-TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
+// The 4LZ-6A (five pulleys, four with a speed state, the tensioner pulley
+// on its arm) at a perturbed, moving state with the arm turning: S's model
+// with its contact candidates at the returned state.
+std::vector<double> moving_4lz6a_state(dynamics::detail::Setup& S) {
   const Drive d = io::load_drive(std::string(VBELT_SOURCE_DIR) + "/data/drive_4lz6a.yaml");
   auto o = vbelt::testing::quick_options(40);
   dynamics::OperatingPoint op;
   op.driving_speed = units::rpm(600);
   op.load_torque["driven2"] = 30.0;
   op.tension = 120.0;
-  dynamics::detail::Setup S;
   dynamics::detail::setup_drive(d, op, o, S);
   auto& m = S.model;
-  ASSERT_TRUE(m.has_arm);
   std::vector<double> y = S.y0;
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -186,12 +184,59 @@ TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
     }
   for (const auto& p : m.pulleys)
     if (p.state >= 0) y[static_cast<std::size_t>(p.state)] = p.sense * 40.0;
-  y[static_cast<std::size_t>(m.itheta_dot())] = 0.2;
+  if (m.has_arm) y[static_cast<std::size_t>(m.itheta_dot())] = 0.2;
   m.update_candidates(y.data());
+  return y;
+}
+
+// ... and on the 4LZ-6A: the contact entries in the pulley speed, arm
+// angle and arm rate rows and columns, and the arm's own entries.
+TEST(DynamicsJacobian, MatchesFiniteDifferencesWithTensionerArm) {
+  dynamics::detail::Setup S;
+  const std::vector<double> y = moving_4lz6a_state(S);
+  auto& m = S.model;
+  ASSERT_TRUE(m.has_arm);
   ASSERT_GE(m.arm_pulley, 0);
   EXPECT_FALSE(m.candidates[static_cast<std::size_t>(m.arm_pulley)].empty())
       << "no contact on the tensioner pulley: the arm entries are not exercised";
   EXPECT_GT(check_jacobian_against_differences(m, y, 0.5), 2000);
+}
+
+// The force Jacobian ∂(M ẏ)/∂y (the steady solver's) is the Jacobian
+// ∂ẏ/∂y with the node velocity rows times the node mass, the pulley speed
+// rows times the pulley's inertia and the arm rate row times the arm's
+// inertia, the kinematic rows (q̇ = u, θ̇) as they are: entry by entry to
+// round-off (1e-13 relative to the row's largest entry, the products of
+// 1/m and m off by a few ulp), with contacts on every pulley.
+TEST(DynamicsJacobian, ForceJacobianIsMassTimesJacobian) {
+  dynamics::detail::Setup S;
+  const std::vector<double> y = moving_4lz6a_state(S);
+  const auto& m = S.model;
+  ASSERT_TRUE(m.has_arm);
+  for (std::size_t j = 0; j < m.pulleys.size(); ++j)
+    ASSERT_FALSE(m.candidates[j].empty()) << "no contact on pulley " << m.pulleys[j].name;
+  std::vector<double> scale(static_cast<std::size_t>(m.size()), 1.0);
+  for (int i = 0; i < m.num_nodes; ++i)
+    for (int c = 0; c < 2; ++c) scale[static_cast<std::size_t>(m.iu(i) + c)] = m.node_mass;
+  for (const auto& p : m.pulleys)
+    if (p.state >= 0) scale[static_cast<std::size_t>(p.state)] = p.inertia;
+  scale[static_cast<std::size_t>(m.itheta_dot())] = m.arm_inertia;
+  std::vector<double> J(static_cast<std::size_t>(m.nnz())), F(J.size(), -1.0);
+  m.jacobian(0.5, y.data(), J.data());
+  m.force_jacobian(0.5, y.data(), F.data());
+  std::vector<double> row_max(scale.size(), 0.0);
+  for (std::size_t k = 0; k < J.size(); ++k) {
+    const auto r = static_cast<std::size_t>(m.row_idx[k]);
+    row_max[r] = std::max(row_max[r], std::abs(F[k]));
+  }
+  int nonzero = 0;
+  for (std::size_t c = 0; c + 1 < m.col_ptr.size(); ++c)
+    for (auto k = static_cast<std::size_t>(m.col_ptr[c]); k < static_cast<std::size_t>(m.col_ptr[c + 1]); ++k) {
+      const auto r = static_cast<std::size_t>(m.row_idx[k]);
+      EXPECT_NEAR(F[k], scale[r] * J[k], 1e-13 * row_max[r]) << "entry (" << r << ", " << c << ")";
+      nonzero += F[k] != 0.0;
+    }
+  EXPECT_GT(nonzero, 40 * m.num_nodes);  // the node–node blocks (~44 entries per node) and contacts
 }
 
 // The initial placement at a uniform tension (no initial_loaded profile):
