@@ -195,21 +195,23 @@ struct SteadyProblem {
   }
 
   // ---- Jacobian ∂F/∂z ------------------------------------------------------
-  // ∂F/∂z = S (∂ẏ/∂y) (∂y/∂z) + the advective, gauge and pseudo-time terms,
-  // S the row selection and scaling (node mass, inertias). Its pattern is
-  // fixed (that of the model's ∂ẏ/∂y, which holds every possible contact),
-  // so it is built once, together with the chain-rule map: every product
-  // term S_r (∂ẏ/∂y)_{r',y} (∂y/∂z)_{y,c} as (slot of (r, c), slot of
-  // (r', y) in the model Jacobian, entry of ∂y/∂z). An evaluation is then
-  // one pass over that list: no sparse products, no allocation, and the
-  // linear solver keeps its symbolic analysis for the whole solve.
+  // ∂F/∂z = S ∂(M ẏ)/∂y (∂y/∂z) + the advective, gauge and pseudo-time
+  // terms, M ẏ the model's forces, torques and arm moment (F's rows are
+  // M ẏ: ChainModel::force_jacobian() gives their derivatives directly,
+  // without dividing by the masses and multiplying back), S the selection
+  // of the residual rows. Its pattern is fixed (that of the model's
+  // Jacobian, which holds every possible contact), so it is built once,
+  // together with the chain-rule map: every product term
+  // (∂(M ẏ)/∂y)_{r',y} (∂y/∂z)_{y,c} as (slot of (r, c), slot of (r', y) in
+  // the model Jacobian, entry of ∂y/∂z). An evaluation is then one pass over
+  // that list: no sparse products, no allocation, and the linear solver
+  // keeps its symbolic analysis for the whole solve.
   std::vector<long long> jz_col_ptr, jz_row_idx;  ///< CSC pattern of ∂F/∂z (nz × nz)
   struct Term {
     int slot, model_slot;
     int dyz;  ///< entry of ∂y/∂z
   };
   std::vector<Term> terms;
-  std::vector<double> row_scale;  ///< S per model state row: node mass, inertia (0: not a residual row)
   std::vector<int> dyz_y, dyz_z;      ///< ∂y/∂z entries: row (y index) and column (z index)
   std::vector<double> dyz_val;        ///< their values at the current z
   std::vector<long long> extra_slot;  ///< slots of the advective, gauge and diagonal terms (fill order of extra_values)
@@ -276,23 +278,13 @@ struct SteadyProblem {
   // the pattern of ∂F/∂z and the chain-rule map (once per level)
   void build_jacobian_map() {
     const int n = m->size();
-    // residual row of each state: node accelerations, pulley and arm rates
+    // residual row of each state: node forces, pulley torques, arm moment
     std::vector<int> zrow(static_cast<std::size_t>(n), -1);
-    std::vector<double> rscale(static_cast<std::size_t>(n), 0.0);
     for (int i = 0; i < N; ++i)
-      for (int c = 0; c < 2; ++c) {
-        zrow[static_cast<std::size_t>(m->iu(i) + c)] = 2 * i + c;
-        rscale[static_cast<std::size_t>(m->iu(i) + c)] = m->node_mass;
-      }
+      for (int c = 0; c < 2; ++c) zrow[static_cast<std::size_t>(m->iu(i) + c)] = 2 * i + c;
     for (const auto& p : m->pulleys)
-      if (p.state >= 0) {
-        zrow[static_cast<std::size_t>(p.state)] = iw(p.state - 4 * N);
-        rscale[static_cast<std::size_t>(p.state)] = p.inertia;
-      }
-    if (m->has_arm) {
-      zrow[static_cast<std::size_t>(m->itheta_dot())] = ith();
-      rscale[static_cast<std::size_t>(m->itheta_dot())] = m->arm_inertia;
-    }
+      if (p.state >= 0) zrow[static_cast<std::size_t>(p.state)] = iw(p.state - 4 * N);
+    if (m->has_arm) zrow[static_cast<std::size_t>(m->itheta_dot())] = ith();
     // ∂y/∂z and the extra terms by column (z index)
     dyz_y.clear();
     dyz_z.clear();
@@ -327,7 +319,6 @@ struct SteadyProblem {
     // through the model columns of ∂y/∂z's entries and the extra terms, in
     // the order reached, and the terms, in one pass over the model columns
     // (a term holds its row until the pattern is sorted)
-    row_scale = rscale;
     terms.clear();
     terms.reserve(static_cast<std::size_t>(2 * m->nnz()));
     std::vector<long long> unsorted_ptr(static_cast<std::size_t>(nz) + 1, 0);
@@ -377,11 +368,10 @@ struct SteadyProblem {
     ++num_jacobians;
     if (jz_col_ptr.empty()) build_jacobian_map();
     set_state(z);
-    jac.resize(static_cast<std::size_t>(m->nnz()));  // jacobian() fills all of it
-    m->jacobian(0.0, y.data(), jac.data());
+    jac.resize(static_cast<std::size_t>(m->nnz()));  // force_jacobian() fills all of it
+    m->force_jacobian(0.0, y.data(), jac.data());
     std::size_t e = 0;
     for_each_dyz(z, [&](int, int, double val) { dyz_val[e++] = val; });
-    for (std::size_t s = 0; s < jac.size(); ++s) jac[s] *= row_scale[static_cast<std::size_t>(m->row_idx[s])];  // S ∂ẏ/∂y
     std::fill(values, values + jz_nnz(), 0.0);
     for (const Term& t : terms)
       values[t.slot] += jac[static_cast<std::size_t>(t.model_slot)] * dyz_val[static_cast<std::size_t>(t.dyz)];
