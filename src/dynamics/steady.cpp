@@ -489,16 +489,7 @@ struct LevelSolver {
   long jacobians = 0;
   std::string failure;  ///< what the last failed attempt reported
   int last_flag = 0;    ///< KINSol's flag of the last attempt
-  // Scaled-residual tolerance (max norm; node forces scaled by the
-  // installed tension, torques by tension × radius): 1e-7 is a residual
-  // force of 1e-7 T per node (3e-5 N on case 7). Newton converges
-  // quadratically there (case 7, l2: 8e-5 → 2.5e-8 → 3e-9, the last the
-  // round-off floor), so 1e-9 only added that last iteration; the states
-  // differ by ~1e-9 relative (losses, tensions, speeds).
-  static constexpr double fnorm_tol = 1e-7;
-  // an iterate at which the line search cannot go on, or the iteration cap
-  // stops, is converged below this (the round-off floor)
-  static constexpr double roundoff_floor = 1e-7;
+  static constexpr double fnorm_tol = 1e-9;
   // The slip refinement's solve (refine_slips) only yields slips. From its
   // start Newton converges quadratically (scaled residual, l2, on case 7:
   // 7.7 → 0.2 → 5e-3 → 3e-5, whose max norm meets 1e-5; the round-off
@@ -641,7 +632,7 @@ struct LevelSolver {
     // iteration cap stops it, has converged (round-off floor; solve_steady
     // polishes the latter, see newton())
     if (flag >= 0 || ((flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_MAXITER_REACHED) &&
-                      fnorm < std::max(tol, roundoff_floor))) {
+                      fnorm < std::max(tol, 100.0 * fnorm_tol))) {
       const double* r = N_VGetArrayPointer(zv.get());
       std::copy(r, r + P.nz, z.begin());
       return true;
