@@ -69,11 +69,13 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <iomanip>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "dynamics/detail/chain_model.hpp"
 #include "dynamics/detail/cycle_counter.hpp"
@@ -1131,15 +1133,54 @@ constexpr const char* slip_advice =
 // those of the solved level).
 // (Not inlined: inlined into solve_steady, GCC 12 takes the Level's
 // default contact quadrature for uninitialized, -Wmaybe-uninitialized.)
+// The refinement's chain, set up (placement, patterns, chain-rule map, the
+// linear solver's analysis) before its start is known: none of it depends
+// on the coarse solution. Its initial state is the loaded running state
+// of its own setup; refine_slips replaces it and the scales that follow
+// from it.
+struct FineLevel {
+  std::unique_ptr<Level> level;
+  std::unique_ptr<LevelSolver> solver;
+};
+constexpr long fine_budget = 200;  ///< Newton iterations of the refinement (see refine_slips)
+
+int fine_node_count(int coarse_nodes) { return static_cast<int>(std::lround(1.5 * coarse_nodes)); }
+
+FineLevel make_fine_level(const Drive& drive, const OperatingPoint& op, const Installation& installed,
+                          const DynamicsOptions& options, int Nf) {
+  FineLevel f;
+  f.level = std::make_unique<Level>();
+  init_level(drive, op, installed, options, Nf, *f.level);
+  f.solver = std::make_unique<LevelSolver>(*f.level, std::min<long>(options.steady.max_iterations, fine_budget),
+                                           options.steady.linear_solver, options.progress, options.progress_interval);
+  return f;
+}
+
+// The refinement's chain set up on a second thread while the coarse chain
+// solves, where there is one (the set-up is ~10 % of the solve; on case 7
+// the solve's wall time falls by about that, with a busy second core it
+// stays the same); an empty future if no refinement will run. The results
+// are the same either way (the same set-up, only earlier).
+std::future<FineLevel> prepare_fine_level(const Drive& drive, const OperatingPoint& op,
+                                          const Installation& installed, const DynamicsOptions& options, int N,
+                                          bool refine) {
+  if (!refine || !(options.steady.node_spacing > 0) || std::thread::hardware_concurrency() < 2) return {};
+  return std::async(std::launch::async, make_fine_level, std::cref(drive), std::cref(op), std::cref(installed),
+                    std::cref(options), fine_node_count(N));
+}
+
 [[gnu::noinline]] int refine_slips(const Drive& drive, const OperatingPoint& op, const Installation& installed,
                                    const DynamicsOptions& options, const Level& coarse, std::vector<double>& slip,
-                                   long& iterations, const SteadySeed* seed, SteadySeed* solved) {
+                                   long& iterations, const SteadySeed* seed, SteadySeed* solved,
+                                   std::future<FineLevel>& prepared) {
   const int Nc = coarse.P.N;
-  const int Nf = static_cast<int>(std::lround(1.5 * Nc));
+  const int Nf = fine_node_count(Nc);
   slip = level_slips(coarse);
-  auto fine = std::make_unique<Level>();
+  FineLevel fl;
+  Level* fine = nullptr;
   try {
-    init_level(drive, op, installed, options, Nf, *fine);
+    fl = prepared.valid() ? prepared.get() : make_fine_level(drive, op, installed, options, Nf);
+    fine = fl.level.get();
     // start: the coarse chain at the fine nodes' path positions (node i of
     // an N-node chain sits near the path coordinate (i + 1/2) L/N), by
     // Catmull–Rom interpolation along the coarse nodes (periodic)
@@ -1166,8 +1207,9 @@ constexpr const char* slip_advice =
     if (warm) fine->z = seed->z_fine;
     // from that start it converges in 3–10 iterations on the Table IV
     // cases (to fine_fnorm_tol); a budget of 200 keeps a failing one cheap
-    const long budget = std::min(options.steady.max_iterations, 200);
-    LevelSolver solver(*fine, budget, options.steady.linear_solver, options.progress, options.progress_interval);
+    const long budget = std::min<long>(options.steady.max_iterations, fine_budget);
+    LevelSolver& solver = *fl.solver;
+    solver.set_scales();  // of this start
     solver.tol = LevelSolver::fine_fnorm_tol;
     solver.set_ptc_scale();
     bool ok = solver.newton(budget);
@@ -1230,6 +1272,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
     if (gross.empty()) throw;
     throw GrossSlipError("no steady running state: " + gross, 0.0, slip_advice);
   }
+  std::future<FineLevel> fine = prepare_fine_level(drive, op, installed, options, N, refine);
   Level& Lv = *level;
   ChainModel& m = Lv.S.model;
   const detail::HysteresisFactors eta =
@@ -1345,7 +1388,7 @@ DynamicsResult detail::solve_steady_checked(const Drive& drive, const OperatingP
   if (options.steady.node_spacing > 0 && refine) {
     std::vector<double> slip;
     long fine_iterations = 0;
-    const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations, seed, solved);
+    const int Nf = refine_slips(drive, op, installed, options, Lv, slip, fine_iterations, seed, solved, fine);
     for (std::size_t j = 0; j < slip.size() && j < res.average.pulleys.size(); ++j) res.average.pulleys[j].slip = slip[j];
     if (Nf > 0)
       msg << "; slips extrapolated with a " << Nf << "-node solve (" << fine_iterations << " Newton iterations)";
