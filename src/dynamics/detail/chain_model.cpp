@@ -64,6 +64,58 @@ void bending(const ChainModel& m, const S* q[3], const S* u[3], S* f[3], double*
   if (damper_power) *damper_power = m.bending_damping * value(phi_dot) * value(phi_dot);
 }
 
+// Jacobian of bending() in closed form (the Jacobian's hot loop; the same
+// derivatives as the dual numbers give, to round-off). With G = ∂φ/∂q =
+// (g_a, g_i, g_b), M = k φ + c φ̇, φ̇ = G·u and f_a = −M G_a:
+//   ∂f_a/∂u_b = −c G_a G_bᵀ,
+//   ∂f_a/∂q_b = −G_a (∂M/∂q_b)ᵀ − M ∂G_a/∂q_b,
+//   ∂M/∂q_b = k G_b + c Σ_c (∂G_c/∂q_b) u_c,
+// where g_a = perp(d1)/|d1|², g_b = perp(d2)/|d2|², g_i = −g_a − g_b and
+// ∂(perp(d)/|d|²)/∂d = H(d) = [2xy, y²−x²; y²−x², −2xy]/|d|⁴ (symmetric):
+// ∂G/∂(q_a, q_i, q_b) = [−H1, H1, 0; H1, H2 − H1, −H2; 0, −H2, H2].
+// J[2a + r][k]: row r of node a's force, column k = 2b + c (q_b) or
+// 6 + 2b + c (u_b), as the dual numbers' inputs.
+void bending_jacobian(const ChainModel& m, const double* q[3], const double* u[3], double J[6][12]) {
+  const double d1x = q[1][0] - q[0][0], d1y = q[1][1] - q[0][1];
+  const double d2x = q[2][0] - q[1][0], d2y = q[2][1] - q[1][1];
+  const double phi = std::atan2(d1x * d2y - d1y * d2x, d1x * d2x + d1y * d2y);
+  const double n1 = d1x * d1x + d1y * d1y, n2 = d2x * d2x + d2y * d2y;
+  const double G[3][2] = {{-d1y / n1, d1x / n1},
+                          {d1y / n1 + d2y / n2, -(d1x / n1 + d2x / n2)},
+                          {-d2y / n2, d2x / n2}};
+  auto hess = [](double x, double y, double n, double H[2][2]) {
+    const double n_2 = 1.0 / (n * n);
+    H[0][0] = 2.0 * x * y * n_2;
+    H[0][1] = H[1][0] = (y * y - x * x) * n_2;
+    H[1][1] = -H[0][0];
+  };
+  double H1[2][2], H2[2][2];
+  hess(d1x, d1y, n1, H1);
+  hess(d2x, d2y, n2, H2);
+  // DG[a][b] = ∂G_a/∂q_b as coefficients of H1 and H2
+  static constexpr double c1[3][3] = {{-1, 1, 0}, {1, -1, 0}, {0, 0, 0}};
+  static constexpr double c2[3][3] = {{0, 0, 0}, {0, 1, -1}, {0, -1, 1}};
+  auto DG = [&](int a, int b, int r, int c) { return c1[a][b] * H1[r][c] + c2[a][b] * H2[r][c]; };
+  const double k = m.bending_stiffness, cb = m.bending_damping;
+  double phi_dot = 0.0;
+  for (int a = 0; a < 3; ++a) phi_dot += G[a][0] * u[a][0] + G[a][1] * u[a][1];
+  const double M = k * phi + cb * phi_dot;
+  double dM[3][2];  // ∂M/∂q_b
+  for (int b = 0; b < 3; ++b)
+    for (int c = 0; c < 2; ++c) {
+      double s = 0.0;
+      for (int a = 0; a < 3; ++a) s += DG(a, b, 0, c) * u[a][0] + DG(a, b, 1, c) * u[a][1];
+      dM[b][c] = k * G[b][c] + cb * s;
+    }
+  for (int a = 0; a < 3; ++a)
+    for (int r = 0; r < 2; ++r)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 2; ++c) {
+          J[2 * a + r][2 * b + c] = -G[a][r] * dM[b][c] - M * DG(a, b, r, c);
+          J[2 * a + r][6 + 2 * b + c] = -cb * G[a][r] * G[b][c];
+        }
+}
+
 // ---- contact of one belt element with one pulley (paper eq. 1) -----------
 // Smooth contact geometry. The belt surface that touches the pulleys is the
 // uniform quadratic B-spline of the node polygon: the piece of node i runs
@@ -783,24 +835,15 @@ void ChainModel::fill_jacobian(double t, const double* y, double* values, bool p
       }
   }
   // bending: inputs q_a q_i q_b (0..5), u_a u_i u_b (6..11)
-  using D12 = Dual<12>;
   for (int i = 0; i < nn; ++i) {
     const int idx[3] = {(i == 0) ? nn - 1 : i - 1, i, (i + 1 == nn) ? 0 : i + 1};
-    D12 qv[3][2], uv[3][2], fv[3][2];
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 2; ++c) {
-        qv[a][c] = D12::variable(y[iq(idx[a]) + c], 2 * a + c);
-        uv[a][c] = D12::variable(y[iu(idx[a]) + c], 6 + 2 * a + c);
-      }
-    const D12* q[3] = {qv[0], qv[1], qv[2]};
-    const D12* u[3] = {uv[0], uv[1], uv[2]};
-    D12* f[3] = {fv[0], fv[1], fv[2]};
-    bending<D12>(*this, q, u, f, nullptr);
+    const double* q[3] = {y + iq(idx[0]), y + iq(idx[1]), y + iq(idx[2])};
+    const double* u[3] = {y + iu(idx[0]), y + iu(idx[1]), y + iu(idx[2])};
+    double J[6][12];
+    bending_jacobian(*this, q, u, J);
     const int* sl = &bending_slots_[static_cast<std::size_t>(i) * 72];
-    for (int a = 0; a < 3; ++a)
-      for (int r = 0; r < 2; ++r)
-        for (int k = 0; k < 12; ++k)
-          values[sl[(2 * a + r) * 12 + k]] += fv[a][r].d[static_cast<std::size_t>(k)] * inv_m;
+    for (int r = 0; r < 6; ++r)
+      for (int k = 0; k < 12; ++k) values[sl[r * 12 + k]] += J[r][k] * inv_m;
   }
   add_contact_jacobian(t, y, values, inv_m, per_mass);
   const double theta = has_arm ? y[itheta()] : 0.0;

@@ -88,7 +88,11 @@ TEST(Settling, SettledOnlyWhenTheReportedRevolutionMeetsTheTolerance) {
   if (r.report.status == dynamics::SteadyStatus::Settled) {
     EXPECT_LT(r.report.max_relative_change, 0.005) << m;
   } else {
-    EXPECT_EQ(r.report.revolutions, 8) << m;
-    EXPECT_NE(m.find("not settled after 8 belt revolutions"), std::string::npos) << m;
+    // stopped at the cap, or one revolution later when the cap's revolution
+    // met the criterion and the confirming one did not
+    EXPECT_TRUE(r.report.revolutions == 8 || r.report.revolutions == 9) << m;
+    EXPECT_NE(m.find("not settled after " + std::to_string(r.report.revolutions) + " belt revolutions"),
+              std::string::npos)
+        << m;
   }
 }
