@@ -56,7 +56,7 @@
 // 4LZ-6A, case 7, the external loss is 24.2 / 15.1 / 13.8 / 13.5 / 13.4 W at
 // 400 / 800 / 1178 / 1600 / 1766 nodes (about third order), the internal one
 // 276 / 267 / 266 / 266 / 266 W. The default 3 mm spacing (1178 nodes there)
-// costs ~0.1 s per case (docs/dynamics.md, cost). The pulley slips converge
+// costs ~0.06 s per case (docs/dynamics.md, cost). The pulley slips converge
 // more slowly (second order, off by 20–90 % at 3 mm) and are extrapolated
 // from a second, 1.5× finer solve (refine_slips()).
 #include <kinsol/kinsol.h>
