@@ -16,8 +16,10 @@ std::optional<BorderedBandLU> BorderedBandLU::analyze(long long n, const std::ve
                                                       const std::vector<long long>& row_idx,
                                                       const std::vector<long long>& border, int max_band) {
   if (n <= 0 || static_cast<long long>(col_ptr.size()) != n + 1 || n > std::numeric_limits<int>::max() ||
-      col_ptr[static_cast<std::size_t>(n)] != static_cast<long long>(row_idx.size()))
+      col_ptr[0] != 0 || col_ptr[static_cast<std::size_t>(n)] != static_cast<long long>(row_idx.size()))
     return std::nullopt;
+  for (long long c = 0; c < n; ++c)
+    if (col_ptr[static_cast<std::size_t>(c)] > col_ptr[static_cast<std::size_t>(c) + 1]) return std::nullopt;
   BorderedBandLU lu;
   lu.n_ = n;
   lu.place_.assign(static_cast<std::size_t>(n), 0);
@@ -39,15 +41,14 @@ std::optional<BorderedBandLU> BorderedBandLU::analyze(long long n, const std::ve
   lu.ni_ = static_cast<long long>(lu.interior_.size());
   lu.nb_ = static_cast<int>(lu.border_.size());
   if (lu.ni_ == 0) return std::nullopt;
-  // band widths of the interior block
+  // rows in range, and the band widths of the interior block
   for (long long c = 0; c < n; ++c) {
     const int pc = lu.place_[static_cast<std::size_t>(c)];
-    if (pc < 0) continue;
     for (long long s = col_ptr[static_cast<std::size_t>(c)]; s < col_ptr[static_cast<std::size_t>(c) + 1]; ++s) {
       const long long r = row_idx[static_cast<std::size_t>(s)];
       if (r < 0 || r >= n) return std::nullopt;
       const int pr = lu.place_[static_cast<std::size_t>(r)];
-      if (pr < 0) continue;
+      if (pr < 0 || pc < 0) continue;
       lu.kl_ = std::max<long long>(lu.kl_, pr - pc);
       lu.ku_ = std::max<long long>(lu.ku_, pc - pr);
     }
@@ -171,7 +172,7 @@ bool BorderedBandLU::factor(const double* values) {
   std::fill(buf_.begin(), buf_.end(), 0.0);
   for (std::size_t s = 0; s < dest_.size(); ++s) {
     if (!std::isfinite(values[s])) return false;
-    buf_[static_cast<std::size_t>(dest_[s])] = values[s];
+    buf_[static_cast<std::size_t>(dest_[s])] += values[s];  // (a row given twice in a column: summed)
   }
   if (!factor_band()) return false;
   if (nb_ == 0) return true;

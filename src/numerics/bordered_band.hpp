@@ -11,10 +11,9 @@
 //   [ A  C ] [x]   [f]        A: n_I × n_I, banded (kl below, ku above)
 //   [ D  E ] [y] = [g]        E: n_B × n_B, n_B small,
 // the solve is block elimination on the Schur complement S = E − D A⁻¹ C:
-//   factor: A = P L U (SUNDIALS' band LU SUNDlsMat_bandGBTRF, partial
-//           pivoting within the band), X = A⁻¹ C (SUNDlsMat_bandGBTRS, n_B
-//           right-hand sides), S = E − D X (dense, Eigen's partial-pivoting
-//           LU);
+//   factor: A = P L U (partial pivoting within the band, as LAPACK's
+//           dgbtf2), X = A⁻¹ C (the n_B right-hand sides together, row by
+//           row), S = E − D X (dense, Eigen's partial-pivoting LU);
 //   solve:  w = A⁻¹ f,  y = S⁻¹ (g − D w),  x = w − X y.
 // Cost per factorization O(n_I (kl + ku) (kl + n_B)), per solve
 // O(n_I (kl + ku + n_B)), with no symbolic analysis and no fill outside the
@@ -22,6 +21,11 @@
 // Gaussian elimination with the pivots restricted to A first; it fails
 // (reports a singular matrix) only if A itself is singular, which a chain
 // block with positive tension and stiffness is not, or S is.
+// The band kernels are written here: LAPACK's dgbtrf/dgbtrs and SUNDIALS'
+// bandGBTRF/bandGBTRS cost 2–4× more at this band width (a library call
+// or a column-pointer indirection per column, one right-hand side at a
+// time; docs/dynamics.md). The multi-column solve is also compiled for
+// AVX2 (chosen at load time; the same arithmetic, no FMA).
 #pragma once
 
 #include <sundials/sundials_context.h>

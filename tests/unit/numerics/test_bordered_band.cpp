@@ -99,7 +99,7 @@ TEST(BorderedBandLU, SolvesLikeADenseLUWithPivoting) {
   }
 }
 
-TEST(BorderedBandLU, RefusesAPatternThatIsNotBanded) {
+TEST(BorderedBandLU, RefusesAPatternThatIsNotBandedOrNotAPattern) {
   const int nodes = 40, reach = 3, extra = 2;
   const Csc c = chain_matrix(nodes, reach, extra, 7);
   // without the cut the closure of the loop spans the whole matrix
@@ -109,6 +109,13 @@ TEST(BorderedBandLU, RefusesAPatternThatIsNotBanded) {
   // a border index out of range or twice
   EXPECT_FALSE(BorderedBandLU::analyze(c.n, c.col_ptr, c.row_idx, {0, c.n}, 32).has_value());
   EXPECT_FALSE(BorderedBandLU::analyze(c.n, c.col_ptr, c.row_idx, {1, 1}, 32).has_value());
+  // a pattern that is not one: a row out of range, column pointers that go back
+  auto rows = c.row_idx;
+  rows.back() = c.n;
+  EXPECT_FALSE(BorderedBandLU::analyze(c.n, c.col_ptr, rows, border_of(nodes, reach, extra), 32).has_value());
+  auto ptr = c.col_ptr;
+  std::swap(ptr[3], ptr[4]);
+  EXPECT_FALSE(BorderedBandLU::analyze(c.n, ptr, c.row_idx, border_of(nodes, reach, extra), 32).has_value());
 }
 
 TEST(BorderedBandLU, ReportsASingularOrNonFiniteMatrix) {
