@@ -1206,9 +1206,10 @@ std::future<FineLevel> prepare_fine_level(const Drive& drive, const OperatingPoi
     const bool warm = seed && seed->fine_nodes == Nf && seed->z_fine.size() == fine->z.size();
     if (warm) fine->z = seed->z_fine;
     // from that start it converges in 3–10 iterations on the Table IV
-    // cases (to fine_fnorm_tol); a budget of 200 keeps a failing one cheap
-    const long budget = std::min<long>(options.steady.max_iterations, fine_budget);
+    // cases (to fine_fnorm_tol); its budget (fine_budget) keeps a failing
+    // one cheap
     LevelSolver& solver = *fl.solver;
+    const long budget = solver.max_iters;
     solver.set_scales();  // of this start
     solver.tol = LevelSolver::fine_fnorm_tol;
     solver.set_ptc_scale();
